@@ -1,0 +1,8 @@
+# weave: the command-line program. Thin over the libraries: each sub-command parses its
+# options into a struct, validates them, and calls the library.
+add_executable(weave
+    main.cpp
+    cli_util.cpp
+    pattern_command.cpp
+)
+target_link_libraries(weave PRIVATE weave_samplepatterns weave_engine CLI11::CLI11 weave_compile_options)

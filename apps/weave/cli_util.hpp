@@ -1,0 +1,27 @@
+// Small helpers shared by the sub-commands: option parsing that names the flag at fault.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace weave::cli {
+
+// A user error: printed as one line "weave: <message>", exit status 1.
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct Size2 {
+    int width = 0;
+    int height = 0;
+};
+
+// "WxH" with both in [1, maxValue]; throws UsageError naming `flag` otherwise.
+Size2 parseSize(const std::string& flag, const std::string& text, int maxValue);
+
+// Creates the parent folder of `path` if needed; throws UsageError naming `flag` when the
+// file cannot be created there.
+void prepareOutputFile(const std::string& flag, const std::string& path);
+
+} // namespace weave::cli

@@ -1,0 +1,17 @@
+// Each sub-command registers itself on the CLI11 app and the action to run when parsed.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <utility>
+#include <vector>
+
+namespace weave::cli {
+
+// (sub-command, action): main() runs the action of the sub-command that was parsed.
+using Actions = std::vector<std::pair<CLI::App*, std::function<void()>>>;
+
+void addPatternCommand(CLI::App& app, Actions& actions);
+
+} // namespace weave::cli

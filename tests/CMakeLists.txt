@@ -1,0 +1,21 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One Catch2 main for every test executable.
+add_library(weave_catch_main STATIC catch_main.cpp)
+target_link_libraries(weave_catch_main PUBLIC Catch2::Catch2 PRIVATE weave_compile_options)
+target_compile_definitions(weave_catch_main PUBLIC
+    WEAVE_SHARED_DATA_DIR="${WEAVE_SHARED_DATA_DIR}"
+    WEAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Each folder is one test executable over one part of the system.
+add_subdirectory(samplepatterns)
+add_subdirectory(cli)
+add_subdirectory(io)
+if(WEAVE_BUILD_ENGINE)
+    foreach(part vk scene resolve render)
+        if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+            add_subdirectory(${part})
+        endif()
+    endforeach()
+endif()

@@ -1,0 +1,44 @@
+// Built-in scenes: the classic aliasing cases (DESIGN.md section 5), made for a framebuffer size
+// so that pixel-scale features hold at any resolution.
+//
+//  zoneplate        pixel camera; one quad over the whole frame with the zone plate centred on
+//                   the frame, R = max(W,H)/2: the local frequency r/R crosses Nyquist (0.5
+//                   cycles/pixel) at r = R/2 and reaches 1 cycle/pixel at the midpoints of the
+//                   longer side's edges (about 1.41 in the corners of a square frame).
+//  checker-horizon  perspective camera 1 unit above a 2e4 x 2e4 checkerboard plane (unit squares,
+//                   turned 20 degrees about y) pitched 12 degrees down, fov 50: the squares
+//                   shrink to far below a pixel towards the horizon (moire).
+//  fence            the same camera and (dimmer) plane with posts and wires in front of it at view
+//                   depth 1: vertical posts and families of parallel wires at 0, 3, 15, 30, 45,
+//                   60, 75, -10, -45 and -80 degrees on screen, each 0.11, 0.15, 0.2, 0.25 or
+//                   0.29 pixels wide as projected at this resolution (flat strips facing the
+//                   camera at constant depth, so the width is the same along them; the margin
+//                   keeps float-rounded vertices within 0.1-0.3 px).
+//  triangles        pixel camera; flat triangles at distinct z (smaller nearer): three large
+//                   overlapping ones, a fan of 24 wedges with edges every 7.5 degrees, a nearly
+//                   horizontal edge (slope 1/64), long slivers 0.1-0.5 px wide and a grid of
+//                   sub-pixel triangles (0.2-0.9 px), each group its own flat colour.
+#pragma once
+
+#include "weave/scene/scene.hpp"
+
+#include <string>
+#include <vector>
+
+namespace weave::scene {
+
+// The names, sorted.
+std::vector<std::string> builtinSceneNames();
+bool isBuiltinScene(const std::string& name);
+
+// The scene `name` for a width x height framebuffer (each >= 1). Throws SceneError for an
+// unknown name (listing the known ones) or a bad size.
+Scene makeBuiltinScene(const std::string& name, int width, int height);
+
+// The camera shared by checker-horizon and fence (eye (0, 1, 0), looking along -z pitched 12
+// degrees down, fov 50, near 0.05, far 1.5e4).
+Camera horizonCamera();
+// The fence's target projected widths, in pixels, one per strip in object order after the plane.
+std::vector<double> fenceStripWidths();
+
+} // namespace weave::scene

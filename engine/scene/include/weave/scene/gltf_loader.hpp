@@ -1,0 +1,40 @@
+// glTF 2.0 (.gltf with external or embedded buffers, .glb) through Debian's tinygltf, whose
+// image decoding is stb_image (PNG, JPEG, BMP, GIF...; 16-bit PNGs are reduced to 8 bits here).
+// Only images used as a base colour texture are decoded (and must then decode).
+//
+// What is read: the default scene (else scene 0, else every root node) with node hierarchies
+// (matrix or TRS); every primitive of mode TRIANGLES, TRIANGLE_STRIP or TRIANGLE_FAN, indexed or
+// not (strips and fans become lists); POSITION, NORMAL, the base colour's TEXCOORD_n and
+// COLOR_0 in any component type the spec (or KHR_mesh_quantization) allows, normalised
+// integers included, any byte stride, sparse accessors; baseColorFactor, baseColorTexture with
+// its sampler, alphaMode and alphaCutoff, doubleSided. Each primitive becomes one Mesh (shared by
+// every node that instances it), each (node, primitive) one Object.
+//
+// What is not, each named once in Scene::warnings: points and lines, skins (the bind pose is
+// drawn), animations, morph targets, cameras, lights, the other texture slots (normal,
+// occlusion, emissive, metallic-roughness), extensions, blend (rendered as mask at 0.5).
+//
+// Malformed or inconsistent files (bad JSON, missing buffers or base colour images, accessors
+// out of their buffers, indices out of range, node cycles, no triangles at all, a required
+// Draco/meshopt compression) throw SceneError naming the file.
+#pragma once
+
+#include "weave/scene/scene.hpp"
+
+#include <filesystem>
+#include <glm/glm.hpp>
+#include <string>
+
+namespace weave::scene {
+
+// Appends the file's meshes, materials, textures and objects to `scene` (indices offset) with
+// `transform` applied on top of the node hierarchy. Warnings are appended as "<file>: ...".
+// Returns the number of objects added.
+std::size_t appendGltf(Scene& scene, const std::filesystem::path& file,
+                       const glm::dmat4& transform = glm::dmat4(1.0));
+
+// A scene of one glTF file, with a perspective camera fitted to its bounds for the aspect ratio
+// width/height (fitCamera) and a mid-grey background.
+Scene loadGltfScene(const std::filesystem::path& file, int width, int height);
+
+} // namespace weave::scene

@@ -1,0 +1,229 @@
+#include "weave/scene/builtin_scenes.hpp"
+
+#include "weave/scene/camera.hpp"
+#include "weave/scene/shapes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace weave::scene {
+
+namespace {
+
+constexpr double kFenceDepth = 1.0; // view depth of the fence: in front of the ground everywhere
+constexpr int kFencePosts = 9;
+constexpr int kWiresPerAngle = 3;
+constexpr double kWireAngles[] = {0, 3, 15, 30, 45, 60, 75, -10, -45, -80};
+
+double radians(double degrees) {
+    return degrees * std::numbers::pi / 180.0;
+}
+
+Material flat(glm::vec3 colour, const char* name) {
+    Material m;
+    m.name = name;
+    m.kind = MaterialKind::flat;
+    m.color = colour;
+    return m;
+}
+
+Scene zoneplate(int width, int height) {
+    Scene scene;
+    Material m;
+    m.name = "zoneplate";
+    m.kind = MaterialKind::zoneplate;
+    m.zoneplate.center = glm::dvec2(width, height) * 0.5;
+    m.zoneplate.radius = std::max(width, height) * 0.5;
+    Mesh quad = makeQuad({0.0, 0.0}, {double(width), double(height)});
+    quad.material = addMaterial(scene, m);
+    addObject(scene, std::move(quad), glm::dmat4(1.0), "zoneplate");
+    return scene;
+}
+
+void addCheckerPlane(Scene& scene, glm::vec3 dark, glm::vec3 light) {
+    Material m;
+    m.name = "checker";
+    m.kind = MaterialKind::checker;
+    m.checker.colors[0] = dark;
+    m.checker.colors[1] = light;
+    m.checker.scale = 1.0;
+    // Eight divisions keep vertex uvs within +-1250 of any point, for float interpolation.
+    Mesh plane = makePlane({0.0, 0.0, 0.0}, {2e4, 2e4}, 8);
+    plane.material = addMaterial(scene, m);
+    addObject(scene, std::move(plane), rotationAxisAngle({0, 1, 0}, 20.0), "ground");
+}
+
+Scene checkerHorizon() {
+    Scene scene;
+    scene.camera = horizonCamera();
+    scene.background = {0.3f, 0.45f, 0.7f};
+    addCheckerPlane(scene, glm::vec3(0.0f), glm::vec3(1.0f));
+    return scene;
+}
+
+Scene fence(int width, int height) {
+    Scene scene;
+    scene.camera = horizonCamera();
+    scene.background = {0.3f, 0.45f, 0.7f};
+    addCheckerPlane(scene, glm::vec3(0.15f), glm::vec3(0.35f));
+
+    // The fence plane is fronto-parallel at view depth d, where one pixel is d * 2 tan(fov/2) / H
+    // world units in both directions; a strip of world width w thus projects to w / pixel.
+    const CameraMatrices frame = cameraMatrices(scene.camera, width, height);
+    const double halfHeight = kFenceDepth * std::tan(radians(scene.camera.fovYDegrees) * 0.5);
+    const double halfWidth = halfHeight * double(width) / double(height);
+    const double pixel = 2.0 * halfHeight / double(height);
+    const glm::dvec3 center = scene.camera.eye + frame.forward * kFenceDepth;
+    const glm::dvec3 facing = -frame.forward;
+    const std::vector<double> widths = fenceStripWidths();
+    std::size_t strip = 0;
+    auto addStrip = [&](glm::dvec3 a, glm::dvec3 b, int material, const char* name) {
+        Mesh mesh = makeRibbon(a, b, widths[strip++] * pixel, facing);
+        mesh.material = material;
+        addObject(scene, std::move(mesh), glm::dmat4(1.0), name);
+    };
+
+    const int postMaterial = addMaterial(scene, flat({1.0f, 1.0f, 1.0f}, "posts"));
+    const int wireMaterial = addMaterial(scene, flat({1.0f, 0.85f, 0.4f}, "wires"));
+    for (int i = 0; i < kFencePosts; ++i) {
+        const double s = (double(i) / (kFencePosts - 1) * 2.0 - 1.0) * 0.9 * halfWidth;
+        addStrip(center + frame.right * s - frame.up * (1.05 * halfHeight),
+                 center + frame.right * s + frame.up * (1.05 * halfHeight), postMaterial, "post");
+    }
+    // Strips just cross the frame: shorter strips keep their float vertices small, which matters
+    // for a width of 1e-4 of the distance to the camera.
+    const double reach = 1.05 * std::sqrt(halfWidth * halfWidth + halfHeight * halfHeight);
+    for (double angle : kWireAngles) {
+        const glm::dvec3 along =
+            frame.right * std::cos(radians(angle)) + frame.up * std::sin(radians(angle));
+        const glm::dvec3 across = glm::cross(facing, along);
+        for (int k = 0; k < kWiresPerAngle; ++k) {
+            const glm::dvec3 middle = center + across * ((k - 1) * 0.5 * halfHeight);
+            addStrip(middle - along * reach, middle + along * reach, wireMaterial, "wire");
+        }
+    }
+    return scene;
+}
+
+Scene triangles(int width, int height) {
+    Scene scene;
+    scene.background = glm::vec3(0.02f);
+    const double w = width, h = height, s = std::min(w, h);
+    auto at = [&](double x, double y, double z) { return glm::dvec3(x * w, y * h, z); };
+    auto add = [&](Mesh mesh, glm::vec3 colour, const char* name) {
+        mesh.material = addMaterial(scene, flat(colour, name));
+        addObject(scene, std::move(mesh), glm::dmat4(1.0), name);
+    };
+    auto append = [](Mesh& into, const Mesh& part) {
+        const auto base = std::uint32_t(into.positions.size());
+        into.positions.insert(into.positions.end(), part.positions.begin(), part.positions.end());
+        into.uvs.insert(into.uvs.end(), part.uvs.begin(), part.uvs.end());
+        for (std::uint32_t i : part.indices) into.indices.push_back(base + i);
+    };
+
+    add(makeTriangle(at(0.05, 0.1, 5), at(0.6, 0.05, 5), at(0.3, 0.7, 5)), {0.9f, 0.1f, 0.1f},
+        "red");
+    add(makeTriangle(at(0.4, 0.2, 4), at(0.95, 0.45, 4), at(0.5, 0.9, 4)), {0.1f, 0.8f, 0.1f},
+        "green");
+    add(makeTriangle(at(0.1, 0.55, 3), at(0.7, 0.6, 3), at(0.2, 0.95, 3)), {0.1f, 0.2f, 0.9f},
+        "blue");
+    add(makeTriangle(at(0.05, 0.3, 6), at(0.95, 0.3 + 0.9 / 64.0, 6), at(0.5, 0.4, 6)),
+        {0.8f, 0.1f, 0.8f}, "slope-1/64");
+
+    // Wedges of 7.5 degrees every 15 degrees around the centre: edges every 7.5 degrees.
+    Mesh fan;
+    const glm::dvec3 c = at(0.5, 0.5, 2);
+    for (int k = 0; k < 24; ++k) {
+        const double a0 = radians(15.0 * k), a1 = a0 + radians(7.5), r = 0.45 * s;
+        append(fan, makeTriangle(c, c + glm::dvec3(r * std::cos(a0), r * std::sin(a0), 0),
+                                 c + glm::dvec3(r * std::cos(a1), r * std::sin(a1), 0)));
+    }
+    add(std::move(fan), {0.9f, 0.8f, 0.1f}, "fan");
+
+    // Slivers: 0.6 s long, 0.1 to 0.5 px wide at the base, at four angles.
+    Mesh slivers;
+    const double angles[] = {10, 37, 68, 89}, bases[] = {0.1, 0.2, 0.35, 0.5};
+    for (int k = 0; k < 4; ++k) {
+        const glm::dvec3 a = at(0.15 + 0.2 * k, 0.2, 1);
+        const glm::dvec3 d(std::cos(radians(angles[k])), std::sin(radians(angles[k])), 0);
+        const glm::dvec3 n(-d.y, d.x, 0);
+        append(slivers,
+               makeTriangle(a - n * (bases[k] * 0.5), a + n * (bases[k] * 0.5), a + d * (0.6 * s)));
+    }
+    add(std::move(slivers), {0.1f, 0.9f, 0.9f}, "slivers");
+
+    // Sub-pixel triangles, 0.2 to 0.9 px, on a grid with varying sub-pixel offsets.
+    Mesh small;
+    for (int j = 0; j < 4; ++j) {
+        for (int i = 0; i < 8; ++i) {
+            const double size = 0.2 + 0.1 * ((i + j) % 8);
+            const glm::dvec3 a(std::floor((i + 0.5) / 8.0 * w) + 0.13 * i,
+                               std::floor((j + 0.5) / 4.0 * h) + 0.29 * j, 0.0);
+            append(small, makeTriangle(a, a + glm::dvec3(size, 0.1 * size, 0),
+                                       a + glm::dvec3(0.3 * size, size, 0)));
+        }
+    }
+    add(std::move(small), {1.0f, 1.0f, 1.0f}, "sub-pixel");
+    return scene;
+}
+
+} // namespace
+
+std::vector<std::string> builtinSceneNames() {
+    return {"checker-horizon", "fence", "triangles", "zoneplate"};
+}
+
+bool isBuiltinScene(const std::string& name) {
+    const auto names = builtinSceneNames();
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+Camera horizonCamera() {
+    Camera c;
+    c.type = CameraType::perspective;
+    c.eye = {0.0, 1.0, 0.0};
+    c.target = c.eye + glm::dvec3(0.0, -std::sin(radians(12.0)), -std::cos(radians(12.0)));
+    c.up = {0.0, 1.0, 0.0};
+    c.fovYDegrees = 50.0;
+    c.nearPlane = 0.05;
+    c.farPlane = 1.5e4;
+    c.focusDistance = kFenceDepth;
+    return c;
+}
+
+std::vector<double> fenceStripWidths() {
+    std::vector<double> widths;
+    const int strips = kFencePosts + kWiresPerAngle * int(std::size(kWireAngles));
+    // 0.11 to 0.29 rather than 0.1 to 0.3: the float rounding of the vertices changes projected
+    // widths by up to 0.3% at 1024^2, and they must stay inside 0.1-0.3 px as the GPU sees them.
+    const double nominal[] = {0.11, 0.15, 0.2, 0.25, 0.29};
+    for (int k = 0; k < strips; ++k) widths.push_back(nominal[k % 5]);
+    return widths;
+}
+
+Scene makeBuiltinScene(const std::string& name, int width, int height) {
+    if (width < 1 || height < 1)
+        throw SceneError(name + ": framebuffer size " + std::to_string(width) + "x" +
+                         std::to_string(height) + " must be at least 1x1");
+    Scene scene;
+    if (name == "zoneplate")
+        scene = zoneplate(width, height);
+    else if (name == "checker-horizon")
+        scene = checkerHorizon();
+    else if (name == "fence")
+        scene = fence(width, height);
+    else if (name == "triangles")
+        scene = triangles(width, height);
+    else {
+        std::string known;
+        for (const auto& n : builtinSceneNames()) known += (known.empty() ? "" : ", ") + n;
+        throw SceneError("unknown scene \"" + name + "\" (built-in scenes: " + known +
+                         "; or a .json, .gltf or .glb file)");
+    }
+    scene.name = name;
+    validateScene(scene);
+    return scene;
+}
+
+} // namespace weave::scene

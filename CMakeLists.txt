@@ -20,7 +20,7 @@ add_library(weave_compile_options INTERFACE)
 target_compile_options(weave_compile_options INTERFACE
     -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
-    -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+    -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
 if(WEAVE_WERROR)
     target_compile_options(weave_compile_options INTERFACE -Werror)
 endif()

@@ -5,4 +5,4 @@ add_executable(weave
     cli_util.cpp
     pattern_command.cpp
 )
-target_link_libraries(weave PRIVATE weave_samplepatterns weave_engine CLI11::CLI11 weave_compile_options)
+target_link_libraries(weave PRIVATE weave_samplepatterns weave_io CLI11::CLI11 weave_compile_options)

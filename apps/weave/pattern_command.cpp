@@ -9,7 +9,8 @@
 #include "weave/io/image_io.hpp"
 #include "weave/samplepatterns/analysis.hpp"
 #include "weave/samplepatterns/generator.hpp"
-#include "weave/samplepatterns/spectrum_image.hpp"
+#include "weave/samplepatterns/standard_tables.hpp"
+#include "weave/samplepatterns/table_report.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 
 namespace weave::cli {
@@ -78,7 +79,7 @@ void runSpectrum(const SpectrumOptions& o) {
     if (o.periods > 0) view.periods = o.periods;
     if (o.maxFrequency > 0) view.maxFrequency = o.maxFrequency;
     const sp::Periodogram periodogram = sp::screenPeriodogram(table, view);
-    const sp::GrayImage picture = sp::renderLogPeriodogram(periodogram);
+    const sp::GrayImage picture = sp::renderLogPeriodogram(periodogram, sp::spectrumDotRadius(table, periodogram));
     io::writePng8(picture.pixels, picture.width, picture.height, 1, o.output);
     if (!o.csv.empty()) {
         prepareOutputFile("--csv", o.csv);
@@ -92,11 +93,18 @@ void runSpectrum(const SpectrumOptions& o) {
                  sp::peakPower(periodogram), periodogram.regionPixels);
 }
 
+void runStandard(const std::string& name, const std::string& output) {
+    if (name != "msaa4-standard")
+        throw UsageError("pattern standard: unknown standard table '" + name +
+                         "' (expected msaa4-standard)");
+    prepareOutputFile("-o", output);
+    sp::writeTableFile(sp::msaa4StandardTable(), output);
+}
+
 } // namespace
 
 void addPatternCommand(CLI::App& app, Actions& actions) {
     CLI::App* pattern = app.add_subcommand("pattern", "Generate and analyse interleaved sample tables");
-    pattern->require_subcommand(1);
 
     auto generate = std::make_shared<GenerateOptions>();
     CLI::App* gen = pattern->add_subcommand("generate", "Generate a table and write it as JSON");
@@ -122,11 +130,17 @@ void addPatternCommand(CLI::App& app, Actions& actions) {
     CLI::App* spec = pattern->add_subcommand(
         "spectrum", "Periodogram of the table tiled over the screen (the paper's Figure 1)");
     spec->add_option("table", spectrum->table, "Shipped table name or TABLE.json")->required();
-    spec->add_option("--periods", spectrum->periods, "Region side in tiles (default: 16 px region per tile... see docs)");
+    spec->add_option("--periods", spectrum->periods, "Region side in units of lcm(Tw, Th) (default: the region nearest 64 px)");
     spec->add_option("--max-frequency", spectrum->maxFrequency, "Highest frequency shown, cycles per pixel");
     spec->add_option("-o,--output", spectrum->output, "Output spectrum.png")->required();
     spec->add_option("--csv", spectrum->csv, "Also write the radially averaged power spectrum");
     actions.emplace_back(spec, [spectrum] { runSpectrum(*spectrum); });
+
+    auto standard = std::make_shared<std::pair<std::string, std::string>>();
+    CLI::App* fixed = pattern->add_subcommand("standard", "Write a table fixed by a standard");
+    fixed->add_option("name", standard->first, "msaa4-standard (Vulkan's 4x locations)")->required();
+    fixed->add_option("-o,--output", standard->second, "Output TABLE.json")->required();
+    actions.emplace_back(fixed, [standard] { runStandard(standard->first, standard->second); });
 }
 
 } // namespace weave::cli

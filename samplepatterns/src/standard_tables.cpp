@@ -1,0 +1,29 @@
+#include "weave/samplepatterns/standard_tables.hpp"
+
+#include "weave/samplepatterns/generator.hpp"
+
+namespace weave::sp {
+
+InterleavedTable msaa4StandardTable() {
+    InterleavedTable table;
+    table.name = "msaa4-standard";
+    table.tileWidth = 1;
+    table.tileHeight = 1;
+    table.subPixelBits = 3;
+    for (const auto& pos : {std::array{0.375, 0.125}, std::array{0.875, 0.375},
+                            std::array{0.125, 0.625}, std::array{0.625, 0.875}})
+        table.samples.push_back(Sample{pos});
+    table.generator.method = "fixed";
+    table.generator.parameters = {{"standard", "Vulkan standardSampleLocations, 4 samples"}};
+    return table;
+}
+
+InterleavedTable regenerateTable(const InterleavedTable& table) {
+    if (table.generator.method == "fixed") {
+        if (table.name == "msaa4-standard") return msaa4StandardTable();
+        throw TableError(table.name + ": generator.method \"fixed\" but no known definition");
+    }
+    return generateTable(regenerationOptions(table));
+}
+
+} // namespace weave::sp

@@ -1,0 +1,60 @@
+// The `grids` and `multipass` backends (DESIGN.md section 2): sample k of the table spans
+// the regular grid pos_k + (a Tw, b Th); grid k is rendered as layer k of the GPU sample
+// buffer (frame.hpp's contract), then GpuResolve turns the layers into pixels.
+//   grids      one layered pass over all N layers; a geometry shader loops each triangle
+//              over the layers (chunks of kForwardMaxLayersPerDraw layers per draw)
+//   multipass  one pass and draw set per layer into a one-layer view, no geometry shader
+// Exposed (rather than only through makeGridsBackend) so that tests can read the sample
+// buffer before the resolve.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "weave/render/backend.hpp"
+#include "weave/render/backends/forward_pipeline.hpp"
+#include "weave/render/gpu_resolve.hpp"
+#include "weave/vk/timestamps.hpp"
+
+namespace weave::render {
+
+class GridsBackend final : public Backend {
+public:
+    // Throws RenderError without a table, for a plan of another backend, or for more layers
+    // than the device renders in one pass (grids).
+    GridsBackend(const vulkan::Context& ctx, const FramePlan& plan, const GpuScene& scene,
+                 const RenderSettings& settings, bool multipass);
+
+    BackendKind kind() const override { return multipass_ ? BackendKind::Multipass : BackendKind::Grids; }
+    FrameResult renderFrame() override;
+
+    // The sample buffer of the last frame, layer after layer (ceil(W/Tw) x ceil(H/Th)
+    // RGBA32F texels each, row-major): texel (a, b) of layer k is the sample at
+    // pos_k + (a Tw, b Th). Call after renderFrame().
+    std::vector<float> downloadSampleBuffer() const;
+    std::uint32_t gridWidth() const { return gridWidth_; }
+    std::uint32_t gridHeight() const { return gridHeight_; }
+    std::uint32_t layers() const { return layers_; }
+
+private:
+    void record(const vk::raii::CommandBuffer& cmd);
+
+    const vulkan::Context& ctx_;
+    const FramePlan& plan_;
+    const GpuScene& scene_;
+    bool multipass_;
+    std::uint32_t layers_ = 0;
+    std::uint32_t gridWidth_ = 0;
+    std::uint32_t gridHeight_ = 0;
+    glm::uvec2 guard_{0, 0}; // guard band of the viewport, texels per side (forwardLayer)
+    vulkan::Image samples_;
+    std::optional<vulkan::Image> depth_;
+    std::vector<vk::raii::ImageView> layerViews_; // multipass: one 2D view per layer
+    std::optional<ForwardPipeline> pipeline_;
+    std::optional<GpuResolve> resolve_;
+    vulkan::Image output_;
+    std::optional<vulkan::TimestampQueries> timer_;
+};
+
+} // namespace weave::render

@@ -1,0 +1,98 @@
+// The graphics pipeline every forward backend draws the scene with (shaders/forward/*):
+// RenderVertex vertex input, the scene's set 0, a layer table as set 1 (one clip-space
+// transform per layer of the target, forward/forward_interop.h), DrawPush per draw, no
+// culling, optional D32 depth (LESS_OR_EQUAL), dynamic viewport and scissor, dynamic
+// rendering (no render pass objects).
+//
+// Layer transforms (forwardLayer): a target whose texel (i, j) is the point sample at
+// screen position origin + (i Tx, j Ty) - a grid (T = tile, origin = pos_k), the ssaa image
+// (T = 1/s, origin = 0.5/s) or the screen itself - gets clip' = A * viewProj, A the affine
+// that maps screen position origin + (i Tx, j Ty) to the target's texel centre (i + 0.5,
+// j + 0.5). Done in clip space (A scales x, y and adds the offset times w), so coverage,
+// depth and varyings are evaluated at the sample; computed in double, rounded once.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "forward/forward_interop.h"
+#include "weave/render/frame_plan.hpp"
+#include "weave/render/gpu_scene.hpp"
+#include "weave/vk/descriptors.hpp"
+#include "weave/vk/memory.hpp"
+
+namespace weave::vulkan {
+class Context;
+}
+
+namespace weave::render {
+
+// A target of `texels` texels whose texel (i, j) samples the screen point
+// origin + (i, j) * texelSize (pixels) of a width x height screen seen through `matrices`.
+// With a guard band the clip-space transform maps onto a viewport `guard` texels larger on
+// every side (at viewport origin -guard), so that primitives crossing the target's edge are
+// not clipped there (lavapipe clips xy at the viewport, without a guard band, and clipping
+// moves the new vertices by float rounding; see DESIGN.md section 2).
+gpu::ForwardLayerGpu forwardLayer(const scene::CameraMatrices& matrices, int width, int height,
+                                  glm::dvec2 origin, glm::dvec2 texelSize, glm::uvec2 texels,
+                                  glm::uvec2 guard = {0, 0});
+
+// The guard band (texels per side) for a target of `texels` texels under the device's
+// maxViewportDimensions: up to one target size per side, 0 where the target alone fills it.
+std::uint32_t guardBand(std::uint32_t texels, std::uint32_t maxViewportDimension);
+
+struct ForwardPipelineDesc {
+    std::string name;                     // debug name prefix, e.g. "grids"
+    vk::Format colorFormat = vk::Format::eR32G32B32A32Sfloat;
+    vk::SampleCountFlagBits samples = vk::SampleCountFlagBits::e1;
+    bool depth = false;                   // D32_SFLOAT attachment, LESS_OR_EQUAL
+    bool layered = false;                 // geometry shader replicates to the layers
+    bool perSampleShading = false;        // msaa: sampleShadingEnable, minSampleShading 1
+    std::vector<gpu::ForwardLayerGpu> layers; // the layer table (at least one)
+    glm::vec2 pixelScale{1.0f};           // screen pixels per target texel (DrawPush)
+};
+
+inline constexpr vk::Format kForwardDepthFormat = vk::Format::eD32Sfloat;
+
+class ForwardPipeline {
+public:
+    // Builds the pipeline variant the plan needs (textured fragment shader only with
+    // plan.needsTextures) and its descriptor sets. Throws RenderError when the device lacks
+    // geometry shaders (layered) or sample-rate shading (perSampleShading).
+    ForwardPipeline(const vulkan::Context& ctx, const FramePlan& plan, const GpuScene& scene,
+                    ForwardPipelineDesc desc);
+
+    // Inside a rendering scope whose viewport/scissor the caller set: binds everything and
+    // draws every object into layers [layerBase, layerBase + layerCount) - layered: in
+    // chunks of kForwardMaxLayersPerDraw layers per draw; otherwise layerCount must be 1.
+    void recordDraws(const vk::raii::CommandBuffer& cmd, std::uint32_t layerBase,
+                     std::uint32_t layerCount) const;
+
+    // Triangles the draws of recordDraws(…, layerCount) submit to the rasteriser.
+    std::uint64_t primitives(std::uint32_t layerCount) const;
+    const ForwardPipelineDesc& desc() const { return desc_; }
+
+private:
+    const vulkan::Context* ctx_;
+    const GpuScene* scene_;
+    ForwardPipelineDesc desc_;
+    gpu::DrawPush pushTemplate_{};
+    vulkan::Buffer layerBuffer_;
+    vk::raii::DescriptorSetLayout sceneSetLayout_ = nullptr;
+    vk::raii::DescriptorSetLayout layerSetLayout_ = nullptr;
+    vk::raii::PipelineLayout layout_ = nullptr;
+    vk::raii::Pipeline pipeline_ = nullptr;
+    std::vector<vulkan::DescriptorPool> pools_;
+    vk::DescriptorSet sceneSet_;
+    vk::DescriptorSet layerSet_;
+};
+
+// A colour or depth attachment barrier pair, spelled out: Undefined -> attachment layout
+// before a pass that clears it.
+void beginAttachmentWrites(const vk::raii::CommandBuffer& cmd, const vulkan::Image& color,
+                           const vulkan::Image* depth);
+
+} // namespace weave::render

@@ -1,0 +1,107 @@
+// The `mask` backend: the modelled hardware (DESIGN.md section 2, first row).
+//
+// One rasterisation of the scene over the K x K candidate lattice of every pixel
+// (K = table.lattice()) into a visibility buffer, then one compute pass that visits each
+// pixel's sample mask (the table's samples of cell (x mod Tw, y mod Th)), shades exactly the
+// enabled samples from the visibility buffer and writes them into the GPU sample buffer
+// (frame.hpp), which core's GpuResolve filters into the image.
+//
+// Visibility buffer: R32G32_UINT, K*W x K*H lattice texels (split into pixel-aligned bands
+// when that passes maxImageDimension2D or the band memory budget; each band is rasterised
+// and shaded before the next one overwrites the band-sized target):
+//   .x  global triangle index + 1 (firstIndex/3 + primitive; 0 = background)
+//   .y  perspective-correct barycentrics (b1, b2) as 2 x unorm16 (packUnorm2x16), b0 = 1-b1-b2
+//       (1.5e-5 steps). The shade pass recomputes them in fp32 from the triangle's clip-space
+//       corners at the sample's exact position (it needs that inverse for the derivatives
+//       anyway): unorm16 steps times uv ~1e4 on the fence's plane flipped checker squares.
+//       The stored ones are used only for degenerate (zero-area in clip space) triangles.
+// plus D32_SFLOAT depth (LESS_OR_EQUAL: equal depths, the later draw wins) when the plan
+// needs depth. Lattice texel (i, j) is the screen point (i/K, j/K): the clip-space transform
+// moves texel centres onto the lattice (half a lattice texel) and snaps vertices to the
+// device's sub-pixel grid in SCREEN pixels, as the native rasteriser does, so that
+// msaa4-standard (K = 8) reproduces the driver's coverage. Barycentrics come from vertex
+// pulling: a non-indexed draw whose gl_VertexIndex reads the index buffer, so that the
+// corner is gl_VertexIndex % 3 (gl_BaryCoordEXT is not on lavapipe 22.3).
+//
+// Shading (shade.comp, 8x8 pixels per workgroup): uv derivatives per screen pixel are
+// analytic (the perspective-correct barycentric gradient from the triangle's clip-space
+// vertices); SurfacePoint.screen is the sample's exact position. ShadingRate::PerPixel shades
+// once per pixel and primitive, at the first covered sample of that primitive in mask order,
+// and gives that colour to all its samples.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "weave/render/backend.hpp"
+#include "weave/render/frame.hpp"
+#include "weave/resolve/sample_buffer.hpp"
+
+namespace weave::vulkan {
+class Context;
+}
+
+namespace weave::render {
+
+struct FramePlan;
+struct GpuScene;
+
+// A pixel-aligned rectangle of the lattice, rasterised and shaded as one unit: pixels
+// [x, x + width) x [y, y + height), lattice texels K times that.
+struct MaskBand {
+    int x = 0;
+    int y = 0;
+    int width = 0;
+    int height = 0;
+};
+
+// Bytes per lattice texel: visibility (8) + depth (4) when depth is needed.
+std::uint64_t maskLatticeTexelBytes(bool depth);
+
+// The bands for a width x height screen at lattice K: the fewest equal-ish pixel-aligned
+// rectangles (rows of columns) whose lattice extent is <= maxDimension on each axis and whose
+// lattice texels x texelBytes is <= budgetBytes. Throws RenderError when even one pixel's
+// K x K lattice does not fit.
+std::vector<MaskBand> planMaskBands(int width, int height, int lattice, std::uint32_t maxDimension,
+                                    std::uint64_t budgetBytes, std::uint64_t texelBytes);
+
+class MaskBackend final : public Backend {
+public:
+    // Throws RenderError when the settings carry no table or the table is not xy only.
+    MaskBackend(const vulkan::Context& ctx, const FramePlan& plan, const GpuScene& scene,
+                const RenderSettings& settings);
+    ~MaskBackend() override;
+    MaskBackend(const MaskBackend&) = delete;
+    MaskBackend& operator=(const MaskBackend&) = delete;
+
+    BackendKind kind() const override { return BackendKind::Mask; }
+    FrameResult renderFrame() override;
+
+    // Debugging and tests: the sample buffer of the last frame, read back (CPU layout of
+    // resolve::SampleBuffer). Precondition: renderFrame() has run.
+    resolve::SampleBuffer downloadSampleBuffer() const;
+    // The bands this backend renders, in order.
+    const std::vector<MaskBand>& bands() const;
+
+    // Banding beyond the plan's: by default the backend renders the plan's bands (whole pixel
+    // rows); with either field set it bands with planMaskBands (rows and columns) instead, so
+    // that tests can force bands on small frames and lattices wider than the image limit
+    // render in columns (the plan itself then needs limits that let it through).
+    struct Options {
+        std::uint64_t bandBudgetBytes = 0;  // 0: the plan's bands (or 256 MiB with the other)
+        std::uint32_t maxBandDimension = 0; // 0: the plan's bands (or maxImageDimension2D)
+    };
+    MaskBackend(const vulkan::Context& ctx, const FramePlan& plan, const GpuScene& scene,
+                const RenderSettings& settings, const Options& options);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// The factory makeBackend calls for BackendKind::Mask.
+std::unique_ptr<Backend> makeMaskBackend(const vulkan::Context& ctx, const FramePlan& plan,
+                                         const GpuScene& scene, const RenderSettings& settings);
+
+} // namespace weave::render

@@ -1,0 +1,138 @@
+// The frame plan (DESIGN.md section 4): what a frame of a scene needs, derived on the CPU
+// before anything is recorded, so that nothing outside it is allocated or compiled. Backends
+// build exactly the passes, attachments and pipelines the plan lists; `weave plan` prints it.
+//
+// Per backend (W x H screen, table of N samples in a Tw x Th tile, K = table.lattice()):
+//   mask       visibility pass over the K W x K H candidate lattice (split into horizontal
+//              bands of whole pixel rows, see PlanLimits), a compute pass shading the enabled
+//              samples into the sample buffer, the gather resolve. Attachments: visibility
+//              (R32G32_UINT, one band), depth (D32, one band; only with needsDepth), samples
+//              (the sample buffer), output.
+//   grids      one layered render pass (N layers of ceil(W/Tw) x ceil(H/Th)), the resolve.
+//   multipass  the same grids, one pass per grid, the resolve.
+//   ssaa       one sx W x sy H image (sx sy = S), a box downsample.
+//   msaa       one 4x multisampled W x H image, vkCmdResolveImage (S = 4 only).
+// Every plan ends in "output": RGBA32F W x H, read back into FrameResult::image.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "weave/render/frame.hpp"
+#include "weave/scene/scene.hpp"
+#include "weave/vk/vulkan.hpp"
+
+namespace weave::vulkan {
+struct DeviceInfo;
+}
+
+namespace weave::render {
+
+// What the plan is sized against. The defaults are the lavapipe limits (planScene uses them
+// without a device); fromDevice takes the real ones.
+struct PlanLimits {
+    std::uint32_t maxImageDimension2D = 16384;
+    std::uint32_t maxFramebufferLayers = 2048;
+    std::uint32_t maxImageArrayLayers = 2048;
+    // Mask: the most bytes one band of visibility (+ depth) may take.
+    std::uint64_t bandMemoryBudget = std::uint64_t{256} << 20;
+
+    static PlanLimits fromDevice(const vulkan::DeviceInfo& info);
+};
+
+struct PlanPass {
+    std::string name; // e.g. "visibility band 0", "grids", "grid 3", "resolve"
+    std::string kind; // "graphics", "compute" or "transfer"
+};
+
+struct PlanAttachment {
+    std::string name; // "visibility", "depth", "samples", "color", "output" ...
+    vk::Format format = vk::Format::eUndefined;
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::uint32_t layers = 1;
+    std::uint32_t samples = 1;
+
+    std::uint64_t bytes() const; // width * height * layers * samples * texel size
+};
+
+// Mask: rows [firstRow, firstRow + rows) of the candidate lattice; always whole pixel rows
+// (multiples of K), bands in order, covering K H rows together.
+struct PlanBand {
+    std::uint32_t firstRow = 0;
+    std::uint32_t rows = 0;
+};
+
+// Which material evaluations the shaders compile in (the scene's used kinds).
+struct PlanMaterials {
+    bool flat = false;
+    bool vertexColor = false;
+    bool checker = false;
+    bool zonePlate = false;
+    bool texture = false;
+    bool alphaMask = false;
+
+    std::vector<std::string> names() const; // "flat", "vertexColor", ... in this order
+};
+
+struct FramePlan {
+    BackendKind backend = BackendKind::Mask;
+    int width = 0;
+    int height = 0;
+    int spp = 0;
+    std::string pattern; // the table's name; "" for ssaa and msaa
+    std::vector<std::string> dims; // {"x", "y"} (+ "t", "lens", ...) of the table
+    resolve::Filter filter;
+    ShadingRate shading = ShadingRate::PerSample;
+    ShadingCost shadingCost = ShadingCost::Cheap;
+
+    std::vector<PlanPass> passes;
+    std::vector<PlanAttachment> attachments;
+    std::vector<std::string> pipelines; // e.g. "grids.raster", "resolve.gather"
+
+    bool needsDepth = false;    // a depth attachment exists and depth testing is on
+    bool needsTextures = false; // textures uploaded, textured shader variants compiled
+    PlanMaterials materials;
+
+    // Sample buffer (mask, grids, multipass): N layers of gridWidth x gridHeight.
+    std::uint32_t layers = 0;
+    std::uint32_t gridWidth = 0;
+    std::uint32_t gridHeight = 0;
+    // Mask: the lattice and its bands.
+    std::uint32_t lattice = 0; // K
+    std::uint32_t latticeWidth = 0;
+    std::uint32_t latticeHeight = 0;
+    std::vector<PlanBand> bands;
+    // ssaa: the image is ssaaScaleX W x ssaaScaleY H, sx sy = S: sx = sy = sqrt(S) for
+    // squares, else sx = 2 sy (as the forward backends' header says).
+    std::uint32_t ssaaScaleX = 0;
+    std::uint32_t ssaaScaleY = 0;
+
+    bool usesGatherResolve() const; // mask, grids, multipass
+    const PlanAttachment* attachment(const std::string& name) const; // or null
+    bool hasPass(const std::string& name) const;
+    bool hasPipeline(const std::string& name) const;
+};
+
+// The plan for a scene with `features` rendered with `settings` (backend resolved: no
+// "default" here; the renderer picks mask for xy tables and grids otherwise). Throws
+// RenderError for what cannot be done, saying what to do instead: mask with a table whose
+// dims are not xy, mask/grids/multipass without a table, msaa with spp != 4, ssaa with an
+// spp that is neither n^2 nor 2 n^2, ssaa / msaa with a filter other than box, grids with more layers than maxFramebufferLayers, a size below 1x1 or
+// beyond the image limit, a lattice row wider than maxImageDimension2D or a band budget
+// below K rows.
+FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettings& settings,
+                        const PlanLimits& limits = {});
+
+// At least: backend, pattern, spp, width, height, dims, filter, passes [{name, kind}],
+// attachments [{name, format, width, height, layers, samples}], pipelines, needs_depth,
+// needs_textures, materials, and for mask lattice / bands.
+nlohmann::json toJson(const FramePlan& plan);
+
+// "R32G32B32A32_SFLOAT" etc. (vk::to_string without the 'e').
+std::string formatName(vk::Format format);
+
+} // namespace weave::render

@@ -1,0 +1,77 @@
+// The compute resolve (DESIGN.md section 3): reads the sample buffer (frame.hpp's contract)
+// through the gather table of (table, filter) and writes the W x H RGBA32F image, following
+// resolve::resolveWithGatherTable's rules exactly (cpu_resolve.hpp: on-screen test, non-
+// finite samples dropped and counted, magnitudes clamped to 1e36, HDR weights, S >= P/4,
+// empty pixels 0 and counted, output >= 0). Workgroups of 8x8 pixels that all lie in one
+// tile cell (8x8 tiles, the same cell of each): one uniform gather list per workgroup, and
+// neighbouring invocations read neighbouring texels of one layer (see gather.comp).
+//
+// Lifetime: the object owns the gather table buffers, the pipeline, one descriptor set and
+// the counters; it must outlive the GPU work recorded with it. record() rewrites the
+// descriptor set, so a command buffer recorded earlier must have finished before the next
+// record() (every weave frame waits for its fence).
+#pragma once
+
+#include <cstdint>
+
+#include "weave/resolve/filter.hpp"
+#include "weave/resolve/gather_table.hpp"
+#include "weave/samplepatterns/table.hpp"
+#include "weave/vk/descriptors.hpp"
+#include "weave/vk/memory.hpp"
+#include "weave/vk/pipelines.hpp"
+
+namespace weave::vulkan {
+class Context;
+}
+
+namespace weave::render {
+
+struct ResolveCounters {
+    std::uint64_t nanSamples = 0;  // distinct on-screen non-finite samples (rule 2)
+    std::uint64_t emptyPixels = 0; // pixels with no usable sample (rule 5)
+};
+
+class GpuResolve {
+public:
+    // Builds and uploads the gather table (resolve::ResolveError beyond its cap) and the
+    // pipeline. width x height is the screen; the sample buffer must match the table there.
+    GpuResolve(const vulkan::Context& ctx, const sp::InterleavedTable& table,
+               const resolve::Filter& filter, int width, int height);
+
+    // Records: counters cleared (transfer) -> barrier -> output Undefined -> General ->
+    // dispatch -> barrier: output's writes visible to transfer reads (copies) and to compute
+    // and fragment reads, the counters' to the host. Preconditions: sampleBuffer follows the
+    // contract (RGBA32F array, N layers of ceil(W/Tw) x ceil(H/Th), STORAGE, in GENERAL after
+    // the producer's barrier to compute-shader reads); output is RGBA32F W x H with usage
+    // STORAGE | TRANSFER_SRC. Afterwards output is in GENERAL.
+    void record(const vk::raii::CommandBuffer& cmd, const vulkan::Image& sampleBuffer,
+                const vulkan::Image& output);
+
+    // The counters of the last recorded frame; call after its fence has signalled.
+    ResolveCounters readCounters() const;
+
+    // The bytes one frame reads (every sample texel on screen once plus the gather table)
+    // and writes (the output image): the modelled cost, not a measurement.
+    std::uint64_t bytesRead() const { return bytesRead_; }
+    std::uint64_t bytesWritten() const { return bytesWritten_; }
+
+    const resolve::GatherTable& gatherTable() const { return gather_; }
+
+private:
+    const vulkan::Context* ctx_;
+    int width_;
+    int height_;
+    std::uint32_t layers_;
+    resolve::GatherTable gather_;
+    vulkan::Buffer offsets_;
+    vulkan::Buffer entries_;
+    vulkan::Buffer counters_;
+    vulkan::ComputePipeline pipeline_;
+    vulkan::DescriptorPool pool_;
+    vk::DescriptorSet set_;
+    std::uint64_t bytesRead_ = 0;
+    std::uint64_t bytesWritten_ = 0;
+};
+
+} // namespace weave::render

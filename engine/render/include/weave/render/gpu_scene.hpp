@@ -1,0 +1,107 @@
+// The scene on the GPU: uploaded once from (scene::Scene, scene::RenderGeometry) and then
+// read by every pass of a frame through descriptor set 0 (shaders/common/scene_interop.h).
+//
+// What is uploaded follows the frame plan: textures (and the descriptor array that holds
+// them) only when plan.needsTextures, and then a 1x1 white dummy when the scene has no
+// texture image, so that a textured shader always has a valid array. Buffers are usable by
+// the vertex input (VERTEX / INDEX) and by compute (STORAGE), so the mask backend fetches
+// the same vertices the forward backends draw.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "common/scene_interop.h"
+#include "weave/io/image.hpp"
+#include "weave/render/frame_plan.hpp"
+#include "weave/scene/render_geometry.hpp"
+#include "weave/scene/scene.hpp"
+#include "weave/vk/descriptors.hpp"
+#include "weave/vk/memory.hpp"
+
+namespace weave::vulkan {
+class Context;
+}
+
+namespace weave::render {
+
+// One element of the texture descriptor array: an image with the sampler of a material.
+struct GpuTextureSlot {
+    std::uint32_t image = 0;   // index into GpuScene::textures
+    std::uint32_t sampler = 0; // index into GpuScene::samplers
+};
+
+struct GpuScene {
+    vulkan::Buffer vertices;  // scene::RenderVertex[], VERTEX | STORAGE
+    vulkan::Buffer indices;   // uint32[], INDEX | STORAGE
+    vulkan::Buffer materials; // gpu::MaterialGpu[], STORAGE
+    vulkan::Buffer draws;     // gpu::DrawGpu[], STORAGE
+
+    // Only with plan.needsTextures: sampled images (R8G8B8A8_SRGB where the texture is sRGB,
+    // else _UNORM) with every level of the CPU mip chain, in SHADER_READ_ONLY_OPTIMAL;
+    // samplers as the materials ask; slots = the descriptor array, one per textured material
+    // (MaterialGpu::texture indexes it), or one white dummy slot.
+    std::vector<vulkan::Image> textures;
+    std::vector<vk::raii::Sampler> samplers;
+    std::vector<GpuTextureSlot> slots;
+
+    // CPU copies of what was uploaded, for recording draws and for the modelled cost.
+    std::vector<scene::DrawRecord> drawRecords;
+    std::vector<gpu::MaterialGpu> materialRecords;
+    scene::CameraMatrices matrices;
+    glm::vec3 background{0.0f}; // linear RGB of the clear colour
+    std::uint32_t vertexCount = 0;
+    std::uint32_t indexCount = 0;
+    std::uint32_t triangleCount = 0;
+
+    // The texture array's descriptor count for sceneBindings: 0 when the plan has no
+    // textures, else gpu::kMaxSceneTextures (scene_interop.h: a fixed-size array).
+    std::uint32_t textureCount() const { return slots.empty() ? 0u : gpu::kMaxSceneTextures; }
+    // The real slots (>= 1 when textured): the specialization constant's value.
+    std::uint32_t slotCount() const { return static_cast<std::uint32_t>(slots.size()); }
+};
+
+// Uploads the scene as `plan` needs it (see above); every object is named after the scene.
+// Throws RenderError for more than gpu::kMaxSceneTextures textured materials.
+// A scene without triangles gets one-element buffers (nothing is drawn from them).
+GpuScene uploadScene(const vulkan::Context& ctx, const scene::Scene& scene,
+                     const scene::RenderGeometry& geometry, const FramePlan& plan);
+
+// The material records for the GPU (what uploadScene uploads), also for CPU tests:
+// lighting is Lambert for texture materials under a perspective camera, else unlit.
+std::vector<gpu::MaterialGpu> materialRecords(const scene::Scene& scene,
+                                              const std::vector<int>& textureSlots);
+
+// The set-0 bindings of the scene for shaders of `stages`: vertices, indices, materials,
+// draws, and, when textureCount > 0, the texture array of that size (pass
+// scene.textureCount(); a shader compiled with WEAVE_SCENE_TEXTURES needs it).
+std::vector<vulkan::DescriptorBinding> sceneBindings(vk::ShaderStageFlags stages,
+                                                     std::uint32_t textureCount = 0);
+
+// Adds the writes of the four scene buffers (bindings 0-3) to `writer`; the caller adds its
+// own bindings and calls update(). DescriptorWriter writes array element 0 only, so the
+// texture array is written by writeSceneTextures (needed when scene.textureCount() > 0).
+void writeSceneDescriptors(vulkan::DescriptorWriter& writer, const GpuScene& scene);
+// Writes every element of the texture array (binding 4) of `set` at once; a no-op when
+// scene.textureCount() == 0.
+void writeSceneTextures(const vulkan::Context& ctx, vk::DescriptorSet set, const GpuScene& scene);
+// Both of the above, in one call, for a set with only the scene bindings in it.
+void writeSceneDescriptors(const vulkan::Context& ctx, vk::DescriptorSet set, const GpuScene& scene);
+
+// The specialization info that sets kSceneTextureCountSpecId to max(1, scene.slotCount());
+// `storage` keeps the value alive as long as the returned info is used.
+vk::SpecializationInfo sceneSpecialization(const GpuScene& scene,
+                                           std::vector<vk::SpecializationMapEntry>& entries,
+                                           std::uint32_t& storage);
+
+// An RGBA32F image (level 0, layer 0) read back into an io::Image. The image must be in
+// VK_IMAGE_LAYOUT_GENERAL (the resolve leaves its output there) and stays there; no GPU
+// work may still use it. Throws RenderError for another format.
+io::Image downloadImage(const vulkan::Context& ctx, const vulkan::Image& image);
+// The same from any layout (not Undefined), e.g. TRANSFER_DST_OPTIMAL after a resolve.
+io::Image downloadImageIn(const vulkan::Context& ctx, const vulkan::Image& image,
+                          vk::ImageLayout currentLayout);
+
+} // namespace weave::render

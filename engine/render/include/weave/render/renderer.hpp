@@ -1,0 +1,62 @@
+// The facade the CLI calls: one request (scene, options) -> one report (image, timings,
+// plan, device). It owns the Vulkan context for the call.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "weave/render/frame.hpp"
+#include "weave/render/frame_plan.hpp"
+#include "weave/vk/context.hpp"
+
+namespace weave::render {
+
+struct RenderRequest {
+    std::string scene; // built-in name or file
+    // width, height, spp, filter, shading, shadingCost are used as given; backend and table
+    // are filled from backendName and tableName.
+    RenderSettings settings;
+    std::string backendName; // "" = default: mask for xy tables, grids otherwise
+    std::string tableName;   // "" = defaultTableFor(settings.spp) (mask, grids, multipass)
+    int repeat = 1;          // timed frames (>= 1)
+    int warmup = 1;          // untimed frames before them (>= 0)
+    vulkan::ContextOptions context;
+};
+
+struct RenderReport {
+    FrameResult frame; // the image of the last run; timings = per-field medians over runs
+    PassTimings minTimings;
+    PassTimings maxTimings;
+    double wallMs = 0; // median wall time of renderFrame()
+    FramePlan plan;
+    std::string device;
+    std::string scene;
+    int repeat = 1;
+    std::size_t validationMessages = 0; // with validation on; tests require 0
+
+    // The keys of DESIGN.md section 7: device, backend, pattern, spp, filter, width, height,
+    // raster_ms, resolve_ms, total_ms, wall_ms, modelled_cost, nan_samples; also
+    // empty_pixels, min / max (raster_ms, resolve_ms, total_ms), repeat, scene, shading,
+    // shading_cost, validation_messages.
+    nlohmann::json toJson() const;
+};
+
+// The shipped interleaved table for spp samples per pixel: il-4x4-<spp> when shipped, else
+// il-2x2-<spp>; RenderError when neither is.
+std::string defaultTableFor(int spp);
+
+// The backend and table a request resolves to (loads the table); RenderError / sp::TableError
+// for bad names. settings.spp becomes the table's samples per pixel when it has a table.
+RenderSettings resolveSettings(const RenderRequest& request);
+
+// The plan of the request against the default PlanLimits: no Vulkan device needed. Throws
+// RenderError, scene::SceneError, sp::TableError, resolve::ResolveError for bad requests.
+FramePlan planScene(const RenderRequest& request);
+
+// Loads the scene, makes the context, plans against its limits, uploads, renders warmup +
+// repeat frames. Validation messages (when on) are printed on stderr and counted in the
+// report. Throws as planScene, RenderError for a backend not built, vulkan::VulkanError.
+RenderReport renderScene(const RenderRequest& request);
+
+} // namespace weave::render

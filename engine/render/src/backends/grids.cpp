@@ -1,0 +1,200 @@
+// grids and multipass: see forward_grids.hpp.
+#include <algorithm>
+#include <string>
+
+#include "weave/render/backends/forward_backends.hpp"
+#include "weave/render/backends/forward_grids.hpp"
+#include "weave/vk/barriers.hpp"
+#include "weave/vk/commands.hpp"
+#include "weave/vk/context.hpp"
+#include "weave/vk/transfer.hpp"
+
+namespace weave::render {
+
+namespace {
+
+using Stage = vk::PipelineStageFlagBits2;
+using Access = vk::AccessFlagBits2;
+
+std::vector<gpu::ForwardLayerGpu> gridLayers(const sp::InterleavedTable& table,
+                                             const GpuScene& scene, const FramePlan& plan,
+                                             glm::uvec2 guard) {
+    std::vector<gpu::ForwardLayerGpu> layers;
+    layers.reserve(table.sampleCount());
+    for (const sp::Sample& sample : table.samples)
+        layers.push_back(forwardLayer(scene.matrices, plan.width, plan.height,
+                                      {sample.pos[0], sample.pos[1]},
+                                      {double(table.tileWidth), double(table.tileHeight)},
+                                      {plan.gridWidth, plan.gridHeight}, guard));
+    return layers;
+}
+
+vk::ClearValue backgroundClear(const GpuScene& scene) {
+    return vk::ClearColorValue(
+        std::array<float, 4>{scene.background.r, scene.background.g, scene.background.b, 1.0f});
+}
+
+} // namespace
+
+GridsBackend::GridsBackend(const vulkan::Context& ctx, const FramePlan& plan,
+                           const GpuScene& scene, const RenderSettings& settings, bool multipass)
+    : ctx_(ctx), plan_(plan), scene_(scene), multipass_(multipass) {
+    const std::string name = multipass ? "multipass" : "grids";
+    if (!settings.table)
+        throw RenderError(name + ": the backend needs an interleaved table (--pattern)");
+    if (std::find(plan.dims.begin(), plan.dims.end(), "lens") != plan.dims.end())
+        throw RenderError(name + ": depth of field (the table's lens dimension) is not built yet");
+    const sp::InterleavedTable& table = *settings.table;
+    layers_ = static_cast<std::uint32_t>(table.sampleCount());
+    gridWidth_ = plan.gridWidth;
+    gridHeight_ = plan.gridHeight;
+    if (plan.layers != layers_ || gridWidth_ == 0 || gridHeight_ == 0)
+        throw RenderError(name + ": the frame plan does not match table " + table.name);
+    if (!multipass && layers_ > ctx.info().limits.maxFramebufferLayers)
+        throw RenderError(name + ": " + std::to_string(layers_) + " layers pass the device's " +
+                          "maxFramebufferLayers " +
+                          std::to_string(ctx.info().limits.maxFramebufferLayers) +
+                          ": use --backend multipass");
+
+    samples_ = vulkan::createImage(ctx,
+                                   {.format = vk::Format::eR32G32B32A32Sfloat,
+                                    .extent = {gridWidth_, gridHeight_},
+                                    .layers = layers_,
+                                    .usage = vk::ImageUsageFlagBits::eColorAttachment |
+                                             vk::ImageUsageFlagBits::eStorage |
+                                             vk::ImageUsageFlagBits::eTransferSrc,
+                                    .arrayView = true},
+                                   name + " sample buffer");
+    if (plan.needsDepth)
+        depth_.emplace(vulkan::createImage(
+            ctx,
+            {.format = kForwardDepthFormat,
+             .extent = {gridWidth_, gridHeight_},
+             .layers = multipass ? 1u : layers_,
+             .usage = vk::ImageUsageFlagBits::eDepthStencilAttachment,
+             .arrayView = !multipass},
+            name + " depth"));
+    if (multipass) {
+        for (std::uint32_t k = 0; k < layers_; ++k) {
+            layerViews_.emplace_back(
+                ctx.device(),
+                vk::ImageViewCreateInfo({}, *samples_.image, vk::ImageViewType::e2D,
+                                        samples_.format, {},
+                                        {vk::ImageAspectFlagBits::eColor, 0, 1, k, 1}));
+            ctx.name(layerViews_.back(), name + " layer " + std::to_string(k));
+        }
+    }
+    // Guard band: every grid is clipped at a viewport well outside it (forwardLayer), not at
+    // its own sub-pixel-shifted edge, so that clipping does not move edges differently per grid.
+    const vk::PhysicalDeviceLimits limits = ctx.physicalDevice().getProperties().limits;
+    guard_ = {guardBand(gridWidth_, limits.maxViewportDimensions[0]),
+              guardBand(gridHeight_, limits.maxViewportDimensions[1])};
+    pipeline_.emplace(ctx, plan, scene,
+                      ForwardPipelineDesc{.name = name,
+                                          .depth = plan.needsDepth,
+                                          .layered = !multipass,
+                                          .layers = gridLayers(table, scene, plan, guard_),
+                                          .pixelScale = glm::vec2(table.tileWidth, table.tileHeight)});
+    resolve_.emplace(ctx, table, plan.filter, plan.width, plan.height);
+    output_ = vulkan::createImage(ctx,
+                                  {.format = vk::Format::eR32G32B32A32Sfloat,
+                                   .extent = {std::uint32_t(plan.width), std::uint32_t(plan.height)},
+                                   .usage = vk::ImageUsageFlagBits::eStorage |
+                                            vk::ImageUsageFlagBits::eTransferSrc},
+                                  name + " output");
+    if (ctx.has(vulkan::Feature::Timestamps))
+        timer_.emplace(ctx, 3, name + " timestamps");
+}
+
+void GridsBackend::record(const vk::raii::CommandBuffer& cmd) {
+    if (timer_) {
+        timer_->reset(cmd);
+        timer_->write(cmd, Stage::eTopOfPipe);
+    }
+    beginAttachmentWrites(cmd, samples_, depth_ ? &*depth_ : nullptr);
+    const vk::Rect2D area({0, 0}, {gridWidth_, gridHeight_});
+    const vk::RenderingAttachmentInfo depthClear(
+        depth_ ? *depth_->view : vk::ImageView{}, vk::ImageLayout::eDepthAttachmentOptimal, {},
+        {}, {}, vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eDontCare,
+        vk::ClearDepthStencilValue(1.0f, 0));
+    const auto pass = [&](vk::ImageView colorView, std::uint32_t layerCount) {
+        const vk::RenderingAttachmentInfo color(colorView, vk::ImageLayout::eColorAttachmentOptimal,
+                                                {}, {}, {}, vk::AttachmentLoadOp::eClear,
+                                                vk::AttachmentStoreOp::eStore,
+                                                backgroundClear(scene_));
+        vk::RenderingInfo info({}, area, layerCount, 0, color, depth_ ? &depthClear : nullptr);
+        cmd.beginRendering(info);
+        cmd.setViewport(0, vk::Viewport(-float(guard_.x), -float(guard_.y),
+                                        float(gridWidth_ + 2 * guard_.x),
+                                        float(gridHeight_ + 2 * guard_.y), 0, 1));
+        cmd.setScissor(0, area);
+    };
+    if (!multipass_) {
+        pass(*samples_.view, layers_);
+        pipeline_->recordDraws(cmd, 0, layers_);
+        cmd.endRendering();
+    } else {
+        for (std::uint32_t k = 0; k < layers_; ++k) {
+            if (depth_ && k > 0) // the next pass clears the depth the previous one tested
+                vulkan::imageBarrier(cmd, *depth_,
+                                     {.srcStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+                                      .srcAccess = Access::eDepthStencilAttachmentWrite,
+                                      .oldLayout = vk::ImageLayout::eUndefined,
+                                      .dstStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+                                      .dstAccess = Access::eDepthStencilAttachmentRead |
+                                                   Access::eDepthStencilAttachmentWrite,
+                                      .newLayout = vk::ImageLayout::eDepthAttachmentOptimal});
+            pass(*layerViews_[k], 1);
+            pipeline_->recordDraws(cmd, k, 1);
+            cmd.endRendering();
+        }
+    }
+    if (timer_)
+        timer_->write(cmd, Stage::eAllCommands);
+    // The resolve reads every layer as a storage image (frame.hpp's contract).
+    vulkan::imageBarrier(cmd, samples_,
+                         {.srcStage = Stage::eColorAttachmentOutput,
+                          .srcAccess = Access::eColorAttachmentWrite,
+                          .oldLayout = vk::ImageLayout::eColorAttachmentOptimal,
+                          .dstStage = Stage::eComputeShader | Stage::eCopy,
+                          .dstAccess = Access::eShaderStorageRead | Access::eTransferRead,
+                          .newLayout = vk::ImageLayout::eGeneral});
+    resolve_->record(cmd, samples_, output_);
+    if (timer_)
+        timer_->write(cmd, Stage::eAllCommands);
+}
+
+FrameResult GridsBackend::renderFrame() {
+    vulkan::submitAndWait(ctx_, multipass_ ? "multipass frame" : "grids frame",
+                          [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
+    FrameResult result;
+    result.image = downloadImage(ctx_, output_);
+    if (timer_) {
+        const std::vector<double> ms = timer_->readMilliseconds();
+        result.timings = {ms[1] - ms[0], ms[2] - ms[1], ms[2] - ms[0]};
+    }
+    const ResolveCounters counters = resolve_->readCounters();
+    result.nanSamples = counters.nanSamples;
+    result.emptyPixels = counters.emptyPixels;
+    const std::uint64_t texels = std::uint64_t{gridWidth_} * gridHeight_ * layers_;
+    result.cost.primitives = pipeline_->primitives(layers_);
+    result.cost.candidatesTested = texels; // every grid texel is one coverage test
+    // Fragment invocations would need pipelineStatisticsQuery, which the Context does not
+    // enable: estimated as one shading per grid texel (ignores overdraw and empty texels).
+    result.cost.samplesShaded = texels;
+    result.cost.resolveBytesRead = resolve_->bytesRead();
+    result.cost.resolveBytesWritten = resolve_->bytesWritten();
+    return result;
+}
+
+std::vector<float> GridsBackend::downloadSampleBuffer() const {
+    return vulkan::fromBytes<float>(vulkan::downloadImage(ctx_, samples_, vk::ImageLayout::eGeneral));
+}
+
+std::unique_ptr<Backend> makeGridsBackend(const vulkan::Context& ctx, const FramePlan& plan,
+                                          const GpuScene& scene, const RenderSettings& settings,
+                                          bool multipass) {
+    return std::make_unique<GridsBackend>(ctx, plan, scene, settings, multipass);
+}
+
+} // namespace weave::render

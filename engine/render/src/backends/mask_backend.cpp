@@ -1,0 +1,400 @@
+// The mask backend: visibility over the candidate lattice, band by band, then the shade pass
+// into the sample buffer, then the gather resolve (see mask_backend.hpp).
+#include "weave/render/backends/mask_backend.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "mask/mask_interop.h"
+#include "mask_pipelines.hpp"
+#include "weave/render/gpu_resolve.hpp"
+#include "weave/vk/barriers.hpp"
+#include "weave/vk/commands.hpp"
+#include "weave/vk/context.hpp"
+#include "weave/vk/timestamps.hpp"
+#include "weave/vk/transfer.hpp"
+
+namespace weave::render {
+
+using Stage = vk::PipelineStageFlagBits2;
+using Access = vk::AccessFlagBits2;
+using Layout = vk::ImageLayout;
+
+namespace {
+
+const sp::InterleavedTable& requireTable(const RenderSettings& settings) {
+    if (!settings.table)
+        throw RenderError("backend mask needs an interleaved table (--pattern)");
+    if (!settings.table->dims.onlyXY())
+        throw RenderError("backend mask serves xy tables only; table " + settings.table->name +
+                          " has dims " + settings.table->dims.shortName() +
+                          ": use --backend grids");
+    return *settings.table;
+}
+
+// Cell offsets and the samples in mask order, with their lattice candidate in the pixel.
+struct MaskTables {
+    std::vector<std::uint32_t> offsets;
+    std::vector<gpu::MaskSampleGpu> samples;
+};
+
+MaskTables buildMaskTables(const sp::InterleavedTable& table) {
+    const sp::CellMasks masks = sp::buildCellMasks(table);
+    const double k = table.lattice();
+    MaskTables tables{masks.offsets, {}};
+    for (const std::uint32_t index : masks.indices) {
+        const auto& pos = table.samples[index].pos;
+        const auto candidate = [&](double p) {
+            return static_cast<std::uint32_t>(std::lround((p - std::floor(p)) * k));
+        };
+        tables.samples.push_back({candidate(pos[0]), candidate(pos[1]), index, 0});
+    }
+    return tables;
+}
+
+std::vector<MaskBand> chooseBands(const vulkan::Context& ctx, const FramePlan& plan,
+                                  const RenderSettings& settings, int lattice,
+                                  const MaskBackend::Options& options) {
+    if (options.bandBudgetBytes == 0 && options.maxBandDimension == 0 && !plan.bands.empty()) {
+        std::vector<MaskBand> bands;
+        const auto k = static_cast<std::uint32_t>(lattice);
+        for (const PlanBand& band : plan.bands)
+            bands.push_back({0, static_cast<int>(band.firstRow / k), settings.width,
+                             static_cast<int>(band.rows / k)});
+        return bands;
+    }
+    return planMaskBands(
+        settings.width, settings.height, lattice,
+        options.maxBandDimension ? options.maxBandDimension : ctx.info().limits.maxImageDimension2D,
+        options.bandBudgetBytes ? options.bandBudgetBytes : PlanLimits{}.bandMemoryBudget,
+        maskLatticeTexelBytes(plan.needsDepth));
+}
+
+} // namespace
+
+struct MaskBackend::Impl {
+    const vulkan::Context& ctx;
+    const GpuScene& scene;
+    RenderSettings settings;
+    sp::InterleavedTable table;
+    int lattice;
+    std::vector<MaskBand> bands;
+    vk::Extent2D bandExtent; // the largest band, in lattice texels
+    float snap;              // 2^subPixelPrecisionBits
+    std::array<std::uint32_t, 2> maxViewport; // maxViewportDimensions
+
+    vulkan::Image visibility;
+    std::optional<vulkan::Image> depth;
+    vulkan::Image sampleBuffer;
+    vulkan::Image output;
+    vulkan::Buffer cells;
+    vulkan::Buffer samples;
+    vulkan::Buffer counters;
+    vk::raii::Sampler visibilitySampler = nullptr;
+    mask::VisibilityPipeline visibilityPipeline;
+    vulkan::ComputePipeline shadePipeline;
+    vulkan::DescriptorPool pool;
+    vk::DescriptorSet visibilitySet;
+    vk::DescriptorSet shadeSet;
+    GpuResolve resolve;
+    std::optional<vulkan::TimestampQueries> timer;
+
+    Impl(const vulkan::Context& c, const FramePlan& plan, const GpuScene& s,
+         const RenderSettings& rs, const Options& options);
+    void upload(const MaskTables& tables);
+    void writeSets();
+    void recordFrame(const vk::raii::CommandBuffer& cmd);
+    void recordBand(const vk::raii::CommandBuffer& cmd, const MaskBand& band);
+};
+
+MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const GpuScene& s,
+                        const RenderSettings& rs, const Options& options)
+    : ctx(c), scene(s), settings(rs), table(requireTable(rs)), lattice(table.lattice()),
+      bands(chooseBands(c, plan, rs, lattice, options)),
+      snap(std::ldexp(1.0f, static_cast<int>(
+                                c.physicalDevice().getProperties().limits.subPixelPrecisionBits))),
+      maxViewport{c.physicalDevice().getProperties().limits.maxViewportDimensions[0],
+                  c.physicalDevice().getProperties().limits.maxViewportDimensions[1]},
+      visibilityPipeline(mask::makeVisibilityPipeline(
+          c, s, plan.materials.alphaMask, plan.needsDepth)),
+      shadePipeline(mask::makeShadePipeline(c, s, rs.shading == ShadingRate::PerPixel)),
+      pool(c, mask::shadeBindings(s), 2, "mask sets"),
+      resolve(c, table, rs.filter, rs.width, rs.height) {
+    std::uint32_t maxW = 0, maxH = 0;
+    for (const MaskBand& band : bands) {
+        maxW = std::max(maxW, static_cast<std::uint32_t>(band.width * lattice));
+        maxH = std::max(maxH, static_cast<std::uint32_t>(band.height * lattice));
+    }
+    bandExtent = vk::Extent2D(maxW, maxH);
+    using Usage = vk::ImageUsageFlagBits;
+    visibility = vulkan::createImage(
+        ctx, {.format = mask::kVisibilityFormat, .extent = bandExtent,
+              .usage = Usage::eColorAttachment | Usage::eSampled},
+        "mask.visibility");
+    if (plan.needsDepth)
+        depth = vulkan::createImage(ctx, {.format = mask::kDepthFormat, .extent = bandExtent,
+                                          .usage = Usage::eDepthStencilAttachment},
+                                    "mask.depth");
+    const auto gridW = static_cast<std::uint32_t>((rs.width + table.tileWidth - 1) / table.tileWidth);
+    const auto gridH =
+        static_cast<std::uint32_t>((rs.height + table.tileHeight - 1) / table.tileHeight);
+    sampleBuffer = vulkan::createImage(
+        ctx, {.format = vk::Format::eR32G32B32A32Sfloat, .extent = {gridW, gridH},
+              .layers = static_cast<std::uint32_t>(table.sampleCount()),
+              .usage = Usage::eStorage | Usage::eTransferSrc, .arrayView = true},
+        "mask.samples");
+    output = vulkan::createImage(
+        ctx, {.format = vk::Format::eR32G32B32A32Sfloat,
+              .extent = {static_cast<std::uint32_t>(rs.width), static_cast<std::uint32_t>(rs.height)},
+              .usage = Usage::eStorage | Usage::eTransferSrc},
+        "mask.output");
+    visibilitySampler = vk::raii::Sampler(
+        ctx.device(), vk::SamplerCreateInfo({}, vk::Filter::eNearest, vk::Filter::eNearest,
+                                            vk::SamplerMipmapMode::eNearest,
+                                            vk::SamplerAddressMode::eClampToEdge,
+                                            vk::SamplerAddressMode::eClampToEdge,
+                                            vk::SamplerAddressMode::eClampToEdge));
+    ctx.name(visibilitySampler, "mask.visibility sampler");
+    upload(buildMaskTables(table));
+    writeSets();
+    if (ctx.has(vulkan::Feature::Timestamps))
+        timer.emplace(ctx, static_cast<std::uint32_t>(2 * bands.size() + 2), "mask timer");
+}
+
+void MaskBackend::Impl::upload(const MaskTables& tables) {
+    using Usage = vk::BufferUsageFlagBits;
+    const auto offsetBytes = std::as_bytes(std::span(tables.offsets));
+    cells = vulkan::createBuffer(ctx, offsetBytes.size(), Usage::eStorageBuffer | Usage::eTransferDst,
+                                 vulkan::MemoryUse::DeviceLocal, "mask.cells");
+    vulkan::uploadBuffer(ctx, cells, offsetBytes);
+    const auto sampleBytes = std::as_bytes(std::span(tables.samples));
+    samples = vulkan::createBuffer(ctx, sampleBytes.size(),
+                                   Usage::eStorageBuffer | Usage::eTransferDst,
+                                   vulkan::MemoryUse::DeviceLocal, "mask.samples table");
+    vulkan::uploadBuffer(ctx, samples, sampleBytes);
+    counters = vulkan::createBuffer(ctx, 4 * sizeof(std::uint32_t),
+                                    Usage::eStorageBuffer | Usage::eTransferDst,
+                                    vulkan::MemoryUse::Readback, "mask.counters");
+}
+
+void MaskBackend::Impl::writeSets() {
+    visibilitySet = pool.allocate(ctx, *visibilityPipeline.setLayout, "mask.visibility set");
+    vulkan::DescriptorWriter visibilityWriter(visibilitySet);
+    writeSceneDescriptors(visibilityWriter, scene);
+    visibilityWriter.update(ctx);
+
+    shadeSet = pool.allocate(ctx, *shadePipeline.setLayout, "mask.shade set");
+    vulkan::DescriptorWriter shadeWriter(shadeSet);
+    writeSceneDescriptors(shadeWriter, scene);
+    shadeWriter.sampledImage(gpu::kMaskVisibilityBinding, visibility, *visibilitySampler)
+        .storageImage(gpu::kMaskSampleBufferBinding, sampleBuffer)
+        .storageBuffer(gpu::kMaskCellsBinding, cells)
+        .storageBuffer(gpu::kMaskSamplesBinding, samples)
+        .storageBuffer(gpu::kMaskCountersBinding, counters)
+        .update(ctx);
+}
+
+void MaskBackend::Impl::recordBand(const vk::raii::CommandBuffer& cmd, const MaskBand& band) {
+    const vk::Extent2D extent(static_cast<std::uint32_t>(band.width * lattice),
+                              static_cast<std::uint32_t>(band.height * lattice));
+    // The previous band's (or frame's) shade pass read the target: wait for it, discard.
+    vulkan::imageBarrier(cmd, visibility,
+                         {.srcStage = Stage::eComputeShader, .srcAccess = {},
+                          .oldLayout = Layout::eUndefined,
+                          .dstStage = Stage::eColorAttachmentOutput,
+                          .dstAccess = Access::eColorAttachmentWrite,
+                          .newLayout = Layout::eColorAttachmentOptimal});
+    if (depth)
+        vulkan::imageBarrier(cmd, *depth,
+                             {.srcStage = Stage::eLateFragmentTests,
+                              .srcAccess = Access::eDepthStencilAttachmentWrite,
+                              .oldLayout = Layout::eUndefined,
+                              .dstStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+                              .dstAccess = Access::eDepthStencilAttachmentRead |
+                                           Access::eDepthStencilAttachmentWrite,
+                              .newLayout = Layout::eDepthAttachmentOptimal});
+    if (timer) timer->write(cmd, Stage::eAllCommands);
+
+    const vk::RenderingAttachmentInfo color(
+        *visibility.view, Layout::eColorAttachmentOptimal, {}, {}, {},
+        vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore,
+        vk::ClearColorValue(std::array<std::uint32_t, 4>{0, 0, 0, 0}));
+    std::optional<vk::RenderingAttachmentInfo> depthAttachment;
+    if (depth)
+        depthAttachment.emplace(*depth->view, Layout::eDepthAttachmentOptimal, vk::ResolveModeFlagBits::eNone,
+                                nullptr, Layout::eUndefined, vk::AttachmentLoadOp::eClear,
+                                vk::AttachmentStoreOp::eDontCare,
+                                vk::ClearDepthStencilValue(1.0f, 0));
+    const vk::Rect2D area({0, 0}, extent);
+    cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, color,
+                                         depthAttachment ? &*depthAttachment : nullptr));
+    // The viewport is not the band: lavapipe clips xy at the viewport (no guard band), and the
+    // vertices clipping creates are float interpolations that move the edges they lie on by
+    // rounding. One viewport window for every band - the whole lattice and a guard band where
+    // maxViewportDimensions allow - makes clip space, clipping and the fixed-point vertices
+    // the same for every band, so that a banded frame is the unbanded one bit for bit; the
+    // band is the render area inside it. Window and band origins are whole lattice texels, so
+    // the band's shift of window coordinates is exact.
+    const auto window = [&](int size, int bandStart, std::uint32_t bandTexels, std::uint32_t maxDim) {
+        const auto latticeSize = static_cast<std::uint32_t>(size * lattice);
+        const auto start = static_cast<long long>(bandStart) * lattice;
+        if (latticeSize <= maxDim) {
+            const long long guard = std::min<long long>(latticeSize, (maxDim - latticeSize) / 2);
+            return std::pair<long long, long long>{-guard, latticeSize + 2 * guard};
+        }
+        // Wider than one viewport: the largest window centred on the band (bands differ here).
+        return std::pair<long long, long long>{start - (maxDim - bandTexels) / 2, maxDim};
+    };
+    const auto [windowX, windowW] = window(settings.width, band.x, extent.width, maxViewport[0]);
+    const auto [windowY, windowH] = window(settings.height, band.y, extent.height, maxViewport[1]);
+    cmd.setViewport(0, vk::Viewport(float(windowX - static_cast<long long>(band.x) * lattice),
+                                    float(windowY - static_cast<long long>(band.y) * lattice),
+                                    float(windowW), float(windowH), 0, 1));
+    cmd.setScissor(0, area);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *visibilityPipeline.pipeline);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *visibilityPipeline.layout, 0,
+                           visibilitySet, {});
+    // ndc' = ndc * W K / VW + (W K + 1 - 2 x0) / VW - 1 (window of VW lattice texels from
+    // lattice texel x0) puts lattice texel centres on i / K.
+    const double k = lattice;
+    const auto axis = [&](int size, long long origin, long long windowSize, float& scale,
+                          float& offset) {
+        scale = static_cast<float>(size * k / double(windowSize));
+        offset = static_cast<float>((size * k + 1.0 - 2.0 * double(origin)) / double(windowSize) - 1.0);
+    };
+    gpu::MaskVisibilityPush push{};
+    push.viewProj = scene.matrices.viewProjF();
+    axis(settings.width, windowX, windowW, push.latticeScale.x, push.latticeScale.z);
+    axis(settings.height, windowY, windowH, push.latticeScale.y, push.latticeScale.w);
+    push.screen = {float(settings.width), float(settings.height), snap, float(lattice)};
+    push.bandOrigin = {float(band.x), float(band.y)};
+    for (const scene::DrawRecord& draw : scene.drawRecords) {
+        if (draw.indexCount == 0) continue;
+        push.material = draw.material;
+        cmd.pushConstants<gpu::MaskVisibilityPush>(
+            *visibilityPipeline.layout,
+            vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0, push);
+        cmd.draw(draw.indexCount, 1, draw.firstIndex, 0); // vertex pulling: see visibility.vert
+    }
+    cmd.endRendering();
+    if (timer) timer->write(cmd, Stage::eAllCommands);
+
+    vulkan::imageBarrier(cmd, visibility,
+                         {.srcStage = Stage::eColorAttachmentOutput,
+                          .srcAccess = Access::eColorAttachmentWrite,
+                          .oldLayout = Layout::eColorAttachmentOptimal,
+                          .dstStage = Stage::eComputeShader,
+                          .dstAccess = Access::eShaderSampledRead,
+                          .newLayout = Layout::eShaderReadOnlyOptimal});
+    shadePipeline.bind(cmd, shadeSet);
+    gpu::MaskShadePush shade{};
+    shade.viewProj = scene.matrices.viewProjF();
+    shade.background = glm::vec4(scene.background, 1.0f);
+    shade.screen = {float(settings.width), float(settings.height), float(lattice), float(1.0 / k)};
+    shade.band = {band.x, band.y, band.width, band.height};
+    shade.tile = {table.tileWidth, table.tileHeight, scene.drawRecords.size(),
+                  settings.shadingCost == ShadingCost::Expensive ? kExpensiveShadingIterations : 0u};
+    shadePipeline.push(cmd, shade);
+    cmd.dispatch(vulkan::groupCount(static_cast<std::uint32_t>(band.width), 8),
+                 vulkan::groupCount(static_cast<std::uint32_t>(band.height), 8), 1);
+}
+
+void MaskBackend::Impl::recordFrame(const vk::raii::CommandBuffer& cmd) {
+    if (timer) {
+        timer->reset(cmd);
+        timer->write(cmd, Stage::eTopOfPipe);
+    }
+    cmd.fillBuffer(*counters.buffer, 0, VK_WHOLE_SIZE, 0);
+    vulkan::bufferBarrier(cmd, counters,
+                          {.srcStage = Stage::eTransfer,
+                           .srcAccess = Access::eTransferWrite,
+                           .dstStage = Stage::eComputeShader,
+                           .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
+    // The last frame's resolve read the sample buffer: wait for it, then discard it.
+    vulkan::imageBarrier(cmd, sampleBuffer,
+                         {.srcStage = Stage::eComputeShader | Stage::eCopy, .srcAccess = {},
+                          .oldLayout = Layout::eUndefined,
+                          .dstStage = Stage::eComputeShader,
+                          .dstAccess = Access::eShaderStorageWrite,
+                          .newLayout = Layout::eGeneral});
+    for (std::size_t i = 0; i < bands.size(); ++i) {
+        if (i > 0) // bands write disjoint texels of the sample buffer; order them anyway
+            vulkan::memoryBarrier(cmd, {.srcStage = Stage::eComputeShader,
+                                        .srcAccess = Access::eShaderStorageWrite |
+                                                     Access::eShaderStorageRead,
+                                        .dstStage = Stage::eComputeShader,
+                                        .dstAccess = Access::eShaderStorageWrite |
+                                                     Access::eShaderStorageRead});
+        recordBand(cmd, bands[i]);
+    }
+    vulkan::imageBarrier(cmd, sampleBuffer,
+                         {.srcStage = Stage::eComputeShader,
+                          .srcAccess = Access::eShaderStorageWrite,
+                          .oldLayout = Layout::eGeneral,
+                          .dstStage = Stage::eComputeShader,
+                          .dstAccess = Access::eShaderStorageRead,
+                          .newLayout = Layout::eGeneral});
+    vulkan::bufferBarrier(cmd, counters,
+                          {.srcStage = Stage::eComputeShader,
+                           .srcAccess = Access::eShaderStorageWrite,
+                           .dstStage = Stage::eHost,
+                           .dstAccess = Access::eHostRead});
+    resolve.record(cmd, sampleBuffer, output);
+    if (timer) timer->write(cmd, Stage::eAllCommands);
+}
+
+MaskBackend::MaskBackend(const vulkan::Context& ctx, const FramePlan& plan, const GpuScene& scene,
+                         const RenderSettings& settings)
+    : MaskBackend(ctx, plan, scene, settings, Options{}) {}
+
+MaskBackend::MaskBackend(const vulkan::Context& ctx, const FramePlan& plan, const GpuScene& scene,
+                         const RenderSettings& settings, const Options& options)
+    : impl_(std::make_unique<Impl>(ctx, plan, scene, settings, options)) {}
+
+MaskBackend::~MaskBackend() = default;
+
+FrameResult MaskBackend::renderFrame() {
+    Impl& m = *impl_;
+    vulkan::submitAndWait(m.ctx, "mask frame",
+                          [&](const vk::raii::CommandBuffer& cmd) { m.recordFrame(cmd); });
+    FrameResult result;
+    result.image = downloadImage(m.ctx, m.output);
+    if (m.timer) {
+        const std::vector<double> ms = m.timer->readMilliseconds();
+        for (std::size_t i = 0; i < m.bands.size(); ++i)
+            result.timings.rasterMs += ms[2 + 2 * i] - ms[1 + 2 * i];
+        result.timings.totalMs = ms.back();
+        result.timings.resolveMs = result.timings.totalMs - result.timings.rasterMs;
+    }
+    const auto k = static_cast<std::uint64_t>(m.lattice);
+    result.cost.primitives = m.scene.triangleCount;
+    result.cost.candidatesTested = k * k * static_cast<std::uint64_t>(m.settings.width) *
+                                   static_cast<std::uint64_t>(m.settings.height);
+    result.cost.samplesShaded = vulkan::fromBytes<std::uint32_t>(m.counters.bytes())[0];
+    result.cost.resolveBytesRead = m.resolve.bytesRead();
+    result.cost.resolveBytesWritten = m.resolve.bytesWritten();
+    const ResolveCounters counters = m.resolve.readCounters();
+    result.nanSamples = counters.nanSamples;
+    result.emptyPixels = counters.emptyPixels;
+    return result;
+}
+
+resolve::SampleBuffer MaskBackend::downloadSampleBuffer() const {
+    const Impl& m = *impl_;
+    resolve::SampleBuffer buffer = resolve::SampleBuffer::zeros(m.table, m.settings.width, m.settings.height);
+    buffer.rgba = vulkan::fromBytes<float>(
+        vulkan::downloadImage(m.ctx, m.sampleBuffer, Layout::eGeneral));
+    return buffer;
+}
+
+const std::vector<MaskBand>& MaskBackend::bands() const { return impl_->bands; }
+
+std::unique_ptr<Backend> makeMaskBackend(const vulkan::Context& ctx, const FramePlan& plan,
+                                         const GpuScene& scene, const RenderSettings& settings) {
+    return std::make_unique<MaskBackend>(ctx, plan, scene, settings);
+}
+
+} // namespace weave::render

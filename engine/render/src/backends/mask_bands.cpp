@@ -1,0 +1,59 @@
+// Splitting the mask backend's K W x K H candidate lattice into pixel-aligned bands.
+#include <algorithm>
+#include <string>
+
+#include "weave/render/backends/mask_backend.hpp"
+
+namespace weave::render {
+
+std::uint64_t maskLatticeTexelBytes(bool depth) {
+    return 8u + (depth ? 4u : 0u); // R32G32_UINT (+ D32_SFLOAT)
+}
+
+namespace {
+
+// `count` near-equal pieces of [0, total): the first total % count one longer.
+std::vector<std::pair<int, int>> split(int total, int count) {
+    std::vector<std::pair<int, int>> pieces;
+    int start = 0;
+    for (int i = 0; i < count; ++i) {
+        const int length = total / count + (i < total % count ? 1 : 0);
+        pieces.emplace_back(start, length);
+        start += length;
+    }
+    return pieces;
+}
+
+int ceilDiv(std::uint64_t a, std::uint64_t b) { return static_cast<int>((a + b - 1) / b); }
+
+} // namespace
+
+std::vector<MaskBand> planMaskBands(int width, int height, int lattice, std::uint32_t maxDimension,
+                                    std::uint64_t budgetBytes, std::uint64_t texelBytes) {
+    if (width < 1 || height < 1 || lattice < 1)
+        throw RenderError("mask: bands need a size of at least 1x1 and a lattice K >= 1");
+    const std::uint64_t k = static_cast<std::uint64_t>(lattice);
+    const std::uint64_t pixelBytes = k * k * texelBytes; // one pixel's K x K candidates
+    const std::uint64_t maxPixelsPerAxis = maxDimension / k;
+    if (maxPixelsPerAxis < 1 || pixelBytes > budgetBytes)
+        throw RenderError("mask: one pixel's " + std::to_string(lattice) + "x" +
+                          std::to_string(lattice) + " lattice does not fit the band limits (" +
+                          std::to_string(maxDimension) + " texels, " +
+                          std::to_string(budgetBytes) + " bytes)");
+    // Columns only where one lattice row is too wide for the image limit or the budget.
+    const std::uint64_t maxColumnsWidth =
+        std::min<std::uint64_t>(maxPixelsPerAxis, budgetBytes / pixelBytes);
+    const int columns = ceilDiv(static_cast<std::uint64_t>(width), maxColumnsWidth);
+    const int columnWidth = ceilDiv(static_cast<std::uint64_t>(width), columns);
+    const std::uint64_t maxRows = std::min<std::uint64_t>(
+        maxPixelsPerAxis, budgetBytes / (pixelBytes * static_cast<std::uint64_t>(columnWidth)));
+    const int rows = ceilDiv(static_cast<std::uint64_t>(height), maxRows);
+
+    std::vector<MaskBand> bands;
+    for (const auto& [y, h] : split(height, rows))
+        for (const auto& [x, w] : split(width, columns))
+            bands.push_back({x, y, w, h});
+    return bands;
+}
+
+} // namespace weave::render

@@ -1,0 +1,170 @@
+// msaa (DESIGN.md section 2): the driver's native 4x MSAA at Vulkan's standard sample
+// locations, shaded per sample (sampleShadingEnable, minSampleShading 1: the material is
+// evaluated at each sample), resolved by vkCmdResolveImage: for a float format the average
+// of the 4 samples, i.e. the box filter. The ground truth for the emulators' parity tests.
+#include <optional>
+#include <string>
+
+#include "weave/render/backend.hpp"
+#include "weave/render/backends/forward_backends.hpp"
+#include "weave/render/backends/forward_pipeline.hpp"
+#include "weave/vk/barriers.hpp"
+#include "weave/vk/commands.hpp"
+#include "weave/vk/context.hpp"
+#include "weave/vk/timestamps.hpp"
+
+namespace weave::render {
+
+namespace {
+
+using Stage = vk::PipelineStageFlagBits2;
+using Access = vk::AccessFlagBits2;
+
+constexpr vk::Format kColorFormat = vk::Format::eR32G32B32A32Sfloat;
+constexpr vk::SampleCountFlagBits kSamples = vk::SampleCountFlagBits::e4;
+
+void requireFourSamples(const vulkan::Context& ctx, vk::Format format, vk::ImageUsageFlags usage,
+                        const char* what) {
+    const vk::ImageFormatProperties properties = ctx.physicalDevice().getImageFormatProperties(
+        format, vk::ImageType::e2D, vk::ImageTiling::eOptimal, usage);
+    if (!(properties.sampleCounts & kSamples))
+        throw RenderError(std::string("msaa: the device has no 4x multisampled ") + what + " " +
+                          vk::to_string(format));
+}
+
+class MsaaBackend final : public Backend {
+public:
+    MsaaBackend(const vulkan::Context& ctx, const FramePlan& plan, const GpuScene& scene)
+        : ctx_(ctx), scene_(scene), size_(std::uint32_t(plan.width), std::uint32_t(plan.height)) {
+        if (plan.spp != 4)
+            throw RenderError("msaa: the native multisampling has 4 samples per pixel, not " +
+                              std::to_string(plan.spp));
+        if (plan.filter != resolve::Filter{})
+            throw RenderError("msaa resolves with box only (filter " + plan.filter.name() + ")");
+        const vk::ImageUsageFlags colorUsage =
+            vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eTransferSrc;
+        requireFourSamples(ctx, kColorFormat, colorUsage, "colour format");
+        color_ = vulkan::createImage(
+            ctx, {.format = kColorFormat, .extent = {size_.x, size_.y}, .samples = kSamples, .usage = colorUsage},
+            "msaa colour");
+        if (plan.needsDepth) {
+            requireFourSamples(ctx, kForwardDepthFormat, vk::ImageUsageFlagBits::eDepthStencilAttachment,
+                               "depth format");
+            depth_.emplace(vulkan::createImage(
+                ctx,
+                {.format = kForwardDepthFormat,
+                 .extent = {size_.x, size_.y},
+                 .samples = kSamples,
+                 .usage = vk::ImageUsageFlagBits::eDepthStencilAttachment},
+                "msaa depth"));
+        }
+        resolved_ = vulkan::createImage(
+            ctx,
+            {.format = kColorFormat,
+             .extent = {size_.x, size_.y},
+             .usage = vk::ImageUsageFlagBits::eTransferDst | vk::ImageUsageFlagBits::eTransferSrc},
+            "msaa resolved");
+        pipeline_.emplace(ctx, plan, scene,
+                          ForwardPipelineDesc{.name = "msaa",
+                                              .samples = kSamples,
+                                              .depth = plan.needsDepth,
+                                              .perSampleShading = true,
+                                              .layers = {forwardLayer(scene.matrices, plan.width,
+                                                                      plan.height, {0.5, 0.5},
+                                                                      {1.0, 1.0}, size_)}});
+        if (ctx.has(vulkan::Feature::Timestamps))
+            timer_.emplace(ctx, 3, "msaa timestamps");
+    }
+
+    BackendKind kind() const override { return BackendKind::Msaa; }
+
+    FrameResult renderFrame() override {
+        vulkan::submitAndWait(ctx_, "msaa frame", [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
+        FrameResult result;
+        result.image = downloadImageIn(ctx_, resolved_, vk::ImageLayout::eTransferDstOptimal);
+        if (timer_) {
+            const std::vector<double> ms = timer_->readMilliseconds();
+            result.timings = {ms[1] - ms[0], ms[2] - ms[1], ms[2] - ms[0]};
+        }
+        const std::uint64_t pixels = std::uint64_t{size_.x} * size_.y;
+        result.cost.primitives = pipeline_->primitives(1);
+        result.cost.candidatesTested = pixels * 4;
+        // Estimated as one shading per sample (no pipeline statistics, see grids.cpp).
+        result.cost.samplesShaded = pixels * 4;
+        result.cost.resolveBytesRead = pixels * 4 * 16;
+        result.cost.resolveBytesWritten = pixels * 16;
+        return result;
+    }
+
+private:
+    void record(const vk::raii::CommandBuffer& cmd) {
+        if (timer_) {
+            timer_->reset(cmd);
+            timer_->write(cmd, Stage::eTopOfPipe);
+        }
+        beginAttachmentWrites(cmd, color_, depth_ ? &*depth_ : nullptr);
+        const vk::ClearValue clear = vk::ClearColorValue(std::array<float, 4>{
+            scene_.background.r, scene_.background.g, scene_.background.b, 1.0f});
+        const vk::RenderingAttachmentInfo color(*color_.view, vk::ImageLayout::eColorAttachmentOptimal,
+                                                {}, {}, {}, vk::AttachmentLoadOp::eClear,
+                                                vk::AttachmentStoreOp::eStore, clear);
+        const vk::RenderingAttachmentInfo depth(
+            depth_ ? *depth_->view : vk::ImageView{}, vk::ImageLayout::eDepthAttachmentOptimal, {},
+            {}, {}, vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eDontCare,
+            vk::ClearDepthStencilValue(1.0f, 0));
+        const vk::Rect2D area({0, 0}, {size_.x, size_.y});
+        cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, color, depth_ ? &depth : nullptr));
+        cmd.setViewport(0, vk::Viewport(0, 0, float(size_.x), float(size_.y), 0, 1));
+        cmd.setScissor(0, area);
+        pipeline_->recordDraws(cmd, 0, 1);
+        cmd.endRendering();
+        if (timer_)
+            timer_->write(cmd, Stage::eAllCommands);
+
+        vulkan::imageBarrier(cmd, color_,
+                             {.srcStage = Stage::eColorAttachmentOutput,
+                              .srcAccess = Access::eColorAttachmentWrite,
+                              .oldLayout = vk::ImageLayout::eColorAttachmentOptimal,
+                              .dstStage = Stage::eResolve,
+                              .dstAccess = Access::eTransferRead,
+                              .newLayout = vk::ImageLayout::eTransferSrcOptimal});
+        vulkan::imageBarrier(cmd, resolved_,
+                             {.srcStage = Stage::eAllCommands,
+                              .srcAccess = Access::eMemoryRead,
+                              .oldLayout = vk::ImageLayout::eUndefined,
+                              .dstStage = Stage::eResolve,
+                              .dstAccess = Access::eTransferWrite,
+                              .newLayout = vk::ImageLayout::eTransferDstOptimal});
+        const vk::ImageSubresourceLayers layer(vk::ImageAspectFlagBits::eColor, 0, 0, 1);
+        cmd.resolveImage(*color_.image, vk::ImageLayout::eTransferSrcOptimal, *resolved_.image,
+                         vk::ImageLayout::eTransferDstOptimal,
+                         vk::ImageResolve(layer, {0, 0, 0}, layer, {0, 0, 0}, {size_.x, size_.y, 1}));
+        vulkan::imageBarrier(cmd, resolved_,
+                             {.srcStage = Stage::eResolve,
+                              .srcAccess = Access::eTransferWrite,
+                              .oldLayout = vk::ImageLayout::eTransferDstOptimal,
+                              .dstStage = Stage::eCopy,
+                              .dstAccess = Access::eTransferRead,
+                              .newLayout = vk::ImageLayout::eTransferDstOptimal});
+        if (timer_)
+            timer_->write(cmd, Stage::eAllCommands);
+    }
+
+    const vulkan::Context& ctx_;
+    const GpuScene& scene_;
+    glm::uvec2 size_;
+    vulkan::Image color_;
+    std::optional<vulkan::Image> depth_;
+    vulkan::Image resolved_;
+    std::optional<ForwardPipeline> pipeline_;
+    std::optional<vulkan::TimestampQueries> timer_;
+};
+
+} // namespace
+
+std::unique_ptr<Backend> makeMsaaBackend(const vulkan::Context& ctx, const FramePlan& plan,
+                                         const GpuScene& scene, const RenderSettings&) {
+    return std::make_unique<MsaaBackend>(ctx, plan, scene);
+}
+
+} // namespace weave::render

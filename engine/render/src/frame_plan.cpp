@@ -1,0 +1,304 @@
+#include "weave/render/frame_plan.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <string>
+
+#include "weave/vk/device_info.hpp"
+#include "weave/vk/memory.hpp"
+
+namespace weave::render {
+
+namespace {
+
+constexpr vk::Format kSampleFormat = vk::Format::eR32G32B32A32Sfloat;
+constexpr vk::Format kDepthFormat = vk::Format::eD32Sfloat;
+constexpr vk::Format kVisibilityFormat = vk::Format::eR32G32Uint;
+
+[[noreturn]] void fail(const std::string& message) { throw RenderError(message); }
+
+std::string sizeText(std::uint64_t w, std::uint64_t h) {
+    return std::to_string(w) + "x" + std::to_string(h);
+}
+
+PlanMaterials materialsOf(const scene::SceneFeatures& f) {
+    return {f.usesFlat,      f.usesVertexColor, f.usesChecker,
+            f.usesZonePlate, f.usesTexture,     f.usesAlphaMask};
+}
+
+// The sample buffer of a table over the screen (frame.hpp's contract).
+void addSampleBuffer(FramePlan& plan, const sp::InterleavedTable& table) {
+    plan.layers = static_cast<std::uint32_t>(table.sampleCount());
+    plan.gridWidth = static_cast<std::uint32_t>((plan.width + table.tileWidth - 1) / table.tileWidth);
+    plan.gridHeight =
+        static_cast<std::uint32_t>((plan.height + table.tileHeight - 1) / table.tileHeight);
+    plan.attachments.push_back(
+        {"samples", kSampleFormat, plan.gridWidth, plan.gridHeight, plan.layers, 1});
+}
+
+// Horizontal bands of whole pixel rows, as few as the limits allow, of equal pixel height
+// (the last one shorter).
+void planBands(FramePlan& plan, const PlanLimits& limits, const sp::InterleavedTable& table) {
+    const std::uint64_t k = static_cast<std::uint64_t>(table.lattice());
+    const std::uint64_t latticeW = k * static_cast<std::uint64_t>(plan.width);
+    const std::uint64_t latticeH = k * static_cast<std::uint64_t>(plan.height);
+    if (latticeW > limits.maxImageDimension2D)
+        fail("backend mask: the candidate lattice is " + sizeText(latticeW, latticeH) + " (K = " +
+             std::to_string(k) + " x " + sizeText(plan.width, plan.height) + ") and its rows pass " +
+             "maxImageDimension2D " + std::to_string(limits.maxImageDimension2D) +
+             "; bands split rows only: use a narrower image, a table with fewer subPixelBits, " +
+             "or --backend grids");
+    const std::uint64_t texelBytes = 8 + (plan.needsDepth ? 4 : 0);
+    const std::uint64_t budgetRows = limits.bandMemoryBudget / (latticeW * texelBytes);
+    const std::uint64_t maxRows =
+        std::min<std::uint64_t>({budgetRows, limits.maxImageDimension2D, latticeH});
+    const std::uint64_t pixelRowsPerBand = maxRows / k;
+    if (pixelRowsPerBand == 0)
+        fail("backend mask: one pixel row of the lattice (" + sizeText(latticeW, k) + ", " +
+             std::to_string(latticeW * k * texelBytes) + " bytes) passes the band memory budget of " +
+             std::to_string(limits.bandMemoryBudget) + " bytes");
+    const std::uint64_t h = static_cast<std::uint64_t>(plan.height);
+    const std::uint64_t bandCount = (h + pixelRowsPerBand - 1) / pixelRowsPerBand;
+    const std::uint64_t rowsEach = (h + bandCount - 1) / bandCount; // <= pixelRowsPerBand
+    for (std::uint64_t y = 0; y < h; y += rowsEach)
+        plan.bands.push_back({static_cast<std::uint32_t>(y * k),
+                              static_cast<std::uint32_t>(std::min(rowsEach, h - y) * k)});
+    plan.lattice = static_cast<std::uint32_t>(k);
+    plan.latticeWidth = static_cast<std::uint32_t>(latticeW);
+    plan.latticeHeight = static_cast<std::uint32_t>(latticeH);
+    const std::uint32_t bandRows = plan.bands.front().rows;
+    plan.attachments.push_back({"visibility", kVisibilityFormat, plan.latticeWidth, bandRows, 1, 1});
+    if (plan.needsDepth)
+        plan.attachments.push_back({"depth", kDepthFormat, plan.latticeWidth, bandRows, 1, 1});
+}
+
+const sp::InterleavedTable& requireTable(const RenderSettings& settings) {
+    if (!settings.table)
+        fail("backend " + toString(settings.backend) + " needs an interleaved table (--pattern)");
+    return *settings.table;
+}
+
+void requireBox(const RenderSettings& settings) {
+    if (settings.filter.kind != resolve::FilterKind::Box || settings.filter.hdrRobust)
+        fail("backend " + toString(settings.backend) + " resolves with the box filter only, not " +
+             settings.filter.name() + ": use --backend grids or mask for other filters");
+}
+
+std::string rasterPipeline(const std::string& base, const FramePlan& plan) {
+    return plan.needsTextures ? base + "+textures" : base;
+}
+
+void planMask(FramePlan& plan, const RenderSettings& s, const PlanLimits& limits) {
+    const sp::InterleavedTable& table = requireTable(s);
+    if (!table.dims.onlyXY())
+        fail("backend mask serves xy tables only; table " + table.name + " has dims " +
+             table.dims.shortName() + ": use --backend grids");
+    planBands(plan, limits, table);
+    addSampleBuffer(plan, table);
+    for (std::size_t i = 0; i < plan.bands.size(); ++i) {
+        plan.passes.push_back({"visibility band " + std::to_string(i), "graphics"});
+        plan.passes.push_back({"shade band " + std::to_string(i), "compute"});
+    }
+    plan.passes.push_back({"resolve", "compute"});
+    plan.pipelines = {"mask.visibility", rasterPipeline("mask.shade", plan), "resolve.gather"};
+}
+
+void planGrids(FramePlan& plan, const RenderSettings& s, const PlanLimits& limits, bool multipass) {
+    const sp::InterleavedTable& table = requireTable(s);
+    addSampleBuffer(plan, table);
+    if (!multipass && plan.layers > limits.maxFramebufferLayers)
+        fail("backend grids renders the " + std::to_string(plan.layers) +
+             " grids as the layers of one pass, more than maxFramebufferLayers " +
+             std::to_string(limits.maxFramebufferLayers) + ": use --backend multipass");
+    if (plan.layers > limits.maxImageArrayLayers)
+        fail("the table's " + std::to_string(plan.layers) + " samples pass maxImageArrayLayers " +
+             std::to_string(limits.maxImageArrayLayers) + " of the sample buffer");
+    if (plan.needsDepth)
+        plan.attachments.push_back(
+            {"depth", kDepthFormat, plan.gridWidth, plan.gridHeight, multipass ? 1 : plan.layers, 1});
+    if (multipass) {
+        for (std::uint32_t k = 0; k < plan.layers; ++k)
+            plan.passes.push_back({"grid " + std::to_string(k), "graphics"});
+    } else {
+        plan.passes.push_back({"grids", "graphics"});
+    }
+    plan.passes.push_back({"resolve", "compute"});
+    plan.pipelines = {rasterPipeline(multipass ? "multipass.raster" : "grids.raster", plan),
+                      "resolve.gather"};
+}
+
+void planSsaa(FramePlan& plan, const RenderSettings& s, const PlanLimits& limits) {
+    requireBox(s);
+    const auto root = [](int n) {
+        const int r = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
+        return r * r == n ? r : 0;
+    };
+    int sy = root(s.spp), sx = sy;
+    if (sy == 0 && s.spp % 2 == 0 && root(s.spp / 2) > 0) {
+        sy = root(s.spp / 2);
+        sx = 2 * sy;
+    }
+    if (sy == 0)
+        fail("backend ssaa needs spp = n^2 or 2 n^2 (1, 2, 4, 8, 9, 16, ...), not " +
+             std::to_string(s.spp));
+    const std::uint64_t w = std::uint64_t(sx) * plan.width, h = std::uint64_t(sy) * plan.height;
+    if (std::max(w, h) > limits.maxImageDimension2D)
+        fail("backend ssaa: the supersampled image " + sizeText(w, h) + " passes maxImageDimension2D " +
+             std::to_string(limits.maxImageDimension2D));
+    plan.ssaaScaleX = static_cast<std::uint32_t>(sx);
+    plan.ssaaScaleY = static_cast<std::uint32_t>(sy);
+    const auto W = static_cast<std::uint32_t>(w), H = static_cast<std::uint32_t>(h);
+    plan.attachments.push_back({"color", kSampleFormat, W, H, 1, 1});
+    if (plan.needsDepth) plan.attachments.push_back({"depth", kDepthFormat, W, H, 1, 1});
+    plan.passes = {{"raster", "graphics"}, {"downsample", "compute"}};
+    plan.pipelines = {rasterPipeline("ssaa.raster", plan), "ssaa.downsample"};
+}
+
+void planMsaa(FramePlan& plan, const RenderSettings& s) {
+    requireBox(s);
+    if (s.spp != 4)
+        fail("backend msaa is the driver's 4x MSAA: spp must be 4, not " + std::to_string(s.spp));
+    const auto W = static_cast<std::uint32_t>(plan.width), H = static_cast<std::uint32_t>(plan.height);
+    plan.attachments.push_back({"color", kSampleFormat, W, H, 1, 4});
+    if (plan.needsDepth) plan.attachments.push_back({"depth", kDepthFormat, W, H, 1, 4});
+    plan.passes = {{"raster", "graphics"}, {"resolve", "transfer"}};
+    plan.pipelines = {rasterPipeline("msaa.raster", plan)};
+}
+
+} // namespace
+
+PlanLimits PlanLimits::fromDevice(const vulkan::DeviceInfo& info) {
+    PlanLimits limits;
+    limits.maxImageDimension2D = info.limits.maxImageDimension2D;
+    limits.maxFramebufferLayers = info.limits.maxFramebufferLayers;
+    limits.maxImageArrayLayers = info.limits.maxImageArrayLayers;
+    return limits;
+}
+
+std::uint64_t PlanAttachment::bytes() const {
+    return std::uint64_t{width} * height * layers * samples * vulkan::texelSize(format);
+}
+
+std::vector<std::string> PlanMaterials::names() const {
+    std::vector<std::string> out;
+    if (flat) out.emplace_back("flat");
+    if (vertexColor) out.emplace_back("vertexColor");
+    if (checker) out.emplace_back("checker");
+    if (zonePlate) out.emplace_back("zoneplate");
+    if (texture) out.emplace_back("texture");
+    if (alphaMask) out.emplace_back("alphaMask");
+    return out;
+}
+
+bool FramePlan::usesGatherResolve() const {
+    return backend == BackendKind::Mask || backend == BackendKind::Grids ||
+           backend == BackendKind::Multipass;
+}
+
+const PlanAttachment* FramePlan::attachment(const std::string& name) const {
+    for (const auto& a : attachments)
+        if (a.name == name) return &a;
+    return nullptr;
+}
+
+bool FramePlan::hasPass(const std::string& name) const {
+    return std::any_of(passes.begin(), passes.end(), [&](const PlanPass& p) { return p.name == name; });
+}
+
+bool FramePlan::hasPipeline(const std::string& name) const {
+    return std::find(pipelines.begin(), pipelines.end(), name) != pipelines.end();
+}
+
+FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettings& settings,
+                        const PlanLimits& limits) {
+    if (settings.width < 1 || settings.height < 1 ||
+        std::uint64_t(std::max(settings.width, settings.height)) > limits.maxImageDimension2D)
+        fail("image size " + sizeText(std::uint64_t(std::max(settings.width, 0)),
+                                      std::uint64_t(std::max(settings.height, 0))) +
+             " must lie in [1, " + std::to_string(limits.maxImageDimension2D) + "] per side");
+    if (settings.spp < 1) fail("spp must be at least 1, not " + std::to_string(settings.spp));
+    FramePlan plan;
+    plan.backend = settings.backend;
+    plan.width = settings.width;
+    plan.height = settings.height;
+    plan.spp = settings.spp;
+    plan.filter = settings.filter;
+    plan.shading = settings.shading;
+    plan.shadingCost = settings.shadingCost;
+    plan.needsDepth = features.needsDepth;
+    plan.needsTextures = features.hasTextures;
+    plan.materials = materialsOf(features);
+    plan.dims = {"x", "y"};
+    if (settings.table) {
+        plan.pattern = settings.table->name;
+        plan.dims = settings.table->dims.names();
+    }
+    switch (settings.backend) {
+    case BackendKind::Mask: planMask(plan, settings, limits); break;
+    case BackendKind::Grids: planGrids(plan, settings, limits, false); break;
+    case BackendKind::Multipass: planGrids(plan, settings, limits, true); break;
+    case BackendKind::Ssaa: planSsaa(plan, settings, limits); break;
+    case BackendKind::Msaa: planMsaa(plan, settings); break;
+    }
+    if (plan.backend == BackendKind::Ssaa || plan.backend == BackendKind::Msaa) {
+        plan.pattern.clear(); // they use their own regular / standard patterns
+        plan.dims = {"x", "y"};
+    }
+    plan.attachments.push_back({"output", kSampleFormat, static_cast<std::uint32_t>(plan.width),
+                                static_cast<std::uint32_t>(plan.height), 1, 1});
+    plan.passes.push_back({"readback", "transfer"});
+    return plan;
+}
+
+std::string formatName(vk::Format format) {
+    std::string s = vk::to_string(format);
+    std::string out;
+    for (std::size_t i = 0; i < s.size(); ++i) { // "R32G32B32A32Sfloat" -> "R32G32B32A32_SFLOAT"
+        const char c = s[i];
+        if (i > 0 && std::isupper(static_cast<unsigned char>(c)) &&
+            std::islower(static_cast<unsigned char>(s[i + 1 < s.size() ? i + 1 : i])))
+            out += '_';
+        out += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    }
+    return out;
+}
+
+nlohmann::json toJson(const FramePlan& plan) {
+    nlohmann::json j;
+    j["backend"] = toString(plan.backend);
+    j["pattern"] = plan.pattern;
+    j["spp"] = plan.spp;
+    j["width"] = plan.width;
+    j["height"] = plan.height;
+    j["dims"] = plan.dims;
+    j["filter"] = plan.filter.name();
+    j["shading"] = plan.shading == ShadingRate::PerSample ? "per-sample" : "per-pixel";
+    j["shading_cost"] = plan.shadingCost == ShadingCost::Cheap ? "cheap" : "expensive";
+    j["passes"] = nlohmann::json::array();
+    for (const auto& p : plan.passes) j["passes"].push_back({{"name", p.name}, {"kind", p.kind}});
+    j["attachments"] = nlohmann::json::array();
+    for (const auto& a : plan.attachments)
+        j["attachments"].push_back({{"name", a.name},
+                                    {"format", formatName(a.format)},
+                                    {"width", a.width},
+                                    {"height", a.height},
+                                    {"layers", a.layers},
+                                    {"samples", a.samples},
+                                    {"bytes", a.bytes()}});
+    j["pipelines"] = plan.pipelines;
+    j["needs_depth"] = plan.needsDepth;
+    j["needs_textures"] = plan.needsTextures;
+    j["materials"] = plan.materials.names();
+    if (plan.layers > 0)
+        j["sample_buffer"] = {{"layers", plan.layers}, {"width", plan.gridWidth}, {"height", plan.gridHeight}};
+    if (plan.backend == BackendKind::Mask) {
+        j["lattice"] = {{"k", plan.lattice}, {"width", plan.latticeWidth}, {"height", plan.latticeHeight}};
+        j["bands"] = nlohmann::json::array();
+        for (const auto& b : plan.bands) j["bands"].push_back({{"first_row", b.firstRow}, {"rows", b.rows}});
+    }
+    if (plan.backend == BackendKind::Ssaa) j["ssaa_scale"] = {plan.ssaaScaleX, plan.ssaaScaleY};
+    return j;
+}
+
+} // namespace weave::render

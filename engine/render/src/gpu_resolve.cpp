@@ -1,0 +1,163 @@
+#include "weave/render/gpu_resolve.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "resolve/resolve_interop.h"
+#include "weave/render/frame.hpp"
+#include "weave/vk/barriers.hpp"
+#include "weave/vk/context.hpp"
+#include "weave/vk/transfer.hpp"
+
+namespace weave::render {
+
+namespace {
+
+using Stage = vk::PipelineStageFlagBits2;
+using Access = vk::AccessFlagBits2;
+using Type = vk::DescriptorType;
+
+static_assert(sizeof(gpu::ResolvePush) == 32, "push constants: 8 x 4 bytes");
+static_assert(sizeof(gpu::ResolveCountersGpu) == 16, "std430: one uvec4");
+
+const std::vector<vulkan::DescriptorBinding>& resolveBindings() {
+    static const std::vector<vulkan::DescriptorBinding> bindings = {
+        {gpu::kResolveSamplesBinding, Type::eStorageImage},
+        {gpu::kResolveOutputBinding, Type::eStorageImage},
+        {gpu::kResolveOffsetsBinding, Type::eStorageBuffer},
+        {gpu::kResolveEntriesBinding, Type::eStorageBuffer},
+        {gpu::kResolveCountersBinding, Type::eStorageBuffer}};
+    return bindings;
+}
+
+template <class T>
+vulkan::Buffer uploadVector(const vulkan::Context& ctx, const std::vector<T>& a,
+                            const std::vector<T>& b, const std::string& name) {
+    std::vector<std::byte> bytes((a.size() + b.size()) * sizeof(T));
+    std::memcpy(bytes.data(), a.data(), a.size() * sizeof(T));
+    if (!b.empty()) std::memcpy(bytes.data() + a.size() * sizeof(T), b.data(), b.size() * sizeof(T));
+    vulkan::Buffer buffer = vulkan::createBuffer(
+        ctx, bytes.size(), vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst,
+        vulkan::MemoryUse::DeviceLocal, name);
+    vulkan::uploadBuffer(ctx, buffer, bytes);
+    return buffer;
+}
+
+// Sample texels whose position lies on screen: what one frame reads at least once.
+std::uint64_t onScreenSamples(const sp::InterleavedTable& table, int width, int height) {
+    std::uint64_t total = 0;
+    for (const auto& s : table.samples) {
+        const auto count = [](double pos, int tile, int size) {
+            const int first = static_cast<int>(std::floor(pos));
+            return first >= size ? 0 : (size - 1 - first) / tile + 1;
+        };
+        total += std::uint64_t(count(s.pos[0], table.tileWidth, width)) *
+                 std::uint64_t(count(s.pos[1], table.tileHeight, height));
+    }
+    return total;
+}
+
+} // namespace
+
+GpuResolve::GpuResolve(const vulkan::Context& ctx, const sp::InterleavedTable& table,
+                       const resolve::Filter& filter, int width, int height)
+    : ctx_(&ctx),
+      width_(width),
+      height_(height),
+      layers_(static_cast<std::uint32_t>(table.sampleCount())),
+      gather_(resolve::buildGatherTable(table, filter)),
+      offsets_(uploadVector(ctx, gather_.offsets, gather_.cellFlags, "resolve gather offsets")),
+      entries_(uploadVector(ctx, gather_.entries, {}, "resolve gather entries")),
+      counters_(vulkan::createBuffer(ctx, sizeof(gpu::ResolveCountersGpu),
+                                     vk::BufferUsageFlagBits::eStorageBuffer |
+                                         vk::BufferUsageFlagBits::eTransferDst,
+                                     vulkan::MemoryUse::Readback, "resolve counters")),
+      pipeline_(vulkan::makeComputePipeline(ctx,
+                                            {.shader = "resolve/gather.comp",
+                                             .bindings = resolveBindings(),
+                                             .pushConstantSize = sizeof(gpu::ResolvePush)},
+                                            "resolve gather")),
+      pool_(ctx, resolveBindings(), 1, "resolve descriptors"),
+      set_(pool_.allocate(ctx, *pipeline_.setLayout, "resolve set")) {
+    if (width < 1 || height < 1)
+        throw RenderError("GpuResolve: image size " + std::to_string(width) + "x" +
+                          std::to_string(height) + " must be at least 1x1");
+    const std::uint32_t maxCells = ctx.info().limits.maxComputeWorkGroupCount[2];
+    if (static_cast<std::uint32_t>(gather_.cellCount()) > maxCells)
+        throw RenderError("GpuResolve: a " + std::to_string(table.tileWidth) + "x" +
+                          std::to_string(table.tileHeight) + " tile has more cells than the " +
+                          std::to_string(maxCells) + " workgroups the device dispatches along z");
+    bytesRead_ = onScreenSamples(table, width, height) * sizeof(float) * 4 + gather_.byteSize();
+    bytesWritten_ = std::uint64_t(width) * std::uint64_t(height) * sizeof(float) * 4;
+}
+
+void GpuResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image& sampleBuffer,
+                        const vulkan::Image& output) {
+    const auto texelsX = static_cast<std::uint32_t>((width_ + gather_.tileWidth - 1) / gather_.tileWidth);
+    const auto texelsY = static_cast<std::uint32_t>((height_ + gather_.tileHeight - 1) / gather_.tileHeight);
+    if (sampleBuffer.format != vk::Format::eR32G32B32A32Sfloat || sampleBuffer.layers != layers_ ||
+        sampleBuffer.extent != vk::Extent2D(texelsX, texelsY))
+        throw RenderError("GpuResolve: the sample buffer is not " + std::to_string(layers_) +
+                          " RGBA32F layers of " + std::to_string(texelsX) + "x" + std::to_string(texelsY));
+    if (output.format != vk::Format::eR32G32B32A32Sfloat ||
+        output.extent != vk::Extent2D(static_cast<std::uint32_t>(width_), static_cast<std::uint32_t>(height_)))
+        throw RenderError("GpuResolve: the output is not RGBA32F " + std::to_string(width_) + "x" +
+                          std::to_string(height_));
+    vulkan::DescriptorWriter(set_)
+        .storageImage(gpu::kResolveSamplesBinding, sampleBuffer)
+        .storageImage(gpu::kResolveOutputBinding, output)
+        .storageBuffer(gpu::kResolveOffsetsBinding, offsets_)
+        .storageBuffer(gpu::kResolveEntriesBinding, entries_)
+        .storageBuffer(gpu::kResolveCountersBinding, counters_)
+        .update(*ctx_);
+
+    // The counters start at 0; the host read of the previous frame happened before submit.
+    cmd.fillBuffer(*counters_.buffer, 0, VK_WHOLE_SIZE, 0);
+    vulkan::bufferBarrier(cmd, counters_,
+                          {.srcStage = Stage::eAllTransfer, // vkCmdFillBuffer: clear (the layer calls it copy)
+                           .srcAccess = Access::eTransferWrite,
+                           .dstStage = Stage::eComputeShader,
+                           .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
+    // The output's old contents are discarded; earlier readers (copies, shaders) finish first.
+    vulkan::imageBarrier(cmd, output,
+                         {.srcStage = Stage::eCopy | Stage::eComputeShader | Stage::eFragmentShader,
+                          .srcAccess = {},
+                          .oldLayout = vk::ImageLayout::eUndefined,
+                          .dstStage = Stage::eComputeShader,
+                          .dstAccess = Access::eShaderStorageWrite,
+                          .newLayout = vk::ImageLayout::eGeneral});
+    pipeline_.bind(cmd, set_);
+    pipeline_.push(cmd, gpu::ResolvePush{{width_, height_},
+                                         {gather_.tileWidth, gather_.tileHeight},
+                                         {static_cast<int>(texelsX), static_cast<int>(texelsY)},
+                                         gather_.filter.hdrRobust ? 1u : 0u,
+                                         0u});
+    // One workgroup layer per tile cell (see gather.comp): 8x8 texels of one cell each.
+    cmd.dispatch(vulkan::groupCount(texelsX, gpu::kResolveGroupSize),
+                 vulkan::groupCount(texelsY, gpu::kResolveGroupSize),
+                 static_cast<std::uint32_t>(gather_.cellCount()));
+    // The image is read next by a copy (read-back) or a shader (a preview, the demo).
+    vulkan::imageBarrier(cmd, output,
+                         {.srcStage = Stage::eComputeShader,
+                          .srcAccess = Access::eShaderStorageWrite,
+                          .oldLayout = vk::ImageLayout::eGeneral,
+                          .dstStage = Stage::eCopy | Stage::eComputeShader | Stage::eFragmentShader,
+                          .dstAccess = Access::eTransferRead | Access::eShaderStorageRead |
+                                       Access::eShaderSampledRead,
+                          .newLayout = vk::ImageLayout::eGeneral});
+    vulkan::bufferBarrier(cmd, counters_,
+                          {.srcStage = Stage::eComputeShader,
+                           .srcAccess = Access::eShaderStorageWrite,
+                           .dstStage = Stage::eHost,
+                           .dstAccess = Access::eHostRead});
+}
+
+ResolveCounters GpuResolve::readCounters() const {
+    gpu::ResolveCountersGpu c{};
+    std::memcpy(&c, counters_.mapped, sizeof(c));
+    return {c.nonFiniteSamples, c.emptyPixels};
+}
+
+} // namespace weave::render

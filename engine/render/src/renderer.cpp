@@ -1,0 +1,150 @@
+#include "weave/render/renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "weave/render/backend.hpp"
+#include "weave/render/gpu_scene.hpp"
+#include "weave/samplepatterns/table_io.hpp"
+#include "weave/scene/render_geometry.hpp"
+#include "weave/scene/scene_loader.hpp"
+#include "weave/vk/context.hpp"
+
+namespace weave::render {
+
+namespace {
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+bool takesTable(BackendKind kind) {
+    return kind == BackendKind::Mask || kind == BackendKind::Grids || kind == BackendKind::Multipass;
+}
+
+nlohmann::json timingsJson(const PassTimings& t) {
+    return {{"raster_ms", t.rasterMs}, {"resolve_ms", t.resolveMs}, {"total_ms", t.totalMs}};
+}
+
+} // namespace
+
+std::string defaultTableFor(int spp) {
+    const std::vector<std::string> shipped = sp::shippedTableNames();
+    for (const std::string tile : {"4x4", "2x2"}) {
+        const std::string name = "il-" + tile + "-" + std::to_string(spp);
+        if (std::find(shipped.begin(), shipped.end(), name) != shipped.end()) return name;
+    }
+    throw RenderError("no shipped interleaved table for spp " + std::to_string(spp) +
+                      " (il-4x4-" + std::to_string(spp) + " or il-2x2-" + std::to_string(spp) +
+                      "): pass --pattern, or generate one with `weave pattern generate`");
+}
+
+RenderSettings resolveSettings(const RenderRequest& request) {
+    RenderSettings settings = request.settings;
+    std::optional<BackendKind> backend;
+    if (!request.backendName.empty()) backend = parseBackend(request.backendName);
+    if (backend && !takesTable(*backend)) {
+        if (!request.tableName.empty())
+            throw RenderError("backend " + toString(*backend) + " uses its own pattern; --pattern " +
+                              request.tableName + " applies to mask, grids and multipass only");
+        settings.backend = *backend;
+        settings.table.reset();
+        return settings;
+    }
+    const std::string tableName =
+        request.tableName.empty() ? defaultTableFor(settings.spp) : request.tableName;
+    sp::InterleavedTable table = sp::loadTable(tableName);
+    settings.backend = backend ? *backend : (table.dims.onlyXY() ? BackendKind::Mask : BackendKind::Grids);
+    settings.spp = static_cast<int>(std::lround(table.samplesPerPixel()));
+    settings.table = std::move(table);
+    return settings;
+}
+
+FramePlan planScene(const RenderRequest& request) {
+    const RenderSettings settings = resolveSettings(request);
+    const scene::Scene scene = scene::loadScene(request.scene, settings.width, settings.height);
+    return makeFramePlan(scene.features(), settings, PlanLimits{});
+}
+
+RenderReport renderScene(const RenderRequest& request) {
+    if (request.repeat < 1 || request.warmup < 0)
+        throw RenderError("repeat must be >= 1 and warmup >= 0");
+    const RenderSettings settings = resolveSettings(request);
+    const scene::Scene scene = scene::loadScene(request.scene, settings.width, settings.height);
+
+    RenderReport report;
+    report.scene = request.scene;
+    report.repeat = request.repeat;
+    std::shared_ptr<const vulkan::ValidationLog> log;
+    {
+        vulkan::Context ctx(vulkan::withEnvironment(request.context));
+        log = ctx.sharedValidationLog();
+        report.device = ctx.info().name;
+        report.plan = makeFramePlan(scene.features(), settings, PlanLimits::fromDevice(ctx.info()));
+        const scene::RenderGeometry geometry =
+            scene::buildRenderGeometry(scene, settings.width, settings.height);
+        const GpuScene gpuScene = uploadScene(ctx, scene, geometry, report.plan);
+        std::unique_ptr<Backend> backend = makeBackend(ctx, report.plan, gpuScene, settings);
+
+        for (int i = 0; i < request.warmup; ++i) (void)backend->renderFrame();
+        std::vector<double> raster, resolve, total, wall;
+        for (int i = 0; i < request.repeat; ++i) {
+            const auto start = std::chrono::steady_clock::now();
+            FrameResult frame = backend->renderFrame();
+            const auto end = std::chrono::steady_clock::now();
+            wall.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+            raster.push_back(frame.timings.rasterMs);
+            resolve.push_back(frame.timings.resolveMs);
+            total.push_back(frame.timings.totalMs);
+            report.frame = std::move(frame);
+        }
+        report.frame.timings = {median(raster), median(resolve), median(total)};
+        report.minTimings = {*std::min_element(raster.begin(), raster.end()),
+                             *std::min_element(resolve.begin(), resolve.end()),
+                             *std::min_element(total.begin(), total.end())};
+        report.maxTimings = {*std::max_element(raster.begin(), raster.end()),
+                             *std::max_element(resolve.begin(), resolve.end()),
+                             *std::max_element(total.begin(), total.end())};
+        report.wallMs = median(wall);
+    } // the backend, the scene and the context are gone: their messages are in the log
+    report.validationMessages = log->count();
+    if (report.validationMessages > 0)
+        std::cerr << "weave: " << report.validationMessages << " validation message(s):\n"
+                  << log->summary() << "\n";
+    return report;
+}
+
+nlohmann::json RenderReport::toJson() const {
+    nlohmann::json j;
+    j["device"] = device;
+    j["scene"] = scene;
+    j["backend"] = render::toString(plan.backend);
+    j["pattern"] = plan.pattern;
+    j["spp"] = plan.spp;
+    j["filter"] = plan.filter.name();
+    j["width"] = plan.width;
+    j["height"] = plan.height;
+    j["raster_ms"] = frame.timings.rasterMs;
+    j["resolve_ms"] = frame.timings.resolveMs;
+    j["total_ms"] = frame.timings.totalMs;
+    j["wall_ms"] = wallMs;
+    j["min"] = timingsJson(minTimings);
+    j["max"] = timingsJson(maxTimings);
+    j["repeat"] = repeat;
+    j["modelled_cost"] = frame.cost.toJson();
+    j["nan_samples"] = frame.nanSamples;
+    j["empty_pixels"] = frame.emptyPixels;
+    j["shading"] = plan.shading == ShadingRate::PerSample ? "per-sample" : "per-pixel";
+    j["shading_cost"] = plan.shadingCost == ShadingCost::Cheap ? "cheap" : "expensive";
+    j["validation_messages"] = validationMessages;
+    return j;
+}
+
+} // namespace weave::render

@@ -1,0 +1,90 @@
+#version 460
+// The gather resolve (DESIGN.md section 3): one invocation per pixel. Pixel (x, y) walks the
+// gather list of its tile cell and applies exactly the rules of
+// resolve::resolveWithGatherTable (engine/resolve/include/weave/resolve/cpu_resolve.hpp),
+// accumulating in fp32 in list order.
+//
+// Invocations are laid out by cell: workgroup (gx, gy, c) holds the pixels of cell c in the
+// 8x8 tiles (8 gx .. 8 gx + 7, 8 gy .. 8 gy + 7), invocation (a, b) the pixel
+// (a Tw + cx, b Th + cy). So every invocation of a workgroup walks the same list (uniform
+// loop, uniform entry loads, no divergence) and neighbouring invocations read neighbouring
+// texels of the same layer: on llvmpipe's 8-wide SIMD rows, one contiguous 128-byte run per
+// entry instead of a gather from several layers.
+#extension GL_GOOGLE_include_directive : require
+
+#include "resolve/resolve_interop.h"
+
+layout(local_size_x = kResolveGroupSize, local_size_y = kResolveGroupSize) in;
+
+layout(binding = kResolveSamplesBinding, rgba32f) uniform readonly image2DArray samples;
+layout(binding = kResolveOutputBinding, rgba32f) uniform writeonly image2D outputImage;
+layout(std430, binding = kResolveOffsetsBinding) readonly buffer Offsets {
+    uint offsets[]; // cells + 1 offsets (the cell flags follow; the resolve needs none)
+};
+layout(std430, binding = kResolveEntriesBinding) readonly buffer Entries {
+    uvec4 entries[];
+};
+layout(std430, binding = kResolveCountersBinding) buffer Counters {
+    ResolveCountersGpu counters;
+};
+layout(push_constant) uniform Push {
+    ResolvePush pc;
+};
+
+// Rule 2: any NaN or +-Inf channel (exponent all ones), tested on the bits so that no
+// fast-math assumption can remove it.
+bool nonFinite(vec4 c) {
+    uvec4 exponent = floatBitsToUint(c) & 0x7f800000u;
+    return any(equal(exponent, uvec4(0x7f800000u)));
+}
+
+void main() {
+    uint c = gl_WorkGroupID.z;
+    ivec2 cell = ivec2(int(c) % pc.tile.x, int(c) / pc.tile.x);
+    ivec2 ownTexel = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 pixel = ownTexel * pc.tile + cell;
+    if (any(greaterThanEqual(pixel, pc.size))) return;
+    uint begin = offsets[c];
+    uint end = offsets[c + 1u];
+
+    float signedSum = 0.0, positiveSum = 0.0;
+    vec4 signedColour = vec4(0.0), positiveColour = vec4(0.0);
+    uint nonFiniteHere = 0u;
+    for (uint i = begin; i < end; ++i) {
+        uvec4 e = entries[i];
+        ivec2 texelOffset = ivec2(bitfieldExtract(int(e.y), 0, 16), bitfieldExtract(int(e.y), 16, 16));
+        ivec2 pixelOffset = ivec2(bitfieldExtract(int(e.z), 0, 16), bitfieldExtract(int(e.z), 16, 16));
+        ivec2 samplePixel = pixel + pixelOffset;
+        ivec2 texel = ownTexel + texelOffset;
+        // Rule 1: on screen (which implies a texel inside the grid; both tested as the CPU does).
+        if (any(lessThan(samplePixel, ivec2(0))) || any(greaterThanEqual(samplePixel, pc.size)) ||
+            any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, pc.texels)))
+            continue;
+        vec4 s = imageLoad(samples, ivec3(texel, int(e.x)));
+        if (nonFinite(s)) {
+            if (pixelOffset == ivec2(0)) ++nonFiniteHere; // counted by the pixel it lies in
+            continue;
+        }
+        s = clamp(s, vec4(-kResolveMaxMagnitude), vec4(kResolveMaxMagnitude)); // rule 3
+        float w = uintBitsToFloat(e.w);
+        if (pc.hdrRobust != 0u) // rule 4: 1 / (1 + max(0, Rec. 709 luma))
+            w *= 1.0 / (1.0 + max(0.0, 0.2126 * s.r + 0.7152 * s.g + 0.0722 * s.b));
+        signedSum += w;
+        signedColour += w * s;
+        if (w > 0.0) {
+            positiveSum += w;
+            positiveColour += w * s;
+        }
+    }
+
+    vec4 result = vec4(0.0);
+    if (positiveSum > 0.0) { // rule 5
+        result = signedSum >= kResolveMinSignedFraction * positiveSum ? signedColour / signedSum
+                                                                       : positiveColour / positiveSum;
+        result = max(result, vec4(0.0)); // rule 6
+    } else {
+        atomicAdd(counters.emptyPixels, 1u);
+    }
+    if (nonFiniteHere > 0u) atomicAdd(counters.nonFiniteSamples, nonFiniteHere);
+    imageStore(outputImage, pixel, result);
+}

@@ -1,0 +1,79 @@
+// Bands of the mask backend's candidate lattice (DESIGN.md section 10: lattices beyond the
+// 16384 image limit are split): the split itself, and that a banded frame is the frame.
+#include <catch2/catch.hpp>
+
+#include "test_mask_util.hpp"
+#include "weave/samplepatterns/standard_tables.hpp"
+#include "weave/scene/scene_loader.hpp"
+
+using namespace weave;
+using namespace weave::render;
+using namespace weave::render::testing;
+
+TEST_CASE("planMaskBands splits rows first and columns only where a row does not fit",
+          "[mask][bands]") {
+    // 512x512 at K = 4 with 12-byte texels is 2048^2 x 12 = 48 MiB: one band in 256 MiB.
+    CHECK(planMaskBands(512, 512, 4, 16384, 256u << 20, 12).size() == 1);
+    // 1024x1024 at K = 8: 8192^2 x 12 = 768 MiB: rows of 8192 texels, 2730 lattice rows
+    // (341 pixel rows) per 256 MiB: 4 bands of whole-width rows.
+    const auto rows = planMaskBands(1024, 1024, 8, 16384, 256u << 20, 12);
+    CHECK(rows.size() == 4);
+    for (const MaskBand& b : rows) CHECK(b.width == 1024);
+    // 2100 px at K = 8 is 16800 texels > 16384: two columns of 1050 px.
+    const auto columns = planMaskBands(2100, 64, 8, 16384, 256u << 20, 12);
+    REQUIRE(columns.size() == 2);
+    CHECK(columns[0].width == 1050);
+    CHECK(columns[1].x == 1050);
+    // Bands tile the screen exactly: their areas add up.
+    long long area = 0;
+    for (const MaskBand& b : planMaskBands(97, 61, 8, 128, 8 * 8 * 12 * 40, 12))
+        area += static_cast<long long>(b.width) * b.height;
+    CHECK(area == 97 * 61);
+    // One pixel's K x K lattice must fit: a clear error otherwise.
+    CHECK_THROWS_AS(planMaskBands(8, 8, 8, 4, 256u << 20, 12), RenderError);
+}
+
+TEST_CASE_METHOD(ValidatedContext, "mask: a banded frame equals the unbanded one",
+                 "[mask][bands]") {
+    // Bands only change which lattice texels share a render target; every band draws through
+    // the same viewport window (the lattice and a guard band: lavapipe clips xy at the
+    // viewport), so coverage, shading and the image are identical bit for bit.
+    const int w = 100, h = 75;
+    const RenderSettings settings = maskSettings(w, h, sp::msaa4StandardTable());
+    const scene::Scene s = scene::loadScene("triangles", w, h);
+    BackendRun whole(ctx, s, settings);
+    BackendRun banded(ctx, s, settings, {.bandBudgetBytes = 8 * 8 * 12 * 900, .maxBandDimension = 256});
+    CHECK(whole.mask().bands().size() == 1);
+    CHECK(banded.mask().bands().size() > 6); // rows and columns
+    const FrameResult a = whole.render();
+    const FrameResult b = banded.render();
+    const ImageDifference d = compareImages(b.image, a.image, 0.0, 0.0, "mask_banded");
+    INFO(d.describe());
+    CHECK(d.ok());
+    CHECK(a.cost.samplesShaded == b.cost.samplesShaded);
+}
+
+TEST_CASE_METHOD(ValidatedContext, "mask: a lattice wider than 16384 renders in columns",
+                 "[mask][bands]") {
+    // 2100x64 at K = 8 is 16800 lattice texels wide. The plan's row bands cannot hold it (a
+    // clear error); with column bands the frame renders and, with msaa4-standard, equals
+    // native 4x MSAA (parity, as in test_mask_parity).
+    const int w = 2100, h = 64;
+    const std::vector<FlatTriangle> triangles = {
+        {{3.3, 2.1}, {2090.7, 11.9}, {20.2, 58.4}, {}, {1, 0.5f, 0.2f}},
+        {{1000.1, 30.5}, {2063.9, 60.2}, {10.6, 63.1}, {}, {0.1f, 0.9f, 0.4f}}};
+    const RenderSettings settings = maskSettings(w, h, sp::msaa4StandardTable());
+    CHECK_THROWS_AS(makeFramePlan(flatScene(triangles).features(), settings,
+                                  PlanLimits::fromDevice(ctx.info())),
+                    RenderError);
+    PlanLimits wide = PlanLimits::fromDevice(ctx.info());
+    wide.maxImageDimension2D = 32768; // the plan's check only; the backend's bands obey 16384
+    BackendRun banded(ctx, flatScene(triangles), settings,
+                      {.maxBandDimension = ctx.info().limits.maxImageDimension2D}, wide);
+    REQUIRE(banded.mask().bands().size() >= 2);
+    BackendRun native(ctx, flatScene(triangles), backendSettings(BackendKind::Msaa, w, h, std::nullopt));
+    const ImageDifference d =
+        compareImages(banded.render().image, native.render().image, 1e-3, 0.0, "mask_columns");
+    INFO(d.describe());
+    CHECK(d.ok());
+}

@@ -1,0 +1,202 @@
+// The frame plan (DESIGN.md section 4): what a frame needs, on the CPU, no device.
+#include <filesystem>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "weave/render/frame_plan.hpp"
+#include "weave/render/renderer.hpp"
+#include "weave/samplepatterns/table_io.hpp"
+#include "weave/scene/scene_loader.hpp"
+
+using namespace weave;
+using namespace weave::render;
+
+namespace {
+
+RenderSettings settingsFor(BackendKind backend, const std::string& table, int w = 64, int h = 48) {
+    RenderSettings s;
+    s.width = w;
+    s.height = h;
+    s.backend = backend;
+    if (!table.empty()) {
+        s.table = sp::loadTable(table);
+        s.spp = static_cast<int>(s.table->samplesPerPixel());
+    }
+    return s;
+}
+
+// A flat 2D scene: pixel camera, everything in one plane, one flat material.
+scene::SceneFeatures flat2D() {
+    scene::SceneFeatures f;
+    f.usesFlat = true;
+    f.objectCount = 3;
+    f.triangleCount = 3;
+    return f;
+}
+
+bool hasTexturePipeline(const FramePlan& plan) {
+    for (const auto& p : plan.pipelines)
+        if (p.find("textures") != std::string::npos) return true;
+    return false;
+}
+
+} // namespace
+
+TEST_CASE("a flat 2D scene with mask has no depth attachment and no texture pipeline", "[plan]") {
+    // needsDepth false and no texture material: nothing for depth or textures is planned.
+    const FramePlan plan = makeFramePlan(flat2D(), settingsFor(BackendKind::Mask, "il-4x4-4"));
+    CHECK_FALSE(plan.needsDepth);
+    CHECK(plan.attachment("depth") == nullptr);
+    CHECK_FALSE(plan.needsTextures);
+    CHECK_FALSE(hasTexturePipeline(plan));
+    REQUIRE(plan.attachment("visibility") != nullptr);
+    // il-4x4-4 has 64 samples in a 4x4 tile, K = 4: a 256x192 lattice, one band.
+    CHECK(plan.lattice == 4);
+    CHECK(plan.latticeWidth == 256);
+    CHECK(plan.latticeHeight == 192);
+    CHECK(plan.bands.size() == 1);
+    const PlanAttachment* samples = plan.attachment("samples");
+    REQUIRE(samples != nullptr);
+    CHECK(samples->layers == 64); // one layer per table sample
+    CHECK(samples->width == 16);  // ceil(64 / 4)
+    CHECK(samples->height == 12); // ceil(48 / 4)
+    CHECK(plan.materials.names() == std::vector<std::string>{"flat"});
+}
+
+TEST_CASE("the plan follows the scene's own features: triangles and zoneplate", "[plan]") {
+    for (const std::string name : {"triangles", "zoneplate"}) {
+        const scene::Scene scene = scene::loadScene(name, 64, 48);
+        const scene::SceneFeatures f = scene.features();
+        const FramePlan plan = makeFramePlan(f, settingsFor(BackendKind::Mask, "il-4x4-4"));
+        INFO(name);
+        // The depth attachment exists exactly when the scene needs depth.
+        CHECK(plan.needsDepth == f.needsDepth);
+        CHECK((plan.attachment("depth") != nullptr) == f.needsDepth);
+        CHECK_FALSE(hasTexturePipeline(plan)); // neither scene has a texture
+    }
+    // The zone plate is one quad in one plane: no depth.
+    CHECK_FALSE(scene::loadScene("zoneplate", 64, 48).features().needsDepth);
+}
+
+TEST_CASE("a textured glTF scene has depth and the texture pipeline", "[plan]") {
+    const std::filesystem::path file =
+        std::filesystem::path(WEAVE_SHARED_DATA_DIR) / "gltf/FlightHelmet_bevy512/FlightHelmet.gltf";
+    if (!std::filesystem::exists(file)) {
+        WARN("no " << file << ": skipped");
+        return;
+    }
+    const scene::SceneFeatures f = scene::loadScene(file.string(), 64, 64).features();
+    REQUIRE(f.hasTextures); // the helmet has base colour images
+    for (BackendKind b : {BackendKind::Mask, BackendKind::Grids}) {
+        const FramePlan plan = makeFramePlan(f, settingsFor(b, "il-4x4-4", 64, 64));
+        CHECK(plan.needsDepth); // a 3D mesh under a perspective camera
+        CHECK(plan.attachment("depth") != nullptr);
+        CHECK(plan.needsTextures);
+        CHECK(hasTexturePipeline(plan));
+    }
+}
+
+TEST_CASE("fence with grids has a layered depth attachment; checker-horizon needs none", "[plan]") {
+    const scene::SceneFeatures fence = scene::loadScene("fence", 64, 48).features();
+    const FramePlan plan = makeFramePlan(fence, settingsFor(BackendKind::Grids, "il-2x2-4"));
+    // Posts and wires in front of a perspective plane: depth needed; one depth layer per grid
+    // (16 samples in the 2x2 tile).
+    REQUIRE(plan.attachment("depth") != nullptr);
+    CHECK(plan.attachment("depth")->layers == 16);
+    CHECK(plan.attachment("depth")->format == vk::Format::eD32Sfloat);
+    CHECK(plan.hasPass("grids"));
+    CHECK(plan.hasPass("resolve"));
+    // checker-horizon is one plane: submission order is the depth order, no depth buffer.
+    const scene::SceneFeatures horizon = scene::loadScene("checker-horizon", 64, 48).features();
+    const FramePlan flat = makeFramePlan(horizon, settingsFor(BackendKind::Grids, "il-2x2-4"));
+    CHECK_FALSE(flat.needsDepth);
+    CHECK(flat.attachment("depth") == nullptr);
+    CHECK(flat.materials.checker);
+}
+
+TEST_CASE("mask with an xyt table is a clear error naming the way out", "[plan]") {
+    const RenderSettings s = settingsFor(BackendKind::Mask, "il-4x4-4-xyt");
+    try {
+        (void)makeFramePlan(flat2D(), s);
+        FAIL("no error");
+    } catch (const RenderError& e) {
+        const std::string m = e.what();
+        CHECK(m == "backend mask serves xy tables only; table il-4x4-4-xyt has dims xyt: "
+                   "use --backend grids");
+    }
+    // The default backend for that table is grids (DESIGN.md section 2).
+    RenderRequest request;
+    request.scene = "triangles";
+    request.tableName = "il-4x4-4-xyt";
+    CHECK(resolveSettings(request).backend == BackendKind::Grids);
+    request.tableName = "il-4x4-4";
+    CHECK(resolveSettings(request).backend == BackendKind::Mask);
+}
+
+TEST_CASE("mask lattices beyond 16384 rows are split into bands", "[plan]") {
+    // 4096x4096 at K = 8 (msaa4-standard): 32768 x 32768 lattice, rows pass 16384.
+    RenderSettings s = settingsFor(BackendKind::Mask, "msaa4-standard", 2048, 4096);
+    const FramePlan plan = makeFramePlan(flat2D(), s);
+    CHECK(plan.latticeHeight == 32768);
+    REQUIRE(plan.bands.size() >= 2);
+    std::uint32_t next = 0;
+    for (const auto& band : plan.bands) {
+        CHECK(band.firstRow == next); // contiguous, in order
+        CHECK(band.rows % 8 == 0);    // whole pixel rows
+        CHECK(band.rows <= 16384);
+        next += band.rows;
+    }
+    CHECK(next == 32768);
+    CHECK(plan.passes.front().name == "visibility band 0");
+    // The same width but rows wider than 16384: bands split rows only, a clear error.
+    s.width = 4096;
+    CHECK_THROWS_WITH(makeFramePlan(flat2D(), s), Catch::Contains("maxImageDimension2D 16384"));
+}
+
+TEST_CASE("a small band memory budget splits the lattice too", "[plan]") {
+    const RenderSettings s = settingsFor(BackendKind::Mask, "il-4x4-4", 256, 256);
+    PlanLimits limits;
+    // 1024 lattice columns x 8 bytes = 8 KiB per lattice row; 256 KiB = 32 rows = 8 pixel rows.
+    limits.bandMemoryBudget = 256 << 10;
+    const FramePlan plan = makeFramePlan(flat2D(), s, limits);
+    CHECK(plan.bands.size() == 32); // 256 pixel rows / 8
+    CHECK(plan.bands.front().rows == 32);
+    limits.bandMemoryBudget = 1024; // not even one pixel row (4 lattice rows = 32 KiB)
+    CHECK_THROWS_AS(makeFramePlan(flat2D(), s, limits), RenderError);
+}
+
+TEST_CASE("impossible requests are clear errors", "[plan]") {
+    RenderSettings msaa = settingsFor(BackendKind::Msaa, "");
+    msaa.spp = 8; // the driver's MSAA backend is 4x only
+    CHECK_THROWS_WITH(makeFramePlan(flat2D(), msaa), Catch::Contains("spp must be 4"));
+    RenderSettings ssaa = settingsFor(BackendKind::Ssaa, "");
+    ssaa.spp = 3; // neither n^2 nor 2 n^2
+    CHECK_THROWS_WITH(makeFramePlan(flat2D(), ssaa), Catch::Contains("n^2 or 2 n^2"));
+    ssaa.spp = 8; // 4 x 2
+    CHECK(makeFramePlan(flat2D(), ssaa).attachment("color")->width == 4 * 64);
+    PlanLimits few;
+    few.maxFramebufferLayers = 8; // il-4x4-4 has 64 layers
+    CHECK_THROWS_WITH(makeFramePlan(flat2D(), settingsFor(BackendKind::Grids, "il-4x4-4"), few),
+                      Catch::Contains("use --backend multipass"));
+    CHECK_NOTHROW(makeFramePlan(flat2D(), settingsFor(BackendKind::Multipass, "il-4x4-4"), few));
+    CHECK_THROWS_WITH(makeFramePlan(flat2D(), settingsFor(BackendKind::Mask, "")),
+                      Catch::Contains("needs an interleaved table"));
+    CHECK_THROWS_WITH(makeFramePlan(flat2D(), settingsFor(BackendKind::Mask, "il-4x4-4", 0, 8)),
+                      Catch::Contains("image size"));
+}
+
+TEST_CASE("plan JSON has the keys weave plan promises", "[plan]") {
+    const FramePlan plan = makeFramePlan(flat2D(), settingsFor(BackendKind::Grids, "il-4x4-4"));
+    const nlohmann::json j = toJson(plan);
+    for (const char* key : {"passes", "attachments", "dims", "pipelines", "backend", "needs_depth"})
+        CHECK(j.contains(key));
+    REQUIRE(j["attachments"].is_array());
+    for (const auto& a : j["attachments"]) {
+        CHECK(a.contains("name"));
+        CHECK(a.contains("format"));
+    }
+    CHECK(j["dims"] == nlohmann::json::array({"x", "y"}));
+    CHECK(j["attachments"][0]["format"] == "R32G32B32A32_SFLOAT"); // the sample buffer
+    CHECK(j["passes"][0]["kind"] == "graphics");
+}

@@ -1,0 +1,152 @@
+// GpuResolve (the compute gather resolve) against the CPU reference resolve
+// (resolve::resolveWithGatherTable): same sample buffer, same gather table, same rules, so the
+// images agree to fp32 rounding (1e-5 relative) and the counters agree exactly.
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "render_test_util.hpp"
+#include "weave/render/gpu_resolve.hpp"
+#include "weave/render/gpu_scene.hpp"
+#include "weave/resolve/cpu_resolve.hpp"
+#include "weave/samplepatterns/table_io.hpp"
+#include "weave/vk/commands.hpp"
+
+using namespace weave;
+using namespace weave::render;
+using weave::render::testing::ValidatedContext;
+
+namespace {
+
+// A 3x5 tile, K = 4, one or two samples in most cells and none in cells 4 and 11 (so the
+// box filter falls back to the nearest sample there): hand-made, every position distinct.
+sp::InterleavedTable table3x5() {
+    sp::InterleavedTable t;
+    t.name = "test-3x5";
+    t.tileWidth = 3;
+    t.tileHeight = 5;
+    t.subPixelBits = 2;
+    for (int c = 0; c < 15; ++c) {
+        if (c == 4 || c == 11) continue;
+        const double x = c % 3, y = c / 3;
+        t.samples.push_back({{x + 0.25 * ((c * 3) % 4), y + 0.25 * ((c * 5 + 1) % 4)}});
+        if (c % 2 == 0) t.samples.push_back({{x + 0.25 * ((c + 2) % 4), y + 0.25 * ((c * 3 + 2) % 4)}});
+    }
+    sp::validate(t, "test-3x5");
+    return t;
+}
+
+// A smooth, non-negative colour with structure at every scale the tests use.
+resolve::Rgba shade(double x, double y) {
+    return {static_cast<float>(0.5 + 0.5 * std::sin(0.7 * x + 0.3 * y)),
+            static_cast<float>(0.5 + 0.5 * std::cos(0.45 * x * y / 8.0)),
+            static_cast<float>(std::fmod(x + 2.0 * y, 3.0)), 1.0f};
+}
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+struct GpuResult {
+    io::Image image;
+    ResolveCounters counters;
+};
+
+GpuResult resolveOnGpu(const vulkan::Context& ctx, const sp::InterleavedTable& table,
+                       const resolve::Filter& filter, const resolve::SampleBuffer& samples) {
+    GpuResolve gpuResolve(ctx, table, filter, samples.width, samples.height);
+    const vulkan::Image input = testing::uploadSampleBuffer(ctx, samples);
+    const vulkan::Image output = vulkan::createImage(
+        ctx,
+        {.format = vk::Format::eR32G32B32A32Sfloat,
+         .extent = {static_cast<uint32_t>(samples.width), static_cast<uint32_t>(samples.height)},
+         .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc},
+        "test resolve output");
+    vulkan::submitAndWait(ctx, "test resolve",
+                          [&](const vk::raii::CommandBuffer& cmd) { gpuResolve.record(cmd, input, output); });
+    return {downloadImage(ctx, output), gpuResolve.readCounters()};
+}
+
+void checkAgainstCpu(const vulkan::Context& ctx, const sp::InterleavedTable& table,
+                     const resolve::Filter& filter, const resolve::SampleBuffer& samples,
+                     const std::string& name) {
+    const resolve::ResolveResult cpu =
+        resolve::resolveWithGatherTable(resolve::buildGatherTable(table, filter), samples);
+    const GpuResult gpu = resolveOnGpu(ctx, table, filter, samples);
+    const auto diff = testing::compareImages(gpu.image, testing::toImage(cpu.image), 1e-6, 1e-5, name);
+    INFO(name << ": " << diff.describe());
+    CHECK(diff.ok());
+    CHECK(gpu.counters.nanSamples == cpu.stats.nonFiniteSamples);
+    CHECK(gpu.counters.emptyPixels == cpu.stats.emptyPixels);
+}
+
+} // namespace
+
+TEST_CASE_METHOD(ValidatedContext, "GpuResolve equals the CPU resolve for every filter, tile and size",
+                 "[resolve]") {
+    // Off-screen texels hold NaN: had the GPU read one, a pixel would change or be counted.
+    const std::vector<sp::InterleavedTable> tables = {sp::loadTable("accum-1x1-4"), sp::loadTable("il-2x2-4"),
+                                                      sp::loadTable("il-4x4-4"), table3x5()};
+    std::vector<resolve::Filter> filters;
+    for (const auto& name : resolve::filterNames()) filters.push_back(resolve::parseFilter(name));
+    filters.push_back(resolve::parseFilter("mitchell-hdr"));
+    const int sizes[][2] = {{1, 1}, {7, 5}, {64, 48}};
+    for (const auto& table : tables) {
+        for (const auto& size : sizes) {
+            const resolve::SampleBuffer samples = resolve::shadeSampleBuffer(
+                table, size[0], size[1], shade, resolve::Rgba{kNaN, kNaN, kNaN, kNaN});
+            for (const auto& filter : filters) {
+                checkAgainstCpu(ctx, table, filter, samples,
+                                "resolve_" + table.name + "_" + std::to_string(size[0]) + "x" +
+                                    std::to_string(size[1]) + "_" + filter.name());
+            }
+        }
+    }
+}
+
+TEST_CASE_METHOD(ValidatedContext, "GpuResolve drops and counts NaN/Inf samples as the CPU does",
+                 "[resolve]") {
+    // Every 7th on-screen texel NaN, +Inf or -Inf in one channel; others up to 1e30: the
+    // counts match the CPU's, the huge samples stay finite (clamp rule 3), nothing is NaN.
+    for (const char* tableName : {"il-2x2-4", "il-4x4-4"}) {
+        const sp::InterleavedTable table = sp::loadTable(tableName);
+        resolve::SampleBuffer samples = resolve::shadeSampleBuffer(table, 37, 29, shade);
+        int n = 0;
+        for (int k = 0; k < samples.layers; ++k) {
+            for (int b = 0; b < samples.texelsY; ++b) {
+                for (int a = 0; a < samples.texelsX; ++a, ++n) {
+                    resolve::Rgba c = samples.at(k, a, b);
+                    if (n % 7 == 0) c[n % 4] = (n % 3 == 0) ? kNaN : (n % 3 == 1 ? kInf : -kInf);
+                    if (n % 11 == 0) c = {1e30f, 3e29f, 1e30f, 1.0f};
+                    samples.set(k, a, b, c);
+                }
+            }
+        }
+        for (const char* filter : {"box", "tent", "lanczos3", "gaussian-hdr"}) {
+            const resolve::Filter f = resolve::parseFilter(filter);
+            checkAgainstCpu(ctx, table, f, samples, std::string("nan_") + tableName + "_" + filter);
+            const GpuResult gpu = resolveOnGpu(ctx, table, f, samples);
+            CHECK(gpu.counters.nanSamples > 0);
+            bool finite = true;
+            for (std::size_t i = 0; i < gpu.image.pixelCount(); ++i) {
+                const io::Rgba& p = gpu.image.data()[i];
+                finite = finite && std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b) &&
+                         std::isfinite(p.a);
+            }
+            CHECK(finite);
+        }
+    }
+}
+
+TEST_CASE_METHOD(ValidatedContext, "GpuResolve writes 0 and counts pixels with no usable sample",
+                 "[resolve]") {
+    // All samples NaN: every pixel is empty (rule 5) and every on-screen sample counted once.
+    const sp::InterleavedTable table = sp::loadTable("il-2x2-4");
+    const resolve::SampleBuffer samples =
+        resolve::shadeSampleBuffer(table, 9, 6, [](double, double) { return resolve::Rgba{kNaN, 0, 0, 1}; });
+    const GpuResult gpu = resolveOnGpu(ctx, table, resolve::parseFilter("tent"), samples);
+    CHECK(gpu.counters.emptyPixels == 9 * 6);
+    CHECK(gpu.counters.nanSamples == 9 * 6 * 4); // 4 samples per pixel, all on screen
+    for (std::size_t i = 0; i < gpu.image.pixelCount(); ++i) CHECK(gpu.image.data()[i].r == 0.0f);
+    checkAgainstCpu(ctx, table, resolve::parseFilter("tent"), samples, "empty_il-2x2-4");
+}

@@ -4,5 +4,7 @@ add_executable(weave
     main.cpp
     cli_util.cpp
     pattern_command.cpp
+    render_command.cpp
+    bench_command.cpp
 )
-target_link_libraries(weave PRIVATE weave_samplepatterns weave_io CLI11::CLI11 weave_compile_options)
+target_link_libraries(weave PRIVATE weave_measure weave_engine CLI11::CLI11 weave_compile_options)

@@ -13,5 +13,7 @@ namespace weave::cli {
 using Actions = std::vector<std::pair<CLI::App*, std::function<void()>>>;
 
 void addPatternCommand(CLI::App& app, Actions& actions);
+void addRenderCommands(CLI::App& app, Actions& actions); // render, plan
+void addBenchCommand(CLI::App& app, Actions& actions);
 
 } // namespace weave::cli

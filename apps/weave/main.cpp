@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
     app.set_help_all_flag("--help-all", "Print help for every sub-command");
     weave::cli::Actions actions;
     weave::cli::addPatternCommand(app, actions);
+    weave::cli::addRenderCommands(app, actions);
+    weave::cli::addBenchCommand(app, actions);
     allowExtrasForSubcommandCheck(app);
     try {
         app.parse(argc, argv);

@@ -1,0 +1,116 @@
+// weave bench: timings of backends side by side, with ratios against ssaa.
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli_util.hpp"
+#include "commands.hpp"
+#include "weave/measure/bench.hpp"
+
+namespace weave::cli {
+
+namespace {
+
+struct BenchFlags {
+    std::string scenes = "fence";
+    std::string backends = "mask,grids,ssaa";
+    std::string spp = "4,16";
+    std::string shadingCosts = "cheap,expensive";
+    std::string size = "1024x1024";
+    int repeat = 5;
+    int warmup = 1;
+    int rounds = 1;
+    std::string csv;
+    std::string device;
+    bool validate = false;
+};
+
+std::vector<std::string> splitList(const std::string& flag, const std::string& text) {
+    std::vector<std::string> items;
+    std::stringstream stream(text);
+    std::string item;
+    while (std::getline(stream, item, ','))
+        if (!item.empty()) items.push_back(item);
+    if (items.empty()) throw UsageError(flag + ": expected a comma-separated list, got '" + text + "'");
+    return items;
+}
+
+void runBenchCommand(const BenchFlags& f) {
+    measure::BenchRequest request;
+    request.scenes = splitList("--scenes", f.scenes);
+    request.backends.clear();
+    for (const auto& name : splitList("--backends", f.backends)) {
+        try {
+            request.backends.push_back(render::parseBackend(name));
+        } catch (const std::exception& e) {
+            throw UsageError(std::string("--backends: ") + e.what());
+        }
+    }
+    request.spp.clear();
+    for (const auto& item : splitList("--spp", f.spp)) {
+        int value = 0;
+        try {
+            std::size_t used = 0;
+            value = std::stoi(item, &used);
+            if (used != item.size()) value = 0;
+        } catch (const std::exception&) {
+        }
+        if (value < 1 || value > 1024)
+            throw UsageError("--spp: '" + item + "' must be a whole number between 1 and 1024");
+        request.spp.push_back(value);
+    }
+    request.shadingCosts.clear();
+    for (const auto& name : splitList("--shading-cost", f.shadingCosts)) {
+        if (name == "cheap") request.shadingCosts.push_back(render::ShadingCost::Cheap);
+        else if (name == "expensive") request.shadingCosts.push_back(render::ShadingCost::Expensive);
+        else throw UsageError("--shading-cost: '" + name + "' (expected cheap or expensive)");
+    }
+    const Size2 size = parseSize("--size", f.size, 16384);
+    request.width = size.width;
+    request.height = size.height;
+    if (f.repeat < 1 || f.repeat > 1000) throw UsageError("--repeat: must be between 1 and 1000");
+    if (f.warmup < 0 || f.warmup > 100) throw UsageError("--warmup: must be between 0 and 100");
+    if (f.rounds < 1 || f.rounds > 100) throw UsageError("--rounds: must be between 1 and 100");
+    request.repeat = f.repeat;
+    request.warmup = f.warmup;
+    request.rounds = f.rounds;
+    request.context.device = f.device;
+    request.context.validation = f.validate;
+    request.context = vulkan::withEnvironment(request.context);
+    if (!f.csv.empty()) prepareOutputFile("--csv", f.csv);
+
+    const auto rows = measure::runBench(request, [](const measure::BenchRow& row) {
+        std::cerr << "weave bench: " << row.scene << " " << row.backend << " " << row.spp
+                  << " spp " << row.shadingCost << ": " << row.totalMs << " ms\n";
+    });
+    measure::writeBenchTable(rows, std::cout);
+    if (!f.csv.empty()) {
+        std::ofstream out(f.csv);
+        measure::writeBenchCsv(rows, out);
+        if (!out) throw UsageError("--csv: cannot write '" + f.csv + "'");
+        std::cerr << "weave bench: wrote " << f.csv << "\n";
+    }
+}
+
+} // namespace
+
+void addBenchCommand(CLI::App& app, Actions& actions) {
+    auto flags = std::make_shared<BenchFlags>();
+    CLI::App* cmd = app.add_subcommand(
+        "bench", "Time backends side by side (GPU timestamps), with ratios against ssaa");
+    cmd->add_option("--scenes", flags->scenes, "Comma-separated scenes (names or files)")->capture_default_str();
+    cmd->add_option("--backends", flags->backends, "Comma-separated backends")->capture_default_str();
+    cmd->add_option("--spp", flags->spp, "Comma-separated samples per pixel")->capture_default_str();
+    cmd->add_option("--shading-cost", flags->shadingCosts, "cheap,expensive")->capture_default_str();
+    cmd->add_option("--size", flags->size, "Image size WxH")->capture_default_str();
+    cmd->add_option("--repeat", flags->repeat, "Timed frames per configuration")->capture_default_str();
+    cmd->add_option("--warmup", flags->warmup, "Untimed frames first")->capture_default_str();
+    cmd->add_option("--rounds", flags->rounds, "Passes over the whole matrix")->capture_default_str();
+    cmd->add_option("--csv", flags->csv, "Also write the rows as CSV");
+    cmd->add_option("--device", flags->device, "Vulkan device by name substring");
+    cmd->add_flag("--validate", flags->validate, "Khronos validation layer on");
+    actions.emplace_back(cmd, [flags] { runBenchCommand(*flags); });
+}
+
+} // namespace weave::cli

@@ -229,13 +229,16 @@ std::vector<vulkan::DescriptorBinding> sceneBindings(vk::ShaderStageFlags stages
     return out;
 }
 
-void writeSceneDescriptors(vulkan::DescriptorWriter& writer, const GpuScene& scene) {
+namespace {
+
+void writeSceneBuffers(vulkan::DescriptorWriter& writer, const GpuScene& scene) {
     writer.storageBuffer(gpu::kSceneVerticesBinding, scene.vertices)
         .storageBuffer(gpu::kSceneIndicesBinding, scene.indices)
         .storageBuffer(gpu::kSceneMaterialsBinding, scene.materials)
         .storageBuffer(gpu::kSceneDrawsBinding, scene.draws);
 }
 
+// DescriptorWriter writes array element 0 only: the texture array is written here at once.
 void writeSceneTextures(const vulkan::Context& ctx, vk::DescriptorSet set, const GpuScene& scene) {
     if (scene.slots.empty()) return;
     std::vector<vk::DescriptorImageInfo> infos;
@@ -249,9 +252,11 @@ void writeSceneTextures(const vulkan::Context& ctx, vk::DescriptorSet set, const
     ctx.device().updateDescriptorSets(write, {});
 }
 
+} // namespace
+
 void writeSceneDescriptors(const vulkan::Context& ctx, vk::DescriptorSet set, const GpuScene& scene) {
     vulkan::DescriptorWriter writer(set);
-    writeSceneDescriptors(writer, scene);
+    writeSceneBuffers(writer, scene);
     writer.update(ctx);
     writeSceneTextures(ctx, set, scene);
 }

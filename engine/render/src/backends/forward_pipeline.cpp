@@ -91,9 +91,7 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
                                         vulkan::MemoryUse::Upload, name + " layers");
     vulkan::uploadBuffer(ctx, layerBuffer_, std::as_bytes(std::span(desc_.layers)));
 
-    vulkan::DescriptorWriter sceneWriter(sceneSet_);
-    writeSceneDescriptors(sceneWriter, scene);
-    sceneWriter.update(ctx);
+    writeSceneDescriptors(ctx, sceneSet_, scene);
     vulkan::DescriptorWriter(layerSet_).storageBuffer(gpu::kForwardLayersBinding, layerBuffer_).update(ctx);
 
     const vk::DescriptorSetLayout setLayouts[] = {*sceneSetLayout_, *layerSetLayout_};

@@ -182,14 +182,12 @@ void MaskBackend::Impl::upload(const MaskTables& tables) {
 
 void MaskBackend::Impl::writeSets() {
     visibilitySet = pool.allocate(ctx, *visibilityPipeline.setLayout, "mask.visibility set");
-    vulkan::DescriptorWriter visibilityWriter(visibilitySet);
-    writeSceneDescriptors(visibilityWriter, scene);
-    visibilityWriter.update(ctx);
+    writeSceneDescriptors(ctx, visibilitySet, scene);
 
     shadeSet = pool.allocate(ctx, *shadePipeline.setLayout, "mask.shade set");
-    vulkan::DescriptorWriter shadeWriter(shadeSet);
-    writeSceneDescriptors(shadeWriter, scene);
-    shadeWriter.sampledImage(gpu::kMaskVisibilityBinding, visibility, *visibilitySampler)
+    writeSceneDescriptors(ctx, shadeSet, scene);
+    vulkan::DescriptorWriter(shadeSet)
+        .sampledImage(gpu::kMaskVisibilityBinding, visibility, *visibilitySampler)
         .storageImage(gpu::kMaskSampleBufferBinding, sampleBuffer)
         .storageBuffer(gpu::kMaskCellsBinding, cells)
         .storageBuffer(gpu::kMaskSamplesBinding, samples)

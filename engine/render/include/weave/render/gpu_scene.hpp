@@ -80,14 +80,10 @@ std::vector<gpu::MaterialGpu> materialRecords(const scene::Scene& scene,
 std::vector<vulkan::DescriptorBinding> sceneBindings(vk::ShaderStageFlags stages,
                                                      std::uint32_t textureCount = 0);
 
-// Adds the writes of the four scene buffers (bindings 0-3) to `writer`; the caller adds its
-// own bindings and calls update(). DescriptorWriter writes array element 0 only, so the
-// texture array is written by writeSceneTextures (needed when scene.textureCount() > 0).
-void writeSceneDescriptors(vulkan::DescriptorWriter& writer, const GpuScene& scene);
-// Writes every element of the texture array (binding 4) of `set` at once; a no-op when
-// scene.textureCount() == 0.
-void writeSceneTextures(const vulkan::Context& ctx, vk::DescriptorSet set, const GpuScene& scene);
-// Both of the above, in one call, for a set with only the scene bindings in it.
+// Writes every scene binding of `set` now: the four buffers (bindings 0-3) and, when
+// scene.textureCount() > 0, every element of the texture array (binding 4). The caller
+// writes its own bindings of the same set with a DescriptorWriter afterwards. One call, so
+// that no backend can forget the textures.
 void writeSceneDescriptors(const vulkan::Context& ctx, vk::DescriptorSet set, const GpuScene& scene);
 
 // The specialization info that sets kSceneTextureCountSpecId to max(1, scene.slotCount());

@@ -78,3 +78,26 @@ TEST_CASE("bad render input gives one clear line naming the culprit and a non-ze
     }
     std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("bench times each backend in one run and gives ratios against ssaa") {
+    const std::string dir = freshTempDir("bench");
+    const auto r = runWeave("bench --scenes triangles --backends mask,ssaa --spp 4 --size 32x32 "
+                            "--shading-cost cheap --repeat 1 --warmup 0 --csv " + dir + "/b.csv");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    std::ifstream csv(dir + "/b.csv");
+    std::string header, first, second, extra;
+    std::getline(csv, header);
+    std::getline(csv, first);
+    std::getline(csv, second);
+    CHECK_THAT(header, Catch::StartsWith("scene,backend,pattern,spp,shading_cost"));
+    CHECK_THAT(first, Catch::StartsWith("triangles,ssaa,regular,4,cheap")); // baseline first
+    CHECK_THAT(second, Catch::StartsWith("triangles,mask,il-4x4-4,4,cheap"));
+    CHECK_FALSE(std::getline(csv, extra)); // one row per configuration
+    // ssaa's own ratio is exactly 1.
+    CHECK_THAT(first, Catch::Contains(",1.0000,"));
+    const auto bad = runWeave("bench --backends mask,teleport");
+    CHECK(bad.status != 0);
+    CHECK_THAT(bad.err, Catch::Contains("teleport"));
+    std::filesystem::remove_all(dir);
+}

@@ -67,7 +67,11 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
                         s.row = BenchRow{};
                         s.row.scene = scene;
                         s.row.backend = render::toString(backend);
-                        s.row.pattern = j.value("pattern", std::string());
+                        const auto pattern = j.find("pattern");
+                        s.row.pattern =
+                            pattern != j.end() && pattern->is_string() ? pattern->get<std::string>() : "";
+                        if (s.row.pattern.empty()) // ssaa and msaa bring their own patterns
+                            s.row.pattern = backend == render::BackendKind::Msaa ? "standard" : "regular";
                         s.row.spp = spp;
                         s.row.shadingCost = costName(cost);
                         s.row.width = request.width;

@@ -91,7 +91,7 @@ TEST_CASE("bench times each backend in one run and gives ratios against ssaa") {
     std::getline(csv, first);
     std::getline(csv, second);
     CHECK_THAT(header, Catch::StartsWith("scene,backend,pattern,spp,shading_cost"));
-    CHECK_THAT(first, Catch::StartsWith("triangles,ssaa,regular,4,cheap")); // baseline first
+    CHECK_THAT(first, Catch::StartsWith("triangles,ssaa,regular-2x2,4,cheap")); // baseline first
     CHECK_THAT(second, Catch::StartsWith("triangles,mask,il-4x4-4,4,cheap"));
     CHECK_FALSE(std::getline(csv, extra)); // one row per configuration
     // ssaa's own ratio is exactly 1.

@@ -70,8 +70,6 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
                         const auto pattern = j.find("pattern");
                         s.row.pattern =
                             pattern != j.end() && pattern->is_string() ? pattern->get<std::string>() : "";
-                        if (s.row.pattern.empty()) // ssaa and msaa bring their own patterns
-                            s.row.pattern = backend == render::BackendKind::Msaa ? "standard" : "regular";
                         s.row.spp = spp;
                         s.row.shadingCost = costName(cost);
                         s.row.width = request.width;

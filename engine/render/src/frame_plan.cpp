@@ -242,7 +242,12 @@ FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettin
     case BackendKind::Msaa: planMsaa(plan, settings); break;
     }
     if (plan.backend == BackendKind::Ssaa || plan.backend == BackendKind::Msaa) {
-        plan.pattern.clear(); // they use their own regular / standard patterns
+        // They bring their own patterns: a regular sx x sy grid per pixel, or Vulkan's
+        // standard 4x locations (the msaa4-standard table).
+        plan.pattern = plan.backend == BackendKind::Msaa
+                           ? "msaa4-standard"
+                           : "regular-" + std::to_string(plan.ssaaScaleX) + "x" +
+                                 std::to_string(plan.ssaaScaleY);
         plan.dims = {"x", "y"};
     }
     plan.attachments.push_back({"output", kSampleFormat, static_cast<std::uint32_t>(plan.width),

@@ -32,7 +32,7 @@ struct BenchRequest {
 struct BenchRow {
     std::string scene;
     std::string backend;
-    std::string pattern; // table name, or "regular" (ssaa) / "standard" (msaa)
+    std::string pattern; // table name; ssaa "regular-SxxSy", msaa "msaa4-standard"
     int spp = 0;
     std::string shadingCost;
     int width = 0;

@@ -1,6 +1,7 @@
 #include "weave/render/backends/forward_pipeline.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -190,6 +191,27 @@ void ForwardPipeline::recordDraws(const vk::raii::CommandBuffer& cmd, std::uint3
 
 std::uint64_t ForwardPipeline::primitives(std::uint32_t layerCount) const {
     return std::uint64_t{scene_->triangleCount} * layerCount;
+}
+
+void ForwardPipeline::recordClearedPass(const vk::raii::CommandBuffer& cmd,
+                                        const vulkan::Image& color, const vulkan::Image* depth,
+                                        vk::Extent2D extent) const {
+    beginAttachmentWrites(cmd, color, depth);
+    const glm::vec3 bg = scene_->background;
+    const vk::ClearValue clear = vk::ClearColorValue(std::array<float, 4>{bg.r, bg.g, bg.b, 1.0f});
+    const vk::RenderingAttachmentInfo colorInfo(
+        *color.view, vk::ImageLayout::eColorAttachmentOptimal, {}, {}, {},
+        vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore, clear);
+    const vk::RenderingAttachmentInfo depthInfo(
+        depth ? *depth->view : vk::ImageView{}, vk::ImageLayout::eDepthAttachmentOptimal, {}, {},
+        {}, vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eDontCare,
+        vk::ClearDepthStencilValue(1.0f, 0));
+    const vk::Rect2D area({0, 0}, extent);
+    cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, colorInfo, depth ? &depthInfo : nullptr));
+    cmd.setViewport(0, vk::Viewport(0, 0, float(extent.width), float(extent.height), 0, 1));
+    cmd.setScissor(0, area);
+    recordDraws(cmd, 0, 1);
+    cmd.endRendering();
 }
 
 void beginAttachmentWrites(const vk::raii::CommandBuffer& cmd, const vulkan::Image& color,

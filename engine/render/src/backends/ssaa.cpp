@@ -103,22 +103,7 @@ private:
             timer_->reset(cmd);
             timer_->write(cmd, Stage::eTopOfPipe);
         }
-        beginAttachmentWrites(cmd, color_, depth_ ? &*depth_ : nullptr);
-        const vk::ClearValue clear = vk::ClearColorValue(std::array<float, 4>{
-            scene_.background.r, scene_.background.g, scene_.background.b, 1.0f});
-        const vk::RenderingAttachmentInfo color(*color_.view, vk::ImageLayout::eColorAttachmentOptimal,
-                                                {}, {}, {}, vk::AttachmentLoadOp::eClear,
-                                                vk::AttachmentStoreOp::eStore, clear);
-        const vk::RenderingAttachmentInfo depth(
-            depth_ ? *depth_->view : vk::ImageView{}, vk::ImageLayout::eDepthAttachmentOptimal, {},
-            {}, {}, vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eDontCare,
-            vk::ClearDepthStencilValue(1.0f, 0));
-        const vk::Rect2D area({0, 0}, {extent_.x, extent_.y});
-        cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, color, depth_ ? &depth : nullptr));
-        cmd.setViewport(0, vk::Viewport(0, 0, float(extent_.x), float(extent_.y), 0, 1));
-        cmd.setScissor(0, area);
-        pipeline_->recordDraws(cmd, 0, 1);
-        cmd.endRendering();
+        pipeline_->recordClearedPass(cmd, color_, depth_ ? &*depth_ : nullptr, {extent_.x, extent_.y});
         if (timer_)
             timer_->write(cmd, Stage::eAllCommands);
 

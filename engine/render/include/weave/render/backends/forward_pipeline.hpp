@@ -71,6 +71,12 @@ public:
     void recordDraws(const vk::raii::CommandBuffer& cmd, std::uint32_t layerBase,
                      std::uint32_t layerCount) const;
 
+    // One single-layer pass over `extent`: attachment barriers, clear of the colour (to the
+    // scene's background, alpha 1) and of the depth (to 1, when given), viewport and scissor
+    // over the extent, recordDraws(cmd, 0, 1), end. The ssaa and msaa frames.
+    void recordClearedPass(const vk::raii::CommandBuffer& cmd, const vulkan::Image& color,
+                           const vulkan::Image* depth, vk::Extent2D extent) const;
+
     // Triangles the draws of recordDraws(…, layerCount) submit to the rasteriser.
     std::uint64_t primitives(std::uint32_t layerCount) const;
     const ForwardPipelineDesc& desc() const { return desc_; }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "render_test_util.hpp"
@@ -90,7 +91,8 @@ TEST_CASE_METHOD(ValidatedContext, "GpuResolve equals the CPU resolve for every 
     std::vector<resolve::Filter> filters;
     for (const auto& name : resolve::filterNames()) filters.push_back(resolve::parseFilter(name));
     filters.push_back(resolve::parseFilter("mitchell-hdr"));
-    const int sizes[][2] = {{1, 1}, {7, 5}, {64, 48}};
+    // 300x280 has workgroups (8 x 32 texels of a cell) that take gather.comp's interior path.
+    const int sizes[][2] = {{1, 1}, {7, 5}, {64, 48}, {300, 280}};
     for (const auto& table : tables) {
         for (const auto& size : sizes) {
             const resolve::SampleBuffer samples = resolve::shadeSampleBuffer(
@@ -108,9 +110,11 @@ TEST_CASE_METHOD(ValidatedContext, "GpuResolve drops and counts NaN/Inf samples 
                  "[resolve]") {
     // Every 7th on-screen texel NaN, +Inf or -Inf in one channel; others up to 1e30: the
     // counts match the CPU's, the huge samples stay finite (clamp rule 3), nothing is NaN.
-    for (const char* tableName : {"il-2x2-4", "il-4x4-4"}) {
+    // 37x29: border workgroups only; 150x300: also interior ones (gather.comp's two paths).
+    for (const auto& [tableName, width, height] :
+         {std::tuple{"il-2x2-4", 37, 29}, std::tuple{"il-4x4-4", 37, 29}, std::tuple{"il-2x2-4", 150, 300}}) {
         const sp::InterleavedTable table = sp::loadTable(tableName);
-        resolve::SampleBuffer samples = resolve::shadeSampleBuffer(table, 37, 29, shade);
+        resolve::SampleBuffer samples = resolve::shadeSampleBuffer(table, width, height, shade);
         int n = 0;
         for (int k = 0; k < samples.layers; ++k) {
             for (int b = 0; b < samples.texelsY; ++b) {

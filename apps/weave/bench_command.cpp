@@ -66,9 +66,11 @@ void runBenchCommand(const BenchFlags& f) {
         else if (name == "expensive") request.shadingCosts.push_back(render::ShadingCost::Expensive);
         else throw UsageError("--shading-cost: '" + name + "' (expected cheap or expensive)");
     }
-    const Size2 size = parseSize("--size", f.size, 16384);
-    request.width = size.width;
-    request.height = size.height;
+    request.sizes.clear();
+    for (const auto& item : splitList("--size", f.size)) {
+        const Size2 size = parseSize("--size", item, 16384);
+        request.sizes.emplace_back(size.width, size.height);
+    }
     if (f.repeat < 1 || f.repeat > 1000) throw UsageError("--repeat: must be between 1 and 1000");
     if (f.warmup < 0 || f.warmup > 100) throw UsageError("--warmup: must be between 0 and 100");
     if (f.rounds < 1 || f.rounds > 100) throw UsageError("--rounds: must be between 1 and 100");
@@ -81,7 +83,8 @@ void runBenchCommand(const BenchFlags& f) {
     if (!f.csv.empty()) prepareOutputFile("--csv", f.csv);
 
     const auto rows = measure::runBench(request, [](const measure::BenchRow& row) {
-        std::cerr << "weave bench: " << row.scene << " " << row.backend << " " << row.spp
+        std::cerr << "weave bench: " << row.scene << " " << row.width << "x" << row.height << " "
+                  << row.backend << " " << row.spp
                   << " spp " << row.shadingCost << ": " << row.totalMs << " ms\n";
     });
     measure::writeBenchTable(rows, std::cout);
@@ -103,7 +106,7 @@ void addBenchCommand(CLI::App& app, Actions& actions) {
     cmd->add_option("--backends", flags->backends, "Comma-separated backends")->capture_default_str();
     cmd->add_option("--spp", flags->spp, "Comma-separated samples per pixel")->capture_default_str();
     cmd->add_option("--shading-cost", flags->shadingCosts, "cheap,expensive")->capture_default_str();
-    cmd->add_option("--size", flags->size, "Image size WxH")->capture_default_str();
+    cmd->add_option("--size", flags->size, "Comma-separated image sizes WxH")->capture_default_str();
     cmd->add_option("--repeat", flags->repeat, "Timed frames per configuration")->capture_default_str();
     cmd->add_option("--warmup", flags->warmup, "Untimed frames first")->capture_default_str();
     cmd->add_option("--rounds", flags->rounds, "Passes over the whole matrix")->capture_default_str();

@@ -91,7 +91,7 @@ TEST_CASE_METHOD(ValidatedContext, "GpuResolve equals the CPU resolve for every 
     std::vector<resolve::Filter> filters;
     for (const auto& name : resolve::filterNames()) filters.push_back(resolve::parseFilter(name));
     filters.push_back(resolve::parseFilter("mitchell-hdr"));
-    // 300x280 has workgroups (8 x 32 texels of a cell) that take gather.comp's interior path.
+    // 300x280: many workgroups per cell, most of them with no image border in reach.
     const int sizes[][2] = {{1, 1}, {7, 5}, {64, 48}, {300, 280}};
     for (const auto& table : tables) {
         for (const auto& size : sizes) {
@@ -110,7 +110,7 @@ TEST_CASE_METHOD(ValidatedContext, "GpuResolve drops and counts NaN/Inf samples 
                  "[resolve]") {
     // Every 7th on-screen texel NaN, +Inf or -Inf in one channel; others up to 1e30: the
     // counts match the CPU's, the huge samples stay finite (clamp rule 3), nothing is NaN.
-    // 37x29: border workgroups only; 150x300: also interior ones (gather.comp's two paths).
+    // 37x29: every workgroup touches a border; 150x300: most do not.
     for (const auto& [tableName, width, height] :
          {std::tuple{"il-2x2-4", 37, 29}, std::tuple{"il-4x4-4", 37, 29}, std::tuple{"il-2x2-4", 150, 300}}) {
         const sp::InterleavedTable table = sp::loadTable(tableName);

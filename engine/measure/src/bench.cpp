@@ -3,11 +3,20 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <tuple>
+
+#include "weave/vk/barriers.hpp"
+#include "weave/vk/commands.hpp"
+#include "weave/vk/memory.hpp"
+#include "weave/vk/timestamps.hpp"
 
 namespace weave::measure {
 
 namespace {
+
+using Stage = vk::PipelineStageFlagBits2;
+using Access = vk::AccessFlagBits2;
 
 const char* costName(render::ShadingCost cost) {
     return cost == render::ShadingCost::Cheap ? "cheap" : "expensive";
@@ -19,13 +28,50 @@ double median(std::vector<double> values) {
     return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
 }
 
+// The backends whose resolve pass is GpuResolve alone (see bench.hpp).
+bool resolveIsGatherOnly(render::BackendKind kind) {
+    return kind == render::BackendKind::Grids || kind == render::BackendKind::Multipass;
+}
+
 struct Samples {
-    std::vector<double> raster, resolve, total, wall;
+    std::vector<double> raster, resolve, total, wall, copyGBps;
     double totalMin = 1e300, totalMax = 0;
+    std::uint64_t resolveBytes = 0; // modelled: read + written by the resolve pass
     BenchRow row;
 };
 
 } // namespace
+
+double measureCopyBandwidth(const vulkan::Context& ctx, std::uint64_t bytes, int repeat) {
+    const vk::DeviceSize size = std::max<vk::DeviceSize>(bytes, vk::DeviceSize{1} << 20);
+    using Usage = vk::BufferUsageFlagBits;
+    const vulkan::Buffer src = vulkan::createBuffer(ctx, size, Usage::eTransferSrc | Usage::eTransferDst,
+                                                    vulkan::MemoryUse::DeviceLocal, "bench copy source");
+    const vulkan::Buffer dst = vulkan::createBuffer(ctx, size, Usage::eTransferDst,
+                                                    vulkan::MemoryUse::DeviceLocal, "bench copy target");
+    // Written once so that the copies read real pages (llvmpipe backs memory lazily).
+    vulkan::submitAndWait(ctx, "bench copy fill", [&](const vk::raii::CommandBuffer& cmd) {
+        cmd.fillBuffer(*src.buffer, 0, VK_WHOLE_SIZE, 0x3f000000u);
+        cmd.fillBuffer(*dst.buffer, 0, VK_WHOLE_SIZE, 0u);
+    });
+    std::vector<double> ms;
+    for (int run = 0; run <= repeat; ++run) {
+        vulkan::TimestampQueries timer(ctx, 2, "bench copy timer");
+        vulkan::submitAndWait(ctx, "bench copy", [&](const vk::raii::CommandBuffer& cmd) {
+            timer.reset(cmd);
+            vulkan::memoryBarrier(cmd, {.srcStage = Stage::eAllTransfer,
+                                        .srcAccess = Access::eTransferWrite,
+                                        .dstStage = Stage::eAllTransfer,
+                                        .dstAccess = Access::eTransferRead | Access::eTransferWrite});
+            timer.write(cmd, Stage::eTopOfPipe);
+            cmd.copyBuffer(*src.buffer, *dst.buffer, vk::BufferCopy(0, 0, size));
+            timer.write(cmd, Stage::eAllCommands);
+        });
+        if (run > 0) ms.push_back(timer.readMilliseconds()[1]); // the first one is a warm-up
+    }
+    const double t = median(ms);
+    return t > 0 ? double(size) / (t * 1e6) : 0.0;
+}
 
 std::vector<BenchRow> runBench(const BenchRequest& request,
                                const std::function<void(const BenchRow&)>& progress) {
@@ -33,55 +79,67 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
     // ssaa first in every group: its total is the denominator of the others' ratios.
     std::stable_partition(order.begin(), order.end(),
                           [](render::BackendKind k) { return k == render::BackendKind::Ssaa; });
-    using Key = std::tuple<std::string, int, int, int>; // scene, spp, cost, backend
+    // The copies run on a context of their own, on the device the renders select.
+    std::optional<vulkan::Context> copyContext;
+    if (std::any_of(order.begin(), order.end(), resolveIsGatherOnly)) copyContext.emplace(request.context);
+
+    using Key = std::tuple<std::string, int, int, int, int, int>; // scene, w, h, spp, cost, backend
     std::map<Key, Samples> samples;
     std::vector<Key> keys;
     for (int round = 0; round < request.rounds; ++round) {
         for (const std::string& scene : request.scenes)
-            for (int spp : request.spp)
-                for (render::ShadingCost cost : request.shadingCosts)
-                    for (render::BackendKind backend : order) {
-                        if (backend == render::BackendKind::Msaa && spp != 4) continue;
-                        render::RenderRequest r;
-                        r.scene = scene;
-                        r.settings.width = request.width;
-                        r.settings.height = request.height;
-                        r.settings.spp = spp;
-                        r.settings.shadingCost = cost;
-                        r.backendName = render::toString(backend);
-                        r.repeat = request.repeat;
-                        r.warmup = request.warmup;
-                        r.context = request.context;
-                        const render::RenderReport report = render::renderScene(r);
-                        const Key key{scene, spp, int(cost), int(backend)};
-                        auto [it, fresh] = samples.try_emplace(key);
-                        Samples& s = it->second;
-                        if (fresh) keys.push_back(key);
-                        s.raster.push_back(report.frame.timings.rasterMs);
-                        s.resolve.push_back(report.frame.timings.resolveMs);
-                        s.total.push_back(report.frame.timings.totalMs);
-                        s.wall.push_back(report.wallMs);
-                        s.totalMin = std::min(s.totalMin, report.minTimings.totalMs);
-                        s.totalMax = std::max(s.totalMax, report.maxTimings.totalMs);
-                        const nlohmann::json j = report.toJson();
-                        s.row = BenchRow{};
-                        s.row.scene = scene;
-                        s.row.backend = render::toString(backend);
-                        const auto pattern = j.find("pattern");
-                        s.row.pattern =
-                            pattern != j.end() && pattern->is_string() ? pattern->get<std::string>() : "";
-                        s.row.spp = spp;
-                        s.row.shadingCost = costName(cost);
-                        s.row.width = request.width;
-                        s.row.height = request.height;
-                        s.row.samplesShaded = report.frame.cost.samplesShaded;
-                        s.row.device = report.device;
-                        if (progress) {
-                            BenchRow latest = s.row;
-                            latest.totalMs = report.frame.timings.totalMs;
-                            progress(latest);
+            for (const auto& [width, height] : request.sizes)
+                for (int spp : request.spp)
+                    for (render::ShadingCost cost : request.shadingCosts)
+                        for (render::BackendKind backend : order) {
+                            if (backend == render::BackendKind::Msaa && spp != 4) continue;
+                            render::RenderRequest r;
+                            r.scene = scene;
+                            r.settings.width = width;
+                            r.settings.height = height;
+                            r.settings.spp = spp;
+                            r.settings.shadingCost = cost;
+                            r.backendName = render::toString(backend);
+                            r.repeat = request.repeat;
+                            r.warmup = request.warmup;
+                            r.context = request.context;
+                            const render::RenderReport report = render::renderScene(r);
+                            const Key key{scene, width, height, spp, int(cost), int(backend)};
+                            auto [it, fresh] = samples.try_emplace(key);
+                            Samples& s = it->second;
+                            if (fresh) keys.push_back(key);
+                            const render::PassTimings& t = report.frame.timings;
+                            s.raster.push_back(t.rasterMs);
+                            s.resolve.push_back(t.resolveMs);
+                            s.total.push_back(t.totalMs);
+                            s.wall.push_back(report.wallMs);
+                            s.totalMin = std::min(s.totalMin, report.minTimings.totalMs);
+                            s.totalMax = std::max(s.totalMax, report.maxTimings.totalMs);
+                            const render::ModelledCost& c = report.frame.cost;
+                            s.resolveBytes = c.resolveBytesRead + c.resolveBytesWritten;
+                            if (copyContext && resolveIsGatherOnly(backend))
+                                s.copyGBps.push_back(measureCopyBandwidth(
+                                    *copyContext, s.resolveBytes, request.repeat));
+                            const nlohmann::json j = report.toJson();
+                            s.row = BenchRow{};
+                            s.row.scene = scene;
+                            s.row.backend = render::toString(backend);
+                            const auto pattern = j.find("pattern");
+                            s.row.pattern =
+                                pattern != j.end() && pattern->is_string() ? pattern->get<std::string>() : "";
+                            s.row.spp = spp;
+                            s.row.shadingCost = costName(cost);
+                            s.row.width = width;
+                            s.row.height = height;
+                            s.row.samplesShaded = c.samplesShaded;
+                            s.row.primitives = c.primitives;
+                            s.row.device = report.device;
+                            if (progress) {
+                                BenchRow latest = s.row;
+                                latest.totalMs = t.totalMs;
+                                progress(latest);
+                            }
                         }
-                    }
     }
     std::vector<BenchRow> rows;
     for (const Key& key : keys) {
@@ -93,11 +151,16 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
         row.wallMs = median(s.wall);
         row.totalMinMs = s.totalMin;
         row.totalMaxMs = s.totalMax;
-        const Key ssaa{std::get<0>(key), std::get<1>(key), std::get<2>(key),
-                       int(render::BackendKind::Ssaa)};
+        row.resolveShare = row.totalMs > 0 ? row.resolveMs / row.totalMs : 0;
+        Key ssaa = key;
+        std::get<5>(ssaa) = int(render::BackendKind::Ssaa);
         if (const auto it = samples.find(ssaa); it != samples.end()) {
             const double base = median(it->second.total);
             row.ratioToSsaa = base > 0 ? row.totalMs / base : 0;
+        }
+        if (!s.copyGBps.empty() && row.resolveMs > 0) {
+            row.resolveGBps = double(s.resolveBytes) / (row.resolveMs * 1e6);
+            row.copyGBps = median(s.copyGBps);
         }
         rows.push_back(row);
     }
@@ -106,29 +169,37 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
 
 void writeBenchCsv(const std::vector<BenchRow>& rows, std::ostream& out) {
     out << "scene,backend,pattern,spp,shading_cost,width,height,raster_ms,resolve_ms,total_ms,"
-           "total_min_ms,total_max_ms,wall_ms,ratio_to_ssaa,modelled_samples_shaded,device\n";
+           "total_min_ms,total_max_ms,wall_ms,ratio_to_ssaa,resolve_share,resolve_gbps,copy_gbps,"
+           "modelled_samples_shaded,modelled_primitives,device\n";
     for (const BenchRow& r : rows) {
-        char numbers[256];
-        std::snprintf(numbers, sizeof numbers, "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f",
+        char numbers[320];
+        std::snprintf(numbers, sizeof numbers, "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f",
                       r.rasterMs, r.resolveMs, r.totalMs, r.totalMinMs, r.totalMaxMs, r.wallMs,
-                      r.ratioToSsaa);
+                      r.ratioToSsaa, r.resolveShare, r.resolveGBps, r.copyGBps);
         out << r.scene << "," << r.backend << "," << r.pattern << "," << r.spp << ","
             << r.shadingCost << "," << r.width << "," << r.height << "," << numbers << ","
-            << r.samplesShaded << ",\"" << r.device << "\"\n";
+            << r.samplesShaded << "," << r.primitives << ",\"" << r.device << "\"\n";
     }
 }
 
 void writeBenchTable(const std::vector<BenchRow>& rows, std::ostream& out) {
-    char line[256];
-    std::snprintf(line, sizeof line, "%-28s %-10s %-14s %4s %-9s %10s %10s %8s\n", "scene",
-                  "backend", "pattern", "spp", "shading", "total_ms", "range", "vs_ssaa");
+    char line[320];
+    std::snprintf(line, sizeof line, "%-24s %-9s %-10s %-14s %4s %-9s %10s %12s %8s %8s %9s\n",
+                  "scene", "size", "backend", "pattern", "spp", "shading", "total_ms", "range",
+                  "vs_ssaa", "resolve", "bw/copy");
     out << line;
     for (const BenchRow& r : rows) {
-        char range[32];
+        char size[32], range[32], share[16], bandwidth[16];
+        std::snprintf(size, sizeof size, "%dx%d", r.width, r.height);
         std::snprintf(range, sizeof range, "%.1f-%.1f", r.totalMinMs, r.totalMaxMs);
-        std::snprintf(line, sizeof line, "%-28.28s %-10s %-14.14s %4d %-9s %10.2f %10s %8.2f\n",
-                      r.scene.c_str(), r.backend.c_str(), r.pattern.c_str(), r.spp,
-                      r.shadingCost.c_str(), r.totalMs, range, r.ratioToSsaa);
+        std::snprintf(share, sizeof share, "%.0f%%", 100.0 * r.resolveShare);
+        if (r.copyGBps > 0)
+            std::snprintf(bandwidth, sizeof bandwidth, "%.0f%%", 100.0 * r.resolveGBps / r.copyGBps);
+        else
+            std::snprintf(bandwidth, sizeof bandwidth, "-");
+        std::snprintf(line, sizeof line, "%-24.24s %-9s %-10s %-14.14s %4d %-9s %10.2f %12s %8.2f %8s %9s\n",
+                      r.scene.c_str(), size, r.backend.c_str(), r.pattern.c_str(), r.spp,
+                      r.shadingCost.c_str(), r.totalMs, range, r.ratioToSsaa, share, bandwidth);
         out << line;
     }
 }

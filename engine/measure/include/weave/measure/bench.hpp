@@ -1,11 +1,22 @@
-// weave bench: the timing matrix of scenes x backends x spp x shading cost, every row
-// also as a ratio against `ssaa` at the same scene, spp and shading cost, measured in the
-// same run (machines here are shared and noisy: only side-by-side ratios mean much).
+// weave bench: the timing matrix of scenes x sizes x backends x spp x shading cost, every
+// row also as a ratio against `ssaa` at the same scene, size, spp and shading cost,
+// measured in the same run (machines here are shared and noisy: only side-by-side ratios
+// mean much).
+//
+// The resolve's effective bandwidth. For backends whose resolve pass is the gather resolve
+// alone (grids, multipass), a row also carries the bytes that pass moves (the modelled
+// resolveBytesRead + resolveBytesWritten: every on-screen sample once, the gather table,
+// the output) divided by its GPU time, and, measured right after that configuration on
+// the same device, a vkCmdCopyBuffer of the same number of bytes timed the same way: the
+// copy is the memcpy bandwidth the resolve is judged against. (mask's resolve pass also
+// shades, so it has no such column.)
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "weave/render/renderer.hpp"
@@ -19,8 +30,8 @@ struct BenchRequest {
     std::vector<int> spp{4, 16};
     std::vector<render::ShadingCost> shadingCosts{render::ShadingCost::Cheap,
                                                   render::ShadingCost::Expensive};
-    int width = 1024;
-    int height = 1024;
+    // Image sizes (width, height); every configuration runs at each.
+    std::vector<std::pair<int, int>> sizes{{1024, 1024}};
     int repeat = 5; // timed frames per configuration and round
     int warmup = 1;
     // Rounds over the whole matrix; each round visits every configuration once, so that a
@@ -45,8 +56,18 @@ struct BenchRow {
     double wallMs = 0;
     double ratioToSsaa = 0; // totalMs / ssaa's totalMs; 0 when ssaa was not in the matrix
     std::uint64_t samplesShaded = 0;
+    std::uint64_t primitives = 0; // modelled: triangles x the passes/layers they go to
+    double resolveShare = 0;      // resolveMs / totalMs
+    // grids and multipass only (0 elsewhere): resolve bytes / resolveMs, and a buffer copy of
+    // the same bytes in the same run, both in GB/s (1e9 bytes per second).
+    double resolveGBps = 0;
+    double copyGBps = 0;
     std::string device;
 };
+
+// GB/s of a device-local vkCmdCopyBuffer of `bytes` (at least 1 MiB is copied), the median
+// of `repeat` timed copies after one untimed one, on the device `ctx` selects.
+double measureCopyBandwidth(const vulkan::Context& ctx, std::uint64_t bytes, int repeat);
 
 // Runs the matrix (ssaa first within each group so every ratio has its baseline), calling
 // `progress` after each configuration. Throws what renderScene throws.
@@ -54,7 +75,8 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
                                const std::function<void(const BenchRow&)>& progress = {});
 
 void writeBenchCsv(const std::vector<BenchRow>& rows, std::ostream& out);
-// A short aligned text table: scene, backend, spp, cost, total ms, ratio.
+// A short aligned text table: scene, size, backend, pattern, spp, cost, total ms, range,
+// ratio to ssaa, resolve share, resolve / copy bandwidth.
 void writeBenchTable(const std::vector<BenchRow>& rows, std::ostream& out);
 
 } // namespace weave::measure

@@ -1,0 +1,69 @@
+// weave bench through the real binary: the bandwidth columns and the size list.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "run_command.hpp"
+
+using weave::test::freshTempDir;
+using weave::test::runWeave;
+
+namespace {
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    std::string field;
+    while (std::getline(stream, field, ',')) fields.push_back(field);
+    return fields;
+}
+
+} // namespace
+
+TEST_CASE("bench measures the resolve's bandwidth against a copy in the same run, at each size") {
+    const std::string dir = freshTempDir("bench-bandwidth");
+    const auto r = runWeave("bench --scenes triangles --backends grids,mask,ssaa --spp 4 "
+                            "--size 32x32,48x40 --shading-cost cheap --repeat 1 --warmup 0 --csv " +
+                            dir + "/b.csv");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    std::ifstream csv(dir + "/b.csv");
+    std::string line;
+    std::getline(csv, line);
+    const std::vector<std::string> header = splitCsvLine(line);
+    std::map<std::string, std::size_t> column;
+    for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
+    for (const char* name : {"width", "height", "resolve_share", "resolve_gbps", "copy_gbps", "modelled_primitives"})
+        REQUIRE(column.count(name) == 1);
+    int rows = 0, gridsRows = 0;
+    while (std::getline(csv, line)) {
+        const std::vector<std::string> f = splitCsvLine(line);
+        ++rows;
+        INFO(line);
+        const double share = std::stod(f[column["resolve_share"]]);
+        CHECK(share > 0.0);
+        CHECK(share < 1.0);
+        const double resolveGBps = std::stod(f[column["resolve_gbps"]]);
+        const double copyGBps = std::stod(f[column["copy_gbps"]]);
+        if (f[column["backend"]] == "grids") {
+            ++gridsRows;
+            CHECK(resolveGBps > 0.0); // grids' resolve pass is the gather resolve alone
+            CHECK(copyGBps > 0.0);
+        } else {
+            CHECK(resolveGBps == 0.0); // mask's pass also shades; ssaa has no gather resolve
+            CHECK(copyGBps == 0.0);
+        }
+    }
+    CHECK(rows == 6); // 3 backends x 2 sizes
+    CHECK(gridsRows == 2);
+    std::filesystem::remove_all(dir);
+
+    const auto bad = runWeave("bench --size 32x32,0x4");
+    CHECK(bad.status != 0);
+    CHECK_THAT(bad.err, Catch::Contains("--size"));
+}

@@ -13,6 +13,7 @@ add_library(weave_scene STATIC
     src/gltf_loader.cpp
     src/gltf_material.cpp
     src/json_reader.cpp
+    src/motion.cpp
     src/render_geometry.cpp
     src/scene.cpp
     src/scene_json.cpp
@@ -20,8 +21,11 @@ add_library(weave_scene STATIC
     src/scene_loader.cpp
     src/shapes.cpp
     src/texture.cpp
+    src/volume_json.cpp
+    src/volume_scenes.cpp
+    src/wheel.cpp
 )
 target_include_directories(weave_scene PUBLIC include)
 target_link_libraries(weave_scene
-    PUBLIC glm::glm
+    PUBLIC glm::glm weave_volume
     PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF weave_compile_options)

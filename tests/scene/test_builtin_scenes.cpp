@@ -37,7 +37,8 @@ TEST_CASE("every built-in scene builds at 1x1, 17x9, 512^2 and 1024^2") {
             CHECK(scene.name == name);
             const RenderGeometry g = buildRenderGeometry(scene, size[0], size[1]);
             CHECK(g.triangleCount() == scene.features().triangleCount);
-            CHECK(g.triangleCount() <= 400); // modest counts for lavapipe
+            // Modest counts for lavapipe; the wheel's arcs take more (sagitta <= 1e-3 px).
+            CHECK(g.triangleCount() <= (name == "wheel" ? 2000u : 400u));
             for (const auto& v : g.vertices) {
                 CHECK(std::isfinite(v.position.x));
                 CHECK(std::isfinite(v.position.y));
@@ -51,9 +52,9 @@ TEST_CASE("every built-in scene builds at 1x1, 17x9, 512^2 and 1024^2") {
 
 TEST_CASE("unknown built-in names list the known ones") {
     const std::string message =
-        weave::scene::test::sceneErrorOf([] { makeBuiltinScene("wheel", 8, 8); });
+        weave::scene::test::sceneErrorOf([] { makeBuiltinScene("spinner", 8, 8); });
     weave::scene::test::checkMessage(
-        message, {"unknown scene \"wheel\"", "checker-horizon, fence, triangles, zoneplate"});
+        message, {"unknown scene \"spinner\"", "checker-horizon, fence", "triangles", "wheel", "zoneplate"});
 }
 
 TEST_CASE("zoneplate covers the frame and reaches 1 cycle/pixel at the edge") {

@@ -64,7 +64,7 @@ TEST_CASE("features summarise the materials that are drawn") {
     CHECK_FALSE(f.usesTexture);
     CHECK_FALSE(f.usesAlphaMask);
     CHECK_FALSE(f.hasTextures);
-    CHECK_FALSE(f.hasMotion); // no motion exists yet
+    CHECK_FALSE(f.hasMotion); // nothing moves
     CHECK_FALSE(f.hasAperture);
     CHECK(f.triangleCount == 4); // two quads of two triangles
     CHECK(f.vertexCount == 8);

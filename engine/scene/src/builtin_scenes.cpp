@@ -2,6 +2,8 @@
 
 #include "weave/scene/camera.hpp"
 #include "weave/scene/shapes.hpp"
+#include "weave/scene/volume_scenes.hpp"
+#include "weave/scene/wheel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -171,7 +173,7 @@ Scene triangles(int width, int height) {
 } // namespace
 
 std::vector<std::string> builtinSceneNames() {
-    return {"checker-horizon", "fence", "triangles", "zoneplate"};
+    return {"checker-horizon", "fence", "marschner-lobb", "triangles", "walnut", "wheel", "zoneplate"};
 }
 
 bool isBuiltinScene(const std::string& name) {
@@ -215,6 +217,12 @@ Scene makeBuiltinScene(const std::string& name, int width, int height) {
         scene = fence(width, height);
     else if (name == "triangles")
         scene = triangles(width, height);
+    else if (name == "wheel")
+        scene = wheelScene(width, height);
+    else if (name == "marschner-lobb")
+        scene = marschnerLobbScene();
+    else if (name == "walnut")
+        scene = walnutScene();
     else {
         std::string known;
         for (const auto& n : builtinSceneNames()) known += (known.empty() ? "" : ", ") + n;

@@ -1,5 +1,7 @@
 #include "weave/scene/render_geometry.hpp"
 
+#include "weave/scene/motion.hpp"
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -50,7 +52,13 @@ RenderGeometry buildRenderGeometry(const Scene& scene, int width, int height) {
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         const Object& object = scene.objects[o];
         const Mesh& mesh = scene.meshes[static_cast<std::size_t>(object.mesh)];
-        const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(object.transform)));
+        // Moving objects are uploaded in their pose at shutter open; backends that sample
+        // time move them from there (motionBetween(motion, open, tau)).
+        const glm::dmat4 transform =
+            object.motion.moves()
+                ? motionBetween(object.motion, 0.0, scene.shutter.open) * object.transform
+                : object.transform;
+        const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(transform)));
         const std::vector<glm::dvec3> generated =
             mesh.normals.empty() ? generatedNormals(mesh) : std::vector<glm::dvec3>{};
 
@@ -60,7 +68,7 @@ RenderGeometry buildRenderGeometry(const Scene& scene, int width, int height) {
         const auto base = static_cast<std::uint32_t>(geometry.vertices.size());
         for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
             const glm::dvec3 world =
-                glm::dvec3(object.transform * glm::dvec4(mesh.positions[v], 1.0));
+                glm::dvec3(transform * glm::dvec4(mesh.positions[v], 1.0));
             const glm::dvec3 relative = world - origin;
             if (!fitsFloat(relative))
                 throw SceneError(scene.name + ": objects[" + std::to_string(o) +

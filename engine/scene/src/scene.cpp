@@ -1,7 +1,11 @@
 #include "weave/scene/scene.hpp"
 
+#include "weave/scene/motion.hpp"
+#include "weave/scene/wheel.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <utility>
 
@@ -67,6 +71,12 @@ bool needsDepth(const Scene& scene, const std::vector<glm::dvec3>& world,
                 return true;
     }
     return false;
+}
+
+std::string numberText(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", v);
+    return text;
 }
 
 [[noreturn]] void fail(const Scene& scene, const std::string& field, const std::string& message) {
@@ -175,6 +185,8 @@ SceneFeatures Scene::features() const {
     SceneFeatures f;
     f.perspective = camera.type == CameraType::perspective;
     f.hasAperture = f.perspective && camera.aperture > 0.0;
+    f.hasVolume = volume.has_value();
+    if (volume) f.volumeDims = volume->grid.dims;
     f.objectCount = objects.size();
     std::vector<glm::dvec3> world;
     std::vector<ObjectExtent> extents;
@@ -183,7 +195,7 @@ SceneFeatures Scene::features() const {
         const Material& m = materials[static_cast<std::size_t>(mesh.material)];
         f.triangleCount += mesh.triangleCount();
         f.vertexCount += mesh.positions.size();
-        f.hasMotion = f.hasMotion || object.motion.moves();
+        if (object.motion.moves() && shutter.close > shutter.open) ++f.movingObjects;
         f.usesFlat = f.usesFlat || m.kind == MaterialKind::flat;
         f.usesVertexColor = f.usesVertexColor || m.kind == MaterialKind::vertexColor;
         f.usesChecker = f.usesChecker || m.kind == MaterialKind::checker;
@@ -203,12 +215,23 @@ SceneFeatures Scene::features() const {
         extent.planarZ = extent.bounds.min.z == extent.bounds.max.z;
         extents.push_back(extent);
     }
-    f.needsDepth = needsDepth(*this, world, extents);
+    f.hasMotion = f.movingObjects > 0;
+    // The overlap analysis sees the objects at time 0 only: a moving object may cross others.
+    f.needsDepth = needsDepth(*this, world, extents) || (f.hasMotion && objects.size() > 1);
     return f;
 }
 
 void validateScene(const Scene& scene) {
-    if (scene.objects.empty()) fail(scene, "objects", "the scene has no objects");
+    if (scene.objects.empty() && !scene.volume) fail(scene, "objects", "the scene has no objects");
+    if (scene.volume) {
+        if (!scene.objects.empty())
+            fail(scene, "volume", "a scene with a volume holds no other objects (not supported yet)");
+        try {
+            volume::validateVolume(*scene.volume, "volume");
+        } catch (const volume::VolumeError& e) {
+            throw SceneError(scene.name + ": " + e.what());
+        }
+    }
     validateCamera(scene, scene.camera);
     if (!finiteVec(scene.background) || scene.background.r < 0 || scene.background.g < 0 ||
         scene.background.b < 0)
@@ -223,12 +246,24 @@ void validateScene(const Scene& scene) {
         if (object.mesh < 0 || std::size_t(object.mesh) >= scene.meshes.size())
             fail(scene, field + ".mesh", std::to_string(object.mesh) + " out of range");
         if (!finite(object.transform)) fail(scene, field + ".transform", "not finite");
+        if (const std::string problem = motionProblem(object.motion); !problem.empty())
+            fail(scene, field + ".motion." + problem.substr(0, problem.find(':')),
+                 problem.substr(problem.find(':') + 2));
         for (const glm::dvec3& p : scene.meshes[std::size_t(object.mesh)].positions) {
             const glm::dvec3 w = glm::dvec3(object.transform * glm::dvec4(p, 1.0));
             if (!finite(w) || glm::any(glm::greaterThan(glm::abs(w), glm::dvec3(kMaxCoordinate))))
                 fail(scene, field, "world positions not finite or beyond 1e12 units");
         }
     }
+    if (!std::isfinite(scene.shutter.open) || !std::isfinite(scene.shutter.close))
+        fail(scene, "shutter", "not finite");
+    if (scene.shutter.close < scene.shutter.open)
+        fail(scene, "shutter", "closes (" + numberText(scene.shutter.close) + ") before it opens (" +
+                                   numberText(scene.shutter.open) + ")");
+    for (std::size_t i = 0; i < scene.wheels.size(); ++i)
+        if (const std::string problem = wheelProblem(scene.wheels[i]); !problem.empty())
+            fail(scene, "wheels[" + std::to_string(i) + "]." + problem.substr(0, problem.find(':')),
+                 problem.substr(problem.find(':') + 2));
     for (std::size_t i = 0; i < scene.textures.size(); ++i) {
         const Texture& t = scene.textures[i];
         if (t.levels.empty() || t.width() < 1 || t.height() < 1)

@@ -2,8 +2,10 @@
 
 #include "json_reader.hpp"
 #include "scene_json_parts.hpp"
+#include "volume_json.hpp"
 #include "weave/scene/gltf_loader.hpp"
 #include "weave/scene/shapes.hpp"
+#include "weave/scene/wheel.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -22,13 +24,14 @@ public:
 
     Scene parse(const detail::Json& json) {
         const JsonField root(json, file_, "");
-        root.allowOnly({"description", "camera", "background", "objects"});
+        root.allowOnly({"description", "camera", "background", "shutter", "objects"});
         if (const auto f = root.find("description")) f->string();
         scene_.name = file_;
         // The camera first: its errors come before any (possibly large) glTF is loaded.
         bool fit = false;
         scene_.camera = detail::parseCamera(root.at("camera"), fit);
         if (const auto f = root.find("background")) scene_.background = f->colour();
+        if (const auto f = root.find("shutter")) scene_.shutter = detail::parseShutter(*f);
 
         const JsonField objects = root.at("objects");
         if (objects.arraySize() == 0) objects.fail("empty (a scene needs at least one object)");
@@ -41,23 +44,26 @@ public:
 private:
     void parseObject(const JsonField& field) {
         field.requireObject();
-        if (const auto motion = field.find("motion"))
-            motion->fail("moving objects are not supported yet (static scenes only)");
         const std::string type = field.at("type").string();
+        if (const auto motion = field.find("motion"); motion && (type == "gltf" || type == "wheel"))
+            motion->fail("not for " + type + " objects (a wheel turns by turns_per_shutter; glTF "
+                         "animation is not evaluated)");
         const std::size_t firstObject = scene_.objects.size();
         if (type == "mesh") {
             field.allowOnly({"type", "name", "positions", "indices", "normals", "uvs", "colors",
-                             "material", "transform", "matrix"});
+                             "material", "transform", "matrix", "motion"});
             addShape(field, parseMesh(field));
         } else if (type == "quad") {
-            field.allowOnly({"type", "name", "min", "max", "z", "material", "transform", "matrix"});
+            field.allowOnly(
+                {"type", "name", "min", "max", "z", "material", "transform", "matrix", "motion"});
             const glm::dvec2 lo = coordinates(field.at("min")), hi = coordinates(field.at("max"));
             if (!(hi.x > lo.x && hi.y > lo.y)) field.at("max").fail("must exceed min in x and y");
             const auto z = field.find("z");
             addShape(field, makeQuad(lo, hi, z ? coordinate(*z) : 0.0));
         } else if (type == "plane") {
             field.allowOnly(
-                {"type", "name", "center", "size", "divisions", "material", "transform", "matrix"});
+                {"type", "name", "center", "size", "divisions", "material", "transform", "matrix",
+                 "motion"});
             const auto center = field.find("center");
             const JsonField size = field.at("size");
             const glm::dvec2 extent = coordinates(size);
@@ -77,9 +83,17 @@ private:
             } catch (const SceneError& e) {
                 fileField.fail(e.what());
             }
+        } else if (type == "wheel") {
+            field.allowOnly({"type", "name", "center", "radius_in", "radius_out", "spokes", "duty",
+                             "turns_per_shutter", "color"});
+            const auto name = field.find("name");
+            addWheel(scene_, detail::parseWheel(field), name ? name->string() : "wheel");
+        } else if (type == "volume") {
+            if (scene_.volume) field.fail("a scene holds at most one volume");
+            scene_.volume = detail::parseVolumeObject(field, base_);
         } else {
             field.at("type").fail("unknown object type \"" + type +
-                                  "\" (known: mesh, quad, plane, gltf)");
+                                  "\" (known: mesh, quad, plane, gltf, wheel, volume)");
         }
         checkPlaced(field, firstObject);
     }
@@ -117,7 +131,9 @@ private:
             scene_.warnings.push_back(field.file() + ": " + field.path() +
                                       ".colors: ignored by the " + toString(m.kind) + " material");
         mesh.material = addMaterial(scene_, std::move(m));
-        addObject(scene_, std::move(mesh), detail::parseObjectTransform(field));
+        const int object = addObject(scene_, std::move(mesh), detail::parseObjectTransform(field));
+        if (const auto motion = field.find("motion"))
+            scene_.objects[std::size_t(object)].motion = detail::parseMotion(*motion);
     }
 
     static double coordinate(const JsonField& field) {

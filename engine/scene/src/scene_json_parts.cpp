@@ -159,6 +159,45 @@ Camera parseCamera(const JsonField& field, bool& fitNearFar) {
     return c;
 }
 
+Shutter parseShutter(const JsonField& field) {
+    field.numbers(2);
+    Shutter shutter{field[0].number(), field[1].number()};
+    if (shutter.close < shutter.open)
+        field.fail("closes (" + formatNumber(shutter.close) + ") before it opens (" +
+                   formatNumber(shutter.open) + ")");
+    return shutter;
+}
+
+ObjectMotion parseMotion(const JsonField& field) {
+    field.requireObject();
+    field.allowOnly({"center", "axis", "turns", "velocity"});
+    ObjectMotion motion;
+    if (const auto f = field.find("center")) motion.center = f->vec3();
+    if (const auto f = field.find("axis")) {
+        motion.axis = f->vec3();
+        if (!(glm::length(motion.axis) > 0.0)) f->fail("must be a non-zero vector");
+    }
+    if (const auto f = field.find("turns")) motion.turnsPerTime = f->number();
+    if (const auto f = field.find("velocity")) motion.velocity = f->vec3();
+    return motion;
+}
+
+WheelShape parseWheel(const JsonField& field) {
+    WheelShape wheel;
+    wheel.center = field.at("center").vec2();
+    if (const auto f = field.find("radius_in")) wheel.radiusIn = f->nonNegative();
+    const JsonField outer = field.at("radius_out");
+    wheel.radiusOut = outer.positive();
+    if (!(wheel.radiusOut > wheel.radiusIn)) outer.fail("must exceed radius_in");
+    wheel.spokes = field.at("spokes").integer(1, 4096);
+    const JsonField duty = field.at("duty");
+    wheel.duty = duty.positive();
+    if (wheel.duty > 1.0) duty.fail("must lie in (0, 1]");
+    wheel.turnsPerTime = field.at("turns_per_shutter").number();
+    wheel.color = field.at("color").colour();
+    return wheel;
+}
+
 void fitNearFar(Camera& camera, const Bounds& bounds) {
     double farthest = 0.0;
     for (int corner = 0; corner < 8; ++corner) {

@@ -18,6 +18,11 @@
 //                   overlapping ones, a fan of 24 wedges with edges every 7.5 degrees, a nearly
 //                   horizontal edge (slope 1/64), long slivers 0.1-0.5 px wide and a grid of
 //                   sub-pixel triangles (0.2-0.9 px), each group its own flat colour.
+//  wheel            pixel camera; the spinning wheel of the paper's Figure 4 (wheel.hpp,
+//                   builtinWheel): 16 spokes of duty 0.5 between 0.15 and 0.45 min(W, H) around
+//                   the frame's centre, 0.04 turns over the shutter [0, 1] (motion blur).
+//  marschner-lobb   volumes (volume_scenes.hpp): the Marschner-Lobb signal and the CT walnut,
+//  walnut           rendered by texture-based slicing (--planes, --framebuffer).
 #pragma once
 
 #include "weave/scene/scene.hpp"

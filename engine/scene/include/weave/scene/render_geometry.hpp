@@ -1,6 +1,7 @@
 // Render-ready geometry: what a backend uploads. Every object is pre-transformed to world space
 // and made camera-relative in double before the conversion to float, so that a camera 1e6 units
-// from the origin keeps float precision where it looks.
+// from the origin keeps float precision where it looks. Moving objects are placed in their
+// pose at shutter open (Scene::shutter); a backend that samples time moves them from there.
 //
 // Layout for the GPU:
 //  - one vertex buffer of RenderVertex (48 bytes, tightly packed, std430-compatible):

@@ -12,10 +12,12 @@
 #pragma once
 
 #include "weave/scene/texture.hpp"
+#include "weave/volume/volume.hpp"
 
 #include <cstddef>
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -127,18 +129,46 @@ struct Mesh {
     std::size_t triangleCount() const { return indices.size() / 3; }
 };
 
-// Motion over the shutter: the extension point for moving objects (DESIGN.md section 5).
-// Planned: rigid transforms at t=0 and t=1, or an angular velocity about an axis, interpolated
-// as transforms (never as endpoint positions). Static for now; whoever adds motion extends this
-// struct, makes moves() true for moving objects and SceneFeatures::hasMotion follows.
+// Rigid motion of an object over scene time (DESIGN.md section 5), applied in world space
+// after Object::transform (which places the object at time 0): at time tau the object is
+// rotated by 2 pi turnsPerTime tau radians about `axis` through `center` (right-handed), then
+// translated by velocity tau. It is evaluated as a transform at each sample's own time
+// (motion.hpp), never by lerping end positions, so ten turns in a shutter blur as ten turns.
 struct ObjectMotion {
-    bool moves() const { return false; }
+    glm::dvec3 center{0.0};
+    glm::dvec3 axis{0.0, 0.0, 1.0}; // non-zero; normalised where used
+    double turnsPerTime = 0.0;      // full turns per unit of scene time
+    glm::dvec3 velocity{0.0};       // world units per unit of scene time
+
+    bool moves() const { return turnsPerTime != 0.0 || velocity != glm::dvec3(0.0); }
+};
+
+// The interval of scene time a frame integrates over; a sample's table time t in [0, 1) is
+// scene time open + t (close - open). close == open: a static image at that moment.
+struct Shutter {
+    double open = 0.0;
+    double close = 1.0; // >= open
+};
+
+// The analytic description of a `wheel` object (wheel.hpp), kept so that exact references can
+// be computed: n spokes, annular sectors of angular width duty 2 pi / n between radiusIn and
+// radiusOut around center (pixel camera, z = 0), spoke j starting at angle 2 pi j / n at time
+// 0 (angles measured from +x towards +y, i.e. clockwise on screen), turning turnsPerTime
+// full turns per unit of scene time.
+struct WheelShape {
+    glm::dvec2 center{0.0};
+    double radiusIn = 0.0;  // >= 0
+    double radiusOut = 1.0; // > radiusIn
+    int spokes = 1;         // >= 1
+    double duty = 0.5;      // (0, 1]
+    double turnsPerTime = 0.0;
+    glm::vec3 color{1.0f};
 };
 
 struct Object {
     std::string name;
     int mesh = 0;              // index into Scene::meshes
-    glm::dmat4 transform{1.0}; // object -> world (at shutter open when motion exists)
+    glm::dmat4 transform{1.0}; // object -> world (at scene time 0 when the object moves)
     ObjectMotion motion;
 };
 
@@ -167,8 +197,11 @@ struct SceneFeatures {
     bool usesTexture = false;   // texture material (glTF), with or without an image
     bool usesAlphaMask = false; // mask or blend (rendered as mask)
     bool hasVertexColours = false;
-    bool hasMotion = false;
+    bool hasMotion = false;      // an object moves and the shutter is open (close > open)
+    std::size_t movingObjects = 0; // objects that move, counted only with hasMotion
     bool hasAperture = false; // perspective camera with aperture > 0
+    bool hasVolume = false;   // Scene::volume is set: the volume pass (and only then)
+    glm::ivec3 volumeDims{0}; // its grid, with hasVolume
     std::size_t objectCount = 0;
     std::size_t triangleCount = 0;
     std::size_t vertexCount = 0; // after pre-transforming, as in RenderGeometry
@@ -182,6 +215,11 @@ struct Scene {
     std::vector<Texture> textures;
     std::vector<Mesh> meshes;
     std::vector<Object> objects;
+    Shutter shutter;
+    std::vector<WheelShape> wheels; // one per wheel object, for exact references
+    // A volume (scene JSON object "volume", built-ins marschner-lobb and walnut), rendered by
+    // texture-based slicing over the background; a scene holds at most one, with no meshes.
+    std::optional<volume::Volume> volume;
     std::vector<std::string> warnings; // one line each, things loaded approximately or ignored
 
     Bounds bounds() const; // world space, over all objects

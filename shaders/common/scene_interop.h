@@ -87,7 +87,7 @@ struct DrawGpu {
     uint object;   // the scene object ("instance id")
 };
 
-// Per-draw push constants of the forward passes, 112 bytes (<= 128, the guaranteed minimum).
+// Per-draw push constants of the forward passes, 128 bytes (the guaranteed minimum).
 //   viewProj           camera-relative world -> clip (scene::CameraMatrices::viewProjF())
 //   draw               index into draws[] (gives material and object)
 //   layerBase/Count    the layers of the sample buffer this draw writes (grids: all N;
@@ -96,6 +96,9 @@ struct DrawGpu {
 //   screen             (W, H, 1/W, 1/H) of the framebuffer being emulated, pixels
 //   pixelScale         (screen pixels per framebuffer texel in x, in y, 0, 0): grids Tw, Th
 //                      (multiply hardware uv derivatives by 1/pixelScale), ssaa 1/sqrt(S)
+//   layerTable         first entry of this draw's layer transforms in the layer table: 0 for
+//                      every static draw; a moving draw (motion blur) has its own N entries,
+//                      layer k's transform at sample k's moment (forward/forward_interop.h)
 struct DrawPush {
     mat4 viewProj;
     uint draw;
@@ -104,6 +107,10 @@ struct DrawPush {
     uint shadingIterations;
     vec4 screen;
     vec4 pixelScale;
+    uint layerTable;
+    uint pad0;
+    uint pad1;
+    uint pad2;
 };
 
 WEAVE_GPU_END
@@ -111,7 +118,7 @@ WEAVE_GPU_END
 #ifdef __cplusplus
 static_assert(sizeof(weave::gpu::MaterialGpu) == 80, "std430: 5 x 16 bytes");
 static_assert(sizeof(weave::gpu::DrawGpu) == 16, "std430: one uvec4");
-static_assert(sizeof(weave::gpu::DrawPush) == 112, "push constants: 7 x 16 bytes");
+static_assert(sizeof(weave::gpu::DrawPush) == 128, "push constants: 8 x 16 bytes");
 #endif
 
 #endif // WEAVE_SHADERS_COMMON_SCENE_INTEROP_H

@@ -2,7 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // grids: replicates each triangle to the layers [layerBase, layerBase + layerCount) by a
 // loop (measured fastest on llvmpipe, DESIGN.md section 2), each through its layer's
-// clip-space transform, so that coverage, depth and varyings are evaluated at the sample.
+// clip-space transform, so that coverage, depth and varyings are evaluated at the sample
+// (a moving draw's own transforms, at each layer's moment, start at push.layerTable).
 #include "forward/forward_common.glsl"
 
 layout(triangles) in;
@@ -22,7 +23,7 @@ void main() {
     const uint count = min(push.layerCount, kForwardMaxLayersPerDraw);
     for (uint i = 0u; i < count; ++i) {
         const uint layer = push.layerBase + i;
-        const mat4 clipFromWorld = forwardLayers[layer].clipFromWorld;
+        const mat4 clipFromWorld = forwardLayers[push.layerTable + layer].clipFromWorld;
         for (int v = 0; v < 3; ++v) {
             gl_Position = clipFromWorld * gl_in[v].gl_Position;
             gl_Layer = int(layer); // the pass renders all layers of the sample buffer

@@ -2,7 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // The forward passes' vertex shader: RenderVertex from the vertex input; without a
 // geometry shader it applies layer layerBase's transform itself, with one it passes the
-// camera-relative position on (forward.geom applies each layer's).
+// camera-relative position on (forward.geom applies each layer's). A moving draw's transforms
+// start at push.layerTable; outLayer stays the layer (its screen origin is the same).
 #include "forward/forward_common.glsl"
 
 layout(constant_id = kForwardLayeredSpecId) const bool kLayered = false;
@@ -25,5 +26,6 @@ void main() {
     if (kLayered)
         gl_Position = vec4(inPosition, 1.0);
     else
-        gl_Position = forwardLayers[push.layerBase].clipFromWorld * vec4(inPosition, 1.0);
+        gl_Position = forwardLayers[push.layerTable + push.layerBase].clipFromWorld *
+                      vec4(inPosition, 1.0);
 }

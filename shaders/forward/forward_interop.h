@@ -3,8 +3,10 @@
 // is set 0 (common/scene_interop.h); the forward passes add set 1 and DrawPush.
 //
 // Set 1, binding kForwardLayersBinding: ForwardLayerGpu layers[] - one per layer of the
-// target (grids/multipass: one per table sample k; ssaa/msaa: one). A draw renders the
-// layers [DrawPush.layerBase, layerBase + layerCount).
+// target (grids/multipass: one per table sample k; ssaa/msaa: one), then, with motion blur,
+// N more per moving draw: its transforms at the layers' moments. A draw renders the layers
+// [DrawPush.layerBase, layerBase + layerCount) through entries DrawPush.layerTable + layer;
+// screenOrigin is read from the first N (it is the same for every draw).
 #ifndef WEAVE_SHADERS_FORWARD_FORWARD_INTEROP_H
 #define WEAVE_SHADERS_FORWARD_FORWARD_INTEROP_H
 

@@ -18,6 +18,13 @@ WEAVE_CONSTANT(uint, kMaskCountersBinding, 20u)     // uint counters[4]: [0] sam
 // Specialization constant ids of shade.comp (below 100: the pass's own).
 WEAVE_CONSTANT(uint, kMaskPerPixelSpecId, 0u)  // bool: ShadingRate::PerPixel
 WEAVE_CONSTANT(uint, kMaskAlphaTestSpecId, 1u) // bool (visibility.frag): evaluate alpha masks
+// The random scheme (resolve/random_interop.h): samples from the hash instead of the table,
+// sample s of pixel (x, y) into layer s, texel (x, y) (the push constants' tile is 1x1).
+WEAVE_CONSTANT(uint, kMaskRandomSpecId, 2u)         // bool
+WEAVE_CONSTANT(uint, kMaskRandomSppSpecId, 3u)      // uint spp
+WEAVE_CONSTANT(uint, kMaskRandomStrataXSpecId, 4u)  // uint strataX
+WEAVE_CONSTANT(uint, kMaskRandomStrataYSpecId, 5u)  // uint strataY
+WEAVE_CONSTANT(uint, kMaskRandomSeedSpecId, 6u)     // uint seed
 
 // Per-pixel shading remembers up to this many samples' triangles in registers; cells with
 // more re-read the visibility buffer (correct, slower).

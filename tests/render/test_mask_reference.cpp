@@ -5,51 +5,12 @@
 
 #include <catch2/catch.hpp>
 
+#include "test_mask_coverage.hpp"
 #include "test_mask_util.hpp"
 
 using namespace weave;
 using namespace weave::render;
 using namespace weave::render::testing;
-
-namespace {
-
-using Polygon = std::vector<glm::dvec2>;
-
-// Sutherland-Hodgman against the half-plane dot(p, n) <= d.
-Polygon clip(const Polygon& poly, glm::dvec2 n, double d) {
-    Polygon out;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-        const glm::dvec2 a = poly[i], b = poly[(i + 1) % poly.size()];
-        const double da = glm::dot(a, n) - d, db = glm::dot(b, n) - d;
-        if (da <= 0) out.push_back(a);
-        if ((da < 0) != (db < 0) && da != db) out.push_back(a + (b - a) * (da / (da - db)));
-    }
-    return out;
-}
-
-double area(const Polygon& poly) {
-    double twice = 0;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-        const glm::dvec2 a = poly[i], b = poly[(i + 1) % poly.size()];
-        twice += a.x * b.y - b.x * a.y;
-    }
-    return std::abs(twice) / 2;
-}
-
-double coveredArea(const std::vector<FlatTriangle>& triangles, int x, int y) {
-    double sum = 0;
-    for (const FlatTriangle& t : triangles) {
-        Polygon p = {t.a, t.b, t.c};
-        p = clip(p, {-1, 0}, -x);
-        p = clip(p, {1, 0}, x + 1);
-        p = clip(p, {0, -1}, -y);
-        p = clip(p, {0, 1}, y + 1);
-        if (p.size() >= 3) sum += area(p);
-    }
-    return sum;
-}
-
-} // namespace
 
 TEST_CASE_METHOD(ValidatedContext, "mask box resolve converges to the exact pixel coverage",
                  "[mask][reference]") {

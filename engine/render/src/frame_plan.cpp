@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "weave/render/backends/volume_pass.hpp"
 #include "weave/vk/device_info.hpp"
 #include "weave/vk/memory.hpp"
 
@@ -39,8 +40,8 @@ void addSampleBuffer(FramePlan& plan, const sp::InterleavedTable& table) {
 
 // Horizontal bands of whole pixel rows, as few as the limits allow, of equal pixel height
 // (the last one shorter).
-void planBands(FramePlan& plan, const PlanLimits& limits, const sp::InterleavedTable& table) {
-    const std::uint64_t k = static_cast<std::uint64_t>(table.lattice());
+void planBands(FramePlan& plan, const PlanLimits& limits, int lattice) {
+    const std::uint64_t k = static_cast<std::uint64_t>(lattice);
     const std::uint64_t latticeW = k * static_cast<std::uint64_t>(plan.width);
     const std::uint64_t latticeH = k * static_cast<std::uint64_t>(plan.height);
     if (latticeW > limits.maxImageDimension2D)
@@ -89,12 +90,43 @@ std::string rasterPipeline(const std::string& base, const FramePlan& plan) {
     return plan.needsTextures ? base + "+textures" : base;
 }
 
+// The random scheme's sample buffer: spp layers of W x H (frame.hpp, 1x1 tile).
+void addRandomSampleBuffer(FramePlan& plan, const PlanLimits& limits) {
+    plan.layers = static_cast<std::uint32_t>(plan.random->spp);
+    plan.gridWidth = static_cast<std::uint32_t>(plan.width);
+    plan.gridHeight = static_cast<std::uint32_t>(plan.height);
+    const PlanAttachment samples{"samples", kSampleFormat, plan.gridWidth, plan.gridHeight,
+                                 plan.layers, 1};
+    if (plan.layers > limits.maxImageArrayLayers)
+        fail("pattern random: " + std::to_string(plan.layers) + " samples per pixel pass "
+             "maxImageArrayLayers " + std::to_string(limits.maxImageArrayLayers));
+    if (samples.bytes() > limits.randomSampleBufferBudget)
+        fail("pattern random: the sample buffer of " + sizeText(plan.width, plan.height) + " x " +
+             std::to_string(plan.layers) + " samples takes " + std::to_string(samples.bytes()) +
+             " bytes, more than the budget of " + std::to_string(limits.randomSampleBufferBudget) +
+             ": use fewer --spp (and average several --seed passes) or a smaller --size");
+    plan.attachments.push_back(samples);
+}
+
+void planMaskRandom(FramePlan& plan, const PlanLimits& limits) {
+    planBands(plan, limits, plan.random->lattice());
+    addRandomSampleBuffer(plan, limits);
+    for (std::size_t i = 0; i < plan.bands.size(); ++i) {
+        plan.passes.push_back({"visibility band " + std::to_string(i), "graphics"});
+        plan.passes.push_back({"shade band " + std::to_string(i), "compute"});
+    }
+    plan.passes.push_back({"resolve", "compute"});
+    plan.pipelines = {"mask.visibility", rasterPipeline("mask.shade (random)", plan),
+                      "resolve.random"};
+}
+
 void planMask(FramePlan& plan, const RenderSettings& s, const PlanLimits& limits) {
+    if (plan.random) return planMaskRandom(plan, limits);
     const sp::InterleavedTable& table = requireTable(s);
     if (!table.dims.onlyXY())
         fail("backend mask serves xy tables only; table " + table.name + " has dims " +
              table.dims.shortName() + ": use --backend grids");
-    planBands(plan, limits, table);
+    planBands(plan, limits, table.lattice());
     addSampleBuffer(plan, table);
     for (std::size_t i = 0; i < plan.bands.size(); ++i) {
         plan.passes.push_back({"visibility band " + std::to_string(i), "graphics"});
@@ -166,6 +198,35 @@ void planMsaa(FramePlan& plan, const RenderSettings& s) {
     plan.pipelines = {rasterPipeline("msaa.raster", plan)};
 }
 
+// The dimensions beyond xy that the scene uses (DESIGN.md section 4): t only when something
+// moves, lens only with an aperture; a table's other t / lens values are not used. Both need
+// one rasterisation per sample at its own moment or lens point: grids or multipass.
+void planSceneDims(FramePlan& plan, const scene::SceneFeatures& features,
+                   const RenderSettings& settings) {
+    const auto need = [&](bool used, const char* dim, const std::string& what,
+                          const std::string& generate) {
+        const auto at = std::find(plan.dims.begin(), plan.dims.end(), dim);
+        if (!used) {
+            if (at != plan.dims.end()) plan.dims.erase(at);
+            return;
+        }
+        if (settings.table && at == plan.dims.end())
+            fail("the scene has " + what + " but table " + plan.pattern + " has no " + dim +
+                 " dimension: " + generate);
+        const BackendKind b = settings.backend;
+        if (b != BackendKind::Grids && b != BackendKind::Multipass)
+            fail("the scene has " + what + ", which needs one rasterisation per sample: backend " +
+                 toString(b) + " cannot render it; use --backend grids or multipass with a table " +
+                 "with a " + dim + " dimension");
+    };
+    need(features.hasMotion, "t", "motion (an open shutter)",
+         "use an xyt table (il-2x2-16-xyt, il-4x4-16-xyt, accum-1x1-16-xyt, il-4x4-4-xyt)");
+    need(features.hasAperture, "lens", "a lens aperture (depth of field)",
+         "generate one, e.g. `weave pattern generate --tile 4x4 --spp 16 --dims xy,lens -o T.json`");
+    need(features.hasVolume, "slice", "a volume (slice offsets per grid)",
+         "use an xys table (il-4x4-1-xys, il-2x2-1-xys, or accum-1x1-1-xys without interleaving)");
+}
+
 } // namespace
 
 PlanLimits PlanLimits::fromDevice(const vulkan::DeviceInfo& info) {
@@ -234,13 +295,31 @@ FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettin
         plan.pattern = settings.table->name;
         plan.dims = settings.table->dims.names();
     }
+    if (settings.random) {
+        if (settings.backend != BackendKind::Mask)
+            fail("backend " + toString(settings.backend) +
+                 " cannot render pattern random: random needs backend mask");
+        if (settings.random->spp != settings.spp)
+            fail("pattern random has " + std::to_string(settings.random->spp) +
+                 " samples per pixel, the settings ask for " + std::to_string(settings.spp));
+        plan.pattern = "random";
+        plan.random = settings.random;
+    }
+    planSceneDims(plan, features, settings);
     switch (settings.backend) {
     case BackendKind::Mask: planMask(plan, settings, limits); break;
-    case BackendKind::Grids: planGrids(plan, settings, limits, false); break;
-    case BackendKind::Multipass: planGrids(plan, settings, limits, true); break;
+    case BackendKind::Grids:
+    case BackendKind::Multipass:
+        if (features.hasVolume)
+            planVolume(plan, features, settings, limits);
+        else
+            planGrids(plan, settings, limits, settings.backend == BackendKind::Multipass);
+        break;
     case BackendKind::Ssaa: planSsaa(plan, settings, limits); break;
     case BackendKind::Msaa: planMsaa(plan, settings); break;
     }
+    if (features.hasMotion) // grids / multipass: N transforms per moving draw
+        plan.motionTransforms = std::uint32_t(features.movingObjects) * plan.layers;
     if (plan.backend == BackendKind::Ssaa || plan.backend == BackendKind::Msaa) {
         // They bring their own patterns: a regular sx x sy grid per pixel, or Vulkan's
         // standard 4x locations (the msaa4-standard table).
@@ -273,6 +352,10 @@ nlohmann::json toJson(const FramePlan& plan) {
     nlohmann::json j;
     j["backend"] = toString(plan.backend);
     j["pattern"] = plan.pattern;
+    if (plan.random) {
+        j["seed"] = plan.random->seed;
+        j["strata"] = {plan.random->strataX, plan.random->strataY};
+    }
     j["spp"] = plan.spp;
     j["width"] = plan.width;
     j["height"] = plan.height;
@@ -295,6 +378,10 @@ nlohmann::json toJson(const FramePlan& plan) {
     j["needs_depth"] = plan.needsDepth;
     j["needs_textures"] = plan.needsTextures;
     j["materials"] = plan.materials.names();
+    if (plan.hasVolume) j["volume"] = volumePlanJson(plan);
+    if (plan.motionTransforms > 0)
+        j["motion"] = {{"moving_objects", plan.motionTransforms / plan.layers},
+                       {"layer_transforms", plan.motionTransforms}};
     if (plan.layers > 0)
         j["sample_buffer"] = {{"layers", plan.layers}, {"width", plan.gridWidth}, {"height", plan.gridHeight}};
     if (plan.backend == BackendKind::Mask) {

@@ -209,6 +209,10 @@ GpuScene uploadScene(const vulkan::Context& ctx, const scene::Scene& scene,
     out.materialRecords = materialRecords(scene, slotOfMaterial);
     out.materials = uploadArray(ctx, out.materialRecords, Usage::eStorageBuffer, base + " materials");
     out.matrices = geometry.matrices;
+    out.camera = geometry.camera;
+    out.shutter = scene.shutter;
+    for (const scene::DrawRecord& d : geometry.draws)
+        out.drawMotion.push_back(scene.objects[d.object].motion);
     out.background = scene.background;
     out.vertexCount = static_cast<std::uint32_t>(geometry.vertices.size());
     out.indexCount = static_cast<std::uint32_t>(geometry.indices.size());

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "weave/render/backend.hpp"
+#include "weave/render/backends/volume_pass.hpp"
 #include "weave/render/gpu_scene.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 #include "weave/scene/render_geometry.hpp"
@@ -35,21 +36,39 @@ nlohmann::json timingsJson(const PassTimings& t) {
 
 } // namespace
 
-std::string defaultTableFor(int spp) {
+std::string defaultTableFor(int spp, bool motion) {
     const std::vector<std::string> shipped = sp::shippedTableNames();
+    const std::string suffix = std::to_string(spp) + (motion ? "-xyt" : "");
     for (const std::string tile : {"4x4", "2x2"}) {
-        const std::string name = "il-" + tile + "-" + std::to_string(spp);
+        const std::string name = "il-" + tile + "-" + suffix;
         if (std::find(shipped.begin(), shipped.end(), name) != shipped.end()) return name;
     }
     throw RenderError("no shipped interleaved table for spp " + std::to_string(spp) +
-                      " (il-4x4-" + std::to_string(spp) + " or il-2x2-" + std::to_string(spp) +
+                      (motion ? " with a time dimension" : "") + " (il-4x4-" + suffix +
+                      " or il-2x2-" + suffix +
                       "): pass --pattern, or generate one with `weave pattern generate`");
 }
 
-RenderSettings resolveSettings(const RenderRequest& request) {
+RenderSettings resolveSettings(const RenderRequest& request, const scene::SceneFeatures* features) {
     RenderSettings settings = request.settings;
     std::optional<BackendKind> backend;
     if (!request.backendName.empty()) backend = parseBackend(request.backendName);
+    if (request.tableName == "random") {
+        // Per-pixel patterns from a hash: only the mask backend picks samples per pixel.
+        if (backend && *backend != BackendKind::Mask)
+            throw RenderError("backend " + toString(*backend) +
+                              " cannot render --pattern random: random needs --backend mask "
+                              "(its per-pixel patterns come from a hash, not a table)");
+        settings.backend = BackendKind::Mask;
+        settings.table.reset();
+        try {
+            settings.random = resolve::makeRandomPattern(settings.spp, request.seed);
+        } catch (const resolve::ResolveError& e) {
+            throw RenderError(e.what());
+        }
+        return settings;
+    }
+    settings.random.reset();
     if (backend && !takesTable(*backend)) {
         if (!request.tableName.empty())
             throw RenderError("backend " + toString(*backend) + " uses its own pattern; --pattern " +
@@ -58,8 +77,12 @@ RenderSettings resolveSettings(const RenderRequest& request) {
         settings.table.reset();
         return settings;
     }
+    // A volume interleaves its slice offsets over 4x4 grids of one sample (paper Figure 3).
+    const bool volume = features && features->hasVolume;
     const std::string tableName =
-        request.tableName.empty() ? defaultTableFor(settings.spp) : request.tableName;
+        !request.tableName.empty() ? request.tableName
+        : volume                   ? std::string(kDefaultVolumeTable)
+                                   : defaultTableFor(settings.spp, features && features->hasMotion);
     sp::InterleavedTable table = sp::loadTable(tableName);
     settings.backend = backend ? *backend : (table.dims.onlyXY() ? BackendKind::Mask : BackendKind::Grids);
     settings.spp = static_cast<int>(std::lround(table.samplesPerPixel()));
@@ -68,16 +91,21 @@ RenderSettings resolveSettings(const RenderRequest& request) {
 }
 
 FramePlan planScene(const RenderRequest& request) {
-    const RenderSettings settings = resolveSettings(request);
-    const scene::Scene scene = scene::loadScene(request.scene, settings.width, settings.height);
-    return makeFramePlan(scene.features(), settings, PlanLimits{});
+    const scene::Scene scene =
+        scene::loadScene(request.scene, request.settings.width, request.settings.height);
+    const scene::SceneFeatures features = scene.features();
+    return makeFramePlan(features, resolveSettings(request, &features), PlanLimits{});
 }
 
 RenderReport renderScene(const RenderRequest& request) {
     if (request.repeat < 1 || request.warmup < 0)
         throw RenderError("repeat must be >= 1 and warmup >= 0");
-    const RenderSettings settings = resolveSettings(request);
-    const scene::Scene scene = scene::loadScene(request.scene, settings.width, settings.height);
+    const scene::Scene scene =
+        scene::loadScene(request.scene, request.settings.width, request.settings.height);
+    const scene::SceneFeatures features = scene.features();
+    const RenderSettings settings = resolveSettings(request, &features);
+    // What the loader approximated or ignored (e.g. glTF animation: not evaluated).
+    for (const std::string& warning : scene.warnings) std::cerr << "weave: warning: " << warning << "\n";
 
     RenderReport report;
     report.scene = request.scene;
@@ -91,7 +119,9 @@ RenderReport renderScene(const RenderRequest& request) {
         const scene::RenderGeometry geometry =
             scene::buildRenderGeometry(scene, settings.width, settings.height);
         const GpuScene gpuScene = uploadScene(ctx, scene, geometry, report.plan);
-        std::unique_ptr<Backend> backend = makeBackend(ctx, report.plan, gpuScene, settings);
+        std::unique_ptr<Backend> backend = report.plan.hasVolume
+                                               ? makeVolumeBackend(ctx, report.plan, scene, settings)
+                                               : makeBackend(ctx, report.plan, gpuScene, settings);
 
         for (int i = 0; i < request.warmup; ++i) (void)backend->renderFrame();
         std::vector<double> raster, resolve, total, wall;
@@ -127,6 +157,7 @@ nlohmann::json RenderReport::toJson() const {
     j["scene"] = scene;
     j["backend"] = render::toString(plan.backend);
     j["pattern"] = plan.pattern;
+    if (plan.random) j["seed"] = plan.random->seed;
     j["spp"] = plan.spp;
     j["filter"] = plan.filter.name();
     j["width"] = plan.width;

@@ -87,10 +87,19 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
     sceneSet_ = pools_[0].allocate(ctx, *sceneSetLayout_, name + " scene set");
     layerSet_ = pools_[1].allocate(ctx, *layerSetLayout_, name + " layer set");
 
-    layerBuffer_ = vulkan::createBuffer(ctx, desc_.layers.size() * sizeof(gpu::ForwardLayerGpu),
+    const std::size_t layerCount = desc_.layers.size();
+    if (desc_.movingLayers.size() % layerCount != 0 ||
+        (!desc_.drawTable.empty() && desc_.drawTable.size() != scene.drawRecords.size()))
+        throw RenderError(name + ": moving layer tables do not match the layers and draws");
+    for (const std::uint32_t table : desc_.drawTable)
+        if (table > desc_.movingLayers.size() / layerCount)
+            throw RenderError(name + ": a draw's layer table is beyond the moving layer tables");
+    std::vector<gpu::ForwardLayerGpu> table = desc_.layers;
+    table.insert(table.end(), desc_.movingLayers.begin(), desc_.movingLayers.end());
+    layerBuffer_ = vulkan::createBuffer(ctx, table.size() * sizeof(gpu::ForwardLayerGpu),
                                         vk::BufferUsageFlagBits::eStorageBuffer,
                                         vulkan::MemoryUse::Upload, name + " layers");
-    vulkan::uploadBuffer(ctx, layerBuffer_, std::as_bytes(std::span(desc_.layers)));
+    vulkan::uploadBuffer(ctx, layerBuffer_, std::as_bytes(std::span(table)));
 
     writeSceneDescriptors(ctx, sceneSet_, scene);
     vulkan::DescriptorWriter(layerSet_).storageBuffer(gpu::kForwardLayersBinding, layerBuffer_).update(ctx);
@@ -183,6 +192,8 @@ void ForwardPipeline::recordDraws(const vk::raii::CommandBuffer& cmd, std::uint3
             if (draw.indexCount == 0)
                 continue;
             push.draw = d;
+            push.layerTable =
+                desc_.drawTable.empty() ? 0u : desc_.drawTable[d] * std::uint32_t(desc_.layers.size());
             cmd.pushConstants<gpu::DrawPush>(*layout_, stages, 0, push);
             cmd.drawIndexed(draw.indexCount, 1, draw.firstIndex, 0, 0);
         }

@@ -4,6 +4,7 @@
 
 #include "weave/render/backends/forward_backends.hpp"
 #include "weave/render/backends/forward_grids.hpp"
+#include "weave/scene/motion.hpp"
 #include "weave/vk/barriers.hpp"
 #include "weave/vk/commands.hpp"
 #include "weave/vk/context.hpp"
@@ -16,17 +17,59 @@ namespace {
 using Stage = vk::PipelineStageFlagBits2;
 using Access = vk::AccessFlagBits2;
 
+bool planHas(const FramePlan& plan, const char* dim) {
+    return std::find(plan.dims.begin(), plan.dims.end(), dim) != plan.dims.end();
+}
+
+// The camera of sample k: the pinhole's matrices, or (plan with a lens dimension) those of
+// its lens point, the accumulation-buffer lens shear that keeps the focal plane fixed.
+scene::CameraMatrices sampleCamera(const GpuScene& scene, const FramePlan& plan,
+                                   const sp::Sample& sample) {
+    if (!planHas(plan, "lens")) return scene.matrices;
+    return scene::cameraMatrices(scene.camera, plan.width, plan.height,
+                                 scene::lensSampleToDisk({sample.lens[0], sample.lens[1]}));
+}
+
+// Layer k of grid k; with `motion`, the draw's vertices (uploaded at the shutter-open pose)
+// are first carried to their pose at sample k's moment, in camera-relative coordinates.
 std::vector<gpu::ForwardLayerGpu> gridLayers(const sp::InterleavedTable& table,
                                              const GpuScene& scene, const FramePlan& plan,
-                                             glm::uvec2 guard) {
+                                             glm::uvec2 guard,
+                                             const scene::ObjectMotion* motion = nullptr) {
+    const glm::dvec3 origin = scene.matrices.origin;
     std::vector<gpu::ForwardLayerGpu> layers;
     layers.reserve(table.sampleCount());
-    for (const sp::Sample& sample : table.samples)
-        layers.push_back(forwardLayer(scene.matrices, plan.width, plan.height,
+    for (const sp::Sample& sample : table.samples) {
+        scene::CameraMatrices camera = sampleCamera(scene, plan, sample);
+        if (motion) {
+            glm::dmat4 toOrigin(1.0), fromOrigin(1.0);
+            toOrigin[3] = glm::dvec4(-origin, 1.0);
+            fromOrigin[3] = glm::dvec4(origin, 1.0);
+            const double time = scene::shutterTime(scene.shutter, sample.t);
+            camera.viewProj = camera.viewProj * toOrigin *
+                              scene::motionBetween(*motion, scene.shutter.open, time) * fromOrigin;
+        }
+        layers.push_back(forwardLayer(camera, plan.width, plan.height,
                                       {sample.pos[0], sample.pos[1]},
                                       {double(table.tileWidth), double(table.tileHeight)},
                                       {plan.gridWidth, plan.gridHeight}, guard));
+    }
     return layers;
+}
+
+// The moving draws' layer tables (plan with a time dimension): desc.drawTable and
+// desc.movingLayers; static draws keep the shared table, exactly as without motion.
+void addMotion(ForwardPipelineDesc& desc, const sp::InterleavedTable& table,
+               const GpuScene& scene, const FramePlan& plan, glm::uvec2 guard) {
+    if (!planHas(plan, "t")) return;
+    desc.drawTable.assign(scene.drawRecords.size(), 0u);
+    std::uint32_t moving = 0;
+    for (std::size_t d = 0; d < scene.drawRecords.size(); ++d) {
+        if (!scene.drawMotion[d].moves()) continue;
+        desc.drawTable[d] = ++moving;
+        const auto layers = gridLayers(table, scene, plan, guard, &scene.drawMotion[d]);
+        desc.movingLayers.insert(desc.movingLayers.end(), layers.begin(), layers.end());
+    }
 }
 
 vk::ClearValue backgroundClear(const GpuScene& scene) {
@@ -42,8 +85,6 @@ GridsBackend::GridsBackend(const vulkan::Context& ctx, const FramePlan& plan,
     const std::string name = multipass ? "multipass" : "grids";
     if (!settings.table)
         throw RenderError(name + ": the backend needs an interleaved table (--pattern)");
-    if (std::find(plan.dims.begin(), plan.dims.end(), "lens") != plan.dims.end())
-        throw RenderError(name + ": depth of field (the table's lens dimension) is not built yet");
     const sp::InterleavedTable& table = *settings.table;
     layers_ = static_cast<std::uint32_t>(table.sampleCount());
     gridWidth_ = plan.gridWidth;
@@ -89,12 +130,13 @@ GridsBackend::GridsBackend(const vulkan::Context& ctx, const FramePlan& plan,
     const vk::PhysicalDeviceLimits limits = ctx.physicalDevice().getProperties().limits;
     guard_ = {guardBand(gridWidth_, limits.maxViewportDimensions[0]),
               guardBand(gridHeight_, limits.maxViewportDimensions[1])};
-    pipeline_.emplace(ctx, plan, scene,
-                      ForwardPipelineDesc{.name = name,
-                                          .depth = plan.needsDepth,
-                                          .layered = !multipass,
-                                          .layers = gridLayers(table, scene, plan, guard_),
-                                          .pixelScale = glm::vec2(table.tileWidth, table.tileHeight)});
+    ForwardPipelineDesc desc{.name = name,
+                             .depth = plan.needsDepth,
+                             .layered = !multipass,
+                             .layers = gridLayers(table, scene, plan, guard_),
+                             .pixelScale = glm::vec2(table.tileWidth, table.tileHeight)};
+    addMotion(desc, table, scene, plan, guard_);
+    pipeline_.emplace(ctx, plan, scene, std::move(desc));
     resolve_.emplace(ctx, table, plan.filter, plan.width, plan.height);
     output_ = vulkan::createImage(ctx,
                                   {.format = vk::Format::eR32G32B32A32Sfloat,

@@ -10,6 +10,7 @@
 
 #include "mask/mask_interop.h"
 #include "mask_pipelines.hpp"
+#include "weave/render/backends/mask_random_resolve.hpp"
 #include "weave/render/gpu_resolve.hpp"
 #include "weave/vk/barriers.hpp"
 #include "weave/vk/commands.hpp"
@@ -25,14 +26,16 @@ using Layout = vk::ImageLayout;
 
 namespace {
 
-const sp::InterleavedTable& requireTable(const RenderSettings& settings) {
+// The table, or nothing for the random scheme.
+std::optional<sp::InterleavedTable> requireTable(const RenderSettings& settings) {
+    if (settings.random) return std::nullopt;
     if (!settings.table)
-        throw RenderError("backend mask needs an interleaved table (--pattern)");
+        throw RenderError("backend mask needs an interleaved table (--pattern) or the random pattern");
     if (!settings.table->dims.onlyXY())
         throw RenderError("backend mask serves xy tables only; table " + settings.table->name +
                           " has dims " + settings.table->dims.shortName() +
                           ": use --backend grids");
-    return *settings.table;
+    return settings.table;
 }
 
 // Cell offsets and the samples in mask order, with their lattice candidate in the pixel.
@@ -40,6 +43,12 @@ struct MaskTables {
     std::vector<std::uint32_t> offsets;
     std::vector<gpu::MaskSampleGpu> samples;
 };
+
+// The random scheme reads no table: its one 1x1 cell owns spp samples, taken from the hash;
+// the samples buffer (declared by the shared layout) holds one unused entry.
+MaskTables randomMaskTables(const resolve::RandomPattern& random) {
+    return {{0u, static_cast<std::uint32_t>(random.spp)}, {gpu::MaskSampleGpu{0, 0, 0, 0}}};
+}
 
 MaskTables buildMaskTables(const sp::InterleavedTable& table) {
     const sp::CellMasks masks = sp::buildCellMasks(table);
@@ -79,8 +88,10 @@ struct MaskBackend::Impl {
     const vulkan::Context& ctx;
     const GpuScene& scene;
     RenderSettings settings;
-    sp::InterleavedTable table;
+    std::optional<sp::InterleavedTable> table; // or settings.random
     int lattice;
+    std::uint32_t tileWidth;  // 1x1 for random: sample s of pixel p in layer s, texel p
+    std::uint32_t tileHeight;
     std::vector<MaskBand> bands;
     vk::Extent2D bandExtent; // the largest band, in lattice texels
     float snap;              // 2^subPixelPrecisionBits
@@ -99,7 +110,8 @@ struct MaskBackend::Impl {
     vulkan::DescriptorPool pool;
     vk::DescriptorSet visibilitySet;
     vk::DescriptorSet shadeSet;
-    GpuResolve resolve;
+    std::optional<GpuResolve> gatherResolve; // tables
+    std::optional<RandomResolve> randomResolve;
     std::optional<vulkan::TimestampQueries> timer;
 
     Impl(const vulkan::Context& c, const FramePlan& plan, const GpuScene& s,
@@ -112,7 +124,10 @@ struct MaskBackend::Impl {
 
 MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const GpuScene& s,
                         const RenderSettings& rs, const Options& options)
-    : ctx(c), scene(s), settings(rs), table(requireTable(rs)), lattice(table.lattice()),
+    : ctx(c), scene(s), settings(rs), table(requireTable(rs)),
+      lattice(table ? table->lattice() : rs.random->lattice()),
+      tileWidth(table ? static_cast<std::uint32_t>(table->tileWidth) : 1u),
+      tileHeight(table ? static_cast<std::uint32_t>(table->tileHeight) : 1u),
       bands(chooseBands(c, plan, rs, lattice, options)),
       snap(std::ldexp(1.0f, static_cast<int>(
                                 c.physicalDevice().getProperties().limits.subPixelPrecisionBits))),
@@ -120,9 +135,13 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
                   c.physicalDevice().getProperties().limits.maxViewportDimensions[1]},
       visibilityPipeline(mask::makeVisibilityPipeline(
           c, s, plan.materials.alphaMask, plan.needsDepth)),
-      shadePipeline(mask::makeShadePipeline(c, s, rs.shading == ShadingRate::PerPixel)),
-      pool(c, mask::shadeBindings(s), 2, "mask sets"),
-      resolve(c, table, rs.filter, rs.width, rs.height) {
+      shadePipeline(mask::makeShadePipeline(c, s, rs.shading == ShadingRate::PerPixel,
+                                            rs.random ? &*rs.random : nullptr)),
+      pool(c, mask::shadeBindings(s), 2, "mask sets") {
+    if (table)
+        gatherResolve.emplace(c, *table, rs.filter, rs.width, rs.height);
+    else
+        randomResolve.emplace(c, *rs.random, rs.filter, rs.width, rs.height);
     std::uint32_t maxW = 0, maxH = 0;
     for (const MaskBand& band : bands) {
         maxW = std::max(maxW, static_cast<std::uint32_t>(band.width * lattice));
@@ -138,12 +157,11 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
         depth = vulkan::createImage(ctx, {.format = mask::kDepthFormat, .extent = bandExtent,
                                           .usage = Usage::eDepthStencilAttachment},
                                     "mask.depth");
-    const auto gridW = static_cast<std::uint32_t>((rs.width + table.tileWidth - 1) / table.tileWidth);
-    const auto gridH =
-        static_cast<std::uint32_t>((rs.height + table.tileHeight - 1) / table.tileHeight);
+    const auto gridW = (static_cast<std::uint32_t>(rs.width) + tileWidth - 1) / tileWidth;
+    const auto gridH = (static_cast<std::uint32_t>(rs.height) + tileHeight - 1) / tileHeight;
     sampleBuffer = vulkan::createImage(
         ctx, {.format = vk::Format::eR32G32B32A32Sfloat, .extent = {gridW, gridH},
-              .layers = static_cast<std::uint32_t>(table.sampleCount()),
+              .layers = static_cast<std::uint32_t>(table ? table->sampleCount() : rs.random->spp),
               .usage = Usage::eStorage | Usage::eTransferSrc, .arrayView = true},
         "mask.samples");
     output = vulkan::createImage(
@@ -158,7 +176,7 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
                                             vk::SamplerAddressMode::eClampToEdge,
                                             vk::SamplerAddressMode::eClampToEdge));
     ctx.name(visibilitySampler, "mask.visibility sampler");
-    upload(buildMaskTables(table));
+    upload(table ? buildMaskTables(*table) : randomMaskTables(*rs.random));
     writeSets();
     if (ctx.has(vulkan::Feature::Timestamps))
         timer.emplace(ctx, static_cast<std::uint32_t>(2 * bands.size() + 2), "mask timer");
@@ -293,7 +311,7 @@ void MaskBackend::Impl::recordBand(const vk::raii::CommandBuffer& cmd, const Mas
     shade.background = glm::vec4(scene.background, 1.0f);
     shade.screen = {float(settings.width), float(settings.height), float(lattice), float(1.0 / k)};
     shade.band = {band.x, band.y, band.width, band.height};
-    shade.tile = {table.tileWidth, table.tileHeight, scene.drawRecords.size(),
+    shade.tile = {tileWidth, tileHeight, scene.drawRecords.size(),
                   settings.shadingCost == ShadingCost::Expensive ? kExpensiveShadingIterations : 0u};
     shadePipeline.push(cmd, shade);
     cmd.dispatch(vulkan::groupCount(static_cast<std::uint32_t>(band.width), 8),
@@ -340,7 +358,10 @@ void MaskBackend::Impl::recordFrame(const vk::raii::CommandBuffer& cmd) {
                            .srcAccess = Access::eShaderStorageWrite,
                            .dstStage = Stage::eHost,
                            .dstAccess = Access::eHostRead});
-    resolve.record(cmd, sampleBuffer, output);
+    if (gatherResolve)
+        gatherResolve->record(cmd, sampleBuffer, output);
+    else
+        randomResolve->record(cmd, sampleBuffer, output);
     if (timer) timer->write(cmd, Stage::eAllCommands);
 }
 
@@ -372,9 +393,12 @@ FrameResult MaskBackend::renderFrame() {
     result.cost.candidatesTested = k * k * static_cast<std::uint64_t>(m.settings.width) *
                                    static_cast<std::uint64_t>(m.settings.height);
     result.cost.samplesShaded = vulkan::fromBytes<std::uint32_t>(m.counters.bytes())[0];
-    result.cost.resolveBytesRead = m.resolve.bytesRead();
-    result.cost.resolveBytesWritten = m.resolve.bytesWritten();
-    const ResolveCounters counters = m.resolve.readCounters();
+    result.cost.resolveBytesRead =
+        m.gatherResolve ? m.gatherResolve->bytesRead() : m.randomResolve->bytesRead();
+    result.cost.resolveBytesWritten =
+        m.gatherResolve ? m.gatherResolve->bytesWritten() : m.randomResolve->bytesWritten();
+    const ResolveCounters counters =
+        m.gatherResolve ? m.gatherResolve->readCounters() : m.randomResolve->readCounters();
     result.nanSamples = counters.nanSamples;
     result.emptyPixels = counters.emptyPixels;
     return result;
@@ -382,7 +406,9 @@ FrameResult MaskBackend::renderFrame() {
 
 resolve::SampleBuffer MaskBackend::downloadSampleBuffer() const {
     const Impl& m = *impl_;
-    resolve::SampleBuffer buffer = resolve::SampleBuffer::zeros(m.table, m.settings.width, m.settings.height);
+    resolve::SampleBuffer buffer =
+        m.table ? resolve::SampleBuffer::zeros(*m.table, m.settings.width, m.settings.height)
+                : resolve::randomSampleBuffer(*m.settings.random, m.settings.width, m.settings.height);
     buffer.rgba = vulkan::fromBytes<float>(
         vulkan::downloadImage(m.ctx, m.sampleBuffer, Layout::eGeneral));
     return buffer;

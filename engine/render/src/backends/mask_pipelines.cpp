@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <string>
 
 #include "mask/mask_interop.h"
 #include "weave/vk/context.hpp"
@@ -11,18 +12,34 @@ namespace weave::render::mask {
 
 namespace {
 
-// Specialization constants: the scene's texture array size and one pass-own bool.
+// Specialization constants: the scene's texture array size, one pass-own bool, and for the
+// shade pass of the random scheme its pattern (mask_interop.h's ids). 32-bit values each.
 struct Specialization {
-    std::array<vk::SpecializationMapEntry, 2> entries;
-    std::array<std::uint32_t, 2> values{};
+    std::vector<vk::SpecializationMapEntry> entries;
+    std::vector<std::uint32_t> values;
     vk::SpecializationInfo info;
 
-    Specialization(const GpuScene& scene, std::uint32_t boolId, bool value) {
-        values = {std::max(1u, scene.textureCount()), value ? 1u : 0u};
-        entries = {vk::SpecializationMapEntry(gpu::kSceneTextureCountSpecId, 0, 4),
-                   vk::SpecializationMapEntry(boolId, 4, 4)};
+    Specialization(const GpuScene& scene, std::uint32_t boolId, bool value,
+                   const resolve::RandomPattern* random = nullptr) {
+        add(gpu::kSceneTextureCountSpecId, std::max(1u, scene.textureCount()));
+        add(boolId, value ? 1u : 0u);
+        if (random) {
+            add(gpu::kMaskRandomSpecId, 1u);
+            add(gpu::kMaskRandomSppSpecId, static_cast<std::uint32_t>(random->spp));
+            add(gpu::kMaskRandomStrataXSpecId, static_cast<std::uint32_t>(random->strataX));
+            add(gpu::kMaskRandomStrataYSpecId, static_cast<std::uint32_t>(random->strataY));
+            add(gpu::kMaskRandomSeedSpecId, random->seed);
+        }
         info = vk::SpecializationInfo(static_cast<std::uint32_t>(entries.size()), entries.data(),
-                                      sizeof(values), values.data());
+                                      values.size() * sizeof(std::uint32_t), values.data());
+    }
+    Specialization(const Specialization&) = delete; // info points into the vectors
+
+private:
+    void add(std::uint32_t id, std::uint32_t value) {
+        entries.emplace_back(id, static_cast<std::uint32_t>(values.size() * sizeof(std::uint32_t)),
+                             sizeof(std::uint32_t));
+        values.push_back(value);
     }
 };
 
@@ -91,8 +108,8 @@ std::vector<vulkan::DescriptorBinding> shadeBindings(const GpuScene& scene) {
 }
 
 vulkan::ComputePipeline makeShadePipeline(const vulkan::Context& ctx, const GpuScene& scene,
-                                          bool perPixel) {
-    const Specialization specialization(scene, gpu::kMaskPerPixelSpecId, perPixel);
+                                          bool perPixel, const resolve::RandomPattern* random) {
+    const Specialization specialization(scene, gpu::kMaskPerPixelSpecId, perPixel, random);
     const bool textured = scene.textureCount() > 0;
     return vulkan::makeComputePipeline(
         ctx,
@@ -100,7 +117,8 @@ vulkan::ComputePipeline makeShadePipeline(const vulkan::Context& ctx, const GpuS
          .bindings = shadeBindings(scene),
          .pushConstantSize = sizeof(gpu::MaskShadePush),
          .specialization = &specialization.info},
-        perPixel ? "mask.shade (per pixel)" : "mask.shade (per sample)");
+        std::string(perPixel ? "mask.shade (per pixel" : "mask.shade (per sample") +
+            (random ? ", random)" : ")"));
 }
 
 } // namespace weave::render::mask

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "weave/render/gpu_scene.hpp"
+#include "weave/resolve/random_pattern.hpp"
 #include "weave/vk/descriptors.hpp"
 #include "weave/vk/pipelines.hpp"
 #include "weave/vk/vulkan.hpp"
@@ -34,7 +35,9 @@ VisibilityPipeline makeVisibilityPipeline(const vulkan::Context& ctx, const GpuS
 // The shade pass's set-0 bindings: the scene's, then the mask's (mask_interop.h).
 std::vector<vulkan::DescriptorBinding> shadeBindings(const GpuScene& scene);
 
+// random: the random scheme's variant (samples from the hash), else the table's.
 vulkan::ComputePipeline makeShadePipeline(const vulkan::Context& ctx, const GpuScene& scene,
-                                          bool perPixel);
+                                          bool perPixel,
+                                          const resolve::RandomPattern* random = nullptr);
 
 } // namespace weave::render::mask

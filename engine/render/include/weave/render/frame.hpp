@@ -19,6 +19,7 @@
 
 #include "weave/io/image.hpp"
 #include "weave/resolve/filter.hpp"
+#include "weave/resolve/random_pattern.hpp"
 #include "weave/samplepatterns/table.hpp"
 
 namespace weave::render {
@@ -43,6 +44,14 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// Volume scenes (texture-based slicing, backends/volume_pass.hpp): the format the slices are
+// blended in. rgba8 is UNORM (the paper's limited-precision framebuffer), the others float.
+enum class FramebufferFormat { Rgba8, Rgba16f, Rgba32f };
+// "rgba8", "rgba16f", "rgba32f"; parse throws RenderError listing them.
+std::string toString(FramebufferFormat format);
+FramebufferFormat parseFramebufferFormat(const std::string& name);
+inline constexpr int kMaxVolumePlanes = 65536;
+
 struct RenderSettings {
     int width = 512;
     int height = 512;
@@ -50,10 +59,19 @@ struct RenderSettings {
     // The interleaved table: required by mask, grids and multipass; ssaa and msaa take none
     // (they use their own regular / standard patterns of `spp` samples).
     std::optional<sp::InterleavedTable> table;
+    // The `random` scheme instead of a table (mask only; resolve/random_pattern.hpp): an
+    // independent stratified pattern per pixel from a hash of (pixel, sample, seed), with
+    // random->spp == spp. Its sample buffer is the contract above with a 1x1 tile: spp
+    // layers of W x H, layer s texel (x, y) = sample s of pixel (x, y).
+    std::optional<resolve::RandomPattern> random;
     int spp = 4; // samples per pixel (table.samplesPerPixel() when a table is given)
     resolve::Filter filter;
     ShadingRate shading = ShadingRate::PerSample;
     ShadingCost shadingCost = ShadingCost::Cheap;
+    // Volume scenes only: view-aligned planes over the volume's depth range, in [1,
+    // kMaxVolumePlanes], and the framebuffer they are composited in.
+    int planes = 128;
+    FramebufferFormat framebuffer = FramebufferFormat::Rgba32f;
 };
 
 // What the proposed hardware would spend on the frame (DESIGN.md section 2), as opposed to

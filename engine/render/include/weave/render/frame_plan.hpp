@@ -7,7 +7,9 @@
 //              bands of whole pixel rows, see PlanLimits), a compute pass shading the enabled
 //              samples into the sample buffer, the gather resolve. Attachments: visibility
 //              (R32G32_UINT, one band), depth (D32, one band; only with needsDepth), samples
-//              (the sample buffer), output.
+//              (the sample buffer), output. The random scheme (settings.random): K is the
+//              pattern's, the sample buffer spp layers of W x H (within
+//              randomSampleBufferBudget), pipelines mask.shade (random) and resolve.random.
 //   grids      one layered render pass (N layers of ceil(W/Tw) x ceil(H/Th)), the resolve.
 //   multipass  the same grids, one pass per grid, the resolve.
 //   ssaa       one sx W x sy H image (sx sy = S), a box downsample.
@@ -16,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +42,9 @@ struct PlanLimits {
     std::uint32_t maxImageArrayLayers = 2048;
     // Mask: the most bytes one band of visibility (+ depth) may take.
     std::uint64_t bandMemoryBudget = std::uint64_t{256} << 20;
+    // Mask with the random scheme: the most bytes its sample buffer (W x H x spp RGBA32F) may
+    // take; more samples are rendered as several seeds' passes.
+    std::uint64_t randomSampleBufferBudget = std::uint64_t{1} << 30;
 
     static PlanLimits fromDevice(const vulkan::DeviceInfo& info);
 };
@@ -83,8 +89,12 @@ struct FramePlan {
     int width = 0;
     int height = 0;
     int spp = 0;
-    std::string pattern; // the table's name; "" for ssaa and msaa
-    std::vector<std::string> dims; // {"x", "y"} (+ "t", "lens", ...) of the table
+    std::string pattern; // the table's name ("random" for the random scheme)
+    std::optional<resolve::RandomPattern> random; // the random scheme's pattern (mask only)
+    // {"x", "y"} + what the scene uses of the table: "t" only when something moves (and the
+    // shutter is open), "lens" only with an aperture (RenderError when the table lacks it or
+    // the backend is not grids / multipass), other dims of the table as they are.
+    std::vector<std::string> dims;
     resolve::Filter filter;
     ShadingRate shading = ShadingRate::PerSample;
     ShadingCost shadingCost = ShadingCost::Cheap;
@@ -97,6 +107,9 @@ struct FramePlan {
     bool needsTextures = false; // textures uploaded, textured shader variants compiled
     PlanMaterials materials;
 
+    // Motion blur: one clip-space transform per (moving draw, layer) after the shared layer
+    // table (forward_pipeline.hpp); 0 for a static scene (no motion resources).
+    std::uint32_t motionTransforms = 0;
     // Sample buffer (mask, grids, multipass): N layers of gridWidth x gridHeight.
     std::uint32_t layers = 0;
     std::uint32_t gridWidth = 0;
@@ -110,6 +123,10 @@ struct FramePlan {
     // squares, else sx = 2 sy (as the forward backends' header says).
     std::uint32_t ssaaScaleX = 0;
     std::uint32_t ssaaScaleY = 0;
+    // Volume scenes (grids, multipass): the slicing pass of backends/volume_pass.hpp.
+    bool hasVolume = false;
+    int planes = 0;
+    FramebufferFormat framebuffer = FramebufferFormat::Rgba32f;
 
     bool usesGatherResolve() const; // mask, grids, multipass
     const PlanAttachment* attachment(const std::string& name) const; // or null

@@ -51,6 +51,12 @@ struct GpuScene {
     std::vector<scene::DrawRecord> drawRecords;
     std::vector<gpu::MaterialGpu> materialRecords;
     scene::CameraMatrices matrices;
+    // What per-sample moments and lens points need (grids, multipass): the camera (depth range
+    // resolved, for cameraMatrices with a lens point), the shutter, and per draw its object's
+    // motion (vertices are uploaded at the shutter-open pose, render_geometry.hpp).
+    scene::Camera camera;
+    scene::Shutter shutter;
+    std::vector<scene::ObjectMotion> drawMotion;
     glm::vec3 background{0.0f}; // linear RGB of the clear colour
     std::uint32_t vertexCount = 0;
     std::uint32_t indexCount = 0;

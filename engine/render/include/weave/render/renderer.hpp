@@ -2,6 +2,7 @@
 // plan, device). It owns the Vulkan context for the call.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -18,7 +19,9 @@ struct RenderRequest {
     // are filled from backendName and tableName.
     RenderSettings settings;
     std::string backendName; // "" = default: mask for xy tables, grids otherwise
-    std::string tableName;   // "" = defaultTableFor(settings.spp) (mask, grids, multipass)
+    std::string tableName;   // "" = defaultTableFor(settings.spp) (mask, grids, multipass);
+                             // "random" = the random scheme (mask only, settings.spp samples)
+    std::uint32_t seed = 1;  // the random scheme's seed (same seed -> same image)
     int repeat = 1;          // timed frames (>= 1)
     int warmup = 1;          // untimed frames before them (>= 0)
     vulkan::ContextOptions context;
@@ -44,11 +47,16 @@ struct RenderReport {
 
 // The shipped interleaved table for spp samples per pixel: il-4x4-<spp> when shipped, else
 // il-2x2-<spp>; RenderError when neither is.
-std::string defaultTableFor(int spp);
+// With `motion`, the table with a time dimension: il-4x4-<spp>-xyt, else il-2x2-<spp>-xyt.
+std::string defaultTableFor(int spp, bool motion = false);
+// The table of a volume scene when none is given: interleaved slice offsets over 4x4 grids.
+inline constexpr const char* kDefaultVolumeTable = "il-4x4-1-xys";
 
 // The backend and table a request resolves to (loads the table); RenderError / sp::TableError
 // for bad names. settings.spp becomes the table's samples per pixel when it has a table.
-RenderSettings resolveSettings(const RenderRequest& request);
+// With the scene's features, a default table fits the scene (defaultTableFor(spp, hasMotion)).
+RenderSettings resolveSettings(const RenderRequest& request,
+                               const scene::SceneFeatures* features = nullptr);
 
 // The plan of the request against the default PlanLimits: no Vulkan device needed. Throws
 // RenderError, scene::SceneError, sp::TableError, resolve::ResolveError for bad requests.

@@ -4,6 +4,11 @@
 //   grids      one layered pass over all N layers; a geometry shader loops each triangle
 //              over the layers (chunks of kForwardMaxLayersPerDraw layers per draw)
 //   multipass  one pass and draw set per layer into a one-layer view, no geometry shader
+// Dimensions beyond xy (only those the plan lists): with "lens", grid k sees the scene through
+// its lens point (lensSampleToDisk(lens_k), the thin-lens shear of cameraMatrices); with "t",
+// every moving draw gets its own N layer transforms, layer k carrying the draw's vertices to
+// their pose at shutter time t_k (motionBetween), while static draws share the plain table
+// and render exactly as without motion.
 // Exposed (rather than only through makeGridsBackend) so that tests can read the sample
 // buffer before the resolve.
 #pragma once

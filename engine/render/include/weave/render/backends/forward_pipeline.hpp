@@ -52,6 +52,11 @@ struct ForwardPipelineDesc {
     bool layered = false;                 // geometry shader replicates to the layers
     bool perSampleShading = false;        // msaa: sampleShadingEnable, minSampleShading 1
     std::vector<gpu::ForwardLayerGpu> layers; // the layer table (at least one)
+    // Motion blur: the moving draws' own layer tables, layers.size() entries each, at each
+    // layer's moment; drawTable[d] = m >= 1 makes draw d use the m-th of them, 0 (or an empty
+    // drawTable: every draw) the shared `layers`.
+    std::vector<gpu::ForwardLayerGpu> movingLayers{};
+    std::vector<std::uint32_t> drawTable{};
     glm::vec2 pixelScale{1.0f};           // screen pixels per target texel (DrawPush)
 };
 

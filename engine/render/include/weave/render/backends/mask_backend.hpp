@@ -27,7 +27,14 @@
 // analytic (the perspective-correct barycentric gradient from the triangle's clip-space
 // vertices); SurfacePoint.screen is the sample's exact position. ShadingRate::PerPixel shades
 // once per pixel and primitive, at the first covered sample of that primitive in mask order,
-// and gives that colour to all its samples.
+// and gives that colour to all its samples. Per-triangle work (corner attributes, the
+// clip-space adjugate, the material) is done once per pixel and triangle and reused by the
+// pixel's following samples on the same triangle.
+//
+// The random scheme (settings.random instead of a table, resolve/random_pattern.hpp): the
+// pixel's mask is its spp samples from the hash (same lattice, same visibility pass), sample s
+// of pixel (x, y) written into layer s, texel (x, y) of a W x H x spp sample buffer, resolved
+// by RandomResolve (mask_random_resolve.hpp) instead of the gather table.
 #pragma once
 
 #include <cstdint>
@@ -68,7 +75,8 @@ std::vector<MaskBand> planMaskBands(int width, int height, int lattice, std::uin
 
 class MaskBackend final : public Backend {
 public:
-    // Throws RenderError when the settings carry no table or the table is not xy only.
+    // Throws RenderError when the settings carry neither a table nor a random pattern, or the
+    // table is not xy only.
     MaskBackend(const vulkan::Context& ctx, const FramePlan& plan, const GpuScene& scene,
                 const RenderSettings& settings);
     ~MaskBackend() override;

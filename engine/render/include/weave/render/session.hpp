@@ -1,0 +1,73 @@
+// A persistent renderer for interactive front ends (weave-demo): one scene through one
+// backend, frame after frame, on a Context that the caller owns and that outlives the
+// session. renderScene() (renderer.hpp) makes a Context per call; a window needs one
+// Context for its swapchain and every pane, so it makes sessions on it instead.
+//
+// A session holds the scene, the resolved settings, the frame plan, the GPU scene and the
+// backend. The backends bake the camera into what they build (per-layer transforms, push
+// templates) and the GPU scene is camera-relative, so a new camera or new settings mean a
+// new GPU scene and backend: setCamera() rebuilds them, a settings change is a new session.
+//
+// Threading and lifetime as for the Context (context.hpp): one thread records and submits;
+// renderFrame() waits for its frame, so the session can be destroyed or rebuilt whenever no
+// renderFrame() is running.
+#pragma once
+
+#include <memory>
+
+#include "weave/render/backend.hpp"
+#include "weave/render/frame.hpp"
+#include "weave/render/frame_plan.hpp"
+#include "weave/render/gpu_scene.hpp"
+#include "weave/render/renderer.hpp"
+#include "weave/scene/scene.hpp"
+
+namespace weave::vulkan {
+class Context;
+}
+
+namespace weave::render {
+
+class RenderSession {
+public:
+    // Resolves request's backend and table (resolveSettings), plans `scene` against ctx's
+    // limits, uploads it and makes the backend. `scene` must have been made (or loaded) for
+    // request.settings' size, as loadScene does. request.repeat, warmup and context are not
+    // used. Throws as renderScene: RenderError, sp::TableError, resolve::ResolveError,
+    // scene::SceneError, vulkan::VulkanError.
+    RenderSession(const vulkan::Context& ctx, const RenderRequest& request, scene::Scene scene);
+    // The same, loading request.scene (a built-in name or a file) at the settings' size.
+    RenderSession(const vulkan::Context& ctx, const RenderRequest& request);
+    RenderSession(const RenderSession&) = delete;
+    RenderSession& operator=(const RenderSession&) = delete;
+    ~RenderSession();
+
+    // Records, submits and waits for one frame (Backend::renderFrame).
+    FrameResult renderFrame();
+
+    // Replaces the scene's camera and rebuilds the GPU scene and the backend for it; the
+    // plan stays (a camera does not change what a frame needs, as long as its type stays:
+    // changing pixel <-> perspective is a RenderError). The new GPU scene and backend are made
+    // before the old ones go, so whatever it throws (scene::SceneError for a camera that
+    // buildRenderGeometry rejects, Vulkan errors) leaves the session as it was.
+    void setCamera(const scene::Camera& camera);
+
+    const scene::Scene& scene() const { return scene_; }
+    const RenderSettings& settings() const { return settings_; }
+    const FramePlan& plan() const { return plan_; }
+
+private:
+    // The GPU scene and backend for scene_ as it is now, replacing the current ones only once
+    // both exist.
+    void build();
+
+    const vulkan::Context& ctx_;
+    scene::Scene scene_;
+    RenderSettings settings_;
+    FramePlan plan_;
+    // Heap-held so that its address, which the backend keeps, survives moves of the session.
+    std::unique_ptr<GpuScene> gpuScene_;
+    std::unique_ptr<Backend> backend_;
+};
+
+} // namespace weave::render

@@ -1,0 +1,57 @@
+#include "weave/render/session.hpp"
+
+#include <utility>
+
+#include "weave/render/backends/volume_pass.hpp"
+#include "weave/scene/render_geometry.hpp"
+#include "weave/scene/scene_loader.hpp"
+#include "weave/vk/context.hpp"
+
+namespace weave::render {
+
+RenderSession::RenderSession(const vulkan::Context& ctx, const RenderRequest& request,
+                             scene::Scene scene)
+    : ctx_(ctx), scene_(std::move(scene)) {
+    // With the scene's features, as renderScene does: moving scenes default to xyt tables,
+    // volumes to the slice-offset table.
+    const scene::SceneFeatures features = scene_.features();
+    settings_ = resolveSettings(request, &features);
+    plan_ = makeFramePlan(scene_.features(), settings_, PlanLimits::fromDevice(ctx_.info()));
+    build();
+}
+
+RenderSession::RenderSession(const vulkan::Context& ctx, const RenderRequest& request)
+    : RenderSession(
+          ctx, request,
+          scene::loadScene(request.scene, request.settings.width, request.settings.height)) {}
+
+RenderSession::~RenderSession() = default;
+
+FrameResult RenderSession::renderFrame() {
+    return backend_->renderFrame();
+}
+
+void RenderSession::setCamera(const scene::Camera& camera) {
+    if (camera.type != scene_.camera.type)
+        throw RenderError(scene_.name + ": setCamera cannot change the camera type");
+    const scene::Camera previous = std::exchange(scene_.camera, camera);
+    try {
+        build();
+    } catch (...) {
+        scene_.camera = previous;
+        throw;
+    }
+}
+
+void RenderSession::build() {
+    const scene::RenderGeometry geometry =
+        scene::buildRenderGeometry(scene_, settings_.width, settings_.height);
+    auto gpuScene = std::make_unique<GpuScene>(uploadScene(ctx_, scene_, geometry, plan_));
+    std::unique_ptr<Backend> backend = plan_.hasVolume ? makeVolumeBackend(ctx_, plan_, scene_, settings_)
+                                                       : makeBackend(ctx_, plan_, *gpuScene, settings_);
+    // The old backend refers to the old GPU scene: it goes first.
+    backend_ = std::move(backend);
+    gpuScene_ = std::move(gpuScene);
+}
+
+} // namespace weave::render

@@ -1,0 +1,88 @@
+// The frame plan of moving and thin-lens scenes (DESIGN.md section 4): the time dimension
+// only when something moves, lens only with an aperture, and clear errors for what a backend
+// or table cannot do. CPU only (no device).
+#include <catch2/catch.hpp>
+
+#include "weave/render/renderer.hpp"
+#include "weave/samplepatterns/table_io.hpp"
+#include "weave/scene/builtin_scenes.hpp"
+
+using namespace weave;
+using namespace weave::render;
+
+namespace {
+
+RenderSettings settingsFor(BackendKind backend, const std::string& table, int spp = 16) {
+    RenderSettings s;
+    s.width = 64;
+    s.height = 64;
+    s.backend = backend;
+    s.spp = spp;
+    if (!table.empty()) s.table = sp::loadTable(table);
+    return s;
+}
+
+std::string planError(const scene::SceneFeatures& f, const RenderSettings& s) {
+    try {
+        makeFramePlan(f, s);
+    } catch (const RenderError& e) {
+        return e.what();
+    }
+    FAIL("expected a RenderError");
+    return {};
+}
+
+scene::SceneFeatures wheelFeatures() { return scene::makeBuiltinScene("wheel", 64, 64).features(); }
+
+} // namespace
+
+TEST_CASE("plan: a moving scene samples time, with one transform per moving draw and layer",
+          "[motion][plan]") {
+    const FramePlan plan = makeFramePlan(wheelFeatures(), settingsFor(BackendKind::Grids, "il-2x2-16-xyt"));
+    CHECK(plan.dims == std::vector<std::string>{"x", "y", "t"});
+    CHECK(plan.layers == 64);
+    CHECK(plan.motionTransforms == 64); // one wheel x 64 grids
+    const nlohmann::json j = toJson(plan);
+    CHECK(j["motion"]["moving_objects"] == 1);
+    CHECK(j["motion"]["layer_transforms"] == 64);
+}
+
+TEST_CASE("plan: a static scene has no time dimension and no motion resources", "[motion][plan]") {
+    const scene::SceneFeatures f = scene::makeBuiltinScene("triangles", 64, 64).features();
+    for (const BackendKind backend : {BackendKind::Grids, BackendKind::Multipass}) {
+        const FramePlan plan = makeFramePlan(f, settingsFor(backend, "il-4x4-16-xyt"));
+        CHECK(plan.dims == std::vector<std::string>{"x", "y"});
+        CHECK(plan.motionTransforms == 0);
+        CHECK_FALSE(toJson(plan).contains("motion"));
+    }
+}
+
+TEST_CASE("plan: what cannot render motion or a lens says so", "[motion][plan][errors]") {
+    const scene::SceneFeatures moving = wheelFeatures();
+    CHECK_THAT(planError(moving, settingsFor(BackendKind::Mask, "il-4x4-16-xyt")),
+               Catch::Contains("backend mask cannot render it") && Catch::Contains("grids"));
+    CHECK_THAT(planError(moving, settingsFor(BackendKind::Ssaa, "")),
+               Catch::Contains("backend ssaa cannot render it"));
+    CHECK_THAT(planError(moving, settingsFor(BackendKind::Msaa, "", 4)),
+               Catch::Contains("backend msaa cannot render it"));
+    CHECK_THAT(planError(moving, settingsFor(BackendKind::Grids, "il-4x4-16")),
+               Catch::Contains("table il-4x4-16 has no t dimension") &&
+                   Catch::Contains("il-2x2-16-xyt"));
+    scene::SceneFeatures lens = scene::makeBuiltinScene("checker-horizon", 64, 64).features();
+    lens.hasAperture = true;
+    CHECK_THAT(planError(lens, settingsFor(BackendKind::Grids, "il-4x4-16")),
+               Catch::Contains("no lens dimension") && Catch::Contains("--dims xy,lens"));
+}
+
+TEST_CASE("plan: a moving scene's default table has a time dimension", "[motion][plan]") {
+    RenderRequest request;
+    request.scene = "wheel";
+    request.settings.width = request.settings.height = 64;
+    request.settings.spp = 16;
+    const FramePlan plan = planScene(request);
+    CHECK(plan.pattern == "il-4x4-16-xyt");
+    CHECK(plan.backend == BackendKind::Grids); // the default backend follows the table
+    CHECK(plan.dims == std::vector<std::string>{"x", "y", "t"});
+    CHECK(defaultTableFor(4, true) == "il-4x4-4-xyt");
+    CHECK_THROWS_AS(defaultTableFor(8, true), RenderError); // no il-*-8-xyt ships
+}

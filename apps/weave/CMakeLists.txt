@@ -6,5 +6,6 @@ add_executable(weave
     pattern_command.cpp
     render_command.cpp
     bench_command.cpp
+    compare_command.cpp
 )
-target_link_libraries(weave PRIVATE weave_measure weave_engine CLI11::CLI11 weave_compile_options)
+target_link_libraries(weave PRIVATE weave_measure weave_compare weave_engine CLI11::CLI11 weave_compile_options)

@@ -15,5 +15,6 @@ using Actions = std::vector<std::pair<CLI::App*, std::function<void()>>>;
 void addPatternCommand(CLI::App& app, Actions& actions);
 void addRenderCommands(CLI::App& app, Actions& actions); // render, plan
 void addBenchCommand(CLI::App& app, Actions& actions);
+void addCompareCommand(CLI::App& app, Actions& actions);
 
 } // namespace weave::cli

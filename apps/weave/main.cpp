@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
     weave::cli::addPatternCommand(app, actions);
     weave::cli::addRenderCommands(app, actions);
     weave::cli::addBenchCommand(app, actions);
+    weave::cli::addCompareCommand(app, actions);
     allowExtrasForSubcommandCheck(app);
     try {
         app.parse(argc, argv);

@@ -1,5 +1,6 @@
 // weave render | plan: one scene through one backend, or the frame plan it would use.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -20,11 +21,14 @@ struct RenderFlags {
     std::string scene;
     std::string pattern;
     int spp = 0; // 0: the table's, or 4
+    long long seed = 1; // --pattern random only
     std::string backend;
     std::string filter = "box";
     std::string size = "512x512";
     std::string shading = "per-sample";
     std::string shadingCost = "cheap";
+    int planes = 128;                   // volume scenes
+    std::string framebuffer = "rgba32f"; // volume scenes
     std::vector<std::string> outputs;
     bool json = false;
     bool validate = false;
@@ -64,6 +68,15 @@ render::RenderRequest toRequest(const RenderFlags& f) {
     } else {
         throw UsageError("--shading-cost: '" + f.shadingCost + "' (expected cheap or expensive)");
     }
+    if (f.planes < 1 || f.planes > render::kMaxVolumePlanes)
+        throw UsageError("--planes: " + std::to_string(f.planes) + " must be between 1 and " +
+                         std::to_string(render::kMaxVolumePlanes));
+    s.planes = f.planes;
+    try {
+        s.framebuffer = render::parseFramebufferFormat(f.framebuffer);
+    } catch (const std::exception& e) {
+        throw UsageError(std::string("--framebuffer: ") + e.what());
+    }
     if (!f.backend.empty()) {
         try {
             s.backend = render::parseBackend(f.backend);
@@ -72,7 +85,13 @@ render::RenderRequest toRequest(const RenderFlags& f) {
         }
     }
     request.backendName = f.backend;
-    if (!f.pattern.empty()) {
+    if (f.seed < 0 || f.seed > 0xffffffffLL)
+        throw UsageError("--seed: " + std::to_string(f.seed) + " must be between 0 and 4294967295");
+    request.seed = static_cast<std::uint32_t>(f.seed);
+    if (f.pattern == "random") { // per-pixel patterns from a hash, not a table
+        request.tableName = "random";
+        s.spp = f.spp == 0 ? 4 : f.spp;
+    } else if (!f.pattern.empty()) {
         sp::InterleavedTable table = sp::loadTable(f.pattern);
         const double tableSpp = table.samplesPerPixel();
         if (f.spp != 0 && std::abs(tableSpp - f.spp) > 1e-9)
@@ -97,10 +116,14 @@ render::RenderRequest toRequest(const RenderFlags& f) {
 
 void addSharedFlags(CLI::App* cmd, RenderFlags& f) {
     cmd->add_option("--scene", f.scene, "Built-in scene (zoneplate, checker-horizon, fence, "
-                                         "triangles) or a .json / .gltf / .glb file")
+                                         "triangles, marschner-lobb, walnut, ...) or a .json / "
+                                         ".gltf / .glb file")
         ->required();
-    cmd->add_option("--pattern", f.pattern, "Shipped table name or TABLE.json (default: the "
-                                             "shipped interleaved table for --spp)");
+    cmd->add_option("--pattern", f.pattern, "Shipped table name, TABLE.json, or random (an "
+                                             "independent stratified pattern per pixel, mask "
+                                             "only; default: the shipped interleaved table for --spp)");
+    cmd->add_option("--seed", f.seed, "Seed of --pattern random (same seed, same image)")
+        ->capture_default_str();
     cmd->add_option("--spp", f.spp, "Samples per pixel (default: the table's, else 4)");
     cmd->add_option("--backend", f.backend,
                     "mask | grids | multipass | ssaa | msaa (default: mask for xy tables, "
@@ -114,6 +137,11 @@ void addSharedFlags(CLI::App* cmd, RenderFlags& f) {
         ->capture_default_str();
     cmd->add_option("--shading-cost", f.shadingCost, "cheap | expensive (adds ALU work per "
                                                       "shading evaluation, for benchmarks)")
+        ->capture_default_str();
+    cmd->add_option("--planes", f.planes, "Volume scenes: view-aligned slicing planes")
+        ->capture_default_str();
+    cmd->add_option("--framebuffer", f.framebuffer, "Volume scenes: rgba8 | rgba16f | rgba32f, the "
+                                                    "format the slices are blended in")
         ->capture_default_str();
     cmd->add_option("--device", f.device, "Vulkan device by name substring (or WEAVE_DEVICE)");
     cmd->add_flag("--validate", f.validate, "Khronos validation layer on (or WEAVE_VALIDATE=1)");

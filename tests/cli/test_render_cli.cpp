@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "run_command.hpp"
 #include <nlohmann/json.hpp>
@@ -51,6 +53,16 @@ TEST_CASE("bad render input gives one clear line naming the culprit and a non-ze
     std::ofstream(dir + "/broken.json") << "{\"camera\": {\"type\": \"pixel\"}, \"objects\": [";
     std::ofstream(dir + "/nogltf.json")
         << R"({"camera": {"type": "pixel"}, "objects": [{"type": "gltf", "file": "missing.glb"}]})";
+    const std::string wheel = R"({"type": "wheel", "center": [8, 8], "radius_out": 6, "spokes": 4,
+        "duty": 0.5, "turns_per_shutter": 1, "color": [1, 1, 1]})";
+    std::ofstream(dir + "/shutter.json")
+        << R"({"camera": {"type": "pixel"}, "shutter": [1, 0], "objects": [)" + wheel + "]}";
+    std::ofstream(dir + "/aperture.json")
+        << R"({"camera": {"type": "perspective", "eye": [0, 0, 5], "target": [0, 0, 0],
+              "aperture": -0.1}, "objects": [)" + wheel + "]}";
+    std::ofstream(dir + "/badwheel.json")
+        << R"({"camera": {"type": "pixel"}, "objects": [{"type": "wheel", "center": [8, 8],
+              "radius_out": 6, "spokes": 4, "duty": 2, "turns_per_shutter": 1, "color": [1, 1, 1]}]})";
     const std::string out = " -o " + dir + "/x.png";
     struct Case {
         std::string arguments;
@@ -68,6 +80,11 @@ TEST_CASE("bad render input gives one clear line naming the culprit and a non-ze
         {"render --scene triangles -o " + dir + "/x.tiff", "must end in .exr or .png"},
         {"render --scene triangles --backend mask --pattern il-2x2-16-xyt" + out, "xy"},
         {"render --scene triangles --backend msaa --spp 16" + out, "msaa"},
+        {"render --scene " + dir + "/shutter.json" + out, "shutter: closes (0) before it opens (1)"},
+        {"render --scene " + dir + "/aperture.json" + out, "camera.aperture"},
+        {"render --scene " + dir + "/badwheel.json" + out, "objects[0].duty"},
+        {"render --scene wheel --backend mask" + out, "backend mask cannot render it"},
+        {"render --scene wheel --pattern il-4x4-16" + out, "has no t dimension"},
     };
     for (const Case& c : cases) {
         INFO(c.arguments);
@@ -99,5 +116,113 @@ TEST_CASE("bench times each backend in one run and gives ratios against ssaa") {
     const auto bad = runWeave("bench --backends mask,teleport");
     CHECK(bad.status != 0);
     CHECK_THAT(bad.err, Catch::Contains("teleport"));
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("render --pattern random: mask by default, the seed in the JSON, bit-identical reruns") {
+    const std::string dir = freshTempDir("random");
+    const auto run = [&](const std::string& seed, const std::string& file) {
+        return runWeave("render --scene triangles --size 40x32 --pattern random --spp 8 --seed " +
+                        seed + " --filter tent --validate --json -o " + dir + "/" + file);
+    };
+    const auto r = run("7", "a.exr");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["backend"] == "mask");
+    CHECK(j["pattern"] == "random");
+    CHECK(j["seed"] == 7);
+    CHECK(j["spp"] == 8);
+    CHECK(j["validation_messages"] == 0);
+    REQUIRE(run("7", "b.exr").status == 0);
+    REQUIRE(run("8", "c.exr").status == 0);
+    const auto pixels = [&](const std::string& file) {
+        const weave::io::Image image = weave::io::readExr(dir + "/" + file);
+        std::vector<float> v;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x) v.push_back(image.at(x, y).r);
+        return v;
+    };
+    CHECK(pixels("a.exr") == pixels("b.exr")); // same seed: the same image, bit for bit
+    CHECK(pixels("a.exr") != pixels("c.exr"));
+
+    const auto plan = runWeave("plan --scene triangles --size 40x32 --pattern random --spp 16 --seed 3");
+    INFO(plan.err);
+    REQUIRE(plan.status == 0);
+    const auto p = nlohmann::json::parse(plan.out);
+    CHECK(p["pattern"] == "random");
+    CHECK(p["seed"] == 3);
+    CHECK(p["sample_buffer"]["layers"] == 16);
+    CHECK(p["sample_buffer"]["width"] == 40);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("render --pattern random with another backend names it and says random needs mask") {
+    const std::string dir = freshTempDir("badrandom");
+    const std::string out = " -o " + dir + "/x.png";
+    for (const std::string backend : {"grids", "ssaa"}) {
+        const auto r = runWeave("render --scene triangles --pattern random --backend " + backend + out);
+        INFO(backend << ": " << r.err);
+        CHECK(r.status != 0);
+        CHECK_THAT(r.err, Catch::Contains("backend " + backend) && Catch::Contains("random needs --backend mask"));
+        CHECK_FALSE(std::filesystem::exists(dir + "/x.png"));
+    }
+    const auto seed = runWeave("render --scene triangles --pattern random --seed -1" + out);
+    CHECK(seed.status != 0);
+    CHECK_THAT(seed.err, Catch::Contains("--seed"));
+    const auto spp = runWeave("render --scene triangles --pattern random --spp 2000" + out);
+    CHECK(spp.status != 0);
+    CHECK_THAT(spp.err, Catch::Contains("--spp"));
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("render a volume: --planes and --framebuffer in the plan, bad volume input named") {
+    const std::string dir = freshTempDir("volume");
+    const auto plan = runWeave("plan --scene marschner-lobb --size 32x32 --planes 40 --framebuffer rgba8");
+    INFO(plan.err);
+    REQUIRE(plan.status == 0);
+    const auto j = nlohmann::json::parse(plan.out);
+    CHECK(j["volume"]["planes"] == 40);
+    CHECK(j["volume"]["framebuffer"] == "rgba8");
+    CHECK(j["pattern"] == "il-4x4-1-xys"); // the default table of a volume scene
+
+    std::ofstream(dir + "/v.raw", std::ios::binary) << std::string(8, '\x40');
+    const auto volumeScene = [&](const std::string& name, const std::string& object) {
+        std::ofstream(dir + "/" + name)
+            << R"({"camera": {"type": "perspective", "eye": [0, -4, 0], "target": [0, 0, 0], "up": [0, 0, 1]},
+                  "objects": [)" << object << "]}";
+        return dir + "/" + name;
+    };
+    const std::string tf = R"("transfer": {"points": [{"value": 0, "color": [1, 1, 1], "opacity": 0.5}]})";
+    const std::string dims = volumeScene(
+        "dims.json", R"({"type": "volume", "source": {"file": "v.raw", "dims": [2, 2, 3], "type": "uint8"}, )" + tf + "}");
+    const std::string key = volumeScene(
+        "key.json", R"({"type": "volume", "source": "marschner-lobb",
+                        "transfer": {"points": [{"value": 0, "colour": [1, 1, 1], "opacity": 0.5}]}})");
+    const std::string order = volumeScene(
+        "order.json", R"({"type": "volume", "source": "marschner-lobb", "transfer": {"points": [
+            {"value": 0.5, "color": [1, 1, 1], "opacity": 0.5}, {"value": 0.2, "color": [1, 1, 1], "opacity": 0.5}]}})");
+    const std::string out = " --size 16x16 -o " + dir + "/x.png";
+    struct Case {
+        std::string arguments;
+        std::string expected;
+    };
+    const Case cases[] = {
+        {"render --scene marschner-lobb --planes 0" + out, "--planes: 0"},
+        {"render --scene marschner-lobb --framebuffer rgba4" + out, "--framebuffer: unknown framebuffer format \"rgba4\""},
+        {"render --scene " + dims + out, "dims 2x2x3 of uint8 need 12 bytes, the file has 8"},
+        {"render --scene " + key + out, "objects[0].transfer.points[0].colour: unknown key"},
+        {"render --scene " + order + out, "points[1].value: values must increase strictly"},
+        {"render --scene marschner-lobb --pattern il-4x4-4" + out, "slice"},
+        {"render --scene marschner-lobb --backend mask" + out, "volume"},
+    };
+    for (const Case& c : cases) {
+        INFO(c.arguments);
+        const auto r = runWeave(c.arguments);
+        CHECK(r.status != 0);
+        CHECK_THAT(r.err, Catch::Contains(c.expected));
+        CHECK(r.err.find('\n') == r.err.size() - 1); // one line
+        CHECK_FALSE(std::filesystem::exists(dir + "/x.png"));
+    }
     std::filesystem::remove_all(dir);
 }

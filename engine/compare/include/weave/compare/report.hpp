@@ -1,0 +1,61 @@
+// What `weave compare --out DIR` leaves behind (DESIGN.md section 7):
+//   DIR/results.csv      one row per measured configuration (columns below)
+//   DIR/results.json     everything: options, device, rows, skipped combinations with their
+//                        reasons, the references with their error estimates and checks
+//   DIR/error_vs_time.png  error against GPU time, log-log, one line per scheme/backend and
+//                        filter (tools/plot_compare.py), unless the plot is turned off
+//   DIR/index.html       readable offline: every image side by side (sRGB PNG copies), zoomed
+//                        insets of the hardest regions, the tables and the plot
+//   DIR/images/          the EXRs of sweep.hpp, their PNG copies, error maps and insets
+// Files are written under temporary names and renamed when all are complete, results.csv
+// last, so a run that fails leaves no results.csv that looks like a finished one (and the
+// files of an earlier run are removed when a new one starts: removeStaleResults).
+//
+// results.csv columns: scene, scheme, pattern, backend, filter, spp, width, height,
+// raster_ms, resolve_ms, total_ms, wall_ms (timings: GPU medians, wall median), rmse, psnr,
+// ssim, lowpass_rmse, spectrum_peak_ratio (metrics.hpp; means over seeds for random),
+// rmse_std, lowpass_rmse_std (over seeds), seeds, modelled_samples_shaded, nan_samples,
+// image. Numbers other than the timings are printed with 6 significant digits, so the same
+// inputs give the same file apart from the timing columns.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <ostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "weave/compare/sweep.hpp"
+
+namespace weave::compare {
+
+// The names of results.csv's timing columns: the only ones that differ between runs.
+const std::vector<std::string>& timingColumns();
+
+void writeResultsCsv(const SweepResult& result, std::ostream& out);
+nlohmann::json resultsJson(const SweepResult& result, const SweepRequest& request);
+
+// The plotting script: $WEAVE_PLOT_COMPARE, else tools/plot_compare.py of the source tree
+// weave was built from. The interpreter: $WEAVE_PYTHON, else /usr/bin/python3.
+std::filesystem::path plotScript();
+std::string plotInterpreter();
+// Throws CompareError saying what is missing (the script, the interpreter, matplotlib) and
+// that --no-plot skips the plot. Cheap: run it before the sweep.
+void checkPlotting();
+
+// Makes DIR (and DIR/images) and proves a file can be written there; removes the
+// results.csv, results.json, error_vs_time.png and index.html of an earlier run. Throws
+// CompareError naming DIR when it cannot be written.
+void prepareOutputDir(const std::filesystem::path& outDir);
+
+struct ReportOptions {
+    bool plot = true;
+};
+
+// Writes every file above for a finished sweep. Throws CompareError when the plot fails
+// (its output is in the message) and io::ImageIoError for image files.
+void writeReport(const SweepResult& result, const SweepRequest& request,
+                 const std::filesystem::path& outDir, const ReportOptions& options);
+
+} // namespace weave::compare

@@ -1,0 +1,235 @@
+#include "weave/compare/reference.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "hash.hpp"
+#include "weave/compare/metrics.hpp"
+#include "weave/render/renderer.hpp"
+#include "weave/resolve/random_pattern.hpp"
+#include "weave/scene/builtin_scenes.hpp"
+#include "weave/shaders/registry.hpp"
+
+namespace weave::compare {
+
+namespace {
+
+constexpr const char* kCacheFormat = "weave-reference-cache";
+constexpr int kCacheVersion = 1;
+
+io::Image meanOf(const std::vector<const io::Image*>& images) {
+    io::Image mean(images.front()->width(), images.front()->height());
+    const double scale = 1.0 / double(images.size());
+    for (std::size_t i = 0; i < mean.pixelCount(); ++i) {
+        double r = 0, g = 0, b = 0, a = 0;
+        for (const io::Image* image : images) {
+            const io::Rgba c = image->data()[i];
+            r += double(c.r), g += double(c.g), b += double(c.b), a += double(c.a);
+        }
+        mean.data()[i] = {float(r * scale), float(g * scale), float(b * scale), float(a * scale)};
+    }
+    return mean;
+}
+
+std::uint64_t pixelChecksum(const io::Image& image) {
+    return fnv1a(image.data(), image.pixelCount() * sizeof(io::Rgba));
+}
+
+} // namespace
+
+void validate(const ReferenceOptions& options) {
+    if (options.passSpp < 1 || options.passSpp > resolve::kMaxRandomSpp)
+        throw std::invalid_argument("reference pass spp " + std::to_string(options.passSpp) +
+                                    " must be between 1 and " +
+                                    std::to_string(resolve::kMaxRandomSpp));
+    if (options.spp < 2 * options.passSpp || options.spp % (2 * options.passSpp) != 0)
+        throw std::invalid_argument("--reference-spp " + std::to_string(options.spp) +
+                                    " must be an even number (>= 2) of passes of " +
+                                    std::to_string(options.passSpp) + " spp");
+}
+
+std::string referenceKey(const std::string& scene, int width, int height,
+                         const resolve::Filter& filter, const ReferenceOptions& options) {
+    Fnv1a hash;
+    hash.addString(kCacheFormat);
+    hash.addString(std::to_string(kCacheVersion));
+    hash.addString(WEAVE_VERSION);
+    if (scene::isBuiltinScene(scene)) {
+        hash.addString("builtin:" + scene);
+    } else {
+        std::ifstream in(scene, std::ios::binary);
+        if (!in) throw std::invalid_argument("reference: cannot read the scene file '" + scene + "'");
+        const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+        hash.addString("file:" + bytes);
+    }
+    for (const int value : {width, height, options.spp, options.passSpp})
+        hash.addString(std::to_string(value));
+    hash.addString(filter.name());
+    hash.addString(std::to_string(options.firstSeed));
+    // The shaders decide every pixel; their SPIR-V changes whenever their code does.
+    for (const std::string& name : shaders::names()) {
+        hash.addString(name);
+        const auto words = shaders::get(name);
+        hash.add(words.data(), words.size_bytes());
+    }
+    return hash.hex();
+}
+
+void writeReferenceCache(const Reference& reference, const std::filesystem::path& file) {
+    const nlohmann::json header = {
+        {"format", kCacheFormat},
+        {"version", kCacheVersion},
+        {"key", reference.key},
+        {"width", reference.image.width()},
+        {"height", reference.image.height()},
+        {"filter", reference.filter},
+        {"spp", reference.spp},
+        {"passes", reference.passes},
+        {"pass_spp", reference.passSpp},
+        {"seeds", reference.seeds},
+        {"rmse_estimate", reference.rmseEstimate},
+        {"lowpass_rmse_estimate", reference.lowpassRmseEstimate},
+        {"pixel_checksum", toHex(pixelChecksum(reference.image))},
+    };
+    std::filesystem::path temporary = file;
+    temporary += ".partial";
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        out << header.dump() << "\n";
+        out.write(reinterpret_cast<const char*>(reference.image.data()),
+                  std::streamsize(reference.image.pixelCount() * sizeof(io::Rgba)));
+        if (!out) throw std::runtime_error("cannot write the reference cache " + temporary.string());
+    }
+    std::filesystem::rename(temporary, file);
+}
+
+std::optional<Reference> readReferenceCache(const std::filesystem::path& file,
+                                            const std::string& key, int width, int height,
+                                            std::string& whyInvalid) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        whyInvalid = "missing";
+        return std::nullopt;
+    }
+    std::string line;
+    std::getline(in, line);
+    nlohmann::json header;
+    try {
+        header = nlohmann::json::parse(line);
+        if (header.at("format") != kCacheFormat || header.at("version") != kCacheVersion) {
+            whyInvalid = "not a version " + std::to_string(kCacheVersion) + " reference cache";
+            return std::nullopt;
+        }
+        if (header.at("key") != key) {
+            whyInvalid = "its key is " + header.at("key").dump() + ", not " + key;
+            return std::nullopt;
+        }
+        if (header.at("width") != width || header.at("height") != height) {
+            whyInvalid = "its size is " + header.at("width").dump() + "x" +
+                         header.at("height").dump() + ", not " + std::to_string(width) + "x" +
+                         std::to_string(height);
+            return std::nullopt;
+        }
+        Reference reference;
+        reference.image = io::Image(width, height);
+        const std::size_t bytes = reference.image.pixelCount() * sizeof(io::Rgba);
+        in.read(reinterpret_cast<char*>(reference.image.data()), std::streamsize(bytes));
+        if (std::size_t(in.gcount()) != bytes || in.peek() != std::char_traits<char>::eof()) {
+            whyInvalid = "its pixel data is not " + std::to_string(bytes) + " bytes";
+            return std::nullopt;
+        }
+        if (header.at("pixel_checksum") != toHex(pixelChecksum(reference.image))) {
+            whyInvalid = "the checksum of its pixels does not match its header";
+            return std::nullopt;
+        }
+        reference.key = key;
+        reference.filter = header.at("filter").get<std::string>();
+        reference.spp = header.at("spp").get<int>();
+        reference.passes = header.at("passes").get<int>();
+        reference.passSpp = header.at("pass_spp").get<int>();
+        reference.seeds = header.at("seeds").get<std::vector<std::uint32_t>>();
+        reference.rmseEstimate = header.at("rmse_estimate").get<double>();
+        reference.lowpassRmseEstimate = header.at("lowpass_rmse_estimate").get<double>();
+        reference.cacheFile = file;
+        reference.fromCache = true;
+        return reference;
+    } catch (const nlohmann::json::exception& e) {
+        whyInvalid = std::string("its header is unreadable (") + e.what() + ")";
+        return std::nullopt;
+    }
+}
+
+Reference makeReference(const std::string& scene, int width, int height,
+                        const resolve::Filter& filter, const ReferenceOptions& options,
+                        const vulkan::ContextOptions& context, const ReferenceLog& log) {
+    validate(options);
+    const std::string key = referenceKey(scene, width, height, filter, options);
+    std::filesystem::path file;
+    if (!options.cacheDir.empty()) {
+        file = options.cacheDir / ("reference-" + key + ".bin");
+        std::string whyInvalid;
+        if (std::optional<Reference> cached = readReferenceCache(file, key, width, height, whyInvalid))
+            return *cached;
+        if (whyInvalid != "missing" && log)
+            log("reference cache " + file.string() + " is invalid: " + whyInvalid +
+                "; rendering it again");
+    }
+
+    Reference reference;
+    reference.key = key;
+    reference.filter = filter.name();
+    reference.spp = options.spp;
+    reference.passSpp = options.passSpp;
+    reference.passes = options.spp / options.passSpp;
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<io::Image> passes;
+    for (int pass = 0; pass < reference.passes; ++pass) {
+        render::RenderRequest request;
+        request.scene = scene;
+        request.settings.width = width;
+        request.settings.height = height;
+        request.settings.spp = options.passSpp;
+        request.settings.filter = filter;
+        request.backendName = "mask";
+        request.tableName = "random";
+        request.seed = options.firstSeed + std::uint32_t(pass);
+        request.repeat = 1;
+        request.warmup = 0;
+        request.context = context;
+        reference.seeds.push_back(request.seed);
+        render::RenderReport report = render::renderScene(request);
+        reference.validationMessages += report.validationMessages;
+        passes.push_back(std::move(report.frame.image));
+    }
+    reference.renderMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::vector<const io::Image*> even, odd, all;
+    for (std::size_t i = 0; i < passes.size(); ++i) {
+        (i % 2 == 0 ? even : odd).push_back(&passes[i]);
+        all.push_back(&passes[i]);
+    }
+    const io::Image halfA = meanOf(even), halfB = meanOf(odd);
+    reference.rmseEstimate = rmse(halfA, halfB) / 2;
+    reference.lowpassRmseEstimate = lowpassRmse(halfA, halfB) / 2;
+    reference.image = meanOf(all);
+
+    if (!file.empty()) {
+        try {
+            std::filesystem::create_directories(options.cacheDir);
+            writeReferenceCache(reference, file);
+            reference.cacheFile = file;
+        } catch (const std::exception& e) {
+            if (log) log(std::string("reference not cached: ") + e.what());
+        }
+    }
+    return reference;
+}
+
+} // namespace weave::compare

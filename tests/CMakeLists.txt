@@ -18,4 +18,8 @@ if(WEAVE_BUILD_ENGINE)
             add_subdirectory(${part})
         endif()
     endforeach()
+    # The demo's window tests run the real binary under Xvfb.
+    if(WEAVE_BUILD_DEMO AND TARGET weave-demo AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/demo/CMakeLists.txt)
+        add_subdirectory(demo)
+    endif()
 endif()

@@ -1,0 +1,786 @@
+#include "demo_app.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hud.hpp"
+#include "orbit_camera.hpp"
+#include "pane.hpp"
+#include "swapchain.hpp"
+#include "weave/io/image_io.hpp"
+#include "weave/scene/scene_loader.hpp"
+#include "weave/vk/barriers.hpp"
+#include "weave/vk/context.hpp"
+#include "weave/vk/memory.hpp"
+#include "window.hpp"
+
+namespace weave::demo {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kMagnifierSource = 24; // pixels of each pane the magnifier shows, per side
+constexpr int kDividerGrab = 6;      // pixels either side of a divider that grab it
+constexpr double kMessageSeconds = 5.0;
+
+const char* const kHelp = "h          this help\n"
+                          "1-4        select the pane the keys below change\n"
+                          "t / T      next / previous table\n"
+                          "s / S      more / fewer samples per pixel\n"
+                          "f / F      next / previous filter\n"
+                          "b / B      next / previous backend\n"
+                          "space      pause / resume the camera swing (perspective scenes)\n"
+                          "drag       orbit the camera; drag a divider to move it\n"
+                          "wheel      zoom the camera\n"
+                          "r          reset the camera\n"
+                          "m          magnifier on / off (follows the mouse)\n"
+                          "z / Z      magnifier zoom in / out\n"
+                          "p          screenshot of the window (PNG)\n"
+                          "e          each pane as EXR\n"
+                          "tab        HUD on / off\n"
+                          "q / esc    quit";
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// Blit regions of 2D images: the first corner at z = 0, the second at z = 1.
+vk::Offset3D corner0(int x, int y) {
+    return {x, y, 0};
+}
+vk::Offset3D corner1(int x, int y) {
+    return {x, y, 1};
+}
+
+class DemoApp {
+public:
+    explicit DemoApp(const DemoOptions& options);
+    ~DemoApp();
+    int run();
+
+private:
+    // Set-up
+    vulkan::ContextOptions contextOptions() const;
+    void buildPanes(vk::Extent2D size);
+    void createFrameSync();
+    void installCallbacks();
+
+    // Per frame
+    bool handleResize();
+    void update(double dt);
+    void drawHud(double frameMs);
+    bool drawFrame(bool screenshot);
+    void recordFrame(const vk::raii::CommandBuffer& cmd, uint32_t index, bool screenshot);
+    // The magnifier: a source square of every pane (under the mouse, inside the window)
+    // and one inset per pane in a row along the top right, all in window pixels.
+    struct Magnifier {
+        int source = 0, sourceX = 0, sourceY = 0;
+        int inset = 0, insetY = 0;
+        std::vector<int> insetX;
+    };
+    Magnifier magnifierLayout() const;
+    void recordMagnifier(const vk::raii::CommandBuffer& cmd, vk::Image target);
+    void writeScreenshot(const std::string& path);
+    void writePaneExrs(const std::string& prefix);
+    std::string nextOutputName(const std::string& suffix);
+
+    // Input
+    void onKey(int key, int mods);
+    void pressScripted(char c); // --keys
+    void onMouseButton(int button, int action);
+    void onCursor(double x, double y);
+    void onScroll(double dy);
+    void setMessage(std::string text);
+    int dividerX(int i) const; // i in [0, panes]; 0 and panes are the window edges
+    void applyCamera();
+
+    const DemoOptions& options_;
+    TableCatalogue catalogue_;
+    scene::Scene baseScene_; // as loaded for sceneWidth_ x sceneHeight_
+    int sceneWidth_ = 0, sceneHeight_ = 0;
+    Window window_;
+    std::optional<vulkan::Context> ctx_;
+    std::shared_ptr<const vulkan::ValidationLog> log_;
+    vk::raii::SurfaceKHR surface_ = nullptr;
+    std::unique_ptr<Swapchain> swapchain_;
+    std::unique_ptr<Hud> hud_;
+    std::vector<std::unique_ptr<Pane>> panes_;
+    std::optional<OrbitCamera> orbit_; // perspective scenes only
+    vk::raii::CommandPool commandPool_ = nullptr;
+    vk::raii::CommandBuffer commandBuffer_ = nullptr;
+    vk::raii::Fence frameDone_ = nullptr;
+    vk::raii::Semaphore acquired_ = nullptr;
+    std::vector<vk::raii::Semaphore> rendered_; // one per swapchain image
+    std::optional<vulkan::Buffer> readback_;
+
+    // State
+    std::vector<double> dividers_; // fractions of the width between panes, increasing
+    int selected_ = 0;
+    bool animating_ = false;
+    bool cameraDirty_ = false;
+    bool showHelp_ = false;
+    bool showHud_ = true;
+    bool magnifier_ = false;
+    int magnifierZoom_ = 6;
+    double cursorX_ = 0, cursorY_ = 0;
+    int draggingDivider_ = -1;
+    bool orbiting_ = false;
+    std::string message_;
+    Clock::time_point messageTime_;
+    int outputCounter_ = 0;
+    std::string pendingScreenshot_; // the p key: written after the next frame
+    std::vector<double> frameMs_;
+    std::vector<std::vector<double>> paneMs_, paneGpuMs_;
+};
+
+DemoApp::DemoApp(const DemoOptions& options)
+    : options_(options), catalogue_(TableCatalogue::load()),
+      baseScene_(scene::loadScene(options.scene, options.width, options.height)),
+      sceneWidth_(options.width), sceneHeight_(options.height),
+      window_(options.width, options.height, "weave-demo: " + options.scene) {
+    ctx_.emplace(vulkan::withEnvironment(contextOptions()));
+    log_ = ctx_->sharedValidationLog();
+    surface_ = window_.createSurface(ctx_->instance());
+    swapchain_ = std::make_unique<Swapchain>(*ctx_, surface_, window_.framebufferSize());
+    animating_ = options.animate;
+    if (baseScene_.camera.type == scene::CameraType::perspective) orbit_.emplace(baseScene_.camera);
+    const int n = static_cast<int>(options.panes.size());
+    for (int i = 1; i < n; ++i) dividers_.push_back(double(i) / n);
+    buildPanes(swapchain_->extent());
+    createFrameSync();
+    installCallbacks(); // before the HUD, which chains its own after ours
+    hud_ = std::make_unique<Hud>(*ctx_, window_.handle(), *swapchain_);
+}
+
+DemoApp::~DemoApp() {
+    if (ctx_) ctx_->waitIdle();
+}
+
+vulkan::ContextOptions DemoApp::contextOptions() const {
+    vulkan::ContextOptions o;
+    o.device = options_.device;
+    o.validation = options_.validate;
+    o.applicationName = "weave-demo";
+    o.instanceExtensions = Window::requiredInstanceExtensions();
+    o.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
+    o.presentSupport = &Window::presentSupport;
+    return o;
+}
+
+void DemoApp::buildPanes(vk::Extent2D size) {
+    const int w = static_cast<int>(size.width), h = static_cast<int>(size.height);
+    std::vector<PaneScheme> schemes;
+    if (panes_.empty()) {
+        for (const PaneSpec& spec : options_.panes) schemes.push_back(paneScheme(options_, spec));
+    } else {
+        for (const auto& pane : panes_) schemes.push_back(pane->scheme());
+    }
+    // Built-in scenes are made for a size and file scenes frame their camera for its aspect.
+    if (w != sceneWidth_ || h != sceneHeight_) {
+        baseScene_ = scene::loadScene(options_.scene, w, h);
+        sceneWidth_ = w;
+        sceneHeight_ = h;
+    }
+    scene::Scene current = baseScene_;
+    if (orbit_) current.camera = orbit_->camera();
+    ctx_->waitIdle();
+    panes_.clear();
+    for (std::size_t i = 0; i < schemes.size(); ++i)
+        panes_.push_back(std::make_unique<Pane>(*ctx_, options_, schemes[i], current, w, h,
+                                                static_cast<int>(i)));
+    paneMs_.assign(panes_.size(), {});
+    paneGpuMs_.assign(panes_.size(), {});
+    cameraDirty_ = false;
+}
+
+void DemoApp::createFrameSync() {
+    const vk::raii::Device& device = ctx_->device();
+    commandPool_ = vk::raii::CommandPool(
+        device, vk::CommandPoolCreateInfo(vk::CommandPoolCreateFlagBits::eResetCommandBuffer,
+                                          ctx_->queueFamily()));
+    commandBuffer_ = std::move(vk::raii::CommandBuffers(
+        device,
+        vk::CommandBufferAllocateInfo(*commandPool_, vk::CommandBufferLevel::ePrimary, 1))[0]);
+    ctx_->name(commandBuffer_, "demo frame");
+    frameDone_ = vk::raii::Fence(device, vk::FenceCreateInfo(vk::FenceCreateFlagBits::eSignaled));
+    acquired_ = vk::raii::Semaphore(device, vk::SemaphoreCreateInfo());
+    ctx_->name(acquired_, "image acquired");
+    rendered_.clear();
+    for (uint32_t i = 0; i < swapchain_->imageCount(); ++i) {
+        rendered_.emplace_back(device, vk::SemaphoreCreateInfo());
+        ctx_->name(rendered_.back(), "image " + std::to_string(i) + " rendered");
+    }
+}
+
+void DemoApp::installCallbacks() {
+    GLFWwindow* w = window_.handle();
+    glfwSetWindowUserPointer(w, this);
+    glfwSetKeyCallback(w, [](GLFWwindow* win, int key, int, int action, int mods) {
+        if (action != GLFW_RELEASE && !Hud::wantsKeyboard())
+            static_cast<DemoApp*>(glfwGetWindowUserPointer(win))->onKey(key, mods);
+    });
+    glfwSetMouseButtonCallback(w, [](GLFWwindow* win, int button, int action, int) {
+        static_cast<DemoApp*>(glfwGetWindowUserPointer(win))->onMouseButton(button, action);
+    });
+    glfwSetCursorPosCallback(w, [](GLFWwindow* win, double x, double y) {
+        static_cast<DemoApp*>(glfwGetWindowUserPointer(win))->onCursor(x, y);
+    });
+    glfwSetScrollCallback(w, [](GLFWwindow* win, double, double dy) {
+        if (!Hud::wantsMouse()) static_cast<DemoApp*>(glfwGetWindowUserPointer(win))->onScroll(dy);
+    });
+}
+
+int DemoApp::dividerX(int i) const {
+    const int width = static_cast<int>(swapchain_->extent().width);
+    if (i <= 0) return 0;
+    if (i >= static_cast<int>(panes_.size())) return width;
+    return static_cast<int>(std::lround(dividers_[i - 1] * width));
+}
+
+void DemoApp::setMessage(std::string text) {
+    message_ = std::move(text);
+    messageTime_ = Clock::now();
+    std::fprintf(stderr, "weave-demo: %s\n", message_.c_str());
+}
+
+void DemoApp::onKey(int key, int mods) {
+    const int dir = (mods & GLFW_MOD_SHIFT) ? -1 : 1;
+    Pane& pane = *panes_[selected_];
+    std::optional<std::string> failure;
+    switch (key) {
+    case GLFW_KEY_ESCAPE:
+    case GLFW_KEY_Q:
+        window_.requestClose();
+        return;
+    case GLFW_KEY_H:
+        showHelp_ = !showHelp_;
+        return;
+    case GLFW_KEY_TAB:
+        showHud_ = !showHud_;
+        return;
+    case GLFW_KEY_1:
+    case GLFW_KEY_2:
+    case GLFW_KEY_3:
+    case GLFW_KEY_4:
+        if (key - GLFW_KEY_1 < static_cast<int>(panes_.size())) selected_ = key - GLFW_KEY_1;
+        return;
+    case GLFW_KEY_T:
+        failure = pane.cycleTable(catalogue_, dir);
+        break;
+    case GLFW_KEY_S:
+        failure = pane.cycleSpp(catalogue_, dir);
+        break;
+    case GLFW_KEY_F:
+        failure = pane.cycleFilter(dir);
+        break;
+    case GLFW_KEY_B:
+        failure = pane.cycleBackend(dir);
+        break;
+    case GLFW_KEY_SPACE:
+        if (!orbit_) setMessage("this scene has a pixel camera: nothing to animate");
+        animating_ = orbit_ && !animating_;
+        return;
+    case GLFW_KEY_R:
+        if (orbit_) {
+            orbit_->reset();
+            cameraDirty_ = true;
+        }
+        return;
+    case GLFW_KEY_M:
+        magnifier_ = !magnifier_;
+        return;
+    case GLFW_KEY_Z:
+        magnifierZoom_ = std::clamp(dir > 0 ? magnifierZoom_ * 2 : magnifierZoom_ / 2, 2, 16);
+        return;
+    case GLFW_KEY_P: {
+        const std::string path = nextOutputName(".png");
+        pendingScreenshot_ = path;
+        return;
+    }
+    case GLFW_KEY_E:
+        writePaneExrs(nextOutputName(""));
+        return;
+    default:
+        return;
+    }
+    if (failure)
+        setMessage("pane " + std::to_string(selected_ + 1) + ": " + *failure);
+    else
+        setMessage("pane " + std::to_string(selected_ + 1) + ": " + pane.label());
+}
+
+void DemoApp::pressScripted(char c) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (std::isdigit(u))
+        onKey(GLFW_KEY_0 + (c - '0'), 0);
+    else if (std::isalpha(u))
+        onKey(GLFW_KEY_A + (std::tolower(u) - 'a'), std::isupper(u) ? GLFW_MOD_SHIFT : 0);
+    else
+        onKey(GLFW_KEY_SPACE, 0);
+}
+
+void DemoApp::onMouseButton(int button, int action) {
+    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+    if (action == GLFW_RELEASE) {
+        draggingDivider_ = -1;
+        orbiting_ = false;
+        return;
+    }
+    if (Hud::wantsMouse()) return;
+    for (int i = 1; i < static_cast<int>(panes_.size()); ++i) {
+        if (std::abs(cursorX_ - dividerX(i)) <= kDividerGrab) {
+            draggingDivider_ = i;
+            return;
+        }
+    }
+    orbiting_ = orbit_.has_value();
+}
+
+void DemoApp::onCursor(double x, double y) {
+    const double dx = x - cursorX_, dy = y - cursorY_;
+    cursorX_ = x;
+    cursorY_ = y;
+    const double width = swapchain_->extent().width;
+    if (draggingDivider_ > 0) {
+        // Keep every strip at least a few pixels wide, in order.
+        const double margin = 8.0 / std::max(width, 1.0);
+        const std::size_t i = static_cast<std::size_t>(draggingDivider_ - 1);
+        const double lo = (i == 0 ? 0.0 : dividers_[i - 1]) + margin;
+        const double hi = (i + 1 == dividers_.size() ? 1.0 : dividers_[i + 1]) - margin;
+        dividers_[i] = std::clamp(x / std::max(width, 1.0), lo, hi);
+    } else if (orbiting_ && orbit_) {
+        orbit_->drag(dx, dy, swapchain_->extent().height);
+        cameraDirty_ = true;
+    }
+}
+
+void DemoApp::onScroll(double dy) {
+    if (!orbit_) return;
+    orbit_->zoom(dy);
+    cameraDirty_ = true;
+}
+
+std::string DemoApp::nextOutputName(const std::string& suffix) {
+    std::filesystem::path p;
+    do {
+        p = std::filesystem::path(options_.outputDir) /
+            ("weave-demo-" + std::to_string(outputCounter_++) + suffix);
+    } while (std::filesystem::exists(p) || std::filesystem::exists(p.string() + "_0.exr"));
+    return p.string();
+}
+
+bool DemoApp::handleResize() {
+    const vk::Extent2D size = window_.framebufferSize();
+    if (size.width == 0 || size.height == 0) return false; // minimised: nothing to draw into
+    const vk::Extent2D current = swapchain_->extent();
+    if (swapchain_->needsRecreate() || size != current) {
+        swapchain_->recreate(size);
+        hud_->swapchainRecreated(*swapchain_);
+        if (rendered_.size() != swapchain_->imageCount()) createFrameSync();
+        readback_.reset();
+    }
+    const render::FramePlan& plan = panes_.front()->session().plan();
+    const vk::Extent2D extent = swapchain_->extent();
+    if (static_cast<uint32_t>(plan.width) != extent.width ||
+        static_cast<uint32_t>(plan.height) != extent.height)
+        buildPanes(extent);
+    return true;
+}
+
+void DemoApp::applyCamera() {
+    if (!orbit_) return;
+    const scene::Camera camera = orbit_->camera();
+    for (auto& pane : panes_) pane->setCamera(camera);
+}
+
+void DemoApp::update(double dt) {
+    if (animating_ && orbit_) {
+        orbit_->advance(dt);
+        cameraDirty_ = true;
+    }
+    if (cameraDirty_) {
+        applyCamera();
+        cameraDirty_ = false;
+    }
+    for (std::size_t i = 0; i < panes_.size(); ++i) {
+        panes_[i]->render();
+        paneMs_[i].push_back(panes_[i]->lastRenderMs());
+        paneGpuMs_[i].push_back(panes_[i]->lastFrame().timings.totalMs);
+    }
+}
+
+void DemoApp::drawHud(double frameMs) {
+    hud_->beginFrame();
+    ImDrawList* fg = ImGui::GetForegroundDrawList();
+    const float height = static_cast<float>(swapchain_->extent().height);
+    // Dividers and pane labels are always shown: they say what each strip is.
+    for (int i = 0; i < static_cast<int>(panes_.size()); ++i) {
+        const float x0 = static_cast<float>(dividerX(i));
+        if (i > 0) fg->AddLine({x0, 0}, {x0, height}, IM_COL32(255, 255, 255, 200), 2.0f);
+        const std::string text = std::to_string(i + 1) + " " + panes_[i]->label();
+        const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+        fg->AddRectFilled({x0 + 2, 2}, {x0 + 8 + size.x, 6 + size.y}, IM_COL32(0, 0, 0, 160));
+        fg->AddText({x0 + 5, 4},
+                    i == selected_ ? IM_COL32(255, 220, 64, 255) : IM_COL32(255, 255, 255, 255),
+                    text.c_str());
+    }
+    if (showHud_) {
+        ImGui::SetNextWindowPos({6, height - 6}, ImGuiCond_Always, {0, 1});
+        ImGui::SetNextWindowBgAlpha(0.7f);
+        ImGui::Begin("weave-demo", nullptr,
+                     ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                         ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                         ImGuiWindowFlags_NoNav);
+        ImGui::Text("%s | %ux%u | frame %.1f ms | camera %s | h: help", ctx_->info().name.c_str(),
+                    swapchain_->extent().width, swapchain_->extent().height, frameMs,
+                    !orbit_      ? "fixed (pixel)"
+                    : animating_ ? "swinging"
+                                 : "paused");
+        if (ImGui::BeginTable("panes", 10,
+                              ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
+            for (const char* h : {"#", "pattern", "tile", "backend", "filter", "spp", "raster ms",
+                                  "resolve ms", "pane ms", "shaded / tested"})
+                ImGui::TableSetupColumn(h);
+            ImGui::TableHeadersRow();
+            for (std::size_t i = 0; i < panes_.size(); ++i) {
+                const Pane& pane = *panes_[i];
+                const render::FramePlan& plan = pane.session().plan();
+                const auto& table = pane.session().settings().table;
+                const render::FrameResult& frame = pane.lastFrame();
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::Text("%zu%s", i + 1, int(i) == selected_ ? "*" : "");
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(plan.pattern.empty() ? "(own)" : plan.pattern.c_str());
+                ImGui::TableNextColumn();
+                if (table)
+                    ImGui::Text("%dx%d", table->tileWidth, table->tileHeight);
+                else if (pane.session().settings().random)
+                    ImGui::TextUnformatted("per pixel");
+                else
+                    ImGui::TextUnformatted(plan.backend == render::BackendKind::Msaa ? "standard"
+                                                                                     : "regular");
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(render::toString(plan.backend).c_str());
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(plan.filter.name().c_str());
+                ImGui::TableNextColumn();
+                ImGui::Text("%d", plan.spp);
+                ImGui::TableNextColumn();
+                ImGui::Text("%.2f", frame.timings.rasterMs);
+                ImGui::TableNextColumn();
+                ImGui::Text("%.2f", frame.timings.resolveMs);
+                ImGui::TableNextColumn();
+                ImGui::Text("%.1f", pane.lastRenderMs());
+                ImGui::TableNextColumn();
+                ImGui::Text("%.2fM / %.2fM", double(frame.cost.samplesShaded) * 1e-6,
+                            double(frame.cost.candidatesTested) * 1e-6);
+            }
+            ImGui::EndTable();
+        }
+        if (!message_.empty() &&
+            std::chrono::duration<double>(Clock::now() - messageTime_).count() < kMessageSeconds)
+            ImGui::TextColored({1.0f, 0.7f, 0.3f, 1.0f}, "%s", message_.c_str());
+        ImGui::End();
+    }
+    if (showHelp_) {
+        ImGui::SetNextWindowPos(
+            {static_cast<float>(swapchain_->extent().width) * 0.5f, height * 0.4f},
+            ImGuiCond_Always, {0.5f, 0.5f});
+        ImGui::Begin("keys", &showHelp_,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
+        ImGui::TextUnformatted(kHelp);
+        ImGui::End();
+    }
+    if (magnifier_) {
+        const Magnifier m = magnifierLayout();
+        auto f = [](int v) { return static_cast<float>(v); };
+        fg->AddRect({f(m.sourceX), f(m.sourceY)},
+                    {f(m.sourceX + m.source), f(m.sourceY + m.source)},
+                    IM_COL32(255, 220, 64, 255));
+        for (std::size_t i = 0; i < m.insetX.size(); ++i) {
+            fg->AddRect({f(m.insetX[i]) - 1, f(m.insetY) - 1},
+                        {f(m.insetX[i] + m.inset) + 1, f(m.insetY + m.inset) + 1},
+                        IM_COL32(255, 220, 64, 255));
+            fg->AddText({f(m.insetX[i]) + 3, f(m.insetY + m.inset) + 2},
+                        IM_COL32(255, 255, 255, 255), std::to_string(i + 1).c_str());
+        }
+    }
+}
+
+DemoApp::Magnifier DemoApp::magnifierLayout() const {
+    const int w = static_cast<int>(swapchain_->extent().width);
+    const int h = static_cast<int>(swapchain_->extent().height);
+    const int n = static_cast<int>(panes_.size());
+    Magnifier m;
+    m.source = std::min({kMagnifierSource, w, h});
+    m.sourceX = std::clamp(static_cast<int>(cursorX_) - m.source / 2, 0, w - m.source);
+    m.sourceY = std::clamp(static_cast<int>(cursorY_) - m.source / 2, 0, h - m.source);
+    constexpr int gap = 8;
+    m.inset = std::max(1, std::min({m.source * magnifierZoom_, (w - gap * (n + 1)) / n, h / 2}));
+    m.insetY = 28; // below the pane labels
+    for (int i = 0; i < n; ++i) m.insetX.push_back(w - (n - i) * (m.inset + gap));
+    return m;
+}
+
+void DemoApp::recordMagnifier(const vk::raii::CommandBuffer& cmd, vk::Image target) {
+    const Magnifier m = magnifierLayout();
+    for (std::size_t i = 0; i < panes_.size(); ++i) {
+        const vk::ImageSubresourceLayers layer(vk::ImageAspectFlagBits::eColor, 0, 0, 1);
+        const vk::ImageBlit blit(
+            layer,
+            {corner0(m.sourceX, m.sourceY), corner1(m.sourceX + m.source, m.sourceY + m.source)},
+            layer,
+            {corner0(m.insetX[i], m.insetY), corner1(m.insetX[i] + m.inset, m.insetY + m.inset)});
+        // Nearest: the point of the magnifier is to see the pixels as they are.
+        cmd.blitImage(*panes_[i]->texture().image, vk::ImageLayout::eTransferSrcOptimal, target,
+                      vk::ImageLayout::eTransferDstOptimal, blit, vk::Filter::eNearest);
+    }
+}
+
+void DemoApp::recordFrame(const vk::raii::CommandBuffer& cmd, uint32_t index, bool screenshot) {
+    const vk::Image target = swapchain_->image(index);
+    const vk::Extent2D extent = swapchain_->extent();
+    const vk::ImageSubresourceRange range(vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1);
+    cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
+    for (auto& pane : panes_) pane->recordUpload(cmd);
+
+    // The acquire semaphore is waited at ALL_COMMANDS; this barrier chains after it.
+    vulkan::imageBarrier(cmd, target, range,
+                         {.srcStage = vk::PipelineStageFlagBits2::eAllCommands,
+                          .srcAccess = {},
+                          .oldLayout = vk::ImageLayout::eUndefined,
+                          .dstStage = vk::PipelineStageFlagBits2::eBlit,
+                          .dstAccess = vk::AccessFlagBits2::eTransferWrite,
+                          .newLayout = vk::ImageLayout::eTransferDstOptimal});
+    // Each pane's strip between its dividers; the panes are rendered at the window's size,
+    // so the strips are copies, pixel for pixel.
+    for (int i = 0; i < static_cast<int>(panes_.size()); ++i) {
+        const int x0 = dividerX(i), x1 = dividerX(i + 1);
+        if (x1 <= x0) continue;
+        const int h = static_cast<int>(extent.height);
+        const vk::ImageSubresourceLayers layer(vk::ImageAspectFlagBits::eColor, 0, 0, 1);
+        const vk::ImageBlit blit(layer, {corner0(x0, 0), corner1(x1, h)}, layer,
+                                 {corner0(x0, 0), corner1(x1, h)});
+        cmd.blitImage(*panes_[i]->texture().image, vk::ImageLayout::eTransferSrcOptimal, target,
+                      vk::ImageLayout::eTransferDstOptimal, blit, vk::Filter::eNearest);
+    }
+    if (magnifier_) {
+        // The insets overwrite the strips: order the two sets of blit writes.
+        vulkan::imageBarrier(cmd, target, range,
+                             {.srcStage = vk::PipelineStageFlagBits2::eBlit,
+                              .srcAccess = vk::AccessFlagBits2::eTransferWrite,
+                              .oldLayout = vk::ImageLayout::eTransferDstOptimal,
+                              .dstStage = vk::PipelineStageFlagBits2::eBlit,
+                              .dstAccess = vk::AccessFlagBits2::eTransferWrite,
+                              .newLayout = vk::ImageLayout::eTransferDstOptimal});
+        recordMagnifier(cmd, target);
+    }
+    vulkan::imageBarrier(cmd, target, range,
+                         {.srcStage = vk::PipelineStageFlagBits2::eBlit,
+                          .srcAccess = vk::AccessFlagBits2::eTransferWrite,
+                          .oldLayout = vk::ImageLayout::eTransferDstOptimal,
+                          .dstStage = vk::PipelineStageFlagBits2::eColorAttachmentOutput,
+                          .dstAccess = vk::AccessFlagBits2::eColorAttachmentRead |
+                                       vk::AccessFlagBits2::eColorAttachmentWrite,
+                          .newLayout = vk::ImageLayout::eColorAttachmentOptimal});
+    cmd.beginRenderPass(vk::RenderPassBeginInfo(*swapchain_->overlayPass(),
+                                                *swapchain_->framebuffer(index),
+                                                vk::Rect2D({0, 0}, extent)),
+                        vk::SubpassContents::eInline);
+    hud_->record(cmd);
+    cmd.endRenderPass();
+
+    if (screenshot) {
+        vulkan::imageBarrier(cmd, target, range,
+                             {.srcStage = vk::PipelineStageFlagBits2::eColorAttachmentOutput,
+                              .srcAccess = vk::AccessFlagBits2::eColorAttachmentWrite,
+                              .oldLayout = vk::ImageLayout::eColorAttachmentOptimal,
+                              .dstStage = vk::PipelineStageFlagBits2::eCopy,
+                              .dstAccess = vk::AccessFlagBits2::eTransferRead,
+                              .newLayout = vk::ImageLayout::eTransferSrcOptimal});
+        const vk::BufferImageCopy region(0, 0, 0, {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
+                                         {0, 0, 0}, {extent.width, extent.height, 1});
+        cmd.copyImageToBuffer(target, vk::ImageLayout::eTransferSrcOptimal, *readback_->buffer,
+                              region);
+        vulkan::bufferBarrier(cmd, *readback_,
+                              {.srcStage = vk::PipelineStageFlagBits2::eCopy,
+                               .srcAccess = vk::AccessFlagBits2::eTransferWrite,
+                               .dstStage = vk::PipelineStageFlagBits2::eHost,
+                               .dstAccess = vk::AccessFlagBits2::eHostRead});
+        // Presentation needs no access: the semaphore it waits on carries the dependency.
+        vulkan::imageBarrier(cmd, target, range,
+                             {.srcStage = vk::PipelineStageFlagBits2::eCopy,
+                              .srcAccess = {},
+                              .oldLayout = vk::ImageLayout::eTransferSrcOptimal,
+                              .dstStage = vk::PipelineStageFlagBits2::eBottomOfPipe,
+                              .dstAccess = {},
+                              .newLayout = vk::ImageLayout::ePresentSrcKHR});
+    } else {
+        vulkan::imageBarrier(cmd, target, range,
+                             {.srcStage = vk::PipelineStageFlagBits2::eColorAttachmentOutput,
+                              .srcAccess = vk::AccessFlagBits2::eColorAttachmentWrite,
+                              .oldLayout = vk::ImageLayout::eColorAttachmentOptimal,
+                              .dstStage = vk::PipelineStageFlagBits2::eBottomOfPipe,
+                              .dstAccess = {},
+                              .newLayout = vk::ImageLayout::ePresentSrcKHR});
+    }
+    cmd.end();
+}
+
+bool DemoApp::drawFrame(bool screenshot) {
+    const vk::raii::Device& device = ctx_->device();
+    if (device.waitForFences(*frameDone_, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
+        throw vulkan::VulkanError("the previous frame did not finish");
+    const std::optional<uint32_t> index = swapchain_->acquire(*acquired_);
+    if (!index) return false; // out of date: recreated at the top of the next iteration
+    device.resetFences(*frameDone_);
+    if (screenshot && !readback_) {
+        const vk::Extent2D e = swapchain_->extent();
+        readback_ = vulkan::createBuffer(*ctx_, vk::DeviceSize(e.width) * e.height * 4,
+                                         vk::BufferUsageFlagBits::eTransferDst,
+                                         vulkan::MemoryUse::Readback, "screenshot readback");
+    }
+    commandBuffer_.reset();
+    recordFrame(commandBuffer_, *index, screenshot);
+    const vk::SemaphoreSubmitInfo wait(*acquired_, 0, vk::PipelineStageFlagBits2::eAllCommands);
+    const vk::CommandBufferSubmitInfo command(*commandBuffer_);
+    const vk::SemaphoreSubmitInfo signal(*rendered_[*index], 0,
+                                         vk::PipelineStageFlagBits2::eAllCommands);
+    ctx_->queue().submit2(vk::SubmitInfo2({}, wait, command, signal), *frameDone_);
+    swapchain_->present(*index, *rendered_[*index]);
+    return true;
+}
+
+void DemoApp::writeScreenshot(const std::string& path) {
+    if (ctx_->device().waitForFences(*frameDone_, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
+        throw vulkan::VulkanError("the screenshot frame did not finish");
+    const vk::Extent2D e = swapchain_->extent();
+    const bool bgra = swapchain_->format() == vk::Format::eB8G8R8A8Unorm;
+    const auto* src = reinterpret_cast<const std::uint8_t*>(readback_->mapped);
+    std::vector<std::uint8_t> rgb(std::size_t(e.width) * e.height * 3);
+    for (std::size_t i = 0; i < std::size_t(e.width) * e.height; ++i) {
+        rgb[3 * i + 0] = src[4 * i + (bgra ? 2 : 0)];
+        rgb[3 * i + 1] = src[4 * i + 1];
+        rgb[3 * i + 2] = src[4 * i + (bgra ? 0 : 2)];
+    }
+    io::writePng8(rgb, static_cast<int>(e.width), static_cast<int>(e.height), 3, path);
+    setMessage("wrote " + path);
+}
+
+void DemoApp::writePaneExrs(const std::string& prefix) {
+    std::string written;
+    for (std::size_t i = 0; i < panes_.size(); ++i) {
+        if (!panes_[i]->hasFrame()) continue;
+        const std::string path = prefix + "_" + std::to_string(i) + ".exr";
+        io::writeExr(panes_[i]->lastFrame().image, path);
+        written += (written.empty() ? "" : ", ") + path;
+    }
+    setMessage("wrote " + written);
+}
+
+int DemoApp::run() {
+    int frame = 0;
+    auto last = Clock::now();
+    double frameMs = 0;
+    while (!window_.shouldClose() && (options_.frames == 0 || frame < options_.frames)) {
+        glfwPollEvents();
+        if (!handleResize()) {
+            glfwWaitEvents(); // minimised: sleep until something happens
+            last = Clock::now();
+            continue;
+        }
+        const auto now = Clock::now();
+        const double dt = std::chrono::duration<double>(now - last).count();
+        last = now;
+        if (frame < static_cast<int>(options_.keys.size())) pressScripted(options_.keys[frame]);
+        update(dt);
+        drawHud(frameMs);
+        const bool lastFrame = options_.frames > 0 && frame + 1 == options_.frames;
+        const bool byKey = !pendingScreenshot_.empty();
+        const std::string shot = byKey ? pendingScreenshot_ : lastFrame ? options_.screenshot : "";
+        if (!drawFrame(!shot.empty())) {
+            ImGui::EndFrame();
+            continue;
+        }
+        if (!shot.empty()) {
+            writeScreenshot(shot);
+            pendingScreenshot_.clear();
+            if (byKey && lastFrame && !options_.screenshot.empty())
+                continue; // --screenshot: the next
+        }
+        frameMs = std::chrono::duration<double, std::milli>(Clock::now() - now).count();
+        frameMs_.push_back(frameMs);
+        ++frame;
+    }
+    ctx_->waitIdle();
+    if (!options_.paneExr.empty()) writePaneExrs(options_.paneExr);
+    if (options_.stats) {
+        nlohmann::json j;
+        j["device"] = ctx_->info().name;
+        j["width"] = swapchain_->extent().width;
+        j["height"] = swapchain_->extent().height;
+        j["frames"] = frameMs_.size();
+        j["frame_ms_median"] = median(frameMs_);
+        j["frame_ms_min"] =
+            frameMs_.empty() ? 0 : *std::min_element(frameMs_.begin(), frameMs_.end());
+        j["frame_ms_max"] =
+            frameMs_.empty() ? 0 : *std::max_element(frameMs_.begin(), frameMs_.end());
+        j["animating"] = animating_;
+        for (std::size_t i = 0; i < panes_.size(); ++i) {
+            const render::FramePlan& plan = panes_[i]->session().plan();
+            j["panes"].push_back({{"pattern", plan.pattern},
+                                  {"backend", render::toString(plan.backend)},
+                                  {"filter", plan.filter.name()},
+                                  {"spp", plan.spp},
+                                  {"pane_ms_median", median(paneMs_[i])},
+                                  {"gpu_total_ms_median", median(paneGpuMs_[i])}});
+        }
+        std::cout << j.dump(2) << "\n";
+    }
+    // Everything that holds Vulkan objects goes before the Context, whose log then also has
+    // what the layer said while the device and instance were destroyed.
+    hud_.reset();
+    panes_.clear();
+    readback_.reset();
+    rendered_.clear();
+    acquired_ = nullptr;
+    frameDone_ = nullptr;
+    commandBuffer_ = nullptr;
+    commandPool_ = nullptr;
+    swapchain_.reset();
+    surface_ = nullptr;
+    ctx_.reset();
+    if (log_->count() > 0) {
+        std::fprintf(stderr, "weave-demo: %zu validation message(s):\n%s\n", log_->count(),
+                     log_->summary().c_str());
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace
+
+int runDemo(const DemoOptions& options) {
+    DemoApp app(options);
+    return app.run();
+}
+
+} // namespace weave::demo

@@ -1,0 +1,63 @@
+// weave-demo's command line: parsed into DemoOptions and validated before any window or
+// device exists, so that a bad flag is one line and exit status 2.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "weave/render/renderer.hpp"
+
+namespace weave::demo {
+
+// A user error in the flags: printed as "weave-demo: <message> (see --help)".
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// One pane's starting scheme: "TABLE" (mask for xy tables, grids otherwise), "TABLE@BACKEND"
+// or "@ssaa" / "@msaa" (backends with their own pattern).
+struct PaneSpec {
+    std::string table;
+    std::string backend; // "" = the default for the table
+};
+
+struct DemoOptions {
+    std::string scene = "fence";
+    std::vector<PaneSpec> panes; // 2 to 4
+    std::string filter = "box";
+    int width = 512; // the window's framebuffer at start; panes render at its size
+    int height = 512;
+    render::ShadingRate shading = render::ShadingRate::PerSample;
+    render::ShadingCost shadingCost = render::ShadingCost::Cheap;
+    std::string device;
+    bool validate = false;
+    bool animate = false;        // start with the camera orbiting (perspective scenes)
+    int frames = 0;              // > 0: render this many frames, then exit
+    std::string screenshot;      // with frames: the window as PNG after the last frame
+    std::string paneExr;         // with frames: each pane as PANE_EXR_<i>.exr after the last frame
+    std::string outputDir = "."; // where the `p` and `e` keys write
+    bool stats = false;          // print a JSON summary of frame times on stdout at exit
+    // Keys pressed one per frame from the first (upper case = with shift), as if typed: for
+    // scripted runs and tests of the bindings. Letters, digits and space.
+    std::string keys;
+};
+
+inline constexpr int kMaxPanes = 4;
+inline constexpr int kMaxWindowSide = 8192;
+
+// The default panes: accum-1x1-4 | il-4x4-4, and the random pattern when the engine has one.
+std::vector<PaneSpec> defaultPanes();
+
+// "il-4x4-4", "il-4x4-4@grids", "@msaa"; throws UsageError naming --panes.
+PaneSpec parsePaneSpec(const std::string& text);
+
+// The request pane `spec` starts from, with the shared options applied.
+render::RenderRequest paneRequest(const DemoOptions& options, const PaneSpec& spec);
+
+// Parses argv. Returns false when --help was printed (exit 0). Throws UsageError for bad
+// flags or values.
+bool parseDemoOptions(int argc, char** argv, DemoOptions& options);
+
+} // namespace weave::demo

@@ -1,0 +1,96 @@
+// One pane of the demo: a scheme (table, backend, filter, spp) rendered by its own
+// RenderSession into a CPU image, encoded to sRGB bytes and uploaded into the pane's texture,
+// from which the frame blits its strip and its magnifier inset.
+//
+// The upload goes through the CPU because the backends hand back FrameResult images (read
+// back from the GPU): fine on lavapipe, where all memory is host memory. A GPU-resident path
+// would have the session expose the backend's output image and blit from it directly.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "demo_options.hpp"
+#include "weave/render/session.hpp"
+#include "weave/vk/memory.hpp"
+
+namespace weave::demo {
+
+// What a pane renders; the keys change one field at a time.
+struct PaneScheme {
+    std::string table;   // "" for ssaa / msaa
+    std::string backend; // "" = the table's default
+    resolve::Filter filter;
+    int spp = 4; // ssaa / msaa and the random pattern; tables bring their own
+};
+
+// The shipped tables (and the random pattern when the engine has one), to cycle through.
+struct TableCatalogue {
+    struct Entry {
+        std::string name;
+        std::string family; // "il", "accum", "msaa4" ...: the name's first word
+        int tileWidth = 1, tileHeight = 1, spp = 0;
+        std::string dims;
+    };
+    std::vector<Entry> tables;
+    bool hasRandom = false;
+
+    static TableCatalogue load();
+};
+
+class Pane {
+public:
+    // Builds the session for width x height (the scene made for that size); throws what
+    // RenderSession throws.
+    Pane(const vulkan::Context& ctx, const DemoOptions& options, PaneScheme scheme,
+         const scene::Scene& scene, int width, int height, int index);
+
+    // Renders one frame into the staging buffer (sRGB bytes) and keeps its FrameResult.
+    void render();
+    // Copies the staging buffer into the texture; leaves it in TRANSFER_SRC_OPTIMAL.
+    void recordUpload(const vk::raii::CommandBuffer& cmd);
+
+    // Tries the scheme with one field changed; on failure keeps the current one and returns
+    // the reason (shown in the HUD). dir is +1 or -1.
+    std::optional<std::string> cycleTable(const TableCatalogue& catalogue, int dir);
+    std::optional<std::string> cycleSpp(const TableCatalogue& catalogue, int dir);
+    std::optional<std::string> cycleFilter(int dir);
+    std::optional<std::string> cycleBackend(int dir);
+    // A new camera for the session (perspective scenes).
+    void setCamera(const scene::Camera& camera) { session_->setCamera(camera); }
+
+    const PaneScheme& scheme() const { return scheme_; }
+    const render::RenderSession& session() const { return *session_; }
+    const render::FrameResult& lastFrame() const { return frame_; }
+    double lastRenderMs() const { return renderMs_; } // wall time of render() (frame + encode)
+    bool hasFrame() const { return hasFrame_; }
+    const vulkan::Image& texture() const { return texture_; }
+    // "il-4x4-4 mask box" style label.
+    std::string label() const;
+
+private:
+    std::optional<std::string> trySwitch(PaneScheme next);
+    // A session for `scheme` over `scene` (which carries the current camera).
+    std::unique_ptr<render::RenderSession> makeSession(const PaneScheme& scheme,
+                                                       const scene::Scene& scene) const;
+
+    const vulkan::Context& ctx_;
+    const DemoOptions& options_;
+    int width_ = 0, height_ = 0;
+    int index_ = 0;
+    PaneScheme scheme_;
+    std::string lastTable_; // the table to return to when cycling back from ssaa / msaa
+    std::unique_ptr<render::RenderSession> session_;
+    render::FrameResult frame_;
+    double renderMs_ = 0;
+    bool hasFrame_ = false;
+    vulkan::Buffer staging_;
+    vulkan::Image texture_;
+};
+
+// The scheme of a --panes spec with the shared filter.
+PaneScheme paneScheme(const DemoOptions& options, const PaneSpec& spec);
+
+} // namespace weave::demo

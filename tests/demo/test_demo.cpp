@@ -1,0 +1,206 @@
+// weave-demo as a user runs it: --help, bad input, and a few validated frames in an Xvfb
+// window whose screenshot must show each pane's own image in its strip.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <stb_image.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "weave/io/image.hpp"
+#include "weave/io/image_io.hpp"
+
+namespace {
+
+struct Run {
+    int status = -1;
+    std::string out, err;
+};
+
+std::string slurp(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::filesystem::path tempDir(const std::string& tag) {
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("weave_demo_" + tag + "_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+enum class Display { AsIs, Xvfb, None };
+
+// The demo with `arguments`; Xvfb: in a fresh Xvfb server (timeout inside, so that xvfb-run
+// cleans its server up whatever the demo does); None: with no display variables at all.
+Run runDemo(const std::string& arguments, Display display) {
+    static int counter = 0;
+    const auto dir = tempDir("run" + std::to_string(counter++));
+    std::string command = std::string(WEAVE_DEMO_BINARY) + " " + arguments;
+    if (display == Display::Xvfb)
+        command = "xvfb-run -a -s '-screen 0 1024x768x24' timeout 120 " + command;
+    if (display == Display::None) command = "env -u DISPLAY -u WAYLAND_DISPLAY " + command;
+    command += " >" + (dir / "out").string() + " 2>" + (dir / "err").string() + " </dev/null";
+    const int raw = std::system(command.c_str());
+    Run run;
+    run.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    run.out = slurp(dir / "out");
+    run.err = slurp(dir / "err");
+    std::filesystem::remove_all(dir);
+    return run;
+}
+
+bool haveXvfb() {
+    return std::system("command -v xvfb-run >/dev/null 2>&1") == 0;
+}
+
+struct Rgb8 {
+    int width = 0, height = 0;
+    std::vector<unsigned char> pixels; // RGB
+    const unsigned char* at(int x, int y) const {
+        return &pixels[3 * (std::size_t(y) * width + x)];
+    }
+};
+
+Rgb8 readPng(const std::string& path) {
+    Rgb8 image;
+    int channels = 0;
+    unsigned char* data = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
+    REQUIRE(data != nullptr);
+    image.pixels.assign(data, data + std::size_t(image.width) * image.height * 3);
+    stbi_image_free(data);
+    return image;
+}
+
+int encode(float linear) {
+    return static_cast<int>(std::lround(255.0f * weave::io::linearToSrgb(linear)));
+}
+
+// Fraction of the pixels of rows [y0, y1), columns [x0, x1) where the screenshot equals the
+// pane's sRGB encoding to within one step of 8-bit rounding.
+double matchFraction(const Rgb8& shot, const weave::io::Image& pane, int x0, int x1, int y0,
+                     int y1) {
+    int match = 0, total = 0;
+    for (int y = y0; y < y1; ++y) {
+        for (int x = x0; x < x1; ++x) {
+            const unsigned char* s = shot.at(x, y);
+            const weave::io::Rgba& p = pane.at(x, y);
+            const bool same = std::abs(s[0] - encode(p.r)) <= 1 &&
+                              std::abs(s[1] - encode(p.g)) <= 1 &&
+                              std::abs(s[2] - encode(p.b)) <= 1;
+            match += same ? 1 : 0;
+            ++total;
+        }
+    }
+    return double(match) / total;
+}
+
+} // namespace
+
+TEST_CASE("--help lists the flags and exits 0") {
+    const Run r = runDemo("--help", Display::AsIs);
+    CHECK(r.status == 0);
+    for (const char* flag : {"--scene", "--panes", "--frames", "--screenshot", "--validate"})
+        CHECK(r.out.find(flag) != std::string::npos);
+}
+
+TEST_CASE("bad flags are one line and exit 2, before any window opens") {
+    const Run one = runDemo("--panes il-4x4-4", Display::AsIs); // a split screen needs two panes
+    CHECK(one.status == 2);
+    CHECK(one.err.find("--panes") != std::string::npos);
+    CHECK(std::count(one.err.begin(), one.err.end(), '\n') == 1);
+    const Run shot = runDemo("--screenshot /tmp/x.png", Display::AsIs); // without --frames
+    CHECK(shot.status == 2);
+    CHECK(shot.err.find("--frames") != std::string::npos);
+}
+
+TEST_CASE("a bad scene fails cleanly with a message naming it") {
+    REQUIRE(haveXvfb()); // CI installs xvfb through tools/setup
+    const Run r = runDemo("--validate --frames 2 --scene /nonexistent/scene.json", Display::Xvfb);
+    CHECK(r.status == 1);
+    CHECK(r.err.find("/nonexistent/scene.json") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+}
+
+TEST_CASE("no display is a one-line error, not a crash") {
+    const Run r = runDemo("--frames 1", Display::None);
+    CHECK(r.status == 1);
+    CHECK(r.err.find("display") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+}
+
+TEST_CASE("validated frames in a window: the screenshot shows each pane's image in its strip") {
+    REQUIRE(haveXvfb()); // CI installs xvfb through tools/setup
+    const auto dir = tempDir("shot");
+    const std::string shotPath = (dir / "shot.png").string();
+    const std::string exrPrefix = (dir / "pane").string();
+    constexpr int W = 320, H = 240;
+    const Run r =
+        runDemo("--validate --frames 3 --size " + std::to_string(W) + "x" + std::to_string(H) +
+                    " --scene fence --panes accum-1x1-4,il-4x4-4 --screenshot " + shotPath +
+                    " --pane-exr " + exrPrefix,
+                Display::Xvfb);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const Rgb8 shot = readPng(shotPath);
+    REQUIRE(shot.width == W);
+    REQUIRE(shot.height == H);
+    const weave::io::Image accum = weave::io::readExr(exrPrefix + "_0.exr");
+    const weave::io::Image interleaved = weave::io::readExr(exrPrefix + "_1.exr");
+    REQUIRE(accum.width() == W);
+    REQUIRE(interleaved.height() == H);
+
+    // Not blank: the fence over the checkerboard spans most of the byte range.
+    int lo = 255, hi = 0;
+    for (unsigned char v : shot.pixels) {
+        lo = std::min<int>(lo, v);
+        hi = std::max<int>(hi, v);
+    }
+    CHECK(hi - lo > 100);
+
+    // The schemes differ: the Accumulation Buffer aliases the sub-pixel wires where
+    // interleaving turns it into noise, so many pixels differ by more than a few bytes.
+    int differing = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            differing +=
+                std::abs(encode(accum.at(x, y).g) - encode(interleaved.at(x, y).g)) > 4 ? 1 : 0;
+    CHECK(differing > W * H / 50);
+
+    // Between the pane labels (top) and the HUD (bottom), the left strip is pane 1's image
+    // and the right strip pane 2's, pixel for pixel; and not the other's.
+    const int y0 = 28, y1 = H / 2;
+    CHECK(matchFraction(shot, accum, 4, W / 2 - 4, y0, y1) > 0.99);
+    CHECK(matchFraction(shot, interleaved, W / 2 + 4, W - 4, y0, y1) > 0.99);
+    CHECK(matchFraction(shot, interleaved, 4, W / 2 - 4, y0, y1) < 0.95);
+    CHECK(matchFraction(shot, accum, W / 2 + 4, W - 4, y0, y1) < 0.95);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("the keys change the selected pane only: s more samples, b next backend") {
+    REQUIRE(haveXvfb());
+    // --keys presses one key per frame: pane 1, more samples; pane 2, next backend.
+    const Run r = runDemo("--validate --frames 5 --size 160x120 --scene triangles "
+                          "--panes accum-1x1-4,il-4x4-4 --keys 1s2b --stats",
+                          Display::Xvfb);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const auto stats = nlohmann::json::parse(r.out);
+    REQUIRE(stats["panes"].size() == 2);
+    CHECK(stats["frames"] == 5);
+    CHECK(stats["panes"][0]["pattern"] == "accum-1x1-8"); // the next shipped accum-1x1 count
+    CHECK(stats["panes"][0]["backend"] == "mask");
+    CHECK(stats["panes"][1]["pattern"] == "il-4x4-4");
+    CHECK(stats["panes"][1]["backend"] == "grids"); // mask -> grids
+}

@@ -111,7 +111,7 @@ private:
     int dividerX(int i) const; // i in [0, panes]; 0 and panes are the window edges
     void applyCamera();
 
-    const DemoOptions& options_;
+    DemoOptions options_; // a copy: the default panes follow the loaded scene
     TableCatalogue catalogue_;
     scene::Scene baseScene_; // as loaded for sceneWidth_ x sceneHeight_
     int sceneWidth_ = 0, sceneHeight_ = 0;
@@ -161,7 +161,8 @@ DemoApp::DemoApp(const DemoOptions& options)
     swapchain_ = std::make_unique<Swapchain>(*ctx_, surface_, window_.framebufferSize());
     animating_ = options.animate;
     if (baseScene_.camera.type == scene::CameraType::perspective) orbit_.emplace(baseScene_.camera);
-    const int n = static_cast<int>(options.panes.size());
+    if (options_.panesFromDefault) options_.panes = defaultPanesFor(baseScene_.features());
+    const int n = static_cast<int>(options_.panes.size());
     for (int i = 1; i < n; ++i) dividers_.push_back(double(i) / n);
     buildPanes(swapchain_->extent());
     createFrameSync();

@@ -55,6 +55,12 @@ std::vector<PaneSpec> defaultPanes() {
     return panes;
 }
 
+std::vector<PaneSpec> defaultPanesFor(const scene::SceneFeatures& features) {
+    if (features.hasMotion) return {{"accum-1x1-16-xyt", ""}, {"il-2x2-16-xyt", ""}};
+    if (features.hasVolume) return {{"accum-1x1-1-xys", ""}, {"il-4x4-1-xys", ""}};
+    return defaultPanes();
+}
+
 PaneSpec parsePaneSpec(const std::string& text) {
     const auto at = text.find('@');
     PaneSpec spec{text.substr(0, at), at == std::string::npos ? "" : text.substr(at + 1)};
@@ -169,6 +175,7 @@ bool parseDemoOptions(int argc, char** argv, DemoOptions& options) {
             throw UsageError(std::string("--keys: '") + c + "' is not a letter, digit or space");
     if (panes.empty()) {
         options.panes = defaultPanes();
+        options.panesFromDefault = true;
     } else {
         if (panes.size() < 2 || panes.size() > kMaxPanes)
             throw UsageError("--panes: " + std::to_string(panes.size()) +

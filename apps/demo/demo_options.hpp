@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "weave/render/renderer.hpp"
+#include "weave/scene/scene.hpp"
 
 namespace weave::demo {
 
@@ -26,6 +27,7 @@ struct PaneSpec {
 struct DemoOptions {
     std::string scene = "fence";
     std::vector<PaneSpec> panes; // 2 to 4
+    bool panesFromDefault = false; // no --panes: defaultPanesFor(the scene) replaces them
     std::string filter = "box";
     int width = 512; // the window's framebuffer at start; panes render at its size
     int height = 512;
@@ -49,6 +51,10 @@ inline constexpr int kMaxWindowSide = 8192;
 
 // The default panes: accum-1x1-4 | il-4x4-4, and the random pattern when the engine has one.
 std::vector<PaneSpec> defaultPanes();
+// The default panes for a scene: a moving scene needs tables with a time dimension
+// (accum-1x1-16-xyt | il-2x2-16-xyt, the paper's Figure 4), a volume tables with slice
+// offsets (accum-1x1-1-xys | il-4x4-1-xys, Figure 3); otherwise defaultPanes().
+std::vector<PaneSpec> defaultPanesFor(const scene::SceneFeatures& features);
 
 // "il-4x4-4", "il-4x4-4@grids", "@msaa"; throws UsageError naming --panes.
 PaneSpec parsePaneSpec(const std::string& text);

@@ -204,3 +204,23 @@ TEST_CASE("the keys change the selected pane only: s more samples, b next backen
     CHECK(stats["panes"][1]["pattern"] == "il-4x4-4");
     CHECK(stats["panes"][1]["backend"] == "grids"); // mask -> grids
 }
+
+TEST_CASE("the default panes follow the scene: xyt tables for motion, xys tables for a volume") {
+    REQUIRE(haveXvfb());
+    const Run wheel = runDemo("--validate --frames 1 --size 96x96 --scene wheel --stats", Display::Xvfb);
+    INFO(wheel.err);
+    REQUIRE(wheel.status == 0);
+    const auto moving = nlohmann::json::parse(wheel.out);
+    REQUIRE(moving["panes"].size() == 2);
+    CHECK(moving["panes"][0]["pattern"] == "accum-1x1-16-xyt");
+    CHECK(moving["panes"][1]["pattern"] == "il-2x2-16-xyt");
+    CHECK(moving["panes"][1]["backend"] == "grids");
+
+    const Run volume = runDemo("--validate --frames 1 --size 64x64 --scene marschner-lobb --stats", Display::Xvfb);
+    INFO(volume.err);
+    REQUIRE(volume.status == 0);
+    const auto slices = nlohmann::json::parse(volume.out);
+    REQUIRE(slices["panes"].size() == 2);
+    CHECK(slices["panes"][0]["pattern"] == "accum-1x1-1-xys");
+    CHECK(slices["panes"][1]["pattern"] == "il-4x4-1-xys");
+}

@@ -16,6 +16,7 @@ add_executable(weave-demo
     orbit_camera.cpp
     hud.cpp
     demo_app.cpp
+    demo_input.cpp
 )
 target_include_directories(weave-demo SYSTEM PRIVATE
     ${WEAVE_IMGUI_INCLUDE_DIR} ${WEAVE_IMGUI_INCLUDE_DIR}/backends)

@@ -1,4 +1,5 @@
 #include "demo_app.hpp"
+#include "demo_app_impl.hpp"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -32,10 +33,7 @@ namespace weave::demo {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 constexpr int kMagnifierSource = 24; // pixels of each pane the magnifier shows, per side
-constexpr int kDividerGrab = 6;      // pixels either side of a divider that grab it
 constexpr double kMessageSeconds = 5.0;
 
 const char* const kHelp = "h          this help\n"
@@ -69,86 +67,10 @@ vk::Offset3D corner1(int x, int y) {
     return {x, y, 1};
 }
 
-class DemoApp {
-public:
-    explicit DemoApp(const DemoOptions& options);
-    ~DemoApp();
-    int run();
+} // namespace
 
-private:
-    // Set-up
-    vulkan::ContextOptions contextOptions() const;
-    void buildPanes(vk::Extent2D size);
-    void createFrameSync();
-    void installCallbacks();
+namespace detail {
 
-    // Per frame
-    bool handleResize();
-    void update(double dt);
-    void drawHud(double frameMs);
-    bool drawFrame(bool screenshot);
-    void recordFrame(const vk::raii::CommandBuffer& cmd, uint32_t index, bool screenshot);
-    // The magnifier: a source square of every pane (under the mouse, inside the window)
-    // and one inset per pane in a row along the top right, all in window pixels.
-    struct Magnifier {
-        int source = 0, sourceX = 0, sourceY = 0;
-        int inset = 0, insetY = 0;
-        std::vector<int> insetX;
-    };
-    Magnifier magnifierLayout() const;
-    void recordMagnifier(const vk::raii::CommandBuffer& cmd, vk::Image target);
-    void writeScreenshot(const std::string& path);
-    void writePaneExrs(const std::string& prefix);
-    std::string nextOutputName(const std::string& suffix);
-
-    // Input
-    void onKey(int key, int mods);
-    void pressScripted(char c); // --keys
-    void onMouseButton(int button, int action);
-    void onCursor(double x, double y);
-    void onScroll(double dy);
-    void setMessage(std::string text);
-    int dividerX(int i) const; // i in [0, panes]; 0 and panes are the window edges
-    void applyCamera();
-
-    DemoOptions options_; // a copy: the default panes follow the loaded scene
-    TableCatalogue catalogue_;
-    scene::Scene baseScene_; // as loaded for sceneWidth_ x sceneHeight_
-    int sceneWidth_ = 0, sceneHeight_ = 0;
-    Window window_;
-    std::optional<vulkan::Context> ctx_;
-    std::shared_ptr<const vulkan::ValidationLog> log_;
-    vk::raii::SurfaceKHR surface_ = nullptr;
-    std::unique_ptr<Swapchain> swapchain_;
-    std::unique_ptr<Hud> hud_;
-    std::vector<std::unique_ptr<Pane>> panes_;
-    std::optional<OrbitCamera> orbit_; // perspective scenes only
-    vk::raii::CommandPool commandPool_ = nullptr;
-    vk::raii::CommandBuffer commandBuffer_ = nullptr;
-    vk::raii::Fence frameDone_ = nullptr;
-    vk::raii::Semaphore acquired_ = nullptr;
-    std::vector<vk::raii::Semaphore> rendered_; // one per swapchain image
-    std::optional<vulkan::Buffer> readback_;
-
-    // State
-    std::vector<double> dividers_; // fractions of the width between panes, increasing
-    int selected_ = 0;
-    bool animating_ = false;
-    bool cameraDirty_ = false;
-    bool showHelp_ = false;
-    bool showHud_ = true;
-    bool magnifier_ = false;
-    int magnifierZoom_ = 6;
-    double cursorX_ = 0, cursorY_ = 0;
-    int draggingDivider_ = -1;
-    bool orbiting_ = false;
-    std::string message_;
-    Clock::time_point messageTime_;
-    int outputCounter_ = 0;
-    std::string pendingScreenshot_; // the p key: written after the next frame
-    std::vector<double> frameMs_;
-    std::vector<std::vector<double>> paneMs_, paneGpuMs_;
-};
 
 DemoApp::DemoApp(const DemoOptions& options)
     : options_(options), catalogue_(TableCatalogue::load()),
@@ -261,122 +183,6 @@ void DemoApp::setMessage(std::string text) {
     std::fprintf(stderr, "weave-demo: %s\n", message_.c_str());
 }
 
-void DemoApp::onKey(int key, int mods) {
-    const int dir = (mods & GLFW_MOD_SHIFT) ? -1 : 1;
-    Pane& pane = *panes_[selected_];
-    std::optional<std::string> failure;
-    switch (key) {
-    case GLFW_KEY_ESCAPE:
-    case GLFW_KEY_Q:
-        window_.requestClose();
-        return;
-    case GLFW_KEY_H:
-        showHelp_ = !showHelp_;
-        return;
-    case GLFW_KEY_TAB:
-        showHud_ = !showHud_;
-        return;
-    case GLFW_KEY_1:
-    case GLFW_KEY_2:
-    case GLFW_KEY_3:
-    case GLFW_KEY_4:
-        if (key - GLFW_KEY_1 < static_cast<int>(panes_.size())) selected_ = key - GLFW_KEY_1;
-        return;
-    case GLFW_KEY_T:
-        failure = pane.cycleTable(catalogue_, dir);
-        break;
-    case GLFW_KEY_S:
-        failure = pane.cycleSpp(catalogue_, dir);
-        break;
-    case GLFW_KEY_F:
-        failure = pane.cycleFilter(dir);
-        break;
-    case GLFW_KEY_B:
-        failure = pane.cycleBackend(dir);
-        break;
-    case GLFW_KEY_SPACE:
-        if (!orbit_) setMessage("this scene has a pixel camera: nothing to animate");
-        animating_ = orbit_ && !animating_;
-        return;
-    case GLFW_KEY_R:
-        if (orbit_) {
-            orbit_->reset();
-            cameraDirty_ = true;
-        }
-        return;
-    case GLFW_KEY_M:
-        magnifier_ = !magnifier_;
-        return;
-    case GLFW_KEY_Z:
-        magnifierZoom_ = std::clamp(dir > 0 ? magnifierZoom_ * 2 : magnifierZoom_ / 2, 2, 16);
-        return;
-    case GLFW_KEY_P: {
-        const std::string path = nextOutputName(".png");
-        pendingScreenshot_ = path;
-        return;
-    }
-    case GLFW_KEY_E:
-        writePaneExrs(nextOutputName(""));
-        return;
-    default:
-        return;
-    }
-    if (failure)
-        setMessage("pane " + std::to_string(selected_ + 1) + ": " + *failure);
-    else
-        setMessage("pane " + std::to_string(selected_ + 1) + ": " + pane.label());
-}
-
-void DemoApp::pressScripted(char c) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    if (std::isdigit(u))
-        onKey(GLFW_KEY_0 + (c - '0'), 0);
-    else if (std::isalpha(u))
-        onKey(GLFW_KEY_A + (std::tolower(u) - 'a'), std::isupper(u) ? GLFW_MOD_SHIFT : 0);
-    else
-        onKey(GLFW_KEY_SPACE, 0);
-}
-
-void DemoApp::onMouseButton(int button, int action) {
-    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
-    if (action == GLFW_RELEASE) {
-        draggingDivider_ = -1;
-        orbiting_ = false;
-        return;
-    }
-    if (Hud::wantsMouse()) return;
-    for (int i = 1; i < static_cast<int>(panes_.size()); ++i) {
-        if (std::abs(cursorX_ - dividerX(i)) <= kDividerGrab) {
-            draggingDivider_ = i;
-            return;
-        }
-    }
-    orbiting_ = orbit_.has_value();
-}
-
-void DemoApp::onCursor(double x, double y) {
-    const double dx = x - cursorX_, dy = y - cursorY_;
-    cursorX_ = x;
-    cursorY_ = y;
-    const double width = swapchain_->extent().width;
-    if (draggingDivider_ > 0) {
-        // Keep every strip at least a few pixels wide, in order.
-        const double margin = 8.0 / std::max(width, 1.0);
-        const std::size_t i = static_cast<std::size_t>(draggingDivider_ - 1);
-        const double lo = (i == 0 ? 0.0 : dividers_[i - 1]) + margin;
-        const double hi = (i + 1 == dividers_.size() ? 1.0 : dividers_[i + 1]) - margin;
-        dividers_[i] = std::clamp(x / std::max(width, 1.0), lo, hi);
-    } else if (orbiting_ && orbit_) {
-        orbit_->drag(dx, dy, swapchain_->extent().height);
-        cameraDirty_ = true;
-    }
-}
-
-void DemoApp::onScroll(double dy) {
-    if (!orbit_) return;
-    orbit_->zoom(dy);
-    cameraDirty_ = true;
-}
 
 std::string DemoApp::nextOutputName(const std::string& suffix) {
     std::filesystem::path p;
@@ -777,10 +583,10 @@ int DemoApp::run() {
     return 0;
 }
 
-} // namespace
+} // namespace detail
 
 int runDemo(const DemoOptions& options) {
-    DemoApp app(options);
+    detail::DemoApp app(options);
     return app.run();
 }
 

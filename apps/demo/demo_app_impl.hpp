@@ -1,0 +1,108 @@
+// The demo application's class, shared by its source files: demo_app.cpp (set-up, frames,
+// HUD, outputs, the main loop) and demo_input.cpp (keys, mouse, scripted keys). Private to
+// apps/demo; runDemo() in demo_app.hpp is the only entry point.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "demo_options.hpp"
+#include "hud.hpp"
+#include "orbit_camera.hpp"
+#include "pane.hpp"
+#include "swapchain.hpp"
+#include "weave/vk/context.hpp"
+#include "weave/vk/memory.hpp"
+#include "window.hpp"
+
+namespace weave::demo::detail {
+
+using Clock = std::chrono::steady_clock;
+
+inline constexpr int kDividerGrab = 6; // pixels either side of a divider that grab it
+
+class DemoApp {
+public:
+    explicit DemoApp(const DemoOptions& options);
+    ~DemoApp();
+    int run();
+
+private:
+    // Set-up
+    vulkan::ContextOptions contextOptions() const;
+    void buildPanes(vk::Extent2D size);
+    void createFrameSync();
+    void installCallbacks();
+
+    // Per frame
+    bool handleResize();
+    void update(double dt);
+    void drawHud(double frameMs);
+    bool drawFrame(bool screenshot);
+    void recordFrame(const vk::raii::CommandBuffer& cmd, uint32_t index, bool screenshot);
+    // The magnifier: a source square of every pane (under the mouse, inside the window)
+    // and one inset per pane in a row along the top right, all in window pixels.
+    struct Magnifier {
+        int source = 0, sourceX = 0, sourceY = 0;
+        int inset = 0, insetY = 0;
+        std::vector<int> insetX;
+    };
+    Magnifier magnifierLayout() const;
+    void recordMagnifier(const vk::raii::CommandBuffer& cmd, vk::Image target);
+    void writeScreenshot(const std::string& path);
+    void writePaneExrs(const std::string& prefix);
+    std::string nextOutputName(const std::string& suffix);
+
+    // Input
+    void onKey(int key, int mods);
+    void pressScripted(char c); // --keys
+    void onMouseButton(int button, int action);
+    void onCursor(double x, double y);
+    void onScroll(double dy);
+    void setMessage(std::string text);
+    int dividerX(int i) const; // i in [0, panes]; 0 and panes are the window edges
+    void applyCamera();
+
+    DemoOptions options_; // a copy: the default panes follow the loaded scene
+    TableCatalogue catalogue_;
+    scene::Scene baseScene_; // as loaded for sceneWidth_ x sceneHeight_
+    int sceneWidth_ = 0, sceneHeight_ = 0;
+    Window window_;
+    std::optional<vulkan::Context> ctx_;
+    std::shared_ptr<const vulkan::ValidationLog> log_;
+    vk::raii::SurfaceKHR surface_ = nullptr;
+    std::unique_ptr<Swapchain> swapchain_;
+    std::unique_ptr<Hud> hud_;
+    std::vector<std::unique_ptr<Pane>> panes_;
+    std::optional<OrbitCamera> orbit_; // perspective scenes only
+    vk::raii::CommandPool commandPool_ = nullptr;
+    vk::raii::CommandBuffer commandBuffer_ = nullptr;
+    vk::raii::Fence frameDone_ = nullptr;
+    vk::raii::Semaphore acquired_ = nullptr;
+    std::vector<vk::raii::Semaphore> rendered_; // one per swapchain image
+    std::optional<vulkan::Buffer> readback_;
+
+    // State
+    std::vector<double> dividers_; // fractions of the width between panes, increasing
+    int selected_ = 0;
+    bool animating_ = false;
+    bool cameraDirty_ = false;
+    bool showHelp_ = false;
+    bool showHud_ = true;
+    bool magnifier_ = false;
+    int magnifierZoom_ = 6;
+    double cursorX_ = 0, cursorY_ = 0;
+    int draggingDivider_ = -1;
+    bool orbiting_ = false;
+    std::string message_;
+    Clock::time_point messageTime_;
+    int outputCounter_ = 0;
+    std::string pendingScreenshot_; // the p key: written after the next frame
+    std::vector<double> frameMs_;
+    std::vector<std::vector<double>> paneMs_, paneGpuMs_;
+};
+
+} // namespace weave::demo::detail

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Error against time for `weave compare`: reads its results.csv and draws, log-log, the
 RMSE and the low-pass RMSE of every row against its GPU time (total_ms), one line per
-scheme / backend / filter through its spp values (labelled at each point).
+scheme / backend / filter through its spp values (labelled at each point). Volume rows
+(a non-zero `planes` column) are one line per scheme / backend / filter / framebuffer through
+their plane counts instead (labelled "<planes>p"): more planes cost more time.
 
 Usage: plot_compare.py --csv results.csv --out error_vs_time.png [--title TEXT]
 Needs matplotlib (Debian: python3-matplotlib); weave compare runs it with /usr/bin/python3.
@@ -36,31 +38,39 @@ def main():
     if not rows:
         sys.exit(f"plot_compare.py: {args.csv} has no rows to plot")
 
+    def planes(row):
+        return int(row.get("planes") or 0)
+
     lines = {}
     for row in rows:
-        key = (row["scheme"], row["backend"], row["filter"])
+        key = (row["scheme"], row["backend"], row["filter"], row.get("framebuffer") or "")
         lines.setdefault(key, []).append(row)
     filters = sorted({key[2] for key in lines})
+    volume = any(planes(r) > 0 for r in rows)
 
     fig, axes = plt.subplots(1, 2, figsize=(13, 5.5))
     for ax, column, name in ((axes[0], "rmse", "RMSE"),
                              (axes[1], "lowpass_rmse", "low-pass RMSE (Gaussian sigma 1.5 px)")):
-        for (scheme, backend, filt), points in sorted(lines.items()):
-            points = sorted(points, key=lambda r: int(r["spp"]))
+        for (scheme, backend, filt, framebuffer), points in sorted(lines.items()):
+            points = sorted(points, key=lambda r: (planes(r), int(r["spp"])))
             times = [max(float(r["total_ms"]), 1e-3) for r in points]
             errors = [max(float(r[column]), 1e-9) for r in points]
             label = f"{scheme} / {backend}" + (f" / {filt}" if len(filters) > 1 else "")
+            if framebuffer:
+                label += f" / {framebuffer}"
             line, = ax.plot(times, errors, marker="o", label=label)
             if column == "rmse" and "rmse_std" in points[0]:
                 spread = [float(r["rmse_std"]) for r in points]
                 if any(s > 0 for s in spread):
                     ax.errorbar(times, errors, yerr=spread, fmt="none", ecolor=line.get_color())
             for t, e, r in zip(times, errors, points):
-                ax.annotate(r["spp"], (t, e), textcoords="offset points", xytext=(4, 3),
+                text = f"{planes(r)}p" if planes(r) > 0 else r["spp"]
+                ax.annotate(text, (t, e), textcoords="offset points", xytext=(4, 3),
                             fontsize=7, color=line.get_color())
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("GPU time per frame, ms (median; labels: spp)")
+        ax.set_xlabel("GPU time per frame, ms (median; labels: "
+                      + ("planes" if volume else "spp") + ")")
         ax.set_ylabel(name)
         ax.grid(True, which="both", alpha=0.3)
     axes[1].legend(fontsize=8, loc="best")

@@ -22,8 +22,10 @@ namespace {
 struct CompareFlags {
     std::string scene;
     std::vector<std::string> schemes{"accum", "interleaved", "random"};
-    std::vector<std::string> backends{"mask"};
-    std::vector<int> spp{1, 4, 16};
+    std::vector<std::string> backends; // empty: the scene's (compare::defaultBackends)
+    std::vector<int> spp;              // empty: the scene's (compare::defaultSpp)
+    std::vector<int> planes;           // volumes; empty: 20, 40, 128
+    std::vector<std::string> framebuffers; // volumes; empty: rgba8, rgba16f
     std::vector<std::string> filters{"box"};
     std::string size = "256x256";
     int seeds = 4;
@@ -41,12 +43,16 @@ struct CompareFlags {
 constexpr int kMaxCompareSide = 4096;
 
 // --quick: a small sweep of the default scene that finishes in a few minutes on two cores;
-// flags given explicitly still win.
+// flags given explicitly still win. A moving or volume scene keeps its own backends and spp
+// (compare::defaultBackends, defaultSpp): the flat scenes' choice has no tables there.
 void applyQuick(CompareFlags& f, const CLI::App& cmd) {
     if (!f.quick) return;
     if (cmd.count("--scene") == 0) f.scene = "fence";
-    if (cmd.count("--backends") == 0) f.backends = {"mask", "grids", "ssaa"};
-    if (cmd.count("--spp") == 0) f.spp = {4, 16};
+    const Size2 size = parseSize("--size", cmd.count("--size") == 0 ? "128x128" : f.size, kMaxCompareSide);
+    if (compare::loadSceneKind(f.scene, size.width, size.height) == compare::SceneKind::Flat) {
+        if (cmd.count("--backends") == 0) f.backends = {"mask", "grids", "ssaa"};
+        if (cmd.count("--spp") == 0) f.spp = {4, 16};
+    }
     if (cmd.count("--size") == 0) f.size = "128x128";
     if (cmd.count("--seeds") == 0) f.seeds = 2;
     if (cmd.count("--repeat") == 0) f.repeat = 1;
@@ -93,14 +99,32 @@ compare::SweepRequest toRequest(const CompareFlags& f) {
         }
     }
     r.spp = f.spp;
+    for (int planes : f.planes) {
+        if (planes < 1 || planes > render::kMaxVolumePlanes)
+            throw UsageError("--planes: " + std::to_string(planes) + " must be between 1 and " +
+                             std::to_string(render::kMaxVolumePlanes));
+        r.planes.push_back(planes);
+    }
+    for (const std::string& name : f.framebuffers) {
+        try {
+            r.framebuffers.push_back(render::parseFramebufferFormat(name));
+        } catch (const std::exception& e) {
+            throw UsageError(std::string("--framebuffer: ") + e.what());
+        }
+    }
     const Size2 size = parseSize("--size", f.size, kMaxCompareSide);
     r.width = size.width;
     r.height = size.height;
+    try {
+        r = compare::withSceneDefaults(r);
+    } catch (const compare::CompareError& e) {
+        throw UsageError(e.what());
+    }
     r.seeds = f.seeds;
     r.repeat = f.repeat;
     r.warmup = f.warmup;
     if (f.referenceSpp < 0) throw UsageError("--reference-spp: must be 0 (automatic) or positive");
-    r.reference.spp = f.referenceSpp > 0 ? f.referenceSpp : autoReferenceSpp(f.spp, r.reference.passSpp);
+    r.reference.spp = f.referenceSpp > 0 ? f.referenceSpp : autoReferenceSpp(r.spp, r.reference.passSpp);
     r.reference.cacheDir = f.cache.empty() ? std::filesystem::path(f.out) / ".cache"
                                            : std::filesystem::path(f.cache);
     r.context.device = f.device;
@@ -158,9 +182,11 @@ void runCompare(const CompareFlags& flags) {
     bar.finish();
     compare::writeReport(result, request, out, {.plot = !flags.noPlot});
 
-    for (const compare::SkippedCombination& s : result.skipped)
-        std::fprintf(stderr, "weave compare: skipped %s / %s, %d spp, %s: %s\n", s.scheme.c_str(),
-                     s.backend.c_str(), s.spp, s.filter.c_str(), s.reason.c_str());
+    for (const compare::SkippedCombination& s : result.skipped) {
+        const std::string volume = s.planes > 0 ? ", " + std::to_string(s.planes) + " planes " + s.framebuffer : "";
+        std::fprintf(stderr, "weave compare: skipped %s / %s, %d spp, %s%s: %s\n", s.scheme.c_str(),
+                     s.backend.c_str(), s.spp, s.filter.c_str(), volume.c_str(), s.reason.c_str());
+    }
     for (const compare::SweepResult::ReferenceCheck& c : result.referenceChecks)
         if (!c.converged)
             std::fprintf(stderr,
@@ -183,18 +209,26 @@ void addCompareCommand(CLI::App& app, Actions& actions) {
         "compare", "Render a scene with every scheme x backend x spp x filter, score each "
                    "against a cached reference, write a table, a plot and an HTML report");
     cmd->add_option("--scene", f->scene, "Built-in scene (zoneplate, checker-horizon, fence, "
-                                          "triangles) or a scene file (--quick: fence)");
+                                          "triangles; wheel: motion blur; marschner-lobb, "
+                                          "walnut: volumes) or a scene file (--quick: fence)");
     cmd->add_option("--schemes", f->schemes, "accum, interleaved, random (comma-separated)")
         ->delimiter(',')
         ->capture_default_str();
     cmd->add_option("--backends", f->backends,
                     "mask, grids, multipass, ssaa, msaa (comma-separated; ssaa and msaa are "
-                    "rows of their own fixed patterns)")
-        ->delimiter(',')
-        ->capture_default_str();
-    cmd->add_option("--spp", f->spp, "Samples per pixel (comma-separated)")
-        ->delimiter(',')
-        ->capture_default_str();
+                    "rows of their own fixed patterns; default: mask, moving scenes grids and "
+                    "multipass, volumes grids)")
+        ->delimiter(',');
+    cmd->add_option("--spp", f->spp, "Samples per pixel (comma-separated; default 1,4,16, moving "
+                                      "scenes 16, volumes 1)")
+        ->delimiter(',');
+    cmd->add_option("--planes", f->planes, "Volume scenes: slicing plane counts, a sweep axis "
+                                            "(comma-separated; default 20,40,128)")
+        ->delimiter(',');
+    cmd->add_option("--framebuffer", f->framebuffers,
+                    "Volume scenes: rgba8, rgba16f, rgba32f, a sweep axis (comma-separated; "
+                    "default rgba8,rgba16f)")
+        ->delimiter(',');
     cmd->add_option("--filters", f->filters, "box, tent, gaussian, mitchell, lanczos3 "
                                               "(comma-separated, '-hdr' suffix allowed)")
         ->delimiter(',')

@@ -1,5 +1,5 @@
 # weave_compare: `weave compare` as a library (DESIGN.md section 6): image metrics, the
-# cached reference, the sweep of schemes x backends x spp x filters, and its report.
+# cached references (random passes; exact wheel and volume integrals), the sweep of schemes x backends x spp x filters, and its report.
 if(NOT TARGET weave_render)
     return() # comparing needs the renderer
 endif()
@@ -8,6 +8,7 @@ find_library(FFTW3_LIBRARY fftw3 REQUIRED)
 add_library(weave_compare STATIC
     src/metrics.cpp
     src/reference.cpp
+    src/exact_reference.cpp
     src/sweep.cpp
     src/insets.cpp
     src/report.cpp

@@ -90,6 +90,12 @@ TEST_CASE("compare rejects bad input with one line and writes no results") {
              Case{"--seeds 0", "--seeds"},
              Case{"--reference-spp 100", "--reference-spp"},
              Case{"--scene missing-scene.json", "missing-scene.json"},
+             Case{"--scene marschner-lobb --planes 20,0", "--planes: 0"},
+             Case{"--scene marschner-lobb --framebuffer rgba8,rgba9", "--framebuffer"},
+             Case{"--scene marschner-lobb --spp 4", "must be 1"},
+             Case{"--planes 20", "no volume"},
+             Case{"--framebuffer rgba8", "no volume"},
+             Case{"--scene wheel --spp 4", "accum-1x1-4-xyt"},
          }) {
         INFO(c.arguments);
         const std::string scene =
@@ -120,5 +126,29 @@ TEST_CASE("compare says how to go on when it cannot plot, before rendering anyth
     CHECK(r.status != 0);
     CHECK_THAT(r.err, Catch::Contains("/nonexistent/python3") && Catch::Contains("--no-plot"));
     CHECK_FALSE(std::filesystem::exists(dir + "/out/results.csv"));
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("compare sweeps a volume over planes and framebuffers, plotted against time") {
+    const std::string dir = freshTempDir("compare-volume");
+    const std::string out = dir + "/out";
+    const auto r = runWeave("compare --scene marschner-lobb --size 24x24 --planes 8,16 "
+                            "--framebuffer rgba8 --repeat 1 --warmup 0 --validate --out " + out);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(firstLine(out + "/results.csv"), Catch::EndsWith(",image,planes,framebuffer"));
+    const auto j = nlohmann::json::parse(std::ifstream(out + "/results.json"));
+    CHECK(j["validation_messages"] == 0);
+    REQUIRE(j["rows"].size() == 4); // accum and interleaved through grids, at 8 and 16 planes
+    for (const auto& row : j["rows"]) {
+        CHECK(row["framebuffer"] == "rgba8");
+        CHECK((row["planes"] == 8 || row["planes"] == 16));
+    }
+    CHECK(j["options"]["scene_kind"] == "volume");
+    REQUIRE(j["references"].size() == 2); // one per table: the rays it casts
+    CHECK(j["references"][0]["method"] == "volume-rays");
+    CHECK(j["skipped"].size() == 2); // random, at each plane count
+    CHECK(std::filesystem::exists(out + "/images/marschner-lobb_il-4x4-1-xys_grids_box_1_16p_rgba8.exr"));
+    CHECK(std::filesystem::file_size(out + "/error_vs_time.png") > 1000);
     std::filesystem::remove_all(dir);
 }

@@ -22,7 +22,7 @@ namespace weave::compare {
 namespace {
 
 constexpr const char* kCacheFormat = "weave-reference-cache";
-constexpr int kCacheVersion = 1;
+constexpr int kCacheVersion = 2; // 2: method and pattern in the header
 
 io::Image meanOf(const std::vector<const io::Image*>& images) {
     io::Image mean(images.front()->width(), images.front()->height());
@@ -53,6 +53,12 @@ void validate(const ReferenceOptions& options) {
         throw std::invalid_argument("--reference-spp " + std::to_string(options.spp) +
                                     " must be an even number (>= 2) of passes of " +
                                     std::to_string(options.passSpp) + " spp");
+    if (options.wheelPointsPerAxis < 1 || options.wheelPointsPerAxis > 64)
+        throw std::invalid_argument("wheel reference points per axis " +
+                                    std::to_string(options.wheelPointsPerAxis) +
+                                    " must be between 1 and 64");
+    if (!(options.volumeStepsPerVoxel >= 1 && options.volumeStepsPerVoxel <= 1024))
+        throw std::invalid_argument("volume reference steps per voxel must be between 1 and 1024");
 }
 
 std::string referenceKey(const std::string& scene, int width, int height,
@@ -90,6 +96,8 @@ void writeReferenceCache(const Reference& reference, const std::filesystem::path
         {"width", reference.image.width()},
         {"height", reference.image.height()},
         {"filter", reference.filter},
+        {"method", reference.method},
+        {"pattern", reference.pattern},
         {"spp", reference.spp},
         {"passes", reference.passes},
         {"pass_spp", reference.passSpp},
@@ -151,6 +159,8 @@ std::optional<Reference> readReferenceCache(const std::filesystem::path& file,
         }
         reference.key = key;
         reference.filter = header.at("filter").get<std::string>();
+        reference.method = header.at("method").get<std::string>();
+        reference.pattern = header.at("pattern").get<std::string>();
         reference.spp = header.at("spp").get<int>();
         reference.passes = header.at("passes").get<int>();
         reference.passSpp = header.at("pass_spp").get<int>();

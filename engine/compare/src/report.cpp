@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "insets.hpp"
 #include "weave/io/image_io.hpp"
@@ -90,6 +91,14 @@ std::filesystem::path partial(const std::filesystem::path& final) {
 
 const char* kResultFiles[] = {"results.csv", "results.json", "error_vs_time.png", "index.html"};
 
+// What a reference is, in words, for labels.
+std::string describeReference(const Reference& ref) {
+    if (ref.method == "wheel-exact")
+        return "exact time integral, " + std::to_string(ref.spp) + " stratified points per pixel";
+    if (ref.method == "volume-rays") return "CPU ray integral at the rays of " + ref.pattern;
+    return "random, " + std::to_string(ref.spp) + " spp";
+}
+
 } // namespace
 
 const std::vector<std::string>& timingColumns() {
@@ -100,7 +109,7 @@ const std::vector<std::string>& timingColumns() {
 void writeResultsCsv(const SweepResult& result, std::ostream& out) {
     out << "scene,scheme,pattern,backend,filter,spp,width,height,raster_ms,resolve_ms,total_ms,"
            "wall_ms,rmse,psnr,ssim,lowpass_rmse,spectrum_peak_ratio,rmse_std,lowpass_rmse_std,"
-           "seeds,modelled_samples_shaded,nan_samples,image\n";
+           "seeds,modelled_samples_shaded,nan_samples,image,planes,framebuffer\n";
     for (const SweepRow& r : result.rows) {
         out << csvField(r.scene) << "," << r.scheme << "," << csvField(r.pattern) << ","
             << r.backend << "," << r.filter << "," << r.spp << "," << r.width << "," << r.height
@@ -109,17 +118,22 @@ void writeResultsCsv(const SweepResult& result, std::ostream& out) {
             << number(r.metrics.psnr) << "," << number(r.metrics.ssim) << ","
             << number(r.metrics.lowpassRmse) << "," << number(r.metrics.spectrumPeakRatio) << ","
             << number(r.rmseStd) << "," << number(r.lowpassRmseStd) << "," << r.seeds << ","
-            << r.modelledSamplesShaded << "," << r.nanSamples << "," << csvField(r.image) << "\n";
+            << r.modelledSamplesShaded << "," << r.nanSamples << "," << csvField(r.image) << ","
+            << r.planes << "," << r.framebuffer << "\n";
     }
 }
 
-nlohmann::json resultsJson(const SweepResult& result, const SweepRequest& request) {
+nlohmann::json resultsJson(const SweepResult& result, const SweepRequest& given) {
+    // The options as run: the scene's defaults filled in (the request given when the result
+    // is not from runSweep).
+    const SweepRequest& request = result.request.scene.empty() ? given : result.request;
     nlohmann::json j;
     j["format"] = "weave-compare";
     j["version"] = 1;
     j["device"] = result.device;
     j["validation_messages"] = result.validationMessages;
-    std::vector<std::string> schemes, backends, filters;
+    std::vector<std::string> schemes, backends, filters, framebuffers;
+    for (render::FramebufferFormat f : request.framebuffers) framebuffers.push_back(render::toString(f));
     for (Scheme s : request.schemes) schemes.push_back(toString(s));
     for (render::BackendKind b : request.backends) backends.push_back(render::toString(b));
     for (const resolve::Filter& f : request.filters) filters.push_back(f.name());
@@ -130,7 +144,10 @@ nlohmann::json resultsJson(const SweepResult& result, const SweepRequest& reques
                     {"repeat", request.repeat}, {"warmup", request.warmup},
                     {"reference_spp", request.reference.spp},
                     {"reference_pass_spp", request.reference.passSpp},
-                    {"cache", request.reference.cacheDir.string()}};
+                    {"cache", request.reference.cacheDir.string()},
+                    {"scene_kind", toString(result.kind)},
+                    {"planes", request.planes},
+                    {"framebuffers", framebuffers}};
     j["metrics"] = {{"psnr_peak", kPsnrPeak},
                     {"ssim", "mean SSIM of Rec. 709 luminance, Gaussian window sigma 1.5 "
                              "(radius 5), C1 = 0.01^2, C2 = 0.03^2"},
@@ -161,7 +178,9 @@ nlohmann::json resultsJson(const SweepResult& result, const SweepRequest& reques
                         {"seeds", r.seeds},
                         {"modelled_samples_shaded", r.modelledSamplesShaded},
                         {"nan_samples", r.nanSamples},
-                        {"image", r.image}});
+                        {"image", r.image},
+                        {"planes", r.planes},
+                        {"framebuffer", r.framebuffer}});
     j["rows"] = rows;
     nlohmann::json skipped = nlohmann::json::array();
     for (const SkippedCombination& s : result.skipped)
@@ -169,15 +188,20 @@ nlohmann::json resultsJson(const SweepResult& result, const SweepRequest& reques
                            {"backend", s.backend},
                            {"filter", s.filter},
                            {"spp", s.spp},
+                           {"planes", s.planes},
+                           {"framebuffer", s.framebuffer},
                            {"reason", s.reason}});
     j["skipped"] = skipped;
     nlohmann::json references = nlohmann::json::array();
     for (std::size_t i = 0; i < result.references.size(); ++i) {
         const Reference& ref = result.references[i];
         const SweepResult::ReferenceCheck& check = result.referenceChecks[i];
+        const bool random = ref.method == "random";
         references.push_back({{"filter", ref.filter},
-                              {"scheme", "random"},
-                              {"backend", "mask"},
+                              {"method", ref.method},
+                              {"pattern", ref.pattern},
+                              {"scheme", random ? "random" : ""},
+                              {"backend", random ? "mask" : "cpu"},
                               {"spp", ref.spp},
                               {"passes", ref.passes},
                               {"pass_spp", ref.passSpp},
@@ -191,7 +215,7 @@ nlohmann::json resultsJson(const SweepResult& result, const SweepRequest& reques
                               {"cache_file", ref.cacheFile.string()},
                               {"from_cache", ref.fromCache},
                               {"render_ms", ref.renderMs},
-                              {"image", "images/" + referenceImageName(request.scene, ref.filter)}});
+                              {"image", "images/" + referenceImageName(request.scene, ref.filter, ref.pattern)}});
     }
     j["references"] = references;
     return j;
@@ -243,22 +267,37 @@ void prepareOutputDir(const std::filesystem::path& outDir) {
 void writeReport(const SweepResult& result, const SweepRequest& request,
                  const std::filesystem::path& outDir, const ReportOptions& options) {
     const std::filesystem::path images = outDir / "images";
-    // PNG copies, error maps and insets of every image, grouped by (filter, spp).
-    std::map<std::pair<std::string, int>, std::vector<const SweepRow*>> groups;
-    for (const SweepRow& row : result.rows) groups[{row.filter, row.spp}].push_back(&row);
-    std::map<std::string, const Reference*> references;
-    for (const Reference& ref : result.references) {
-        references[ref.filter] = &ref;
-        io::writePng(ref.image, (images / pngName(referenceImageName(request.scene, ref.filter))).string());
-    }
+    // PNG copies, error maps and insets of every image, grouped by (filter, spp, and for
+    // volumes framebuffer and planes).
+    using GroupKey = std::tuple<std::string, int, std::string, int>;
+    std::map<GroupKey, std::vector<const SweepRow*>> groups;
+    for (const SweepRow& row : result.rows)
+        groups[{row.filter, row.spp, row.framebuffer, row.planes}].push_back(&row);
+    const auto referenceOf = [&](const SweepRow& row) -> const Reference& {
+        for (const Reference& ref : result.references)
+            if (ref.filter == row.filter && (ref.pattern.empty() || ref.pattern == row.pattern))
+                return ref;
+        throw CompareError("no reference for the " + row.filter + " row " + row.image);
+    };
+    for (const Reference& ref : result.references)
+        io::writePng(ref.image,
+                     (images / pngName(referenceImageName(request.scene, ref.filter, ref.pattern))).string());
     std::ostringstream sections;
     for (const auto& [key, rows] : groups) {
-        const Reference& ref = *references.at(key.first);
+        // The group's references (volumes: one per table), in the order of their rows.
+        std::vector<const Reference*> groupReferences;
+        for (const SweepRow* row : rows)
+            if (std::find(groupReferences.begin(), groupReferences.end(), &referenceOf(*row)) ==
+                groupReferences.end())
+                groupReferences.push_back(&referenceOf(*row));
+        const Reference& ref = *groupReferences.front();
         std::vector<const io::Image*> imagesOfGroup;
         for (const SweepRow* row : rows) imagesOfGroup.push_back(&row->rendered);
         const InsetPlan plan = planInsets(imagesOfGroup, ref.image);
-        const std::string refName = referenceImageName(request.scene, ref.filter);
-        sections << "<h2>" << htmlEscape(key.first) << ", " << key.second << " spp</h2>\n"
+        const auto& [filterName, spp, framebuffer, planes] = key;
+        sections << "<h2>" << htmlEscape(filterName) << ", " << spp << " spp"
+                 << (planes > 0 ? ", " + std::to_string(planes) + " planes, " + framebuffer : "")
+                 << "</h2>\n"
                  << "<p>Insets (x" << plan.zoom << ", nearest neighbour) are the regions of "
                  << plan.size << "x" << plan.size
                  << " px with the largest summed luminance error over this group; error maps "
@@ -270,13 +309,13 @@ void writeReport(const SweepResult& result, const SweepRequest& request,
                      << plan.regions[i].y << ")</th>";
         sections << "</tr>\n";
         const auto addRow = [&](const std::string& label, const io::Image& image,
-                                const std::string& exrName, bool isReference) {
+                                const std::string& exrName, const Reference* judgedBy) {
             const std::string base = exrName.substr(0, exrName.size() - 4);
             io::writePng(image, (images / (base + ".png")).string());
             sections << "<tr><td>" << label << "</td><td><img src=\"images/" << base
                      << ".png\"></td><td>";
-            if (!isReference) {
-                writeErrorMap(image, ref.image, plan.errorScale,
+            if (judgedBy) {
+                writeErrorMap(image, judgedBy->image, plan.errorScale,
                               (images / (base + ".error.png")).string());
                 sections << "<img src=\"images/" << base << ".error.png\">";
             }
@@ -289,14 +328,16 @@ void writeReport(const SweepResult& result, const SweepRequest& request,
             }
             sections << "</tr>\n";
         };
-        addRow("reference (random, " + std::to_string(ref.spp) + " spp)", ref.image, refName, true);
+        for (const Reference* r : groupReferences)
+            addRow("reference (" + htmlEscape(describeReference(*r)) + ")", r->image,
+                   referenceImageName(request.scene, r->filter, r->pattern), nullptr);
         for (const SweepRow* row : rows) {
             const std::string exrName = row->image.substr(std::string("images/").size());
             addRow(htmlEscape(row->scheme + " / " + row->backend) + "<br><small>" +
                        htmlEscape(row->pattern) + ", RMSE " + number(row->metrics.rmse) +
                        ", low-pass " + number(row->metrics.lowpassRmse) + ", " +
                        timing(row->totalMs) + " ms</small>",
-                   row->rendered, exrName, false);
+                   row->rendered, exrName, &referenceOf(*row));
         }
         sections << "</table>\n";
     }
@@ -338,17 +379,26 @@ void writeReport(const SweepResult& result, const SweepRequest& request,
             ".bad{color:#b00;font-weight:bold}</style></head><body>\n"
          << "<h1>weave compare: " << htmlEscape(sceneLabel(request.scene)) << ", "
          << request.width << "x" << request.height << "</h1>\n<p>Device: "
-         << htmlEscape(result.device) << ". Errors against a reference of uncorrelated "
-         << "stratified samples (random scheme, mask backend). Low-pass RMSE blurs both images "
+         << htmlEscape(result.device) << ". Errors against "
+         << (result.kind == SceneKind::Moving
+                 ? "the exact time integral of the wheels, filtered over stratified points. "
+                 : result.kind == SceneKind::Volume
+                       ? "the CPU ray integral in double precision at each table's own rays, "
+                         "resolved with the same filter: what remains is the slicing's error "
+                         "(depth aliasing, quantisation). "
+                       : "a reference of uncorrelated stratified samples (random scheme, mask "
+                         "backend). ")
+         << "Low-pass RMSE blurs both images "
             "with a Gaussian of sigma 1.5 px first: structured aliasing survives it, fine noise "
             "does not. Times are GPU timestamps (median).</p>\n";
-    html << "<h2>References</h2>\n<table><tr><th>filter</th><th>spp</th><th>passes</th>"
+    html << "<h2>References</h2>\n<table><tr><th>filter</th><th>method</th><th>spp</th><th>passes</th>"
             "<th>error estimate (RMSE)</th><th>smallest RMSE judged</th><th>low-pass estimate"
             "</th><th>smallest low-pass judged</th><th>converged</th><th>cache</th></tr>\n";
     for (std::size_t i = 0; i < result.references.size(); ++i) {
         const Reference& ref = result.references[i];
         const SweepResult::ReferenceCheck& check = result.referenceChecks[i];
-        html << "<tr><td>" << htmlEscape(ref.filter) << "</td><td>" << ref.spp << "</td><td>"
+        html << "<tr><td>" << htmlEscape(ref.filter) << "</td><td>" << htmlEscape(describeReference(ref))
+             << "</td><td>" << ref.spp << "</td><td>"
              << ref.passes << "</td><td>" << number(ref.rmseEstimate) << "</td><td>"
              << number(check.smallestRmse) << "</td><td>" << number(ref.lowpassRmseEstimate)
              << "</td><td>" << number(check.smallestLowpassRmse) << "</td><td"
@@ -378,10 +428,12 @@ void writeReport(const SweepResult& result, const SweepRequest& request,
     html << "</table>\n";
     if (!result.skipped.empty()) {
         html << "<h2>Skipped combinations</h2>\n<table><tr><th>scheme</th><th>backend</th>"
-                "<th>filter</th><th>spp</th><th>reason</th></tr>\n";
+                "<th>filter</th><th>spp</th><th>planes</th><th>framebuffer</th><th>reason</th></tr>\n";
         for (const SkippedCombination& s : result.skipped)
             html << "<tr><td>" << htmlEscape(s.scheme) << "</td><td>" << htmlEscape(s.backend)
                  << "</td><td>" << htmlEscape(s.filter) << "</td><td>" << s.spp << "</td><td>"
+                 << (s.planes > 0 ? std::to_string(s.planes) : "") << "</td><td>"
+                 << htmlEscape(s.framebuffer) << "</td><td>"
                  << htmlEscape(s.reason) << "</td></tr>\n";
         html << "</table>\n";
     }

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <limits>
 
+#include "weave/compare/exact_reference.hpp"
 #include "weave/io/image_io.hpp"
 #include "weave/resolve/error.hpp"
 #include "weave/resolve/random_pattern.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 #include "weave/scene/builtin_scenes.hpp"
+#include "weave/scene/scene_loader.hpp"
 
 namespace weave::compare {
 
@@ -43,7 +45,7 @@ double standardDeviation(const std::vector<double>& values) {
 }
 
 // One configuration of the sweep: a scheme (or the fixed pattern of ssaa / msaa) through
-// one backend at one spp and filter.
+// one backend at one spp and filter (and, for volumes, planes and framebuffer).
 struct Configuration {
     std::string scheme;
     BackendKind backend;
@@ -51,24 +53,46 @@ struct Configuration {
     resolve::Filter filter;
     std::string tableName; // "", a shipped table, or "random"
     int seeds;             // renders: 1, or SweepRequest::seeds for random
+    int planes = 0;        // volumes only
+    std::optional<render::FramebufferFormat> framebuffer;
+    std::string skipReason; // not rendered at all: why (random on moving and volume scenes)
 };
 
-std::vector<Configuration> configurations(const SweepRequest& request,
+const char* kRandomMotionReason =
+    "random needs every pixel to have its own continuous sample times; grids and multipass "
+    "share one time per grid and mask cannot move geometry, and quantising time into a "
+    "table's few times would not be random";
+const char* kRandomVolumeReason =
+    "random needs a per-pixel random slice offset; the slicing pass offsets planes per grid";
+
+std::vector<Configuration> configurations(const SweepRequest& request, SceneKind kind,
                                           const resolve::Filter& filter) {
     std::vector<Configuration> out;
-    for (int spp : request.spp) {
+    const auto addFor = [&](int spp, int planes, std::optional<render::FramebufferFormat> format) {
         for (Scheme scheme : request.schemes)
             for (BackendKind backend : request.backends) {
                 if (!takesTable(backend)) continue;
                 const bool random = scheme == Scheme::Random;
-                out.push_back({toString(scheme), backend, spp, filter,
-                               random ? "random" : tableForScheme(scheme, spp),
-                               random ? request.seeds : 1});
+                Configuration c{toString(scheme), backend, spp, filter,
+                                tableForScheme(scheme, spp, kind), random ? request.seeds : 1,
+                                planes, format, {}};
+                if (random && kind == SceneKind::Moving) c.skipReason = kRandomMotionReason;
+                if (random && kind == SceneKind::Volume) c.skipReason = kRandomVolumeReason;
+                out.push_back(std::move(c));
             }
         for (BackendKind backend : request.backends) {
-            if (backend == BackendKind::Ssaa) out.push_back({"regular", backend, spp, filter, "", 1});
-            if (backend == BackendKind::Msaa) out.push_back({"standard", backend, spp, filter, "", 1});
+            if (backend == BackendKind::Ssaa)
+                out.push_back({"regular", backend, spp, filter, "", 1, planes, format, {}});
+            if (backend == BackendKind::Msaa)
+                out.push_back({"standard", backend, spp, filter, "", 1, planes, format, {}});
         }
+    };
+    if (kind == SceneKind::Volume) {
+        for (render::FramebufferFormat format : request.framebuffers)
+            for (int planes : request.planes)
+                for (int spp : request.spp) addFor(spp, planes, format);
+    } else {
+        for (int spp : request.spp) addFor(spp, 0, std::nullopt);
     }
     return out;
 }
@@ -80,6 +104,8 @@ render::RenderRequest renderRequest(const SweepRequest& request, const Configura
     r.settings.height = request.height;
     r.settings.spp = c.spp;
     r.settings.filter = c.filter;
+    if (c.planes > 0) r.settings.planes = c.planes;
+    if (c.framebuffer) r.settings.framebuffer = *c.framebuffer;
     r.backendName = render::toString(c.backend);
     r.tableName = c.tableName;
     r.repeat = request.repeat;
@@ -89,8 +115,32 @@ render::RenderRequest renderRequest(const SweepRequest& request, const Configura
 }
 
 std::string describe(const SweepRequest& request, const Configuration& c) {
+    std::string volume;
+    if (c.framebuffer)
+        volume = " " + std::to_string(c.planes) + " planes " + render::toString(*c.framebuffer);
     return c.scheme + "/" + render::toString(c.backend) + " " + std::to_string(c.spp) + " spp " +
-           c.filter.name() + " on " + sceneLabel(request.scene);
+           c.filter.name() + volume + " on " + sceneLabel(request.scene);
+}
+
+bool isShipped(const std::string& name) {
+    const std::vector<std::string> shipped = sp::shippedTableNames();
+    return std::find(shipped.begin(), shipped.end(), name) != shipped.end();
+}
+
+// The reference of one filter (and, for volumes, one table).
+Reference referenceFor(const SweepRequest& request, SceneKind kind, const resolve::Filter& filter,
+                       const std::string& pattern, const ReferenceLog& log) {
+    switch (kind) {
+    case SceneKind::Moving:
+        return makeWheelReference(request.scene, request.width, request.height, filter,
+                                  request.reference, log);
+    case SceneKind::Volume:
+        return makeVolumeReference(request.scene, request.width, request.height, filter, pattern,
+                                   request.reference, log);
+    case SceneKind::Flat: break;
+    }
+    return makeReference(request.scene, request.width, request.height, filter, request.reference,
+                         request.context, log);
 }
 
 // Characters outside [A-Za-z0-9._-] become '-', so that any scene file name makes a plain
@@ -126,25 +176,103 @@ Scheme parseScheme(const std::string& name) {
     throw CompareError("unknown scheme '" + name + "' (expected accum, interleaved, random)");
 }
 
-std::string tableForScheme(Scheme scheme, int spp) {
+std::string toString(SceneKind kind) {
+    switch (kind) {
+    case SceneKind::Flat: return "flat";
+    case SceneKind::Moving: return "moving";
+    case SceneKind::Volume: return "volume";
+    }
+    return "?";
+}
+
+SceneKind sceneKindOf(const scene::SceneFeatures& features) {
+    if (features.hasVolume) return SceneKind::Volume;
+    if (features.hasMotion) return SceneKind::Moving;
+    return SceneKind::Flat;
+}
+
+SceneKind loadSceneKind(const std::string& scene, int width, int height) {
+    return sceneKindOf(scene::loadScene(scene, width, height).features());
+}
+
+std::string tableForScheme(Scheme scheme, int spp, SceneKind kind) {
+    const std::string s = std::to_string(spp);
+    const std::string name = toString(scheme);
+    if (kind == SceneKind::Volume && spp != 1)
+        throw CompareError("--spp: " + s + " for a volume scene; volumes are sliced at 1 sample "
+                           "per pixel (xys tables), so --spp must be 1");
+    if (scheme == Scheme::Random) return "random";
+    if (kind == SceneKind::Volume) {
+        return scheme == Scheme::Accum ? "accum-1x1-1-xys" : "il-4x4-1-xys";
+    }
+    if (kind == SceneKind::Moving) {
+        std::vector<std::string> candidates;
+        if (scheme == Scheme::Accum) candidates = {"accum-1x1-" + s + "-xyt"};
+        else if (spp == 16) candidates = {"il-2x2-16-xyt"};
+        else candidates = {"il-4x4-" + s + "-xyt", "il-2x2-" + s + "-xyt"};
+        for (const std::string& table : candidates)
+            if (isShipped(table)) return table;
+        throw CompareError("--spp: scheme " + name + " has no table with a time dimension for " + s +
+                           " spp on this moving scene (" + candidates.front() +
+                           " is not shipped; accum has accum-1x1-16-xyt, interleaved "
+                           "il-2x2-16-xyt and il-4x4-4-xyt)");
+    }
     if (scheme == Scheme::Interleaved) {
         try {
             return render::defaultTableFor(spp);
         } catch (const render::RenderError&) {
-            throw CompareError("scheme interleaved has no shipped table for " +
-                               std::to_string(spp) + " spp (il-4x4-" + std::to_string(spp) +
-                               " or il-2x2-" + std::to_string(spp) + ")");
+            throw CompareError("scheme interleaved has no shipped table for " + s + " spp (il-4x4-" +
+                               s + " or il-2x2-" + s + ")");
         }
     }
-    if (scheme == Scheme::Accum) {
-        const std::string name = "accum-1x1-" + std::to_string(spp);
-        const std::vector<std::string> shipped = sp::shippedTableNames();
-        if (std::find(shipped.begin(), shipped.end(), name) == shipped.end())
-            throw CompareError("scheme accum has no shipped table for " + std::to_string(spp) +
-                               " spp (" + name + ")");
-        return name;
+    const std::string table = "accum-1x1-" + s;
+    if (!isShipped(table))
+        throw CompareError("scheme accum has no shipped table for " + s + " spp (" + table + ")");
+    return table;
+}
+
+std::vector<int> defaultSpp(SceneKind kind) {
+    switch (kind) {
+    case SceneKind::Moving: return {16};
+    case SceneKind::Volume: return {1};
+    case SceneKind::Flat: break;
     }
-    return "random";
+    return {1, 4, 16};
+}
+
+std::vector<render::BackendKind> defaultBackends(SceneKind kind) {
+    switch (kind) {
+    case SceneKind::Moving: return {BackendKind::Grids, BackendKind::Multipass};
+    case SceneKind::Volume: return {BackendKind::Grids};
+    case SceneKind::Flat: break;
+    }
+    return {BackendKind::Mask};
+}
+
+std::vector<int> defaultPlanes() { return {20, 40, 128}; }
+
+std::vector<render::FramebufferFormat> defaultFramebuffers() {
+    return {render::FramebufferFormat::Rgba8, render::FramebufferFormat::Rgba16f};
+}
+
+namespace {
+
+SweepRequest withDefaultsOf(const SweepRequest& request, SceneKind kind) {
+    SweepRequest r = request;
+    if (r.backends.empty()) r.backends = defaultBackends(kind);
+    if (r.spp.empty()) r.spp = defaultSpp(kind);
+    if (kind == SceneKind::Volume) {
+        if (r.planes.empty()) r.planes = defaultPlanes();
+        if (r.framebuffers.empty()) r.framebuffers = defaultFramebuffers();
+    }
+    return r;
+}
+
+} // namespace
+
+SweepRequest withSceneDefaults(const SweepRequest& request) {
+    if (request.scene.empty()) throw CompareError("--scene: a scene name or file is required");
+    return withDefaultsOf(request, loadSceneKind(request.scene, request.width, request.height));
 }
 
 std::string sceneLabel(const std::string& scene) {
@@ -153,78 +281,142 @@ std::string sceneLabel(const std::string& scene) {
 }
 
 std::string imageName(const std::string& scene, const std::string& pattern,
-                      const std::string& backend, const std::string& filter, int spp) {
-    return fileSafe(sceneLabel(scene) + "_" + pattern + "_" + backend + "_" + filter + "_" +
-                    std::to_string(spp)) +
+                      const std::string& backend, const std::string& filter, int spp, int planes,
+                      const std::string& framebuffer) {
+    std::string name = sceneLabel(scene) + "_" + pattern + "_" + backend + "_" + filter + "_" +
+                       std::to_string(spp);
+    if (planes > 0) name += "_" + std::to_string(planes) + "p_" + framebuffer;
+    return fileSafe(name) + ".exr";
+}
+
+std::string referenceImageName(const std::string& scene, const std::string& filter,
+                               const std::string& pattern) {
+    return fileSafe(sceneLabel(scene) + "_reference_" + filter + (pattern.empty() ? "" : "_" + pattern)) +
            ".exr";
 }
 
-std::string referenceImageName(const std::string& scene, const std::string& filter) {
-    return fileSafe(sceneLabel(scene) + "_reference_" + filter) + ".exr";
-}
-
-void validate(const SweepRequest& request) {
-    if (request.scene.empty()) throw CompareError("--scene: a scene name or file is required");
-    if (request.schemes.empty()) throw CompareError("--schemes: at least one scheme is required");
-    if (request.backends.empty()) throw CompareError("--backends: at least one backend is required");
-    if (request.spp.empty()) throw CompareError("--spp: at least one sample count is required");
-    if (request.filters.empty()) throw CompareError("--filters: at least one filter is required");
-    if (request.width < 1 || request.height < 1)
+void validate(const SweepRequest& given) {
+    if (given.scene.empty()) throw CompareError("--scene: a scene name or file is required");
+    if (given.schemes.empty()) throw CompareError("--schemes: at least one scheme is required");
+    if (given.filters.empty()) throw CompareError("--filters: at least one filter is required");
+    if (given.width < 1 || given.height < 1)
         throw CompareError("--size: both sides must be at least 1");
-    if (request.seeds < 1 || request.seeds > 64)
-        throw CompareError("--seeds: " + std::to_string(request.seeds) + " must be between 1 and 64");
-    if (request.repeat < 1 || request.warmup < 0)
+    if (given.seeds < 1 || given.seeds > 64)
+        throw CompareError("--seeds: " + std::to_string(given.seeds) + " must be between 1 and 64");
+    if (given.repeat < 1 || given.warmup < 0)
         throw CompareError("--repeat must be >= 1 and --warmup >= 0");
+    try {
+        validate(given.reference);
+    } catch (const std::invalid_argument& e) {
+        throw CompareError(e.what());
+    }
+    // The scene first: a missing file or malformed JSON fails here, before any device is
+    // touched, and its kind decides the tables and the defaults of empty fields.
+    const scene::Scene scene = scene::loadScene(given.scene, given.width, given.height);
+    const SceneKind kind = sceneKindOf(scene.features());
+    if (kind != SceneKind::Volume) {
+        if (!given.planes.empty())
+            throw CompareError("--planes: scene '" + given.scene + "' has no volume");
+        if (!given.framebuffers.empty())
+            throw CompareError("--framebuffer: scene '" + given.scene + "' has no volume");
+    }
+    const SweepRequest request = withDefaultsOf(given, kind);
     for (int spp : request.spp) {
         if (spp < 1 || spp > resolve::kMaxRandomSpp)
             throw CompareError("--spp: " + std::to_string(spp) + " must be between 1 and " +
                                std::to_string(resolve::kMaxRandomSpp));
-        for (Scheme scheme : request.schemes) (void)tableForScheme(scheme, spp);
+        for (Scheme scheme : request.schemes) (void)tableForScheme(scheme, spp, kind);
     }
-    try {
-        validate(request.reference);
-    } catch (const std::invalid_argument& e) {
-        throw CompareError(e.what());
-    }
-    // The reference's own frame plan: a bad scene (missing file, malformed JSON) or a size
-    // the mask lattice cannot take fails here, before any device is touched.
+    for (int planes : request.planes)
+        if (planes < 1 || planes > render::kMaxVolumePlanes)
+            throw CompareError("--planes: " + std::to_string(planes) + " must be between 1 and " +
+                               std::to_string(render::kMaxVolumePlanes));
+    if (kind == SceneKind::Moving)
+        if (const std::string problem = exactWheelProblem(scene); !problem.empty())
+            throw CompareError("--scene: '" + request.scene + "' moves but has no exact "
+                               "motion-blur reference: " + problem);
+    // The frame plan of one configuration (for flat scenes the reference's own): a size the
+    // mask lattice or the grids cannot take fails here.
     render::RenderRequest probe;
     probe.scene = request.scene;
     probe.settings.width = request.width;
     probe.settings.height = request.height;
-    probe.settings.spp = request.reference.passSpp;
-    probe.backendName = "mask";
-    probe.tableName = "random";
+    if (kind == SceneKind::Flat) {
+        probe.settings.spp = request.reference.passSpp;
+        probe.backendName = "mask";
+        probe.tableName = "random";
+    } else {
+        probe.settings.spp = request.spp.front();
+        probe.backendName = "grids";
+        probe.tableName = tableForScheme(Scheme::Accum, request.spp.front(), kind);
+        if (kind == SceneKind::Volume) probe.settings.planes = request.planes.front();
+    }
     (void)render::planScene(probe);
 }
 
-SweepResult runSweep(const SweepRequest& request, const std::filesystem::path& outDir,
+SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& outDir,
                      const SweepProgress& progress, const ReferenceLog& log) {
-    validate(request);
     SweepResult result;
+    result.request = withSceneDefaults(given);
+    const SweepRequest& request = result.request;
+    validate(request);
+    result.kind = loadSceneKind(request.scene, request.width, request.height);
+    const SceneKind kind = result.kind;
 
+    // Per filter: its configurations and the patterns that need a reference of their own.
+    struct FilterWork {
+        resolve::Filter filter;
+        std::vector<Configuration> configurations;
+        std::vector<std::string> patterns; // {""}, or the xys tables of a volume scene
+    };
+    std::vector<FilterWork> work;
     int total = 0, done = 0;
-    const int referencePasses = request.reference.spp / request.reference.passSpp;
+    const int referenceSteps = kind == SceneKind::Flat ? request.reference.spp / request.reference.passSpp : 1;
     for (const resolve::Filter& filter : request.filters) {
-        total += referencePasses;
-        for (const Configuration& c : configurations(request, filter)) total += c.seeds;
+        FilterWork w{filter, configurations(request, kind, filter), {}};
+        if (kind != SceneKind::Volume) w.patterns = {""};
+        for (const Configuration& c : w.configurations) {
+            if (c.skipReason.empty()) total += c.seeds;
+            if (kind == SceneKind::Volume && !c.tableName.empty() && c.skipReason.empty() &&
+                std::find(w.patterns.begin(), w.patterns.end(), c.tableName) == w.patterns.end())
+                w.patterns.push_back(c.tableName);
+        }
+        total += referenceSteps * int(w.patterns.size());
+        work.push_back(std::move(w));
     }
     const auto step = [&](int renders, const std::string& what) {
         done += renders;
         if (progress) progress(done, total, what);
     };
 
-    for (const resolve::Filter& filter : request.filters) {
-        if (progress) progress(done, total, "reference " + filter.name());
-        Reference reference = makeReference(request.scene, request.width, request.height, filter,
-                                            request.reference, request.context, log);
-        result.validationMessages += reference.validationMessages;
-        writeExrImage(reference.image, outDir, referenceImageName(request.scene, filter.name()));
-        step(referencePasses, "reference " + filter.name() +
-                                  (reference.fromCache ? " (from the cache)" : ""));
+    for (const FilterWork& w : work) {
+        const resolve::Filter& filter = w.filter;
+        const std::size_t firstReference = result.references.size();
+        for (const std::string& pattern : w.patterns) {
+            const std::string what = "reference " + filter.name() + (pattern.empty() ? "" : " " + pattern);
+            if (progress) progress(done, total, what);
+            Reference reference = referenceFor(request, kind, filter, pattern, log);
+            result.validationMessages += reference.validationMessages;
+            writeExrImage(reference.image, outDir, referenceImageName(request.scene, filter.name(), pattern));
+            step(referenceSteps, what + (reference.fromCache ? " (from the cache)" : ""));
+            result.references.push_back(std::move(reference));
+        }
+        const auto referenceOf = [&](const std::string& tableName) -> const Reference& {
+            for (std::size_t i = firstReference; i < result.references.size(); ++i)
+                if (result.references[i].pattern.empty() || result.references[i].pattern == tableName)
+                    return result.references[i];
+            return result.references[firstReference];
+        };
 
-        for (const Configuration& c : configurations(request, filter)) {
+        for (const Configuration& c : w.configurations) {
+            const std::string framebufferName = c.framebuffer ? render::toString(*c.framebuffer) : "";
+            if (!c.skipReason.empty()) {
+                result.skipped.push_back({c.scheme, render::toString(c.backend), c.filter.name(), c.spp,
+                                          c.planes, framebufferName, c.skipReason});
+                continue;
+            }
             if (progress) progress(done, total, describe(request, c));
+            const Reference& reference = referenceOf(c.tableName);
             SweepRow row;
             row.scene = sceneLabel(request.scene);
             row.scheme = c.scheme;
@@ -233,9 +425,16 @@ SweepResult runSweep(const SweepRequest& request, const std::filesystem::path& o
             row.spp = c.spp;
             row.width = request.width;
             row.height = request.height;
+            row.planes = c.planes;
+            row.framebuffer = framebufferName;
             row.seeds = c.seeds;
             std::vector<double> raster, resolveMs, totalMs, wall, rmses, psnrs, ssims, lowpass,
                 peaks;
+            const auto skip = [&](const std::string& reason) {
+                result.skipped.push_back({c.scheme, row.backend, row.filter, c.spp, c.planes,
+                                          framebufferName, reason});
+                step(c.seeds, "skipped " + describe(request, c) + ": " + reason);
+            };
             try {
                 for (int seed = 1; seed <= c.seeds; ++seed) {
                     render::RenderRequest r = renderRequest(request, c);
@@ -262,12 +461,10 @@ SweepResult runSweep(const SweepRequest& request, const std::filesystem::path& o
                     }
                 }
             } catch (const render::RenderError& e) {
-                result.skipped.push_back({c.scheme, row.backend, row.filter, c.spp, e.what()});
-                step(c.seeds, "skipped " + describe(request, c) + ": " + e.what());
+                skip(e.what());
                 continue;
             } catch (const resolve::ResolveError& e) {
-                result.skipped.push_back({c.scheme, row.backend, row.filter, c.spp, e.what()});
-                step(c.seeds, "skipped " + describe(request, c) + ": " + e.what());
+                skip(e.what());
                 continue;
             }
             row.rasterMs = median(raster);
@@ -282,26 +479,30 @@ SweepResult runSweep(const SweepRequest& request, const std::filesystem::path& o
             row.rmseStd = standardDeviation(rmses);
             row.lowpassRmseStd = standardDeviation(lowpass);
             row.image = "images/" + imageName(request.scene, row.pattern, row.backend, row.filter,
-                                              row.spp);
+                                              row.spp, row.planes, row.framebuffer);
             writeExrImage(row.rendered, outDir, row.image.substr(std::string("images/").size()));
             result.rows.push_back(std::move(row));
             step(c.seeds, describe(request, c));
         }
 
-        SweepResult::ReferenceCheck check;
-        check.filter = filter.name();
-        check.estimate = reference.rmseEstimate;
-        check.lowpassEstimate = reference.lowpassRmseEstimate;
-        check.smallestRmse = check.smallestLowpassRmse = std::numeric_limits<double>::infinity();
-        for (const SweepRow& row : result.rows) {
-            if (row.filter != check.filter) continue;
-            check.smallestRmse = std::min(check.smallestRmse, row.metrics.rmse);
-            check.smallestLowpassRmse = std::min(check.smallestLowpassRmse, row.metrics.lowpassRmse);
+        for (std::size_t i = firstReference; i < result.references.size(); ++i) {
+            const Reference& reference = result.references[i];
+            SweepResult::ReferenceCheck check;
+            check.filter = filter.name();
+            check.pattern = reference.pattern;
+            check.estimate = reference.rmseEstimate;
+            check.lowpassEstimate = reference.lowpassRmseEstimate;
+            check.smallestRmse = check.smallestLowpassRmse = std::numeric_limits<double>::infinity();
+            for (const SweepRow& row : result.rows) {
+                if (row.filter != check.filter) continue;
+                if (!check.pattern.empty() && row.pattern != check.pattern) continue;
+                check.smallestRmse = std::min(check.smallestRmse, row.metrics.rmse);
+                check.smallestLowpassRmse = std::min(check.smallestLowpassRmse, row.metrics.lowpassRmse);
+            }
+            check.converged = check.estimate < 0.1 * check.smallestRmse &&
+                              check.lowpassEstimate < 0.1 * check.smallestLowpassRmse;
+            result.referenceChecks.push_back(check);
         }
-        check.converged = check.estimate < 0.1 * check.smallestRmse &&
-                          check.lowpassEstimate < 0.1 * check.smallestLowpassRmse;
-        result.referenceChecks.push_back(check);
-        result.references.push_back(std::move(reference));
     }
     return result;
 }

@@ -16,7 +16,7 @@
 // every input that changes its pixels: the scene (a built-in name, or the bytes of the scene
 // file), width, height, filter, spp, passes, the seeds, the weave version and the embedded
 // SPIR-V of every shader. The file holds a text header (format, key, size, filter, spp,
-// passes, seeds, the error estimates, an FNV-1a checksum of the pixel bytes) and the RGBA32F
+// passes, seeds, method, pattern, the error estimates, an FNV-1a checksum of the pixel bytes) and the RGBA32F
 // pixels. It is read only when the header's key, size and checksum all match; otherwise the
 // reason is reported and the reference rendered again. It is written to a temporary name and
 // renamed, so an interrupted run leaves no half file under the real name.
@@ -42,10 +42,20 @@ struct ReferenceOptions {
     // the reference never shares a pattern with an image it judges.
     std::uint32_t firstSeed = 1000001;
     std::filesystem::path cacheDir; // empty: no cache
+    // The exact references of exact_reference.hpp: points per pixel axis of each of the two
+    // wheel lattices (in [1, 64]), and the ray integral's steps per voxel (in [1, 1024]).
+    int wheelPointsPerAxis = 16;
+    double volumeStepsPerVoxel = 16;
 };
 
 struct Reference {
     io::Image image;
+    // How it was made: "random" (the passes above), "wheel-exact" or "volume-rays"
+    // (exact_reference.hpp).
+    std::string method = "random";
+    // The table it is the reference of ("" for all the rows of its filter; volumes: the xys
+    // table whose rays it integrates).
+    std::string pattern;
     std::string filter;
     int spp = 0;
     int passes = 0;
@@ -60,8 +70,8 @@ struct Reference {
     std::size_t validationMessages = 0; // over its renders, with validation on
 };
 
-// Checks spp and passSpp (passes even and >= 2, passSpp within the random scheme's range);
-// std::invalid_argument naming the field otherwise.
+// Checks spp and passSpp (passes even and >= 2, passSpp within the random scheme's range)
+// and the exact references' numbers; std::invalid_argument naming the field otherwise.
 void validate(const ReferenceOptions& options);
 
 // The cache key of a reference (16 hex digits). Reads a scene file to hash its bytes; a

@@ -14,6 +14,21 @@
 // the standard 4x locations), so they are rows of their own, with scheme "regular" and
 // "standard", not multiplied by the schemes; msaa exists at 4 spp only.
 //
+//
+// The sweep follows the scene (scene::SceneFeatures, SceneKind below):
+//   flat     xy tables as above; reference: random passes through mask (reference.hpp).
+//   moving   (hasMotion) xyt tables, tableForScheme; default backends grids and multipass
+//            (mask rasterises once and cannot move geometry); reference: the exact time
+//            integral of the scene's wheels (exact_reference.hpp; other moving scenes have
+//            none and are refused). `random` is skipped, with the reason in the report: the
+//            engine cannot give every pixel its own continuous sample times (grids share one
+//            time per grid, mask has no time at all), and quantising time into the few times
+//            of a table's grids would not be random.
+//   volume   (hasVolume) xys tables at 1 spp, tableForScheme; default backend grids; two more
+//            axes, planes and framebuffer (default 20, 40, 128 planes in rgba8 and rgba16f:
+//            Figure 5); reference per (filter, table): the CPU ray integral at the table's
+//            rays (exact_reference.hpp). `random` is skipped: slicing offsets planes per grid,
+//            there is no per-pixel random offset.
 // A combination that cannot be rendered (msaa at 16 spp, random through grids, a filter
 // ssaa does not resolve with, more layers than the device has, ...) is skipped with the
 // reason the engine gives, and the skip is reported; a scheme that cannot give a requested
@@ -40,19 +55,43 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+enum class SceneKind { Flat, Moving, Volume };
+std::string toString(SceneKind kind); // "flat", "moving", "volume"
+SceneKind sceneKindOf(const scene::SceneFeatures& features);
+// Loads the scene (a built-in name or a file) at width x height; throws what loadScene throws.
+SceneKind loadSceneKind(const std::string& scene, int width, int height);
+
 enum class Scheme { Accum, Interleaved, Random };
 // "accum", "interleaved", "random"; parseScheme throws CompareError listing them.
 std::string toString(Scheme scheme);
 Scheme parseScheme(const std::string& name);
 
-// The shipped table a deterministic scheme uses at `spp`; CompareError when none is shipped.
-std::string tableForScheme(Scheme scheme, int spp);
+// The shipped table a deterministic scheme uses at `spp` on a scene of `kind` ("random" for
+// Random); CompareError naming the missing table when none is shipped:
+//   flat    accum: accum-1x1-S; interleaved: il-4x4-S where shipped, else il-2x2-S
+//   moving  accum: accum-1x1-S-xyt (shipped for 16 spp); interleaved: il-2x2-16-xyt at 16 spp
+//           (Figure 4's 2x2 tile of 64 samples), else il-4x4-S-xyt, else il-2x2-S-xyt
+//           (shipped: il-4x4-4-xyt)
+//   volume  1 spp only; accum: accum-1x1-1-xys (the classic slicing, one grid); interleaved:
+//           il-4x4-1-xys (16 slice offsets over a 4x4 tile, the renderer's default: finer
+//           dither than Figure 3's four grids of il-2x2-1-xys)
+std::string tableForScheme(Scheme scheme, int spp, SceneKind kind = SceneKind::Flat);
+
+// The defaults of a scene kind, for request fields left empty.
+std::vector<int> defaultSpp(SceneKind kind);                      // 1,4,16 | 16 | 1
+std::vector<render::BackendKind> defaultBackends(SceneKind kind); // mask | grids,multipass | grids
+std::vector<int> defaultPlanes();                                  // 20, 40, 128 (volumes)
+std::vector<render::FramebufferFormat> defaultFramebuffers();      // rgba8, rgba16f (volumes)
 
 struct SweepRequest {
     std::string scene = "fence"; // built-in name or scene file
     std::vector<Scheme> schemes{Scheme::Accum, Scheme::Interleaved, Scheme::Random};
-    std::vector<render::BackendKind> backends{render::BackendKind::Mask};
-    std::vector<int> spp{1, 4, 16};
+    // Empty: the scene's defaults (defaultBackends, defaultSpp; planes and framebuffers only
+    // for volumes, where they are sweep axes, and given for another scene they are an error).
+    std::vector<render::BackendKind> backends;
+    std::vector<int> spp;
+    std::vector<int> planes;
+    std::vector<render::FramebufferFormat> framebuffers;
     std::vector<resolve::Filter> filters{resolve::Filter{}};
     int width = 256;
     int height = 256;
@@ -63,8 +102,13 @@ struct SweepRequest {
     vulkan::ContextOptions context;
 };
 
-// Checks names, sizes and counts, and that every scheme can give every spp; CompareError
-// naming the field otherwise. runSweep calls it first.
+// The request with its empty fields filled from the scene's kind (loads the scene).
+SweepRequest withSceneDefaults(const SweepRequest& request);
+
+// Checks names, sizes and counts, and that every scheme can give every spp on this scene, and
+// that the scene has a reference (moving: exactWheelProblem); CompareError naming the field
+// otherwise (empty fields count as the scene's defaults; planes or framebuffers given for a
+// scene without volume are an error). runSweep calls it first.
 void validate(const SweepRequest& request);
 
 struct SweepRow {
@@ -76,6 +120,8 @@ struct SweepRow {
     int spp = 0;
     int width = 0;
     int height = 0;
+    int planes = 0;          // volumes only (0 otherwise)
+    std::string framebuffer; // volumes only ("" otherwise)
     // GPU time per pass from timestamps: the median over the repeat frames (and, for random,
     // the median over seeds); wallMs the median wall time of a frame.
     double rasterMs = 0;
@@ -98,21 +144,29 @@ struct SkippedCombination {
     std::string backend;
     std::string filter;
     int spp = 0;
+    int planes = 0;          // volumes only
+    std::string framebuffer; // volumes only
     std::string reason;
 };
 
 struct SweepResult {
-    std::vector<SweepRow> rows; // in sweep order: filter, spp, scheme, backend
+    SweepRequest request; // as run: withSceneDefaults of the request given
+    SceneKind kind = SceneKind::Flat;
+    // In sweep order: filter, (volumes: framebuffer, planes), spp, scheme, backend.
+    std::vector<SweepRow> rows;
     std::vector<SkippedCombination> skipped;
-    std::vector<Reference> references; // one per filter, in request order
+    // One per filter in request order; volumes: one per filter and table (Reference::pattern).
+    std::vector<Reference> references;
     std::string device;
     // Validation messages over every render, references included (with validation on; tests
     // require 0).
     std::size_t validationMessages = 0;
     // The reference is judged against the rows that use it: its error estimate must be
     // below a tenth of the smallest RMSE (and low-pass RMSE) among them.
+    // One per reference, in the same order; it judges the rows of its filter (and pattern).
     struct ReferenceCheck {
         std::string filter;
+        std::string pattern;
         double estimate = 0;          // Reference::rmseEstimate
         double smallestRmse = 0;      // over the rows with this filter
         double lowpassEstimate = 0;   // Reference::lowpassRmseEstimate
@@ -132,12 +186,16 @@ using SweepProgress = std::function<void(int, int, const std::string&)>;
 SweepResult runSweep(const SweepRequest& request, const std::filesystem::path& outDir,
                      const SweepProgress& progress = {}, const ReferenceLog& log = {});
 
-// The image name of DESIGN.md section 7: "<scene>_<pattern>_<backend>_<filter>_<spp>.exr";
-// the scene is reduced to its file stem for files, and characters outside [A-Za-z0-9._-]
-// become '-'.
+// The image name of DESIGN.md section 7: "<scene>_<pattern>_<backend>_<filter>_<spp>.exr",
+// for volume rows (planes > 0) "..._<spp>_<planes>p_<framebuffer>.exr"; the scene is reduced
+// to its file stem for files, and characters outside [A-Za-z0-9._-] become '-'.
 std::string imageName(const std::string& scene, const std::string& pattern,
-                      const std::string& backend, const std::string& filter, int spp);
-std::string referenceImageName(const std::string& scene, const std::string& filter);
+                      const std::string& backend, const std::string& filter, int spp,
+                      int planes = 0, const std::string& framebuffer = {});
+// "<scene>_reference_<filter>.exr"; a reference of one table (volumes):
+// "<scene>_reference_<filter>_<pattern>.exr".
+std::string referenceImageName(const std::string& scene, const std::string& filter,
+                               const std::string& pattern = {});
 std::string sceneLabel(const std::string& scene); // the built-in name or the file stem
 
 } // namespace weave::compare

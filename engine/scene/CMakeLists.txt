@@ -7,12 +7,16 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 
 add_library(weave_scene STATIC
+    src/animation.cpp
     src/builtin_scenes.cpp
     src/camera.cpp
     src/gltf_accessor.cpp
+    src/gltf_animation.cpp
     src/gltf_loader.cpp
     src/gltf_material.cpp
     src/json_reader.cpp
+    src/light.cpp
+    src/light_json.cpp
     src/motion.cpp
     src/render_geometry.cpp
     src/scene.cpp

@@ -43,11 +43,12 @@ DimSet DimSet::parse(const std::string& list) {
 }
 
 std::string DimSet::shortName() const {
-    // Single-letter suffixes for the common one-extra-dimension tables (xyt, xys);
+    // Single-letter suffixes for the common one-extra-dimension tables (xyt, xys, xyl);
     // longer combinations spell each dimension out.
     if (onlyXY()) return "xy";
     if (t && !lens && !light && !slice) return "xyt";
     if (slice && !t && !lens && !light) return "xys";
+    if (light && !t && !lens && !slice) return "xyl";
     std::string out = "xy";
     for (const auto& n : names())
         if (n != "x" && n != "y") out += "-" + n;

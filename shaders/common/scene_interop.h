@@ -50,6 +50,10 @@ WEAVE_CONSTANT(uint, kAlphaMask, 1u)
 // normalize(0.4, 0.8, 0.45), from above, right and front).
 WEAVE_CONSTANT(uint, kLightingUnlit, 0u)
 WEAVE_CONSTANT(uint, kLightingLambert, 1u)
+// Area light (scenes with one, every material; forward/shadow_interop.h): evaluateMaterial
+// leaves the colour unlit and the shadowed forward shaders apply the light's point and its
+// shadow map (scene/light.hpp states the formula).
+WEAVE_CONSTANT(uint, kLightingArea, 2u)
 WEAVE_CONSTANT(float, kAmbient, 0.3f)
 
 // No texture: MaterialGpu::texture.

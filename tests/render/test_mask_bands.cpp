@@ -55,22 +55,20 @@ TEST_CASE_METHOD(ValidatedContext, "mask: a banded frame equals the unbanded one
 
 TEST_CASE_METHOD(ValidatedContext, "mask: a lattice wider than 16384 renders in columns",
                  "[mask][bands]") {
-    // 2100x64 at K = 8 is 16800 lattice texels wide. The plan's row bands cannot hold it (a
-    // clear error); with column bands the frame renders and, with msaa4-standard, equals
-    // native 4x MSAA (parity, as in test_mask_parity).
+    // 2100x64 at K = 8 is 16800 lattice texels wide: the plan splits it into columns of at
+    // most 16384 texels, and the frame, with msaa4-standard, equals native 4x MSAA (parity,
+    // as in test_mask_parity).
     const int w = 2100, h = 64;
     const std::vector<FlatTriangle> triangles = {
         {{3.3, 2.1}, {2090.7, 11.9}, {20.2, 58.4}, {}, {1, 0.5f, 0.2f}},
         {{1000.1, 30.5}, {2063.9, 60.2}, {10.6, 63.1}, {}, {0.1f, 0.9f, 0.4f}}};
     const RenderSettings settings = maskSettings(w, h, sp::msaa4StandardTable());
-    CHECK_THROWS_AS(makeFramePlan(flatScene(triangles).features(), settings,
-                                  PlanLimits::fromDevice(ctx.info())),
-                    RenderError);
-    PlanLimits wide = PlanLimits::fromDevice(ctx.info());
-    wide.maxImageDimension2D = 32768; // the plan's check only; the backend's bands obey 16384
-    BackendRun banded(ctx, flatScene(triangles), settings,
-                      {.maxBandDimension = ctx.info().limits.maxImageDimension2D}, wide);
-    REQUIRE(banded.mask().bands().size() >= 2);
+    const FramePlan plan = makeFramePlan(flatScene(triangles).features(), settings,
+                                         PlanLimits::fromDevice(ctx.info()));
+    REQUIRE(plan.bands.size() >= 2);
+    for (const MaskBand& band : plan.bands) CHECK(band.width * 8 <= 16384);
+    BackendRun banded(ctx, flatScene(triangles), settings);
+    REQUIRE(banded.mask().bands().size() == plan.bands.size());
     BackendRun native(ctx, flatScene(triangles), backendSettings(BackendKind::Msaa, w, h, std::nullopt));
     const ImageDifference d =
         compareImages(banded.render().image, native.render().image, 1e-3, 0.0, "mask_columns");

@@ -134,24 +134,38 @@ TEST_CASE("mask with an xyt table is a clear error naming the way out", "[plan]"
     CHECK(resolveSettings(request).backend == BackendKind::Mask);
 }
 
-TEST_CASE("mask lattices beyond 16384 rows are split into bands", "[plan]") {
-    // 4096x4096 at K = 8 (msaa4-standard): 32768 x 32768 lattice, rows pass 16384.
+TEST_CASE("mask lattices beyond 16384 texels are split into bands", "[plan]") {
+    // 2048x4096 at K = 8 (msaa4-standard): a 16384 x 32768 lattice, rows within the limit.
     RenderSettings s = settingsFor(BackendKind::Mask, "msaa4-standard", 2048, 4096);
-    const FramePlan plan = makeFramePlan(flat2D(), s);
+    const auto checkTiling = [](const FramePlan& plan, int width, int height) {
+        REQUIRE(!plan.bands.empty());
+        std::uint64_t area = 0;
+        for (const MaskBand& band : plan.bands) {
+            CHECK(band.x >= 0);
+            CHECK(band.y >= 0);
+            CHECK(band.x + band.width <= width);
+            CHECK(band.y + band.height <= height);
+            CHECK(band.width * 8 <= 16384); // the lattice extent within the image limit
+            CHECK(band.height * 8 <= 16384);
+            area += std::uint64_t(band.width) * std::uint64_t(band.height);
+        }
+        CHECK(area == std::uint64_t(width) * std::uint64_t(height)); // with the bounds: a tiling
+    };
+    FramePlan plan = makeFramePlan(flat2D(), s);
     CHECK(plan.latticeHeight == 32768);
-    REQUIRE(plan.bands.size() >= 2);
-    std::uint32_t next = 0;
-    for (const auto& band : plan.bands) {
-        CHECK(band.firstRow == next); // contiguous, in order
-        CHECK(band.rows % 8 == 0);    // whole pixel rows
-        CHECK(band.rows <= 16384);
-        next += band.rows;
-    }
-    CHECK(next == 32768);
+    CHECK(plan.bands.size() >= 2);
+    for (const MaskBand& band : plan.bands) CHECK(band.width == 2048); // rows only
+    checkTiling(plan, 2048, 4096);
     CHECK(plan.passes.front().name == "visibility band 0");
-    // The same width but rows wider than 16384: bands split rows only, a clear error.
+    // Twice as wide: a lattice row passes 16384 texels, so the rows split into columns too.
     s.width = 4096;
-    CHECK_THROWS_WITH(makeFramePlan(flat2D(), s), Catch::Contains("maxImageDimension2D 16384"));
+    plan = makeFramePlan(flat2D(), s);
+    CHECK(plan.bands.size() >= 4);
+    checkTiling(plan, 4096, 4096);
+    const nlohmann::json j = toJson(plan);
+    REQUIRE(j["bands"].size() == plan.bands.size());
+    CHECK(j["bands"][1]["x"] == plan.bands[1].x);
+    CHECK(j["bands"][1]["width"] == plan.bands[1].width);
 }
 
 TEST_CASE("a small band memory budget splits the lattice too", "[plan]") {
@@ -161,8 +175,9 @@ TEST_CASE("a small band memory budget splits the lattice too", "[plan]") {
     limits.bandMemoryBudget = 256 << 10;
     const FramePlan plan = makeFramePlan(flat2D(), s, limits);
     CHECK(plan.bands.size() == 32); // 256 pixel rows / 8
-    CHECK(plan.bands.front().rows == 32);
-    limits.bandMemoryBudget = 1024; // not even one pixel row (4 lattice rows = 32 KiB)
+    CHECK(plan.bands.front().height == 8);
+    CHECK(plan.bands.front().width == 256);
+    limits.bandMemoryBudget = 64; // not even one pixel's 4x4 lattice (128 bytes)
     CHECK_THROWS_AS(makeFramePlan(flat2D(), s, limits), RenderError);
 }
 

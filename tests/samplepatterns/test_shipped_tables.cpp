@@ -33,7 +33,7 @@ TEST_CASE("the tables the issues name are shipped") {
 
 TEST_CASE("every shipped table is valid, named after its tile, spp and dims, and regenerates "
           "to the same bytes") {
-    const std::regex pattern(R"((accum|il)-(\d+)x(\d+)-(\d+)(-(xyt|xys))?)");
+    const std::regex pattern(R"((accum|il)-(\d+)x(\d+)-(\d+)(-(xyt|xys|xyl))?)");
     for (const std::string& name : shippedTableNames()) {
         INFO(name);
         const InterleavedTable table = loadTable(name);

@@ -71,7 +71,7 @@ TEST_CASE("FlightHelmet loads with its textures") {
     for (const auto& w : s.warnings) WARN("FlightHelmet: " << w);
 }
 
-TEST_CASE("Fox loads in its bind pose with warnings for skin and animations") {
+TEST_CASE("Fox loads with its skin and plays animation 0") {
     const auto file = sharedData("gltf/Fox/Fox.glb");
     if (file.empty()) return;
     const Scene s = loadSceneFile(file, 512, 512);
@@ -79,9 +79,9 @@ TEST_CASE("Fox loads in its bind pose with warnings for skin and animations") {
     CHECK(s.textures.size() == 1);
     CHECK(s.textures[0].width() == 1024); // 1024^2 PNG
     CHECK(s.textures[0].levels.size() == 11);
-    CHECK(hasWarning(s, "1 skin(s) ignored"));
-    CHECK(hasWarning(s, "3 animation(s) ignored"));
-    CHECK_FALSE(s.features().hasMotion); // not yet: the bind pose is static
+    CHECK_FALSE(hasWarning(s, "skin"));
+    CHECK_FALSE(hasWarning(s, "animation"));
+    CHECK(s.features().hasMotion); // Survey plays over the default shutter (test_animation.cpp)
     checkTextures(s);
     checkFramed(s, 512, 512);
     for (const auto& w : s.warnings) WARN("Fox: " << w);

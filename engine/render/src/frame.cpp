@@ -32,6 +32,12 @@ BackendKind parseBackend(const std::string& name) {
     throw RenderError("unknown backend '" + name + "' (known: " + known + ")");
 }
 
+PassTimings threeStampTimings(const std::vector<double>& ms) {
+    if (ms.size() != 3)
+        throw RenderError("threeStampTimings: " + std::to_string(ms.size()) + " timestamps, not 3");
+    return {ms[1] - ms[0], ms[2] - ms[1], ms[2] - ms[0]};
+}
+
 nlohmann::json ModelledCost::toJson() const {
     return {{"primitives", primitives},
             {"candidates_tested", candidatesTested},

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "weave/render/backends/shadow_pass.hpp"
 #include "weave/render/backends/volume_pass.hpp"
 #include "weave/vk/device_info.hpp"
 #include "weave/vk/memory.hpp"
@@ -38,40 +39,24 @@ void addSampleBuffer(FramePlan& plan, const sp::InterleavedTable& table) {
         {"samples", kSampleFormat, plan.gridWidth, plan.gridHeight, plan.layers, 1});
 }
 
-// Horizontal bands of whole pixel rows, as few as the limits allow, of equal pixel height
-// (the last one shorter).
+// The mask lattice and its bands (planMaskBands under the plan's limits); the visibility
+// (and depth) attachment is one band's, the largest.
 void planBands(FramePlan& plan, const PlanLimits& limits, int lattice) {
-    const std::uint64_t k = static_cast<std::uint64_t>(lattice);
-    const std::uint64_t latticeW = k * static_cast<std::uint64_t>(plan.width);
-    const std::uint64_t latticeH = k * static_cast<std::uint64_t>(plan.height);
-    if (latticeW > limits.maxImageDimension2D)
-        fail("backend mask: the candidate lattice is " + sizeText(latticeW, latticeH) + " (K = " +
-             std::to_string(k) + " x " + sizeText(plan.width, plan.height) + ") and its rows pass " +
-             "maxImageDimension2D " + std::to_string(limits.maxImageDimension2D) +
-             "; bands split rows only: use a narrower image, a table with fewer subPixelBits, " +
-             "or --backend grids");
-    const std::uint64_t texelBytes = 8 + (plan.needsDepth ? 4 : 0);
-    const std::uint64_t budgetRows = limits.bandMemoryBudget / (latticeW * texelBytes);
-    const std::uint64_t maxRows =
-        std::min<std::uint64_t>({budgetRows, limits.maxImageDimension2D, latticeH});
-    const std::uint64_t pixelRowsPerBand = maxRows / k;
-    if (pixelRowsPerBand == 0)
-        fail("backend mask: one pixel row of the lattice (" + sizeText(latticeW, k) + ", " +
-             std::to_string(latticeW * k * texelBytes) + " bytes) passes the band memory budget of " +
-             std::to_string(limits.bandMemoryBudget) + " bytes");
-    const std::uint64_t h = static_cast<std::uint64_t>(plan.height);
-    const std::uint64_t bandCount = (h + pixelRowsPerBand - 1) / pixelRowsPerBand;
-    const std::uint64_t rowsEach = (h + bandCount - 1) / bandCount; // <= pixelRowsPerBand
-    for (std::uint64_t y = 0; y < h; y += rowsEach)
-        plan.bands.push_back({static_cast<std::uint32_t>(y * k),
-                              static_cast<std::uint32_t>(std::min(rowsEach, h - y) * k)});
-    plan.lattice = static_cast<std::uint32_t>(k);
-    plan.latticeWidth = static_cast<std::uint32_t>(latticeW);
-    plan.latticeHeight = static_cast<std::uint32_t>(latticeH);
-    const std::uint32_t bandRows = plan.bands.front().rows;
-    plan.attachments.push_back({"visibility", kVisibilityFormat, plan.latticeWidth, bandRows, 1, 1});
+    plan.bands = planMaskBands(plan.width, plan.height, lattice, limits.maxImageDimension2D,
+                               limits.bandMemoryBudget, maskLatticeTexelBytes(plan.needsDepth));
+    const auto k = static_cast<std::uint32_t>(lattice);
+    plan.lattice = k;
+    plan.latticeWidth = k * static_cast<std::uint32_t>(plan.width);
+    plan.latticeHeight = k * static_cast<std::uint32_t>(plan.height);
+    std::uint32_t bandWidth = 0;
+    std::uint32_t bandHeight = 0;
+    for (const MaskBand& b : plan.bands) {
+        bandWidth = std::max(bandWidth, k * static_cast<std::uint32_t>(b.width));
+        bandHeight = std::max(bandHeight, k * static_cast<std::uint32_t>(b.height));
+    }
+    plan.attachments.push_back({"visibility", kVisibilityFormat, bandWidth, bandHeight, 1, 1});
     if (plan.needsDepth)
-        plan.attachments.push_back({"depth", kDepthFormat, plan.latticeWidth, bandRows, 1, 1});
+        plan.attachments.push_back({"depth", kDepthFormat, bandWidth, bandHeight, 1, 1});
 }
 
 const sp::InterleavedTable& requireTable(const RenderSettings& settings) {
@@ -158,6 +143,7 @@ void planGrids(FramePlan& plan, const RenderSettings& s, const PlanLimits& limit
     plan.passes.push_back({"resolve", "compute"});
     plan.pipelines = {rasterPipeline(multipass ? "multipass.raster" : "grids.raster", plan),
                       "resolve.gather"};
+    addShadowMaps(plan, limits, multipass);
 }
 
 void planSsaa(FramePlan& plan, const RenderSettings& s, const PlanLimits& limits) {
@@ -223,6 +209,8 @@ void planSceneDims(FramePlan& plan, const scene::SceneFeatures& features,
          "use an xyt table (il-2x2-16-xyt, il-4x4-16-xyt, accum-1x1-16-xyt, il-4x4-4-xyt)");
     need(features.hasAperture, "lens", "a lens aperture (depth of field)",
          "generate one, e.g. `weave pattern generate --tile 4x4 --spp 16 --dims xy,lens -o T.json`");
+    need(features.hasAreaLight, "light", "an area light (soft shadows)",
+         "use an xyl table (il-4x4-16-xyl, il-2x2-16-xyl, il-4x4-4-xyl, accum-1x1-16-xyl)");
     need(features.hasVolume, "slice", "a volume (slice offsets per grid)",
          "use an xys table (il-4x4-1-xys, il-2x2-1-xys, or accum-1x1-1-xys without interleaving)");
 }
@@ -306,6 +294,7 @@ FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettin
         plan.random = settings.random;
     }
     planSceneDims(plan, features, settings);
+    planAreaLight(plan, features);
     switch (settings.backend) {
     case BackendKind::Mask: planMask(plan, settings, limits); break;
     case BackendKind::Grids:
@@ -379,6 +368,7 @@ nlohmann::json toJson(const FramePlan& plan) {
     j["needs_textures"] = plan.needsTextures;
     j["materials"] = plan.materials.names();
     if (plan.hasVolume) j["volume"] = volumePlanJson(plan);
+    if (plan.hasAreaLight) j["shadows"] = shadowPlanJson(plan);
     if (plan.motionTransforms > 0)
         j["motion"] = {{"moving_objects", plan.motionTransforms / plan.layers},
                        {"layer_transforms", plan.motionTransforms}};
@@ -387,7 +377,8 @@ nlohmann::json toJson(const FramePlan& plan) {
     if (plan.backend == BackendKind::Mask) {
         j["lattice"] = {{"k", plan.lattice}, {"width", plan.latticeWidth}, {"height", plan.latticeHeight}};
         j["bands"] = nlohmann::json::array();
-        for (const auto& b : plan.bands) j["bands"].push_back({{"first_row", b.firstRow}, {"rows", b.rows}});
+        for (const auto& b : plan.bands)
+            j["bands"].push_back({{"x", b.x}, {"y", b.y}, {"width", b.width}, {"height", b.height}});
     }
     if (plan.backend == BackendKind::Ssaa) j["ssaa_scale"] = {plan.ssaaScaleX, plan.ssaaScaleY};
     return j;

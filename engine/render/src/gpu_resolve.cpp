@@ -7,6 +7,7 @@
 
 #include "resolve/resolve_interop.h"
 #include "weave/render/frame.hpp"
+#include "weave/render/gpu_scene.hpp"
 #include "weave/vk/barriers.hpp"
 #include "weave/vk/context.hpp"
 #include "weave/vk/transfer.hpp"
@@ -113,21 +114,7 @@ void GpuResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image&
         .storageBuffer(gpu::kResolveCountersBinding, counters_)
         .update(*ctx_);
 
-    // The counters start at 0; the host read of the previous frame happened before submit.
-    cmd.fillBuffer(*counters_.buffer, 0, VK_WHOLE_SIZE, 0);
-    vulkan::bufferBarrier(cmd, counters_,
-                          {.srcStage = Stage::eAllTransfer, // vkCmdFillBuffer: clear (the layer calls it copy)
-                           .srcAccess = Access::eTransferWrite,
-                           .dstStage = Stage::eComputeShader,
-                           .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
-    // The output's old contents are discarded; earlier readers (copies, shaders) finish first.
-    vulkan::imageBarrier(cmd, output,
-                         {.srcStage = Stage::eCopy | Stage::eComputeShader | Stage::eFragmentShader,
-                          .srcAccess = {},
-                          .oldLayout = vk::ImageLayout::eUndefined,
-                          .dstStage = Stage::eComputeShader,
-                          .dstAccess = Access::eShaderStorageWrite,
-                          .newLayout = vk::ImageLayout::eGeneral});
+    recordResolveBegin(cmd, counters_, output);
     pipeline_.bind(cmd, set_);
     pipeline_.push(cmd, gpu::ResolvePush{{width_, height_},
                                          {gather_.tileWidth, gather_.tileHeight},
@@ -138,7 +125,31 @@ void GpuResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image&
     cmd.dispatch(vulkan::groupCount(texelsX, gpu::kResolveGroupSize),
                  vulkan::groupCount(texelsY, gpu::kResolveGroupSize),
                  static_cast<std::uint32_t>(gather_.cellCount()));
-    // The image is read next by a copy (read-back) or a shader (a preview, the demo).
+    recordResolveEnd(cmd, counters_, output);
+}
+
+ResolveCounters GpuResolve::readCounters() const { return readResolveCounters(counters_); }
+
+void recordResolveBegin(const vk::raii::CommandBuffer& cmd, const vulkan::Buffer& counters,
+                        const vulkan::Image& output) {
+    // The host read of the previous frame's counters happened before this submit.
+    cmd.fillBuffer(*counters.buffer, 0, VK_WHOLE_SIZE, 0);
+    vulkan::bufferBarrier(cmd, counters,
+                          {.srcStage = Stage::eAllTransfer, // vkCmdFillBuffer: clear (the layer calls it copy)
+                           .srcAccess = Access::eTransferWrite,
+                           .dstStage = Stage::eComputeShader,
+                           .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
+    vulkan::imageBarrier(cmd, output,
+                         {.srcStage = Stage::eCopy | Stage::eComputeShader | Stage::eFragmentShader,
+                          .srcAccess = {},
+                          .oldLayout = vk::ImageLayout::eUndefined,
+                          .dstStage = Stage::eComputeShader,
+                          .dstAccess = Access::eShaderStorageWrite,
+                          .newLayout = vk::ImageLayout::eGeneral});
+}
+
+void recordResolveEnd(const vk::raii::CommandBuffer& cmd, const vulkan::Buffer& counters,
+                      const vulkan::Image& output) {
     vulkan::imageBarrier(cmd, output,
                          {.srcStage = Stage::eComputeShader,
                           .srcAccess = Access::eShaderStorageWrite,
@@ -147,16 +158,29 @@ void GpuResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image&
                           .dstAccess = Access::eTransferRead | Access::eShaderStorageRead |
                                        Access::eShaderSampledRead,
                           .newLayout = vk::ImageLayout::eGeneral});
-    vulkan::bufferBarrier(cmd, counters_,
+    vulkan::bufferBarrier(cmd, counters,
                           {.srcStage = Stage::eComputeShader,
                            .srcAccess = Access::eShaderStorageWrite,
                            .dstStage = Stage::eHost,
                            .dstAccess = Access::eHostRead});
 }
 
-ResolveCounters GpuResolve::readCounters() const {
+FrameResult resolvedFrameResult(const vulkan::Context& ctx, const vulkan::Image& output,
+                                const vulkan::TimestampQueries* timer, const GpuResolve& resolve) {
+    FrameResult result;
+    result.image = downloadImage(ctx, output);
+    if (timer) result.timings = threeStampTimings(timer->readMilliseconds());
+    const ResolveCounters counters = resolve.readCounters();
+    result.nanSamples = counters.nanSamples;
+    result.emptyPixels = counters.emptyPixels;
+    result.cost.resolveBytesRead = resolve.bytesRead();
+    result.cost.resolveBytesWritten = resolve.bytesWritten();
+    return result;
+}
+
+ResolveCounters readResolveCounters(const vulkan::Buffer& counters) {
     gpu::ResolveCountersGpu c{};
-    std::memcpy(&c, counters_.mapped, sizeof(c));
+    std::memcpy(&c, counters.mapped, sizeof(c));
     return {c.nonFiniteSamples, c.emptyPixels};
 }
 

@@ -159,6 +159,7 @@ std::vector<gpu::MaterialGpu> materialRecords(const scene::Scene& scene,
             if (perspective) g.lighting = gpu::kLightingLambert;
             break;
         }
+        if (scene.areaLight) g.lighting = gpu::kLightingArea;
         out.push_back(g);
     }
     return out;
@@ -213,7 +214,14 @@ GpuScene uploadScene(const vulkan::Context& ctx, const scene::Scene& scene,
     out.shutter = scene.shutter;
     for (const scene::DrawRecord& d : geometry.draws)
         out.drawMotion.push_back(scene.objects[d.object].motion);
+    if (scene::rigAnimationPlays(scene)) {
+        auto posing = std::make_shared<scene::Scene>(scene);
+        posing->textures.clear();
+        out.animation = std::move(posing);
+    }
     out.background = scene.background;
+    out.areaLight = scene.areaLight;
+    out.worldBounds = geometry.worldBounds;
     out.vertexCount = static_cast<std::uint32_t>(geometry.vertices.size());
     out.indexCount = static_cast<std::uint32_t>(geometry.indices.size());
     out.triangleCount = static_cast<std::uint32_t>(geometry.triangleCount());

@@ -36,15 +36,16 @@ nlohmann::json timingsJson(const PassTimings& t) {
 
 } // namespace
 
-std::string defaultTableFor(int spp, bool motion) {
+std::string defaultTableFor(int spp, bool motion, bool light) {
     const std::vector<std::string> shipped = sp::shippedTableNames();
-    const std::string suffix = std::to_string(spp) + (motion ? "-xyt" : "");
+    const std::string suffix = std::to_string(spp) + (motion ? "-xyt" : light ? "-xyl" : "");
     for (const std::string tile : {"4x4", "2x2"}) {
         const std::string name = "il-" + tile + "-" + suffix;
         if (std::find(shipped.begin(), shipped.end(), name) != shipped.end()) return name;
     }
     throw RenderError("no shipped interleaved table for spp " + std::to_string(spp) +
-                      (motion ? " with a time dimension" : "") + " (il-4x4-" + suffix +
+                      (motion ? " with a time dimension" : light ? " with a light dimension" : "") +
+                      " (il-4x4-" + suffix +
                       " or il-2x2-" + suffix +
                       "): pass --pattern, or generate one with `weave pattern generate`");
 }
@@ -82,7 +83,8 @@ RenderSettings resolveSettings(const RenderRequest& request, const scene::SceneF
     const std::string tableName =
         !request.tableName.empty() ? request.tableName
         : volume                   ? std::string(kDefaultVolumeTable)
-                                   : defaultTableFor(settings.spp, features && features->hasMotion);
+                                   : defaultTableFor(settings.spp, features && features->hasMotion,
+                                                     features && features->hasAreaLight);
     sp::InterleavedTable table = sp::loadTable(tableName);
     settings.backend = backend ? *backend : (table.dims.onlyXY() ? BackendKind::Mask : BackendKind::Grids);
     settings.spp = static_cast<int>(std::lround(table.samplesPerPixel()));

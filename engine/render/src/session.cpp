@@ -1,5 +1,6 @@
 #include "weave/render/session.hpp"
 
+#include <cmath>
 #include <utility>
 
 #include "weave/render/backends/volume_pass.hpp"
@@ -39,6 +40,22 @@ void RenderSession::setCamera(const scene::Camera& camera) {
         build();
     } catch (...) {
         scene_.camera = previous;
+        throw;
+    }
+}
+
+void RenderSession::setShutter(const scene::Shutter& shutter) {
+    const bool open = shutter.close > shutter.open;
+    if (!std::isfinite(shutter.open) || !std::isfinite(shutter.close) || shutter.close < shutter.open)
+        throw RenderError(scene_.name + ": setShutter: the shutter must be finite, open <= close");
+    if (open != (scene_.shutter.close > scene_.shutter.open))
+        throw RenderError(scene_.name + ": setShutter cannot open or close the shutter (the plan's "
+                                        "time dimension)");
+    const scene::Shutter previous = std::exchange(scene_.shutter, shutter);
+    try {
+        build();
+    } catch (...) {
+        scene_.shutter = previous;
         throw;
     }
 }

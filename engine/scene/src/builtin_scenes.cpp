@@ -1,6 +1,7 @@
 #include "weave/scene/builtin_scenes.hpp"
 
 #include "weave/scene/camera.hpp"
+#include "weave/scene/light.hpp"
 #include "weave/scene/shapes.hpp"
 #include "weave/scene/volume_scenes.hpp"
 #include "weave/scene/wheel.hpp"
@@ -173,7 +174,8 @@ Scene triangles(int width, int height) {
 } // namespace
 
 std::vector<std::string> builtinSceneNames() {
-    return {"checker-horizon", "fence", "marschner-lobb", "triangles", "walnut", "wheel", "zoneplate"};
+    return {"checker-horizon", "fence",  "marschner-lobb", "soft-shadows",
+            "triangles",       "walnut", "wheel",          "zoneplate"};
 }
 
 bool isBuiltinScene(const std::string& name) {
@@ -219,6 +221,8 @@ Scene makeBuiltinScene(const std::string& name, int width, int height) {
         scene = triangles(width, height);
     else if (name == "wheel")
         scene = wheelScene(width, height);
+    else if (name == "soft-shadows")
+        scene = softShadowsScene();
     else if (name == "marschner-lobb")
         scene = marschnerLobbScene();
     else if (name == "walnut")

@@ -1,10 +1,12 @@
 #include "weave/scene/gltf_loader.hpp"
 
 #include "gltf_accessor.hpp"
+#include "gltf_animation.hpp"
 #include "gltf_material.hpp"
 #include "weave/scene/camera.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <glm/gtc/quaternion.hpp>
 #include <map>
 #include <sstream>
@@ -65,6 +67,8 @@ public:
 
     std::size_t run(const glm::dmat4& root) {
         noteFileLevelFeatures();
+        scene_.rigs.push_back(detail::readRig(model_, file_, root, warnings_));
+        rig_ = int(scene_.rigs.size()) - 1;
         std::vector<int> roots;
         if (!model_.scenes.empty()) {
             const int chosen =
@@ -100,12 +104,6 @@ private:
             if (e == "KHR_draco_mesh_compression" || e == "EXT_meshopt_compression")
                 throw SceneError(file_ + ": requires " + e +
                                  ", which weave cannot decode (decompress the file first)");
-        if (!model_.skins.empty())
-            warnOnce(std::to_string(model_.skins.size()) +
-                     " skin(s) ignored: meshes drawn in their bind pose");
-        if (!model_.animations.empty())
-            warnOnce(std::to_string(model_.animations.size()) +
-                     " animation(s) ignored: static pose");
         if (!model_.cameras.empty())
             warnOnce(std::to_string(model_.cameras.size()) +
                      " camera(s) ignored: the scene's camera is used");
@@ -144,11 +142,37 @@ private:
                 object.name = node.name;
                 object.mesh = mesh;
                 object.transform = world;
+                object.rig = rig_;
+                object.node = index;
+                object.skin = skinOf(index, mesh);
                 scene_.objects.push_back(std::move(object));
             }
         }
         for (int child : node.children) visit(child, world, depth + 1);
         onPath_[std::size_t(index)] = false;
+    }
+
+    // The skin posing node `index`'s primitive `mesh` (-1: none), its joints checked against
+    // the skin's.
+    int skinOf(int index, int mesh) {
+        const tinygltf::Node& node = model_.nodes[std::size_t(index)];
+        if (node.skin < 0) return -1;
+        const std::string where = "nodes[" + std::to_string(index) + "]";
+        if (std::size_t(node.skin) >= model_.skins.size())
+            throw SceneError(file_ + ": " + where + ".skin: " + std::to_string(node.skin) +
+                             " does not exist");
+        const Mesh& m = scene_.meshes[std::size_t(mesh)];
+        if (m.joints.empty())
+            throw SceneError(file_ + ": " + where + ": skinned mesh " + m.name +
+                             " has no JOINTS_0/WEIGHTS_0");
+        const std::size_t joints = model_.skins[std::size_t(node.skin)].joints.size();
+        for (const glm::uvec4& j : m.joints)
+            for (int i = 0; i < 4; ++i)
+                if (j[i] >= joints)
+                    throw SceneError(file_ + ": " + where + ": mesh " + m.name + " JOINTS_0 names joint " +
+                                     std::to_string(j[i]) + " of a skin with " +
+                                     std::to_string(joints) + " joints");
+        return node.skin;
     }
 
     // The scene mesh of a primitive (built once, shared by every node instancing it), -1 if
@@ -237,11 +261,43 @@ private:
         for (std::size_t i = 0; i < colors.count; ++i)
             mesh.colors.emplace_back(colors.at(i, 0), colors.at(i, 1), colors.at(i, 2),
                                      colors.components == 4 ? colors.at(i, 3) : 1.0);
+        readSkinning(where, count, mesh, attribute);
         for (const auto& [name, accessor] : prim.attributes)
-            if (name.rfind("JOINTS_", 0) != 0 && name.rfind("WEIGHTS_", 0) != 0 &&
-                name != "POSITION" && name != "NORMAL" && name != "COLOR_0" &&
-                name.rfind("TEXCOORD_", 0) != 0 && name != "TANGENT")
-                warnOnce("vertex attribute " + name + " ignored");
+            if (name != "JOINTS_0" && name != "WEIGHTS_0" && name != "POSITION" &&
+                name != "NORMAL" && name != "COLOR_0" && name.rfind("TEXCOORD_", 0) != 0 &&
+                name != "TANGENT")
+                warnOnce("vertex attribute " + name + " ignored" +
+                         (name.rfind("JOINTS_", 0) == 0 || name.rfind("WEIGHTS_", 0) == 0
+                              ? " (4 joint influences per vertex are used)"
+                              : ""));
+    }
+
+    // JOINTS_0 and WEIGHTS_0, together or not at all; weights finite, >= 0, not all zero, and
+    // renormalised to sum 1 (glTF requires the sum to be 1 up to quantisation).
+    template <typename Attribute>
+    void readSkinning(const std::string& where, std::size_t count, Mesh& mesh,
+                      const Attribute& attribute) {
+        const detail::AccessorData joints = attribute("JOINTS_0", {TINYGLTF_TYPE_VEC4});
+        const detail::AccessorData weights = attribute("WEIGHTS_0", {TINYGLTF_TYPE_VEC4});
+        if ((joints.count == 0) != (weights.count == 0) && count > 0)
+            throw SceneError(file_ + ": " + where + ": JOINTS_0 and WEIGHTS_0 come together");
+        for (std::size_t i = 0; i < joints.count; ++i) {
+            glm::uvec4 j;
+            glm::dvec4 w;
+            for (int c = 0; c < 4; ++c) {
+                j[c] = unsigned(joints.at(i, c));
+                w[c] = weights.at(i, c);
+                if (!std::isfinite(w[c]) || w[c] < 0.0)
+                    throw SceneError(file_ + ": " + where + " WEIGHTS_0: vertex " +
+                                     std::to_string(i) + ": weights must be finite and >= 0");
+            }
+            const double sum = w.x + w.y + w.z + w.w;
+            if (!(sum > 0.0))
+                throw SceneError(file_ + ": " + where + " WEIGHTS_0: vertex " + std::to_string(i) +
+                                 ": all weights are zero");
+            mesh.joints.push_back(j);
+            mesh.weights.push_back(glm::vec4(w / sum));
+        }
     }
 
     const tinygltf::Model& model_;
@@ -252,6 +308,7 @@ private:
     std::vector<bool> onPath_;
     std::size_t visits_ = 0;
     std::vector<std::string> warnings_;
+    int rig_ = -1; // this file's Scene::rigs entry
 };
 
 std::string oneLine(const std::string& text) {
@@ -293,6 +350,11 @@ Scene loadGltfScene(const std::filesystem::path& file, int width, int height) {
     scene.name = file.string();
     scene.background = glm::vec3(0.2f);
     appendGltf(scene, file);
+    Rig& rig = scene.rigs.back();
+    if (!rig.animations.empty()) {
+        rig.active = 0;
+        scene.shutter = {0.0, kGltfDefaultShutter};
+    }
     validateScene(scene);
     scene.camera = fitCamera(scene.bounds(), width, height);
     return scene;

@@ -1,6 +1,6 @@
 #include "weave/scene/render_geometry.hpp"
 
-#include "weave/scene/motion.hpp"
+#include "weave/scene/animation.hpp"
 
 #include <cmath>
 #include <limits>
@@ -37,6 +37,42 @@ bool fitsFloat(const glm::dvec3& p) {
 
 } // namespace
 
+void appendObjectVertices(const Scene& scene, std::size_t o, double time, const glm::dvec3& origin,
+                          std::vector<RenderVertex>& out) {
+    const Object& object = scene.objects[o];
+    const Mesh& mesh = scene.meshes[static_cast<std::size_t>(object.mesh)];
+    // Skinned objects are posed per vertex (world space); the others by one transform.
+    SkinnedVertices skinned;
+    if (object.skin >= 0) skinned = skinObject(scene, object, time);
+    const std::vector<glm::dvec3>& positions = object.skin >= 0 ? skinned.positions : mesh.positions;
+    const glm::dmat4 transform = objectTransformAt(scene, object, time);
+    const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(transform)));
+    std::vector<glm::dvec3> generated;
+    if (mesh.normals.empty() && object.skin < 0) generated = generatedNormals(mesh);
+    else if (mesh.normals.empty()) { // from the posed positions
+        Mesh posed;
+        posed.positions = positions;
+        posed.indices = mesh.indices;
+        generated = generatedNormals(posed);
+    }
+    for (std::size_t v = 0; v < positions.size(); ++v) {
+        const glm::dvec3 world = glm::dvec3(transform * glm::dvec4(positions[v], 1.0));
+        const glm::dvec3 relative = world - origin;
+        if (!fitsFloat(relative))
+            throw SceneError(scene.name + ": objects[" + std::to_string(o) +
+                             "]: camera-relative position does not fit a float");
+        const glm::dvec3 n = !mesh.normals.empty()
+                                 ? (object.skin >= 0 ? skinned.normals[v] : glm::dvec3(mesh.normals[v]))
+                                 : generated[v];
+        RenderVertex vertex;
+        vertex.position = glm::vec3(relative);
+        vertex.normal = unitOrDefault(normalMatrix * n);
+        vertex.uv = mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[v];
+        vertex.color = mesh.colors.empty() ? glm::vec4(1.0f) : mesh.colors[v];
+        out.push_back(vertex);
+    }
+}
+
 RenderGeometry buildRenderGeometry(const Scene& scene, int width, int height) {
     if (width < 1 || height < 1 || width > kMaxFramebufferSize || height > kMaxFramebufferSize)
         throw SceneError(scene.name + ": framebuffer size " + std::to_string(width) + "x" +
@@ -52,35 +88,13 @@ RenderGeometry buildRenderGeometry(const Scene& scene, int width, int height) {
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         const Object& object = scene.objects[o];
         const Mesh& mesh = scene.meshes[static_cast<std::size_t>(object.mesh)];
-        // Moving objects are uploaded in their pose at shutter open; backends that sample
-        // time move them from there (motionBetween(motion, open, tau)).
-        const glm::dmat4 transform =
-            object.motion.moves()
-                ? motionBetween(object.motion, 0.0, scene.shutter.open) * object.transform
-                : object.transform;
-        const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(transform)));
-        const std::vector<glm::dvec3> generated =
-            mesh.normals.empty() ? generatedNormals(mesh) : std::vector<glm::dvec3>{};
-
         if (geometry.vertices.size() + mesh.positions.size() >
             std::numeric_limits<std::uint32_t>::max())
             throw SceneError(scene.name + ": more than 2^32 vertices");
         const auto base = static_cast<std::uint32_t>(geometry.vertices.size());
-        for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-            const glm::dvec3 world =
-                glm::dvec3(transform * glm::dvec4(mesh.positions[v], 1.0));
-            const glm::dvec3 relative = world - origin;
-            if (!fitsFloat(relative))
-                throw SceneError(scene.name + ": objects[" + std::to_string(o) +
-                                 "]: camera-relative position does not fit a float");
-            const glm::dvec3 n = mesh.normals.empty() ? generated[v] : glm::dvec3(mesh.normals[v]);
-            RenderVertex vertex;
-            vertex.position = glm::vec3(relative);
-            vertex.normal = unitOrDefault(normalMatrix * n);
-            vertex.uv = mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[v];
-            vertex.color = mesh.colors.empty() ? glm::vec4(1.0f) : mesh.colors[v];
-            geometry.vertices.push_back(vertex);
-        }
+        // Moving objects are uploaded in their pose at shutter open; backends that sample
+        // time pose them at each sample's moment from there.
+        appendObjectVertices(scene, o, scene.shutter.open, origin, geometry.vertices);
 
         DrawRecord draw;
         draw.firstIndex = static_cast<std::uint32_t>(geometry.indices.size());
@@ -88,6 +102,8 @@ RenderGeometry buildRenderGeometry(const Scene& scene, int width, int height) {
         draw.material = static_cast<std::uint32_t>(mesh.material);
         draw.object = static_cast<std::uint32_t>(o);
         draw.mesh = static_cast<std::uint32_t>(object.mesh);
+        draw.firstVertex = base;
+        draw.vertexCount = static_cast<std::uint32_t>(mesh.positions.size());
         for (std::uint32_t index : mesh.indices) geometry.indices.push_back(base + index);
         geometry.draws.push_back(draw);
     }

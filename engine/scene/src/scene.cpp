@@ -187,6 +187,8 @@ SceneFeatures Scene::features() const {
     f.hasAperture = f.perspective && camera.aperture > 0.0;
     f.hasVolume = volume.has_value();
     if (volume) f.volumeDims = volume->grid.dims;
+    f.hasAreaLight = areaLight.has_value();
+    if (areaLight) f.shadowMapSize = areaLight->shadowMapSize;
     f.objectCount = objects.size();
     std::vector<glm::dvec3> world;
     std::vector<ObjectExtent> extents;
@@ -195,7 +197,7 @@ SceneFeatures Scene::features() const {
         const Material& m = materials[static_cast<std::size_t>(mesh.material)];
         f.triangleCount += mesh.triangleCount();
         f.vertexCount += mesh.positions.size();
-        if (object.motion.moves() && shutter.close > shutter.open) ++f.movingObjects;
+        if (objectMoves(*this, object) && shutter.close > shutter.open) ++f.movingObjects;
         f.usesFlat = f.usesFlat || m.kind == MaterialKind::flat;
         f.usesVertexColor = f.usesVertexColor || m.kind == MaterialKind::vertexColor;
         f.usesChecker = f.usesChecker || m.kind == MaterialKind::checker;
@@ -221,6 +223,33 @@ SceneFeatures Scene::features() const {
     return f;
 }
 
+namespace {
+
+// An object's rig, node and skin (animation.hpp) exist, a skinned mesh carries joints and
+// weights for every vertex, naming joints of its skin.
+void validateRigging(const Scene& scene, const Object& object, const std::string& field) {
+    if (object.rig < 0) {
+        if (object.skin >= 0) fail(scene, field + ".skin", "without a rig");
+        return;
+    }
+    if (std::size_t(object.rig) >= scene.rigs.size()) fail(scene, field + ".rig", "out of range");
+    const Rig& rig = scene.rigs[std::size_t(object.rig)];
+    if (object.node < 0 || std::size_t(object.node) >= rig.nodes.size())
+        fail(scene, field + ".node", "out of range");
+    if (rig.active >= int(rig.animations.size())) fail(scene, field + ".rig", "plays no animation");
+    if (object.skin < 0) return;
+    if (std::size_t(object.skin) >= rig.skins.size()) fail(scene, field + ".skin", "out of range");
+    const Skin& skin = rig.skins[std::size_t(object.skin)];
+    const Mesh& mesh = scene.meshes[std::size_t(object.mesh)];
+    if (mesh.joints.size() != mesh.positions.size() || mesh.weights.size() != mesh.positions.size())
+        fail(scene, field + ".skin", "the mesh has no joints and weights for every vertex");
+    for (const glm::uvec4& j : mesh.joints)
+        if (glm::any(glm::greaterThanEqual(j, glm::uvec4(unsigned(skin.joints.size())))))
+            fail(scene, field + ".skin", "a vertex names a joint beyond the skin's");
+}
+
+} // namespace
+
 void validateScene(const Scene& scene) {
     if (scene.objects.empty() && !scene.volume) fail(scene, "objects", "the scene has no objects");
     if (scene.volume) {
@@ -233,6 +262,12 @@ void validateScene(const Scene& scene) {
         }
     }
     validateCamera(scene, scene.camera);
+    if (scene.areaLight) {
+        if (scene.volume) fail(scene, "area_light", "volumes are not lit (a volume scene holds no light)");
+        if (const std::string problem = areaLightProblem(*scene.areaLight); !problem.empty())
+            fail(scene, "area_light." + problem.substr(0, problem.find(':')),
+                 problem.substr(problem.find(':') + 2));
+    }
     if (!finiteVec(scene.background) || scene.background.r < 0 || scene.background.g < 0 ||
         scene.background.b < 0)
         fail(scene, "background", "not finite or negative");
@@ -249,6 +284,7 @@ void validateScene(const Scene& scene) {
         if (const std::string problem = motionProblem(object.motion); !problem.empty())
             fail(scene, field + ".motion." + problem.substr(0, problem.find(':')),
                  problem.substr(problem.find(':') + 2));
+        validateRigging(scene, object, field);
         for (const glm::dvec3& p : scene.meshes[std::size_t(object.mesh)].positions) {
             const glm::dvec3 w = glm::dvec3(object.transform * glm::dvec4(p, 1.0));
             if (!finite(w) || glm::any(glm::greaterThan(glm::abs(w), glm::dvec3(kMaxCoordinate))))

@@ -1,6 +1,7 @@
 #include "weave/scene/scene_json.hpp"
 
 #include "json_reader.hpp"
+#include "light_json.hpp"
 #include "scene_json_parts.hpp"
 #include "volume_json.hpp"
 #include "weave/scene/gltf_loader.hpp"
@@ -47,7 +48,7 @@ private:
         const std::string type = field.at("type").string();
         if (const auto motion = field.find("motion"); motion && (type == "gltf" || type == "wheel"))
             motion->fail("not for " + type + " objects (a wheel turns by turns_per_shutter; glTF "
-                         "animation is not evaluated)");
+                         "objects move by their \"animation\")");
         const std::size_t firstObject = scene_.objects.size();
         if (type == "mesh") {
             field.allowOnly({"type", "name", "positions", "indices", "normals", "uvs", "colors",
@@ -72,7 +73,7 @@ private:
             addShape(field, makePlane(center ? center->vec3() : glm::dvec3(0.0), extent,
                                       divisions ? divisions->integer(1, 1024) : 1));
         } else if (type == "gltf") {
-            field.allowOnly({"type", "name", "file", "transform", "matrix"});
+            field.allowOnly({"type", "name", "file", "transform", "matrix", "animation"});
             const JsonField fileField = field.at("file");
             const std::filesystem::path path = base_ / fileField.string();
             std::error_code ec;
@@ -83,19 +84,36 @@ private:
             } catch (const SceneError& e) {
                 fileField.fail(e.what());
             }
+            if (const auto animation = field.find("animation")) playAnimation(*animation, path);
         } else if (type == "wheel") {
             field.allowOnly({"type", "name", "center", "radius_in", "radius_out", "spokes", "duty",
                              "turns_per_shutter", "color"});
             const auto name = field.find("name");
             addWheel(scene_, detail::parseWheel(field), name ? name->string() : "wheel");
+        } else if (type == "area_light") {
+            if (scene_.areaLight) field.fail("a scene holds at most one area light");
+            scene_.areaLight = detail::parseAreaLight(field);
         } else if (type == "volume") {
             if (scene_.volume) field.fail("a scene holds at most one volume");
             scene_.volume = detail::parseVolumeObject(field, base_);
         } else {
             field.at("type").fail("unknown object type \"" + type +
-                                  "\" (known: mesh, quad, plane, gltf, wheel, volume)");
+                                  "\" (known: mesh, quad, plane, gltf, wheel, volume, area_light)");
         }
         checkPlaced(field, firstObject);
+    }
+
+    // "animation": a name or an index of the glTF file's animations (animation.hpp plays it
+    // over the scene's shutter, in seconds).
+    void playAnimation(const JsonField& field, const std::filesystem::path& path) {
+        Rig& rig = scene_.rigs.back();
+        const std::string choice = field.json().is_number_integer()
+                                       ? std::to_string(field.integer(0, 1 << 30))
+                                       : field.string();
+        rig.active = findAnimation(rig, choice);
+        if (rig.active < 0)
+            field.fail("no animation \"" + choice + "\" in " + path.filename().string() +
+                       " (it has: " + animationNames(rig) + ")");
     }
 
     // World positions of the objects made from `field` must be finite and of sane magnitude.

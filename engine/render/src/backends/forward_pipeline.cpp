@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 
+#include "weave/render/backends/shadow_pass.hpp"
 #include "weave/vk/barriers.hpp"
 #include "weave/vk/context.hpp"
 #include "weave/vk/pipelines.hpp"
@@ -29,6 +30,10 @@ const char* fragmentShaderName(bool perSample, bool textured) {
     if (perSample)
         return textured ? "forward/forward_msaa_textured.frag" : "forward/forward_msaa.frag";
     return textured ? "forward/forward_textured.frag" : "forward/forward.frag";
+}
+
+const char* shadowedShaderName(bool textured) {
+    return textured ? "forward/forward_shadowed_textured.frag" : "forward/forward_shadowed.frag";
 }
 
 } // namespace
@@ -100,18 +105,29 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
                                         vk::BufferUsageFlagBits::eStorageBuffer,
                                         vulkan::MemoryUse::Upload, name + " layers");
     vulkan::uploadBuffer(ctx, layerBuffer_, std::as_bytes(std::span(table)));
+    if (!desc_.posedVertices.empty()) {
+        if (desc_.posedFirst.size() != scene.drawRecords.size())
+            throw RenderError(name + ": posed vertices do not match the draws");
+        posedBuffer_.emplace(vulkan::createBuffer(
+            ctx, desc_.posedVertices.size() * sizeof(scene::RenderVertex),
+            vk::BufferUsageFlagBits::eVertexBuffer, vulkan::MemoryUse::Upload,
+            name + " posed vertices"));
+        vulkan::uploadBuffer(ctx, *posedBuffer_, std::as_bytes(std::span(desc_.posedVertices)));
+    }
 
     writeSceneDescriptors(ctx, sceneSet_, scene);
     vulkan::DescriptorWriter(layerSet_).storageBuffer(gpu::kForwardLayersBinding, layerBuffer_).update(ctx);
 
-    const vk::DescriptorSetLayout setLayouts[] = {*sceneSetLayout_, *layerSetLayout_};
+    std::vector<vk::DescriptorSetLayout> setLayouts = {*sceneSetLayout_, *layerSetLayout_};
+    if (desc_.shadows) setLayouts.push_back(desc_.shadows->forwardSetLayout()); // kShadowSet
     const vk::PushConstantRange push(stages, 0, sizeof(gpu::DrawPush));
     layout_ = vulkan::makePipelineLayout(ctx, setLayouts, std::span(&push, 1), name + " layout");
 
     // Shaders and their specialization.
     const vk::raii::ShaderModule vert = vulkan::makeShaderModule(ctx, "forward/forward.vert");
     const vk::raii::ShaderModule frag =
-        vulkan::makeShaderModule(ctx, fragmentShaderName(desc_.perSampleShading, textured));
+        vulkan::makeShaderModule(ctx, desc_.shadows ? shadowedShaderName(textured)
+                                                    : fragmentShaderName(desc_.perSampleShading, textured));
     std::optional<vk::raii::ShaderModule> geom;
     if (desc_.layered)
         geom.emplace(vulkan::makeShaderModule(ctx, "forward/forward.geom"));
@@ -180,6 +196,9 @@ void ForwardPipeline::recordDraws(const vk::raii::CommandBuffer& cmd, std::uint3
         throw RenderError(desc_.name + ": layers beyond the layer table");
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, {sceneSet_, layerSet_}, {});
+    if (desc_.shadows)
+        cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::kShadowSet,
+                               {desc_.shadows->forwardSet()}, {});
     cmd.bindVertexBuffers(0, {*scene_->vertices.buffer}, {vk::DeviceSize{0}});
     cmd.bindIndexBuffer(*scene_->indices.buffer, 0, vk::IndexType::eUint32);
     const vk::ShaderStageFlags stages = drawStages(desc_.layered);
@@ -194,10 +213,32 @@ void ForwardPipeline::recordDraws(const vk::raii::CommandBuffer& cmd, std::uint3
             push.draw = d;
             push.layerTable =
                 desc_.drawTable.empty() ? 0u : desc_.drawTable[d] * std::uint32_t(desc_.layers.size());
+            if (posedBuffer_ && desc_.posedFirst[d] != ForwardPipelineDesc::kNotPosed) {
+                recordPosedDraw(cmd, stages, push, draw, desc_.posedFirst[d]);
+                continue;
+            }
             cmd.pushConstants<gpu::DrawPush>(*layout_, stages, 0, push);
             cmd.drawIndexed(draw.indexCount, 1, draw.firstIndex, 0, 0);
         }
     }
+}
+
+void ForwardPipeline::recordPosedDraw(const vk::raii::CommandBuffer& cmd,
+                                      vk::ShaderStageFlags stages, gpu::DrawPush push,
+                                      const scene::DrawRecord& draw, std::uint32_t first) const {
+    // One draw per layer, each from its own posed copy: the indices stay those of the scene
+    // (absolute), the vertex offset moves them onto copy `layer`.
+    cmd.bindVertexBuffers(0, {*posedBuffer_->buffer}, {vk::DeviceSize{0}});
+    const std::uint32_t base = push.layerBase, count = push.layerCount;
+    for (std::uint32_t layer = base; layer < base + count; ++layer) {
+        push.layerBase = layer;
+        push.layerCount = 1;
+        cmd.pushConstants<gpu::DrawPush>(*layout_, stages, 0, push);
+        const auto offset = std::int64_t{first} + std::int64_t{layer} * draw.vertexCount -
+                            std::int64_t{draw.firstVertex};
+        cmd.drawIndexed(draw.indexCount, 1, draw.firstIndex, std::int32_t(offset), 0);
+    }
+    cmd.bindVertexBuffers(0, {*scene_->vertices.buffer}, {vk::DeviceSize{0}});
 }
 
 std::uint64_t ForwardPipeline::primitives(std::uint32_t layerCount) const {
@@ -237,15 +278,18 @@ void beginAttachmentWrites(const vk::raii::CommandBuffer& cmd, const vulkan::Ima
                           .dstStage = Stage::eColorAttachmentOutput,
                           .dstAccess = Access::eColorAttachmentWrite | Access::eColorAttachmentRead,
                           .newLayout = vk::ImageLayout::eColorAttachmentOptimal});
-    if (depth)
-        vulkan::imageBarrier(cmd, *depth,
-                             {.srcStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
-                              .srcAccess = Access::eDepthStencilAttachmentWrite,
-                              .oldLayout = vk::ImageLayout::eUndefined,
-                              .dstStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
-                              .dstAccess = Access::eDepthStencilAttachmentRead |
-                                           Access::eDepthStencilAttachmentWrite,
-                              .newLayout = vk::ImageLayout::eDepthAttachmentOptimal});
+    if (depth) beginDepthWrites(cmd, *depth);
+}
+
+void beginDepthWrites(const vk::raii::CommandBuffer& cmd, const vulkan::Image& depth) {
+    vulkan::imageBarrier(cmd, depth,
+                         {.srcStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+                          .srcAccess = Access::eDepthStencilAttachmentWrite,
+                          .oldLayout = vk::ImageLayout::eUndefined,
+                          .dstStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+                          .dstAccess = Access::eDepthStencilAttachmentRead |
+                                       Access::eDepthStencilAttachmentWrite,
+                          .newLayout = vk::ImageLayout::eDepthAttachmentOptimal});
 }
 
 } // namespace weave::render

@@ -1,10 +1,13 @@
 // grids and multipass: see forward_grids.hpp.
 #include <algorithm>
+#include <functional>
 #include <string>
 
 #include "weave/render/backends/forward_backends.hpp"
 #include "weave/render/backends/forward_grids.hpp"
+#include "weave/scene/animation.hpp"
 #include "weave/scene/motion.hpp"
+#include "weave/scene/render_geometry.hpp"
 #include "weave/vk/barriers.hpp"
 #include "weave/vk/commands.hpp"
 #include "weave/vk/context.hpp"
@@ -30,12 +33,12 @@ scene::CameraMatrices sampleCamera(const GpuScene& scene, const FramePlan& plan,
                                  scene::lensSampleToDisk({sample.lens[0], sample.lens[1]}));
 }
 
-// Layer k of grid k; with `motion`, the draw's vertices (uploaded at the shutter-open pose)
-// are first carried to their pose at sample k's moment, in camera-relative coordinates.
-std::vector<gpu::ForwardLayerGpu> gridLayers(const sp::InterleavedTable& table,
-                                             const GpuScene& scene, const FramePlan& plan,
-                                             glm::uvec2 guard,
-                                             const scene::ObjectMotion* motion = nullptr) {
+// Layer k of grid k; with `motion` (world-space motion from shutter open to a scene time),
+// the draw's vertices (uploaded at the shutter-open pose) are first carried to their pose at
+// sample k's moment, in camera-relative coordinates.
+std::vector<gpu::ForwardLayerGpu> gridLayers(
+    const sp::InterleavedTable& table, const GpuScene& scene, const FramePlan& plan,
+    glm::uvec2 guard, const std::function<glm::dmat4(double)>& motion = {}) {
     const glm::dvec3 origin = scene.matrices.origin;
     std::vector<gpu::ForwardLayerGpu> layers;
     layers.reserve(table.sampleCount());
@@ -46,8 +49,7 @@ std::vector<gpu::ForwardLayerGpu> gridLayers(const sp::InterleavedTable& table,
             toOrigin[3] = glm::dvec4(-origin, 1.0);
             fromOrigin[3] = glm::dvec4(origin, 1.0);
             const double time = scene::shutterTime(scene.shutter, sample.t);
-            camera.viewProj = camera.viewProj * toOrigin *
-                              scene::motionBetween(*motion, scene.shutter.open, time) * fromOrigin;
+            camera.viewProj = camera.viewProj * toOrigin * motion(time) * fromOrigin;
         }
         layers.push_back(forwardLayer(camera, plan.width, plan.height,
                                       {sample.pos[0], sample.pos[1]},
@@ -57,17 +59,54 @@ std::vector<gpu::ForwardLayerGpu> gridLayers(const sp::InterleavedTable& table,
     return layers;
 }
 
+// The skinned draw d's vertices posed at every sample's moment (desc.posedVertices, one copy
+// per layer, as ForwardPipelineDesc lays them out).
+void addPosedCopies(ForwardPipelineDesc& desc, const sp::InterleavedTable& table,
+                    const GpuScene& scene, std::size_t d) {
+    if (desc.posedFirst.empty())
+        desc.posedFirst.assign(scene.drawRecords.size(), ForwardPipelineDesc::kNotPosed);
+    desc.posedFirst[d] = std::uint32_t(desc.posedVertices.size());
+    for (const sp::Sample& sample : table.samples)
+        scene::appendObjectVertices(*scene.animation, scene.drawRecords[d].object,
+                                    scene::shutterTime(scene.shutter, sample.t),
+                                    scene.matrices.origin, desc.posedVertices);
+}
+
 // The moving draws' layer tables (plan with a time dimension): desc.drawTable and
-// desc.movingLayers; static draws keep the shared table, exactly as without motion.
+// desc.movingLayers for rigid motion (ObjectMotion, animated glTF nodes), posed vertex
+// copies for skinned glTF objects whose joints move; static draws keep the shared table,
+// exactly as without motion.
+//
+// Skinning is done on the CPU, one posed copy of the draw's vertices per layer, drawn one
+// layer per draw: no vertex attribute or shader changes (static scenes are untouched), the
+// rasteriser sees the same triangles as with the geometry shader's replication, and posing
+// a glTF character is cheap next to the frame (the Fox, 1728 vertices and 24 joints, for 64
+// layers: ~2.3 ms of CPU once per backend, measured here).
 void addMotion(ForwardPipelineDesc& desc, const sp::InterleavedTable& table,
                const GpuScene& scene, const FramePlan& plan, glm::uvec2 guard) {
     if (!planHas(plan, "t")) return;
     desc.drawTable.assign(scene.drawRecords.size(), 0u);
     std::uint32_t moving = 0;
+    const double open = scene.shutter.open;
     for (std::size_t d = 0; d < scene.drawRecords.size(); ++d) {
-        if (!scene.drawMotion[d].moves()) continue;
+        std::function<glm::dmat4(double)> motion;
+        if (scene.drawMotion[d].moves()) {
+            motion = [&, d](double time) { return scene::motionBetween(scene.drawMotion[d], open, time); };
+        } else if (scene.animation) {
+            const scene::Object& object = scene.animation->objects[scene.drawRecords[d].object];
+            if (!scene::objectMoves(*scene.animation, object)) continue;
+            if (object.skin >= 0) {
+                addPosedCopies(desc, table, scene, d);
+                continue;
+            }
+            motion = [&](double time) {
+                return scene::objectMotionBetween(*scene.animation, object, open, time);
+            };
+        } else {
+            continue;
+        }
         desc.drawTable[d] = ++moving;
-        const auto layers = gridLayers(table, scene, plan, guard, &scene.drawMotion[d]);
+        const auto layers = gridLayers(table, scene, plan, guard, motion);
         desc.movingLayers.insert(desc.movingLayers.end(), layers.begin(), layers.end());
     }
 }
@@ -136,6 +175,11 @@ GridsBackend::GridsBackend(const vulkan::Context& ctx, const FramePlan& plan,
                              .layers = gridLayers(table, scene, plan, guard_),
                              .pixelScale = glm::vec2(table.tileWidth, table.tileHeight)};
     addMotion(desc, table, scene, plan, guard_);
+    if (plan.hasAreaLight) { // grid k lit from light point k, shadowed by its map
+        shadows_.emplace(ctx, plan, scene, table, desc.layers, glm::uvec2(gridWidth_, gridHeight_),
+                         guard_, !multipass);
+        desc.shadows = &*shadows_;
+    }
     pipeline_.emplace(ctx, plan, scene, std::move(desc));
     resolve_.emplace(ctx, table, plan.filter, plan.width, plan.height);
     output_ = vulkan::createImage(ctx,
@@ -153,6 +197,7 @@ void GridsBackend::record(const vk::raii::CommandBuffer& cmd) {
         timer_->reset(cmd);
         timer_->write(cmd, Stage::eTopOfPipe);
     }
+    if (shadows_) shadows_->record(cmd); // counted in the raster time
     beginAttachmentWrites(cmd, samples_, depth_ ? &*depth_ : nullptr);
     const vk::Rect2D area({0, 0}, {gridWidth_, gridHeight_});
     const vk::RenderingAttachmentInfo depthClear(
@@ -178,14 +223,7 @@ void GridsBackend::record(const vk::raii::CommandBuffer& cmd) {
     } else {
         for (std::uint32_t k = 0; k < layers_; ++k) {
             if (depth_ && k > 0) // the next pass clears the depth the previous one tested
-                vulkan::imageBarrier(cmd, *depth_,
-                                     {.srcStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
-                                      .srcAccess = Access::eDepthStencilAttachmentWrite,
-                                      .oldLayout = vk::ImageLayout::eUndefined,
-                                      .dstStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
-                                      .dstAccess = Access::eDepthStencilAttachmentRead |
-                                                   Access::eDepthStencilAttachmentWrite,
-                                      .newLayout = vk::ImageLayout::eDepthAttachmentOptimal});
+                beginDepthWrites(cmd, *depth_);
             pass(*layerViews_[k], 1);
             pipeline_->recordDraws(cmd, k, 1);
             cmd.endRendering();
@@ -209,23 +247,13 @@ void GridsBackend::record(const vk::raii::CommandBuffer& cmd) {
 FrameResult GridsBackend::renderFrame() {
     vulkan::submitAndWait(ctx_, multipass_ ? "multipass frame" : "grids frame",
                           [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
-    FrameResult result;
-    result.image = downloadImage(ctx_, output_);
-    if (timer_) {
-        const std::vector<double> ms = timer_->readMilliseconds();
-        result.timings = {ms[1] - ms[0], ms[2] - ms[1], ms[2] - ms[0]};
-    }
-    const ResolveCounters counters = resolve_->readCounters();
-    result.nanSamples = counters.nanSamples;
-    result.emptyPixels = counters.emptyPixels;
+    FrameResult result = resolvedFrameResult(ctx_, output_, timer_ ? &*timer_ : nullptr, *resolve_);
     const std::uint64_t texels = std::uint64_t{gridWidth_} * gridHeight_ * layers_;
-    result.cost.primitives = pipeline_->primitives(layers_);
+    result.cost.primitives = pipeline_->primitives(layers_) + (shadows_ ? shadows_->primitives() : 0);
     result.cost.candidatesTested = texels; // every grid texel is one coverage test
     // Fragment invocations would need pipelineStatisticsQuery, which the Context does not
     // enable: estimated as one shading per grid texel (ignores overdraw and empty texels).
     result.cost.samplesShaded = texels;
-    result.cost.resolveBytesRead = resolve_->bytesRead();
-    result.cost.resolveBytesWritten = resolve_->bytesWritten();
     return result;
 }
 

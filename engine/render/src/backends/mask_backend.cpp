@@ -67,14 +67,8 @@ MaskTables buildMaskTables(const sp::InterleavedTable& table) {
 std::vector<MaskBand> chooseBands(const vulkan::Context& ctx, const FramePlan& plan,
                                   const RenderSettings& settings, int lattice,
                                   const MaskBackend::Options& options) {
-    if (options.bandBudgetBytes == 0 && options.maxBandDimension == 0 && !plan.bands.empty()) {
-        std::vector<MaskBand> bands;
-        const auto k = static_cast<std::uint32_t>(lattice);
-        for (const PlanBand& band : plan.bands)
-            bands.push_back({0, static_cast<int>(band.firstRow / k), settings.width,
-                             static_cast<int>(band.rows / k)});
-        return bands;
-    }
+    if (options.bandBudgetBytes == 0 && options.maxBandDimension == 0 && !plan.bands.empty())
+        return plan.bands;
     return planMaskBands(
         settings.width, settings.height, lattice,
         options.maxBandDimension ? options.maxBandDimension : ctx.info().limits.maxImageDimension2D,

@@ -1,8 +1,9 @@
-// Splitting the mask backend's K W x K H candidate lattice into pixel-aligned bands.
+// Splitting the mask backend's K W x K H candidate lattice into pixel-aligned bands
+// (frame_plan.hpp: the plan's bands, and the backend's when a test forces other limits).
 #include <algorithm>
 #include <string>
 
-#include "weave/render/backends/mask_backend.hpp"
+#include "weave/render/frame_plan.hpp"
 
 namespace weave::render {
 

@@ -1,21 +1,17 @@
 #include "weave/render/backends/mask_random_resolve.hpp"
 
-#include <cstring>
 #include <string>
 #include <vector>
 
 #include "resolve/random_interop.h"
 #include "resolve/resolve_interop.h"
 #include "weave/render/frame.hpp"
-#include "weave/vk/barriers.hpp"
 #include "weave/vk/context.hpp"
 
 namespace weave::render {
 
 namespace {
 
-using Stage = vk::PipelineStageFlagBits2;
-using Access = vk::AccessFlagBits2;
 using Type = vk::DescriptorType;
 
 const std::vector<vulkan::DescriptorBinding>& randomResolveBindings() {
@@ -72,19 +68,7 @@ void RandomResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Ima
         .storageBuffer(gpu::kRandomCountersBinding, counters_)
         .update(*ctx_);
 
-    cmd.fillBuffer(*counters_.buffer, 0, VK_WHOLE_SIZE, 0);
-    vulkan::bufferBarrier(cmd, counters_,
-                          {.srcStage = Stage::eAllTransfer,
-                           .srcAccess = Access::eTransferWrite,
-                           .dstStage = Stage::eComputeShader,
-                           .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
-    vulkan::imageBarrier(cmd, output,
-                         {.srcStage = Stage::eCopy | Stage::eComputeShader | Stage::eFragmentShader,
-                          .srcAccess = {},
-                          .oldLayout = vk::ImageLayout::eUndefined,
-                          .dstStage = Stage::eComputeShader,
-                          .dstAccess = Access::eShaderStorageWrite,
-                          .newLayout = vk::ImageLayout::eGeneral});
+    recordResolveBegin(cmd, counters_, output);
     pipeline_.bind(cmd, set_);
     gpu::RandomResolvePush push{};
     push.size = {width_, height_};
@@ -98,26 +82,10 @@ void RandomResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Ima
     pipeline_.push(cmd, push);
     cmd.dispatch(vulkan::groupCount(extent.width, gpu::kRandomGroupSize),
                  vulkan::groupCount(extent.height, gpu::kRandomGroupSize), 1);
-    vulkan::imageBarrier(cmd, output,
-                         {.srcStage = Stage::eComputeShader,
-                          .srcAccess = Access::eShaderStorageWrite,
-                          .oldLayout = vk::ImageLayout::eGeneral,
-                          .dstStage = Stage::eCopy | Stage::eComputeShader | Stage::eFragmentShader,
-                          .dstAccess = Access::eTransferRead | Access::eShaderStorageRead |
-                                       Access::eShaderSampledRead,
-                          .newLayout = vk::ImageLayout::eGeneral});
-    vulkan::bufferBarrier(cmd, counters_,
-                          {.srcStage = Stage::eComputeShader,
-                           .srcAccess = Access::eShaderStorageWrite,
-                           .dstStage = Stage::eHost,
-                           .dstAccess = Access::eHostRead});
+    recordResolveEnd(cmd, counters_, output);
 }
 
-ResolveCounters RandomResolve::readCounters() const {
-    gpu::ResolveCountersGpu c{};
-    std::memcpy(&c, counters_.mapped, sizeof(c));
-    return {c.nonFiniteSamples, c.emptyPixels};
-}
+ResolveCounters RandomResolve::readCounters() const { return readResolveCounters(counters_); }
 
 std::uint64_t RandomResolve::bytesRead() const {
     return std::uint64_t(width_) * std::uint64_t(height_) * std::uint64_t(pattern_.spp) * kTexelBytes;

@@ -82,10 +82,7 @@ public:
         vulkan::submitAndWait(ctx_, "msaa frame", [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
         FrameResult result;
         result.image = downloadImageIn(ctx_, resolved_, vk::ImageLayout::eTransferDstOptimal);
-        if (timer_) {
-            const std::vector<double> ms = timer_->readMilliseconds();
-            result.timings = {ms[1] - ms[0], ms[2] - ms[1], ms[2] - ms[0]};
-        }
+        if (timer_) result.timings = threeStampTimings(timer_->readMilliseconds());
         const std::uint64_t pixels = std::uint64_t{size_.x} * size_.y;
         result.cost.primitives = pipeline_->primitives(1);
         result.cost.candidatesTested = pixels * 4;

@@ -83,10 +83,7 @@ public:
         vulkan::submitAndWait(ctx_, "ssaa frame", [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
         FrameResult result;
         result.image = downloadImage(ctx_, output_);
-        if (timer_) {
-            const std::vector<double> ms = timer_->readMilliseconds();
-            result.timings = {ms[1] - ms[0], ms[2] - ms[1], ms[2] - ms[0]};
-        }
+        if (timer_) result.timings = threeStampTimings(timer_->readMilliseconds());
         const std::uint64_t texels = std::uint64_t{extent_.x} * extent_.y;
         result.cost.primitives = pipeline_->primitives(1);
         result.cost.candidatesTested = texels;

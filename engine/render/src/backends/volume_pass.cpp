@@ -383,15 +383,7 @@ void VolumeBackend::record(const vk::raii::CommandBuffer& cmd) {
 
 FrameResult VolumeBackend::renderFrame() {
     vulkan::submitAndWait(ctx_, "volume frame", [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
-    FrameResult result;
-    result.image = downloadImage(ctx_, output_);
-    if (timer_) {
-        const std::vector<double> ms = timer_->readMilliseconds();
-        result.timings = {ms[1] - ms[0], ms[2] - ms[1], ms[2] - ms[0]};
-    }
-    const ResolveCounters counters = resolve_->readCounters();
-    result.nanSamples = counters.nanSamples;
-    result.emptyPixels = counters.emptyPixels;
+    FrameResult result = resolvedFrameResult(ctx_, output_, timer_ ? &*timer_ : nullptr, *resolve_);
     std::uint64_t fragments = 0;
     if (!empty_)
         for (const vk::Rect2D& s : scissors_)
@@ -399,8 +391,6 @@ FrameResult VolumeBackend::renderFrame() {
     result.cost.primitives = empty_ ? 0 : std::uint64_t(plan_.planes) * plan_.layers;
     result.cost.candidatesTested = fragments; // one plane fragment per grid texel in the scissor
     result.cost.samplesShaded = fragments;    // each a 3D texture fetch + classification
-    result.cost.resolveBytesRead = resolve_->bytesRead();
-    result.cost.resolveBytesWritten = resolve_->bytesWritten();
     return result;
 }
 

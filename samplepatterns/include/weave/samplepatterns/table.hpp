@@ -37,7 +37,7 @@ struct DimSet {
     std::vector<std::string> names() const;
     // Parses "xy", "xy,t", "xy,lens,t"...; throws TableError naming the bad entry.
     static DimSet parse(const std::string& list);
-    // "xy", "xyt", "xys", "xy-lens" ...: the suffix used in shipped table names.
+    // "xy", "xyt", "xys", "xyl", "xy-lens" ...: the suffix used in shipped table names.
     std::string shortName() const;
     bool operator==(const DimSet&) const = default;
 };

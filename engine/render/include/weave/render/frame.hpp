@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -92,6 +93,10 @@ struct PassTimings {
     double resolveMs = 0; // shading (mask) + resolve / downsample
     double totalMs = 0;   // first to last timestamp of the frame
 };
+
+// The timings of a frame stamped three times: at its start, after the geometry passes and
+// after the resolve (or downsample): ms as TimestampQueries::readMilliseconds returns them.
+PassTimings threeStampTimings(const std::vector<double>& ms);
 
 struct FrameResult {
     io::Image image; // RGBA32F, linear, W x H

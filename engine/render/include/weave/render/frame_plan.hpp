@@ -3,8 +3,9 @@
 // build exactly the passes, attachments and pipelines the plan lists; `weave plan` prints it.
 //
 // Per backend (W x H screen, table of N samples in a Tw x Th tile, K = table.lattice()):
-//   mask       visibility pass over the K W x K H candidate lattice (split into horizontal
-//              bands of whole pixel rows, see PlanLimits), a compute pass shading the enabled
+//   mask       visibility pass over the K W x K H candidate lattice (split into bands of
+//              pixel rows, and columns where a row is too wide, see PlanLimits and
+//              planMaskBands), a compute pass shading the enabled
 //              samples into the sample buffer, the gather resolve. Attachments: visibility
 //              (R32G32_UINT, one band), depth (D32, one band; only with needsDepth), samples
 //              (the sample buffer), output. The random scheme (settings.random): K is the
@@ -12,6 +13,9 @@
 //              randomSampleBufferBudget), pipelines mask.shade (random) and resolve.random.
 //   grids      one layered render pass (N layers of ceil(W/Tw) x ceil(H/Th)), the resolve.
 //   multipass  the same grids, one pass per grid, the resolve.
+//              With an area light (grids, multipass): first the N shadow maps, one per light
+//              point ("shadow maps" D32 shadowMapSize^2 x N; one layered pass, or one pass per
+//              map for multipass; backends/shadow_pass.hpp).
 //   ssaa       one sx W x sy H image (sx sy = S), a box downsample.
 //   msaa       one 4x multisampled W x H image, vkCmdResolveImage (S = 4 only).
 // Every plan ends in "output": RGBA32F W x H, read back into FrameResult::image.
@@ -65,12 +69,25 @@ struct PlanAttachment {
     std::uint64_t bytes() const; // width * height * layers * samples * texel size
 };
 
-// Mask: rows [firstRow, firstRow + rows) of the candidate lattice; always whole pixel rows
-// (multiples of K), bands in order, covering K H rows together.
-struct PlanBand {
-    std::uint32_t firstRow = 0;
-    std::uint32_t rows = 0;
+// Mask: a pixel-aligned rectangle of the screen, rasterised and shaded as one unit: pixels
+// [x, x + width) x [y, y + height), its K width x K height lattice texels one visibility
+// image. A plan's bands tile the screen, row by row, left to right.
+struct MaskBand {
+    int x = 0;
+    int y = 0;
+    int width = 0;
+    int height = 0;
 };
+
+// Bytes per lattice texel: visibility (8) + depth (4) when depth is needed.
+std::uint64_t maskLatticeTexelBytes(bool depth);
+
+// The bands for a width x height screen at lattice K: the fewest equal-ish pixel-aligned
+// rectangles (rows, split into columns only where one row does not fit) whose lattice extent
+// is <= maxDimension on each axis and whose lattice texels x texelBytes is <= budgetBytes.
+// Throws RenderError when even one pixel's K x K lattice does not fit.
+std::vector<MaskBand> planMaskBands(int width, int height, int lattice, std::uint32_t maxDimension,
+                                    std::uint64_t budgetBytes, std::uint64_t texelBytes);
 
 // Which material evaluations the shaders compile in (the scene's used kinds).
 struct PlanMaterials {
@@ -118,7 +135,7 @@ struct FramePlan {
     std::uint32_t lattice = 0; // K
     std::uint32_t latticeWidth = 0;
     std::uint32_t latticeHeight = 0;
-    std::vector<PlanBand> bands;
+    std::vector<MaskBand> bands;
     // ssaa: the image is ssaaScaleX W x ssaaScaleY H, sx sy = S: sx = sy = sqrt(S) for
     // squares, else sx = 2 sy (as the forward backends' header says).
     std::uint32_t ssaaScaleX = 0;
@@ -127,6 +144,10 @@ struct FramePlan {
     bool hasVolume = false;
     int planes = 0;
     FramebufferFormat framebuffer = FramebufferFormat::Rgba32f;
+    // Scenes with an area light (grids, multipass): N shadow maps of shadowMapSize^2, one per
+    // grid's light point, rendered before the grids (backends/shadow_pass.hpp).
+    bool hasAreaLight = false;
+    std::uint32_t shadowMapSize = 0;
 
     bool usesGatherResolve() const; // mask, grids, multipass
     const PlanAttachment* attachment(const std::string& name) const; // or null

@@ -14,12 +14,14 @@
 
 #include <cstdint>
 
+#include "weave/render/frame.hpp"
 #include "weave/resolve/filter.hpp"
 #include "weave/resolve/gather_table.hpp"
 #include "weave/samplepatterns/table.hpp"
 #include "weave/vk/descriptors.hpp"
 #include "weave/vk/memory.hpp"
 #include "weave/vk/pipelines.hpp"
+#include "weave/vk/timestamps.hpp"
 
 namespace weave::vulkan {
 class Context;
@@ -31,6 +33,18 @@ struct ResolveCounters {
     std::uint64_t nanSamples = 0;  // distinct on-screen non-finite samples (rule 2)
     std::uint64_t emptyPixels = 0; // pixels with no usable sample (rule 5)
 };
+
+// The commands every compute resolve (this one, RandomResolve) records around its dispatch.
+// Before: the counters are cleared and made visible to the shader, and the output's old
+// contents are discarded (Undefined -> General) once earlier readers have finished. After:
+// the output's writes are visible to copies (read-back) and to compute and fragment reads
+// (previews, the demo), and the counters' to the host.
+void recordResolveBegin(const vk::raii::CommandBuffer& cmd, const vulkan::Buffer& counters,
+                        const vulkan::Image& output);
+void recordResolveEnd(const vk::raii::CommandBuffer& cmd, const vulkan::Buffer& counters,
+                      const vulkan::Image& output);
+// The counters (a gpu::ResolveCountersGpu) after the frame's fence has signalled.
+ResolveCounters readResolveCounters(const vulkan::Buffer& counters);
 
 class GpuResolve {
 public:
@@ -73,5 +87,11 @@ private:
     std::uint64_t bytesRead_ = 0;
     std::uint64_t bytesWritten_ = 0;
 };
+
+// What every backend that ends in this resolve reports alike, after the frame's fence: the
+// output read back, the timings of its three timestamps (threeStampTimings; none without a
+// timer), the resolve's counters and bytes. The backend adds the rest of its modelled cost.
+FrameResult resolvedFrameResult(const vulkan::Context& ctx, const vulkan::Image& output,
+                                const vulkan::TimestampQueries* timer, const GpuResolve& resolve);
 
 } // namespace weave::render

@@ -9,6 +9,8 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -57,7 +59,14 @@ struct GpuScene {
     scene::Camera camera;
     scene::Shutter shutter;
     std::vector<scene::ObjectMotion> drawMotion;
+    // With glTF animation playing over an open shutter: the scene (textures dropped) that
+    // poses the animated draws at other moments (animation.hpp); null otherwise.
+    std::shared_ptr<const scene::Scene> animation;
     glm::vec3 background{0.0f}; // linear RGB of the clear colour
+    // Soft shadows (backends/shadow_pass.hpp): the scene's area light (world space) and the
+    // world bounds its shadow frusta are fitted to.
+    std::optional<scene::AreaLight> areaLight;
+    scene::Bounds worldBounds;
     std::uint32_t vertexCount = 0;
     std::uint32_t indexCount = 0;
     std::uint32_t triangleCount = 0;
@@ -76,7 +85,8 @@ GpuScene uploadScene(const vulkan::Context& ctx, const scene::Scene& scene,
                      const scene::RenderGeometry& geometry, const FramePlan& plan);
 
 // The material records for the GPU (what uploadScene uploads), also for CPU tests:
-// lighting is Lambert for texture materials under a perspective camera, else unlit.
+// lighting is the area light's for every material of a scene with one (kLightingArea), else
+// Lambert for texture materials under a perspective camera, else unlit.
 std::vector<gpu::MaterialGpu> materialRecords(const scene::Scene& scene,
                                               const std::vector<int>& textureSlots);
 

@@ -47,14 +47,16 @@ struct RenderReport {
 
 // The shipped interleaved table for spp samples per pixel: il-4x4-<spp> when shipped, else
 // il-2x2-<spp>; RenderError when neither is.
-// With `motion`, the table with a time dimension: il-4x4-<spp>-xyt, else il-2x2-<spp>-xyt.
-std::string defaultTableFor(int spp, bool motion = false);
+// With `motion`, the table with a time dimension: il-4x4-<spp>-xyt, else il-2x2-<spp>-xyt;
+// with `light` (an area light), the one with a light dimension: il-4x4-<spp>-xyl, ...
+std::string defaultTableFor(int spp, bool motion = false, bool light = false);
 // The table of a volume scene when none is given: interleaved slice offsets over 4x4 grids.
 inline constexpr const char* kDefaultVolumeTable = "il-4x4-1-xys";
 
 // The backend and table a request resolves to (loads the table); RenderError / sp::TableError
 // for bad names. settings.spp becomes the table's samples per pixel when it has a table.
-// With the scene's features, a default table fits the scene (defaultTableFor(spp, hasMotion)).
+// With the scene's features, a default table fits the scene (defaultTableFor(spp, hasMotion,
+// hasAreaLight)).
 RenderSettings resolveSettings(const RenderRequest& request,
                                const scene::SceneFeatures* features = nullptr);
 

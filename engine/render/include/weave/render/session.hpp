@@ -52,6 +52,12 @@ public:
     // buildRenderGeometry rejects, Vulkan errors) leaves the session as it was.
     void setCamera(const scene::Camera& camera);
 
+    // Replaces the scene's shutter (a moving scene's next frame: the demo clock) and rebuilds
+    // as setCamera does; the plan stays, so the shutter must keep its length's sign (open vs
+    // closed: whether the frame has a time dimension), else RenderError. Throws as setCamera,
+    // leaving the session as it was.
+    void setShutter(const scene::Shutter& shutter);
+
     const scene::Scene& scene() const { return scene_; }
     const RenderSettings& settings() const { return settings_; }
     const FramePlan& plan() const { return plan_; }

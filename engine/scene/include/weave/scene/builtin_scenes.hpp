@@ -21,6 +21,8 @@
 //  wheel            pixel camera; the spinning wheel of the paper's Figure 4 (wheel.hpp,
 //                   builtinWheel): 16 spokes of duty 0.5 between 0.15 and 0.45 min(W, H) around
 //                   the frame's centre, 0.04 turns over the shutter [0, 1] (motion blur).
+//  soft-shadows     perspective camera; a ground plane with a post, boxes and a floating slab
+//                   under an area light (light.hpp, softShadowsScene): soft shadows.
 //  marschner-lobb   volumes (volume_scenes.hpp): the Marschner-Lobb signal and the CT walnut,
 //  walnut           rendered by texture-based slicing (--planes, --framebuffer).
 #pragma once

@@ -8,15 +8,20 @@
 // COLOR_0 in any component type the spec (or KHR_mesh_quantization) allows, normalised
 // integers included, any byte stride, sparse accessors; baseColorFactor, baseColorTexture with
 // its sampler, alphaMode and alphaCutoff, doubleSided. Each primitive becomes one Mesh (shared by
-// every node that instances it), each (node, primitive) one Object.
+// every node that instances it), each (node, primitive) one Object. The node hierarchy, skins
+// (JOINTS_0/WEIGHTS_0, any number of skins) and animations (TRS channels; LINEAR, STEP,
+// CUBICSPLINE) become one Scene::rigs entry (animation.hpp) that the file's objects refer to;
+// skinned objects are always posed by their skin (the rest pose when nothing plays).
 //
-// What is not, each named once in Scene::warnings: points and lines, skins (the bind pose is
-// drawn), animations, morph targets, cameras, lights, the other texture slots (normal,
-// occlusion, emissive, metallic-roughness), extensions, blend (rendered as mask at 0.5).
+// What is not, each named once in Scene::warnings: points and lines, morph targets (and their
+// weight channels), joint influences past the first four (JOINTS_1...), cameras, lights, the
+// other texture slots (normal, occlusion, emissive, metallic-roughness), extensions, blend
+// (rendered as mask at 0.5).
 //
 // Malformed or inconsistent files (bad JSON, missing buffers or base colour images, accessors
 // out of their buffers, indices out of range, node cycles, no triangles at all, a required
-// Draco/meshopt compression) throw SceneError naming the file.
+// Draco/meshopt compression, bad skins or animation samplers: see gltf_animation.hpp) throw
+// SceneError naming the file.
 #pragma once
 
 #include "weave/scene/scene.hpp"
@@ -34,7 +39,9 @@ std::size_t appendGltf(Scene& scene, const std::filesystem::path& file,
                        const glm::dmat4& transform = glm::dmat4(1.0));
 
 // A scene of one glTF file, with a perspective camera fitted to its bounds for the aspect ratio
-// width/height (fitCamera) and a mid-grey background.
+// width/height (fitCamera) and a mid-grey background. A file with animations plays animation 0
+// over the shutter [0, kGltfDefaultShutter) seconds.
+inline constexpr double kGltfDefaultShutter = 1.0 / 24.0; // a 360-degree shutter at 24 fps
 Scene loadGltfScene(const std::filesystem::path& file, int width, int height);
 
 } // namespace weave::scene

@@ -40,6 +40,8 @@ struct DrawRecord {
     std::uint32_t material = 0;   // index into Scene::materials
     std::uint32_t object = 0;     // index into Scene::objects (the "instance id")
     std::uint32_t mesh = 0;       // index into Scene::meshes
+    std::uint32_t firstVertex = 0; // the object's vertices: [firstVertex, + vertexCount)
+    std::uint32_t vertexCount = 0;
 };
 
 struct RenderGeometry {
@@ -56,7 +58,14 @@ struct RenderGeometry {
 // Builds the render geometry of a validated scene for a width x height framebuffer (each in
 // [1, kMaxFramebufferSize]). Throws SceneError naming the scene when the size is out of range
 // or a camera-relative position does not fit a finite float.
+// Objects are posed at shutter open (animation.hpp: rigid motion, rig animation, skinning).
 RenderGeometry buildRenderGeometry(const Scene& scene, int width, int height);
+
+// Appends object `object`'s vertices posed at scene time `time`, made relative to `origin`
+// (the camera matrices' origin), as buildRenderGeometry lays them out: what a backend with a
+// time dimension uploads for a grid's moment. Throws SceneError as buildRenderGeometry.
+void appendObjectVertices(const Scene& scene, std::size_t object, double time,
+                          const glm::dvec3& origin, std::vector<RenderVertex>& out);
 inline constexpr int kMaxFramebufferSize = 65536;
 
 } // namespace weave::scene

@@ -11,6 +11,8 @@
 //    glTF (weave renders without back-face culling; see Material::doubleSided).
 #pragma once
 
+#include "weave/scene/animation.hpp"
+#include "weave/scene/light.hpp"
 #include "weave/scene/texture.hpp"
 #include "weave/volume/volume.hpp"
 
@@ -123,6 +125,10 @@ struct Mesh {
     std::vector<glm::vec3> normals;
     std::vector<glm::vec2> uvs;    // glTF TEXCOORD of the base colour texture
     std::vector<glm::vec4> colors; // linear RGBA
+    // Skinning (glTF JOINTS_0 / WEIGHTS_0), both empty or one per position: joint indices
+    // into the object's Skin::joints and their weights (animation.hpp).
+    std::vector<glm::uvec4> joints;
+    std::vector<glm::vec4> weights;
     std::vector<std::uint32_t> indices;
     int material = 0; // index into Scene::materials
 
@@ -170,6 +176,11 @@ struct Object {
     int mesh = 0;              // index into Scene::meshes
     glm::dmat4 transform{1.0}; // object -> world (at scene time 0 when the object moves)
     ObjectMotion motion;
+    // glTF objects: the rig (Scene::rigs) and node they come from, and the skin that poses
+    // their vertices (-1: none); animation.hpp evaluates them at any scene time.
+    int rig = -1;
+    int node = -1;
+    int skin = -1;
 };
 
 struct Bounds {
@@ -202,6 +213,8 @@ struct SceneFeatures {
     bool hasAperture = false; // perspective camera with aperture > 0
     bool hasVolume = false;   // Scene::volume is set: the volume pass (and only then)
     glm::ivec3 volumeDims{0}; // its grid, with hasVolume
+    bool hasAreaLight = false;       // Scene::areaLight is set: shadow maps (and only then)
+    std::uint32_t shadowMapSize = 0; // its shadow map side, with hasAreaLight
     std::size_t objectCount = 0;
     std::size_t triangleCount = 0;
     std::size_t vertexCount = 0; // after pre-transforming, as in RenderGeometry
@@ -217,9 +230,13 @@ struct Scene {
     std::vector<Object> objects;
     Shutter shutter;
     std::vector<WheelShape> wheels; // one per wheel object, for exact references
+    std::vector<Rig> rigs;          // one per glTF file, its nodes, skins and animations
     // A volume (scene JSON object "volume", built-ins marschner-lobb and walnut), rendered by
     // texture-based slicing over the background; a scene holds at most one, with no meshes.
     std::optional<volume::Volume> volume;
+    // An area light (light.hpp; scene JSON object "area_light", built-in soft-shadows): every
+    // material is lit by it and shadowed through per-sample shadow maps. At most one.
+    std::optional<AreaLight> areaLight;
     std::vector<std::string> warnings; // one line each, things loaded approximately or ignored
 
     Bounds bounds() const; // world space, over all objects

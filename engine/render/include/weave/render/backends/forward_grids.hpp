@@ -7,8 +7,10 @@
 // Dimensions beyond xy (only those the plan lists): with "lens", grid k sees the scene through
 // its lens point (lensSampleToDisk(lens_k), the thin-lens shear of cameraMatrices); with "t",
 // every moving draw gets its own N layer transforms, layer k carrying the draw's vertices to
-// their pose at shutter time t_k (motionBetween), while static draws share the plain table
-// and render exactly as without motion.
+// their pose at shutter time t_k (motionBetween; animated glTF nodes: objectMotionBetween),
+// skinned glTF draws whose joints move draw layer k from their vertices posed at t_k
+// (ForwardPipelineDesc::posedVertices), while static draws share the plain table and render
+// exactly as without motion.
 // Exposed (rather than only through makeGridsBackend) so that tests can read the sample
 // buffer before the resolve.
 #pragma once
@@ -19,6 +21,7 @@
 
 #include "weave/render/backend.hpp"
 #include "weave/render/backends/forward_pipeline.hpp"
+#include "weave/render/backends/shadow_pass.hpp"
 #include "weave/render/gpu_resolve.hpp"
 #include "weave/vk/timestamps.hpp"
 
@@ -56,6 +59,7 @@ private:
     vulkan::Image samples_;
     std::optional<vulkan::Image> depth_;
     std::vector<vk::raii::ImageView> layerViews_; // multipass: one 2D view per layer
+    std::optional<ShadowPass> shadows_; // scenes with an area light; before pipeline_ (it refers to it)
     std::optional<ForwardPipeline> pipeline_;
     std::optional<GpuResolve> resolve_;
     vulkan::Image output_;

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,8 @@ gpu::ForwardLayerGpu forwardLayer(const scene::CameraMatrices& matrices, int wid
 // maxViewportDimensions: up to one target size per side, 0 where the target alone fills it.
 std::uint32_t guardBand(std::uint32_t texels, std::uint32_t maxViewportDimension);
 
+class ShadowPass;
+
 struct ForwardPipelineDesc {
     std::string name;                     // debug name prefix, e.g. "grids"
     vk::Format colorFormat = vk::Format::eR32G32B32A32Sfloat;
@@ -57,7 +60,17 @@ struct ForwardPipelineDesc {
     // drawTable: every draw) the shared `layers`.
     std::vector<gpu::ForwardLayerGpu> movingLayers{};
     std::vector<std::uint32_t> drawTable{};
+    // Skinned animation: posedVertices holds such draws' vertices posed at each layer's moment,
+    // layers.size() copies per draw (camera-relative, as the scene's vertex buffer). A draw d
+    // with posedFirst[d] != kNotPosed (an empty posedFirst: none) draws copy k, which starts
+    // at posedFirst[d] + k * vertexCount, into layer k only, through the shared `layers`.
+    std::vector<scene::RenderVertex> posedVertices{};
+    std::vector<std::uint32_t> posedFirst{};
+    static constexpr std::uint32_t kNotPosed = ~0u;
     glm::vec2 pixelScale{1.0f};           // screen pixels per target texel (DrawPush)
+    // Soft shadows (scenes with an area light): the shadowed fragment shaders and the pass's
+    // set kShadowSet (shadow_pass.hpp); it must outlive the pipeline.
+    const ShadowPass* shadows = nullptr;
 };
 
 inline constexpr vk::Format kForwardDepthFormat = vk::Format::eD32Sfloat;
@@ -87,11 +100,17 @@ public:
     const ForwardPipelineDesc& desc() const { return desc_; }
 
 private:
+    // A skinned draw's layers [push.layerBase, + layerCount), each from its posed copy.
+    void recordPosedDraw(const vk::raii::CommandBuffer& cmd, vk::ShaderStageFlags stages,
+                         gpu::DrawPush push, const scene::DrawRecord& draw,
+                         std::uint32_t first) const;
+
     const vulkan::Context* ctx_;
     const GpuScene* scene_;
     ForwardPipelineDesc desc_;
     gpu::DrawPush pushTemplate_{};
     vulkan::Buffer layerBuffer_;
+    std::optional<vulkan::Buffer> posedBuffer_; // desc_.posedVertices, VERTEX
     vk::raii::DescriptorSetLayout sceneSetLayout_ = nullptr;
     vk::raii::DescriptorSetLayout layerSetLayout_ = nullptr;
     vk::raii::PipelineLayout layout_ = nullptr;
@@ -105,5 +124,8 @@ private:
 // before a pass that clears it.
 void beginAttachmentWrites(const vk::raii::CommandBuffer& cmd, const vulkan::Image& color,
                            const vulkan::Image* depth);
+// The depth half of it: earlier depth tests finish, the contents are discarded, and the next
+// pass may clear and test (multipass between its passes, shadow passes).
+void beginDepthWrites(const vk::raii::CommandBuffer& cmd, const vulkan::Image& depth);
 
 } // namespace weave::render

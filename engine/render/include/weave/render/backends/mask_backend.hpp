@@ -43,6 +43,7 @@
 
 #include "weave/render/backend.hpp"
 #include "weave/render/frame.hpp"
+#include "weave/render/frame_plan.hpp"
 #include "weave/resolve/sample_buffer.hpp"
 
 namespace weave::vulkan {
@@ -51,27 +52,7 @@ class Context;
 
 namespace weave::render {
 
-struct FramePlan;
 struct GpuScene;
-
-// A pixel-aligned rectangle of the lattice, rasterised and shaded as one unit: pixels
-// [x, x + width) x [y, y + height), lattice texels K times that.
-struct MaskBand {
-    int x = 0;
-    int y = 0;
-    int width = 0;
-    int height = 0;
-};
-
-// Bytes per lattice texel: visibility (8) + depth (4) when depth is needed.
-std::uint64_t maskLatticeTexelBytes(bool depth);
-
-// The bands for a width x height screen at lattice K: the fewest equal-ish pixel-aligned
-// rectangles (rows of columns) whose lattice extent is <= maxDimension on each axis and whose
-// lattice texels x texelBytes is <= budgetBytes. Throws RenderError when even one pixel's
-// K x K lattice does not fit.
-std::vector<MaskBand> planMaskBands(int width, int height, int lattice, std::uint32_t maxDimension,
-                                    std::uint64_t budgetBytes, std::uint64_t texelBytes);
 
 class MaskBackend final : public Backend {
 public:
@@ -92,10 +73,9 @@ public:
     // The bands this backend renders, in order.
     const std::vector<MaskBand>& bands() const;
 
-    // Banding beyond the plan's: by default the backend renders the plan's bands (whole pixel
-    // rows); with either field set it bands with planMaskBands (rows and columns) instead, so
-    // that tests can force bands on small frames and lattices wider than the image limit
-    // render in columns (the plan itself then needs limits that let it through).
+    // Banding beyond the plan's: by default the backend renders the plan's bands; with either
+    // field set it bands with planMaskBands under these limits instead, so that tests can
+    // force bands (and columns) on small frames.
     struct Options {
         std::uint64_t bandBudgetBytes = 0;  // 0: the plan's bands (or 256 MiB with the other)
         std::uint32_t maxBandDimension = 0; // 0: the plan's bands (or maxImageDimension2D)

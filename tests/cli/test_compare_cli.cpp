@@ -95,7 +95,7 @@ TEST_CASE("compare rejects bad input with one line and writes no results") {
              Case{"--scene marschner-lobb --spp 4", "must be 1"},
              Case{"--planes 20", "no volume"},
              Case{"--framebuffer rgba8", "no volume"},
-             Case{"--scene wheel --spp 4", "accum-1x1-4-xyt"},
+             Case{"--scene wheel --spp 8", "accum-1x1-8-xyt"},
          }) {
         INFO(c.arguments);
         const std::string scene =

@@ -207,8 +207,9 @@ TEST_CASE("tables follow the scene: xyt for motion, xys for volumes, a clear err
     CHECK(tableForScheme(Scheme::Accum, 16, SceneKind::Moving) == "accum-1x1-16-xyt");
     CHECK(tableForScheme(Scheme::Interleaved, 16, SceneKind::Moving) == "il-2x2-16-xyt");
     CHECK(tableForScheme(Scheme::Interleaved, 4, SceneKind::Moving) == "il-4x4-4-xyt");
-    CHECK_THROWS_WITH(tableForScheme(Scheme::Accum, 4, SceneKind::Moving),
-                      Catch::Contains("accum-1x1-4-xyt"));
+    CHECK(tableForScheme(Scheme::Accum, 4, SceneKind::Moving) == "accum-1x1-4-xyt");
+    CHECK_THROWS_WITH(tableForScheme(Scheme::Accum, 8, SceneKind::Moving),
+                      Catch::Contains("accum-1x1-8-xyt"));
     CHECK(tableForScheme(Scheme::Accum, 1, SceneKind::Volume) == "accum-1x1-1-xys");
     CHECK(tableForScheme(Scheme::Interleaved, 1, SceneKind::Volume) == "il-4x4-1-xys");
     CHECK_THROWS_WITH(tableForScheme(Scheme::Interleaved, 4, SceneKind::Volume),

@@ -214,8 +214,8 @@ std::string tableForScheme(Scheme scheme, int spp, SceneKind kind) {
             if (isShipped(table)) return table;
         throw CompareError("--spp: scheme " + name + " has no table with a time dimension for " + s +
                            " spp on this moving scene (" + candidates.front() +
-                           " is not shipped; accum has accum-1x1-16-xyt, interleaved "
-                           "il-2x2-16-xyt and il-4x4-4-xyt)");
+                           " is not shipped; accum has accum-1x1-4-xyt and accum-1x1-16-xyt, "
+                           "interleaved il-4x4-4-xyt and il-2x2-16-xyt)");
     }
     if (scheme == Scheme::Interleaved) {
         try {

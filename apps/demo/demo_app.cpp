@@ -35,6 +35,9 @@ namespace {
 
 constexpr int kMagnifierSource = 24; // pixels of each pane the magnifier shows, per side
 constexpr double kMessageSeconds = 5.0;
+// Scene time per frame under --frames (instead of the wall clock), so that scripted
+// screenshots of moving scenes do not depend on the machine's speed.
+constexpr double kScriptedStep = 1.0 / 30.0;
 
 const char* const kHelp = "h          this help\n"
                           "1-4        select the pane the keys below change\n"
@@ -42,7 +45,8 @@ const char* const kHelp = "h          this help\n"
                           "s / S      more / fewer samples per pixel\n"
                           "f / F      next / previous filter\n"
                           "b / B      next / previous backend\n"
-                          "space      pause / resume the camera swing (perspective scenes)\n"
+                          "space      pause / resume everything that moves (scene time, orbit)\n"
+                          "o          camera orbit swing on / off (perspective scenes)\n"
                           "drag       orbit the camera; drag a divider to move it\n"
                           "wheel      zoom the camera\n"
                           "r          reset the camera\n"
@@ -82,6 +86,9 @@ DemoApp::DemoApp(const DemoOptions& options)
     surface_ = window_.createSurface(ctx_->instance());
     swapchain_ = std::make_unique<Swapchain>(*ctx_, surface_, window_.framebufferSize());
     animating_ = options.animate;
+    sceneMoves_ = baseScene_.features().hasMotion;
+    sceneTime_ = baseScene_.shutter.open;
+    shutterLength_ = baseScene_.shutter.close - baseScene_.shutter.open;
     if (baseScene_.camera.type == scene::CameraType::perspective) orbit_.emplace(baseScene_.camera);
     if (options_.panesFromDefault) options_.panes = defaultPanesFor(baseScene_.features());
     const int n = static_cast<int>(options_.panes.size());
@@ -123,6 +130,7 @@ void DemoApp::buildPanes(vk::Extent2D size) {
     }
     scene::Scene current = baseScene_;
     if (orbit_) current.camera = orbit_->camera();
+    current.shutter = frameShutter();
     ctx_->waitIdle();
     panes_.clear();
     for (std::size_t i = 0; i < schemes.size(); ++i)
@@ -131,6 +139,11 @@ void DemoApp::buildPanes(vk::Extent2D size) {
     paneMs_.assign(panes_.size(), {});
     paneGpuMs_.assign(panes_.size(), {});
     cameraDirty_ = false;
+    timeDirty_ = false;
+}
+
+scene::Shutter DemoApp::frameShutter() const {
+    return {sceneTime_, sceneTime_ + shutterLength_};
 }
 
 void DemoApp::createFrameSync() {
@@ -218,18 +231,31 @@ void DemoApp::applyCamera() {
 }
 
 void DemoApp::update(double dt) {
-    if (animating_ && orbit_) {
-        orbit_->advance(dt);
+    const double step = options_.frames > 0 ? kScriptedStep : dt;
+    if (animating_ && orbit_ && !paused_) {
+        orbit_->advance(step);
         cameraDirty_ = true;
     }
     if (cameraDirty_) {
         applyCamera();
         cameraDirty_ = false;
     }
+    if (timeDirty_) {
+        // Each session rebuilds its GPU scene and backend for the new moment (the backends
+        // bake the per-layer poses into what they build, as they bake the camera).
+        for (auto& pane : panes_) pane->setShutter(frameShutter());
+        timeDirty_ = false;
+    }
     for (std::size_t i = 0; i < panes_.size(); ++i) {
         panes_[i]->render();
         paneMs_[i].push_back(panes_[i]->lastRenderMs());
         paneGpuMs_[i].push_back(panes_[i]->lastFrame().timings.totalMs);
+    }
+    // The clock moves after the frame, so the first frame shows the scene's own shutter.
+    shownTime_ = sceneTime_;
+    if (sceneMoves_ && !paused_) {
+        sceneTime_ += step;
+        timeDirty_ = true;
     }
 }
 
@@ -257,9 +283,13 @@ void DemoApp::drawHud(double frameMs) {
                          ImGuiWindowFlags_NoNav);
         ImGui::Text("%s | %ux%u | frame %.1f ms | camera %s | h: help", ctx_->info().name.c_str(),
                     swapchain_->extent().width, swapchain_->extent().height, frameMs,
-                    !orbit_      ? "fixed (pixel)"
-                    : animating_ ? "swinging"
-                                 : "paused");
+                    !orbit_                   ? "fixed (pixel)"
+                    : animating_ && !paused_ ? "swinging"
+                                             : "still");
+        if (sceneMoves_)
+            ImGui::Text("time %.3f, shutter [%.3f, %.3f]%s | space: %s", shownTime_, shownTime_,
+                        shownTime_ + shutterLength_, paused_ ? " (paused)" : "",
+                        paused_ ? "resume" : "pause");
         if (ImGui::BeginTable("panes", 10,
                               ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
             for (const char* h : {"#", "pattern", "tile", "backend", "filter", "spp", "raster ms",
@@ -551,6 +581,9 @@ int DemoApp::run() {
         j["frame_ms_max"] =
             frameMs_.empty() ? 0 : *std::max_element(frameMs_.begin(), frameMs_.end());
         j["animating"] = animating_;
+        j["scene_moves"] = sceneMoves_;
+        j["paused"] = paused_;
+        j["scene_time"] = shownTime_; // the shutter open of the last frame
         for (std::size_t i = 0; i < panes_.size(); ++i) {
             const render::FramePlan& plan = panes_[i]->session().plan();
             j["panes"].push_back({{"pattern", plan.pattern},

@@ -65,6 +65,8 @@ private:
     void setMessage(std::string text);
     int dividerX(int i) const; // i in [0, panes]; 0 and panes are the window edges
     void applyCamera();
+    // The shutter of the frame at the demo clock: [sceneTime_, sceneTime_ + shutter length].
+    scene::Shutter frameShutter() const;
 
     DemoOptions options_; // a copy: the default panes follow the loaded scene
     TableCatalogue catalogue_;
@@ -88,7 +90,16 @@ private:
     // State
     std::vector<double> dividers_; // fractions of the width between panes, increasing
     int selected_ = 0;
-    bool animating_ = false;
+    bool animating_ = false; // the camera orbit swings (o; --animate)
+    // Scene time (moving scenes: the wheel, an animated glTF): every frame renders the shutter
+    // [sceneTime_, sceneTime_ + shutterLength_]; the clock runs unless paused_ (space), in
+    // wall-clock seconds = scene time units, or by kScriptedStep per frame under --frames.
+    bool sceneMoves_ = false;
+    double sceneTime_ = 0.0;
+    double shownTime_ = 0.0; // the shutter open of the frame last rendered (HUD, --stats)
+    double shutterLength_ = 0.0;
+    bool paused_ = false;
+    bool timeDirty_ = false;
     bool cameraDirty_ = false;
     bool showHelp_ = false;
     bool showHud_ = true;

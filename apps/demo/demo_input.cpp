@@ -46,8 +46,17 @@ void DemoApp::onKey(int key, int mods) {
         failure = pane.cycleBackend(dir);
         break;
     case GLFW_KEY_SPACE:
-        if (!orbit_) setMessage("this scene has a pixel camera: nothing to animate");
+        if (!sceneMoves_ && !animating_) {
+            setMessage("nothing moves in this scene (o swings the camera)");
+            return;
+        }
+        paused_ = !paused_;
+        setMessage(paused_ ? "paused" : "playing");
+        return;
+    case GLFW_KEY_O:
+        if (!orbit_) setMessage("this scene has a pixel camera: no orbit");
         animating_ = orbit_ && !animating_;
+        if (animating_) paused_ = false;
         return;
     case GLFW_KEY_R:
         if (orbit_) {

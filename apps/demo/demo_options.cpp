@@ -114,7 +114,8 @@ bool parseDemoOptions(int argc, char** argv, DemoOptions& options) {
     app.add_flag("--validate", options.validate,
                  "Khronos validation layer on (or WEAVE_VALIDATE=1); "
                  "any message makes the exit status 1");
-    app.add_flag("--animate", options.animate, "Start with the camera orbiting (space toggles)");
+    app.add_flag("--animate", options.animate,
+                 "Start with the camera orbiting (o toggles it, space pauses)");
     app.add_option("--frames", options.frames, "Render N frames, then exit (0: until closed)")
         ->capture_default_str();
     app.add_option("--screenshot", options.screenshot,

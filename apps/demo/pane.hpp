@@ -60,6 +60,8 @@ public:
     std::optional<std::string> cycleBackend(int dir);
     // A new camera for the session (perspective scenes).
     void setCamera(const scene::Camera& camera) { session_->setCamera(camera); }
+    // The next frame's shutter (moving scenes: the demo clock).
+    void setShutter(const scene::Shutter& shutter) { session_->setShutter(shutter); }
 
     const PaneScheme& scheme() const { return scheme_; }
     const render::RenderSession& session() const { return *session_; }

@@ -224,3 +224,45 @@ TEST_CASE("the default panes follow the scene: xyt tables for motion, xys tables
     CHECK(slices["panes"][0]["pattern"] == "accum-1x1-1-xys");
     CHECK(slices["panes"][1]["pattern"] == "il-4x4-1-xys");
 }
+
+TEST_CASE("moving scenes advance over frames; space pauses them") {
+    // Under --frames the clock steps 1/30 of a scene time unit per frame (deterministic), so
+    // the wheel's pane after 2 and after 4 frames shows different shutters and differs; with
+    // space pressed on the first frame the clock stands and the panes are identical.
+    REQUIRE(haveXvfb());
+    const auto dir = tempDir("clock");
+    auto pane = [&](int frames, const std::string& keys) {
+        const std::string prefix =
+            (dir / ("wheel_" + std::to_string(frames) + "_" + std::to_string(keys.size()))).string();
+        const Run r = runDemo("--validate --frames " + std::to_string(frames) +
+                                  " --size 96x96 --scene wheel --stats --pane-exr " + prefix +
+                                  (keys.empty() ? "" : " --keys '" + keys + "'"),
+                              Display::Xvfb);
+        INFO(r.err);
+        REQUIRE(r.status == 0);
+        const auto stats = nlohmann::json::parse(r.out);
+        CHECK(stats["scene_moves"] == true);
+        CHECK(stats["paused"] == !keys.empty());
+        return std::make_pair(weave::io::readExr(prefix + "_1.exr"),
+                              stats["scene_time"].get<double>());
+    };
+    const auto [two, twoTime] = pane(2, "");
+    const auto [four, fourTime] = pane(4, "");
+    CHECK(twoTime == Approx(1.0 / 30.0)); // frame i shows the shutter opening at i / 30
+    CHECK(fourTime == Approx(3.0 / 30.0));
+    double difference = 0.0;
+    for (std::size_t i = 0; i < two.pixelCount(); ++i)
+        difference += double(std::abs(two.data()[i].r - four.data()[i].r));
+    CHECK(difference > 1.0); // the spokes turned by ~1 degree: many edge pixels change
+
+    const auto [pausedTwo, pausedTwoTime] = pane(2, " ");
+    const auto [pausedFour, pausedFourTime] = pane(4, " ");
+    CHECK(pausedTwoTime == 0.0);
+    CHECK(pausedFourTime == 0.0);
+    bool same = pausedTwo.width() == pausedFour.width();
+    for (std::size_t i = 0; same && i < pausedTwo.pixelCount(); ++i)
+        same = pausedTwo.data()[i].r == pausedFour.data()[i].r &&
+               pausedTwo.data()[i].g == pausedFour.data()[i].g;
+    CHECK(same);
+    std::filesystem::remove_all(dir);
+}

@@ -17,6 +17,7 @@ add_executable(weave-demo
     hud.cpp
     demo_app.cpp
     demo_input.cpp
+    demo_hud.cpp
 )
 target_include_directories(weave-demo SYSTEM PRIVATE
     ${WEAVE_IMGUI_INCLUDE_DIR} ${WEAVE_IMGUI_INCLUDE_DIR}/backends)

@@ -251,8 +251,9 @@ FrameResult GridsBackend::renderFrame() {
     const std::uint64_t texels = std::uint64_t{gridWidth_} * gridHeight_ * layers_;
     result.cost.primitives = pipeline_->primitives(layers_) + (shadows_ ? shadows_->primitives() : 0);
     result.cost.candidatesTested = texels; // every grid texel is one coverage test
-    // Fragment invocations would need pipelineStatisticsQuery, which the Context does not
-    // enable: estimated as one shading per grid texel (ignores overdraw and empty texels).
+    // Estimated as one shading per grid texel (ignores overdraw and empty texels): lavapipe's
+    // pipeline-statistics query counts fragment invocations in whole blocks (144 for 55
+    // covered pixels, measured), so it cannot count the samples shaded either.
     result.cost.samplesShaded = texels;
     return result;
 }

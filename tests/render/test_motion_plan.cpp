@@ -3,34 +3,17 @@
 // or table cannot do. CPU only (no device).
 #include <catch2/catch.hpp>
 
+#include "plan_test_util.hpp"
 #include "weave/render/renderer.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 #include "weave/scene/builtin_scenes.hpp"
 
 using namespace weave;
 using namespace weave::render;
+using weave::render::testing::planError;
+using weave::render::testing::planSettings;
 
 namespace {
-
-RenderSettings settingsFor(BackendKind backend, const std::string& table, int spp = 16) {
-    RenderSettings s;
-    s.width = 64;
-    s.height = 64;
-    s.backend = backend;
-    s.spp = spp;
-    if (!table.empty()) s.table = sp::loadTable(table);
-    return s;
-}
-
-std::string planError(const scene::SceneFeatures& f, const RenderSettings& s) {
-    try {
-        makeFramePlan(f, s);
-    } catch (const RenderError& e) {
-        return e.what();
-    }
-    FAIL("expected a RenderError");
-    return {};
-}
 
 scene::SceneFeatures wheelFeatures() { return scene::makeBuiltinScene("wheel", 64, 64).features(); }
 
@@ -38,7 +21,7 @@ scene::SceneFeatures wheelFeatures() { return scene::makeBuiltinScene("wheel", 6
 
 TEST_CASE("plan: a moving scene samples time, with one transform per moving draw and layer",
           "[motion][plan]") {
-    const FramePlan plan = makeFramePlan(wheelFeatures(), settingsFor(BackendKind::Grids, "il-2x2-16-xyt"));
+    const FramePlan plan = makeFramePlan(wheelFeatures(), planSettings(BackendKind::Grids, "il-2x2-16-xyt"));
     CHECK(plan.dims == std::vector<std::string>{"x", "y", "t"});
     CHECK(plan.layers == 64);
     CHECK(plan.motionTransforms == 64); // one wheel x 64 grids
@@ -50,7 +33,7 @@ TEST_CASE("plan: a moving scene samples time, with one transform per moving draw
 TEST_CASE("plan: a static scene has no time dimension and no motion resources", "[motion][plan]") {
     const scene::SceneFeatures f = scene::makeBuiltinScene("triangles", 64, 64).features();
     for (const BackendKind backend : {BackendKind::Grids, BackendKind::Multipass}) {
-        const FramePlan plan = makeFramePlan(f, settingsFor(backend, "il-4x4-16-xyt"));
+        const FramePlan plan = makeFramePlan(f, planSettings(backend, "il-4x4-16-xyt"));
         CHECK(plan.dims == std::vector<std::string>{"x", "y"});
         CHECK(plan.motionTransforms == 0);
         CHECK_FALSE(toJson(plan).contains("motion"));
@@ -59,18 +42,18 @@ TEST_CASE("plan: a static scene has no time dimension and no motion resources", 
 
 TEST_CASE("plan: what cannot render motion or a lens says so", "[motion][plan][errors]") {
     const scene::SceneFeatures moving = wheelFeatures();
-    CHECK_THAT(planError(moving, settingsFor(BackendKind::Mask, "il-4x4-16-xyt")),
+    CHECK_THAT(planError(moving, planSettings(BackendKind::Mask, "il-4x4-16-xyt")),
                Catch::Contains("backend mask cannot render it") && Catch::Contains("grids"));
-    CHECK_THAT(planError(moving, settingsFor(BackendKind::Ssaa, "")),
+    CHECK_THAT(planError(moving, planSettings(BackendKind::Ssaa, "")),
                Catch::Contains("backend ssaa cannot render it"));
-    CHECK_THAT(planError(moving, settingsFor(BackendKind::Msaa, "", 4)),
+    CHECK_THAT(planError(moving, planSettings(BackendKind::Msaa, "", 4)),
                Catch::Contains("backend msaa cannot render it"));
-    CHECK_THAT(planError(moving, settingsFor(BackendKind::Grids, "il-4x4-16")),
+    CHECK_THAT(planError(moving, planSettings(BackendKind::Grids, "il-4x4-16")),
                Catch::Contains("table il-4x4-16 has no t dimension") &&
                    Catch::Contains("il-2x2-16-xyt"));
     scene::SceneFeatures lens = scene::makeBuiltinScene("checker-horizon", 64, 64).features();
     lens.hasAperture = true;
-    CHECK_THAT(planError(lens, settingsFor(BackendKind::Grids, "il-4x4-16")),
+    CHECK_THAT(planError(lens, planSettings(BackendKind::Grids, "il-4x4-16")),
                Catch::Contains("no lens dimension") && Catch::Contains("--dims xy,lens"));
 }
 

@@ -1,6 +1,7 @@
 // The frame plan of scenes with an area light (DESIGN.md section 4): shadow maps only with a
 // light, one layered pass (grids) or one pass per light point (multipass) before the grids,
 // and clear errors for what a backend or table cannot do. CPU only (no device).
+#include "plan_test_util.hpp"
 #include "weave/render/renderer.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 #include "weave/scene/builtin_scenes.hpp"
@@ -9,27 +10,13 @@
 
 using namespace weave;
 using namespace weave::render;
+using weave::render::testing::planError;
 
 namespace {
 
+// The size of softShadows() below.
 RenderSettings settingsFor(BackendKind backend, const std::string& table, int spp = 16) {
-    RenderSettings s;
-    s.width = 64;
-    s.height = 48;
-    s.backend = backend;
-    s.spp = spp;
-    if (!table.empty()) s.table = sp::loadTable(table);
-    return s;
-}
-
-std::string planError(const scene::SceneFeatures& f, const RenderSettings& s) {
-    try {
-        makeFramePlan(f, s);
-    } catch (const RenderError& e) {
-        return e.what();
-    }
-    FAIL("expected a RenderError");
-    return {};
+    return render::testing::planSettings(backend, table, spp, 64, 48);
 }
 
 scene::SceneFeatures softShadows() {

@@ -178,6 +178,16 @@ FrameResult resolvedFrameResult(const vulkan::Context& ctx, const vulkan::Image&
     return result;
 }
 
+void recordSamplesRendered(const vk::raii::CommandBuffer& cmd, const vulkan::Image& samples) {
+    vulkan::imageBarrier(cmd, samples,
+                         {.srcStage = Stage::eColorAttachmentOutput,
+                          .srcAccess = Access::eColorAttachmentWrite,
+                          .oldLayout = vk::ImageLayout::eColorAttachmentOptimal,
+                          .dstStage = Stage::eComputeShader | Stage::eCopy,
+                          .dstAccess = Access::eShaderStorageRead | Access::eTransferRead,
+                          .newLayout = vk::ImageLayout::eGeneral});
+}
+
 ResolveCounters readResolveCounters(const vulkan::Buffer& counters) {
     gpu::ResolveCountersGpu c{};
     std::memcpy(&c, counters.mapped, sizeof(c));

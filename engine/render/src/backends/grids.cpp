@@ -231,14 +231,7 @@ void GridsBackend::record(const vk::raii::CommandBuffer& cmd) {
     }
     if (timer_)
         timer_->write(cmd, Stage::eAllCommands);
-    // The resolve reads every layer as a storage image (frame.hpp's contract).
-    vulkan::imageBarrier(cmd, samples_,
-                         {.srcStage = Stage::eColorAttachmentOutput,
-                          .srcAccess = Access::eColorAttachmentWrite,
-                          .oldLayout = vk::ImageLayout::eColorAttachmentOptimal,
-                          .dstStage = Stage::eComputeShader | Stage::eCopy,
-                          .dstAccess = Access::eShaderStorageRead | Access::eTransferRead,
-                          .newLayout = vk::ImageLayout::eGeneral});
+    recordSamplesRendered(cmd, samples_);
     resolve_->record(cmd, samples_, output_);
     if (timer_)
         timer_->write(cmd, Stage::eAllCommands);

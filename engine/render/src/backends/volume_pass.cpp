@@ -369,13 +369,7 @@ void VolumeBackend::record(const vk::raii::CommandBuffer& cmd) {
                               .dstAccess = Access::eShaderStorageRead | Access::eTransferRead,
                               .newLayout = vk::ImageLayout::eGeneral});
     } else {
-        vulkan::imageBarrier(cmd, samples_,
-                             {.srcStage = Stage::eColorAttachmentOutput,
-                              .srcAccess = Access::eColorAttachmentWrite,
-                              .oldLayout = vk::ImageLayout::eColorAttachmentOptimal,
-                              .dstStage = Stage::eComputeShader | Stage::eCopy,
-                              .dstAccess = Access::eShaderStorageRead | Access::eTransferRead,
-                              .newLayout = vk::ImageLayout::eGeneral});
+        recordSamplesRendered(cmd, samples_);
     }
     resolve_->record(cmd, samples_, output_);
     if (timer_) timer_->write(cmd, Stage::eAllCommands);

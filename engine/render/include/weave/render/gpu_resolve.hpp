@@ -43,6 +43,9 @@ void recordResolveBegin(const vk::raii::CommandBuffer& cmd, const vulkan::Buffer
                         const vulkan::Image& output);
 void recordResolveEnd(const vk::raii::CommandBuffer& cmd, const vulkan::Buffer& counters,
                       const vulkan::Image& output);
+// The sample buffer's layers, just written as colour attachments, made readable by the
+// resolve (storage reads, frame.hpp's contract) and by copies (sample buffer read-backs).
+void recordSamplesRendered(const vk::raii::CommandBuffer& cmd, const vulkan::Image& samples);
 // The counters (a gpu::ResolveCountersGpu) after the frame's fence has signalled.
 ResolveCounters readResolveCounters(const vulkan::Buffer& counters);
 

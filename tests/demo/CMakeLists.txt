@@ -5,9 +5,9 @@ target_include_directories(test_demo SYSTEM PRIVATE /usr/include/stb)
 target_link_libraries(test_demo PRIVATE weave_io nlohmann_json::nlohmann_json weave_catch_main stb weave_compile_options)
 target_compile_definitions(test_demo PRIVATE WEAVE_DEMO_BINARY="$<TARGET_FILE:weave-demo>")
 add_dependencies(test_demo weave-demo)
-catch_discover_tests(test_demo TEST_PREFIX "demo." PROPERTIES TIMEOUT 300)
+catch_discover_tests(test_demo TEST_PREFIX "demo." EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300)
 
 # RenderSession, the engine's persistent renderer that the panes use: no window needed.
 add_executable(test_demo_session test_session.cpp)
 target_link_libraries(test_demo_session PRIVATE weave_render weave_catch_main weave_compile_options)
-catch_discover_tests(test_demo_session TEST_PREFIX "demo." PROPERTIES TIMEOUT 300)
+catch_discover_tests(test_demo_session TEST_PREFIX "demo." EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300)

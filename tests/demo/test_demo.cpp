@@ -225,7 +225,7 @@ TEST_CASE("the default panes follow the scene: xyt tables for motion, xys tables
     CHECK(slices["panes"][1]["pattern"] == "il-4x4-1-xys");
 }
 
-TEST_CASE("moving scenes advance over frames; space pauses them") {
+TEST_CASE("moving scenes advance over frames and space pauses them") {
     // Under --frames the clock steps 1/30 of a scene time unit per frame (deterministic), so
     // the wheel's pane after 2 and after 4 frames shows different shutters and differs; with
     // space pressed on the first frame the clock stands and the panes are identical.

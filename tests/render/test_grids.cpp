@@ -138,7 +138,7 @@ TEST_CASE_METHOD(ValidatedContext, "grids: varyings are interpolated at each sam
     interpolationTest(ctx, jitterTable(4, 2), 32, 30);
 }
 
-TEST_CASE_METHOD(ValidatedContext, "grids: same table, same image; another table, another image",
+TEST_CASE_METHOD(ValidatedContext, "grids: same table, same image, and another table another image",
                  "[grids][determinism]") {
     const sp::InterleavedTable a = jitterTable(4, 4);
     sp::GeneratorOptions other;

@@ -195,7 +195,7 @@ TEST_CASE_METHOD(ValidatedContext, "mask random: the GPU resolve equals the CPU 
     }
 }
 
-TEST_CASE_METHOD(ValidatedContext, "mask random: same seed, same image; another seed, another",
+TEST_CASE_METHOD(ValidatedContext, "mask random: same seed, same image, and another seed another",
                  "[mask][random]") {
     const int w = 48, h = 40;
     const std::vector<FlatTriangle> triangles = {{{3.3, 2.1}, {45.7, 9.9}, {12.2, 37.6}},

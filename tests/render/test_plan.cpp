@@ -97,7 +97,7 @@ TEST_CASE("a textured glTF scene has depth and the texture pipeline", "[plan]") 
     }
 }
 
-TEST_CASE("fence with grids has a layered depth attachment; checker-horizon needs none", "[plan]") {
+TEST_CASE("fence with grids has a layered depth attachment, checker-horizon needs none", "[plan]") {
     const scene::SceneFeatures fence = scene::loadScene("fence", 64, 48).features();
     const FramePlan plan = makeFramePlan(fence, settingsFor(BackendKind::Grids, "il-2x2-4"));
     // Posts and wires in front of a perspective plane: depth needed; one depth layer per grid

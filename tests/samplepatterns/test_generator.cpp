@@ -274,7 +274,7 @@ TEST_CASE("the record names method, seed and parameters, and regenerates the sam
     CHECK_THROWS_WITH(regenerationOptions(fixed), Contains("parameters"));
 }
 
-TEST_CASE("seeds give different tables; a given name is recorded") {
+TEST_CASE("seeds give different tables, and a given name is recorded") {
     GeneratorOptions o = options(Method::BlueNoise, 4, 4);
     const InterleavedTable a = generateTable(o);
     o.seed = 2;

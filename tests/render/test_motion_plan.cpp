@@ -66,6 +66,31 @@ TEST_CASE("plan: a moving scene's default table has a time dimension", "[motion]
     CHECK(plan.pattern == "il-4x4-16-xyt");
     CHECK(plan.backend == BackendKind::Grids); // the default backend follows the table
     CHECK(plan.dims == std::vector<std::string>{"x", "y", "t"});
-    CHECK(defaultTableFor(4, true) == "il-4x4-4-xyt");
-    CHECK_THROWS_AS(defaultTableFor(8, true), RenderError); // no il-*-8-xyt ships
+    sp::DimSet time;
+    time.t = true;
+    CHECK(defaultTableFor(4, time) == "il-4x4-4-xyt");
+    CHECK_THROWS_AS(defaultTableFor(8, time), RenderError); // no il-*-8-xyt ships
+}
+
+TEST_CASE("plan: a scene with an aperture defaults to a table with a lens dimension",
+          "[dof][plan]") {
+    RenderRequest request;
+    request.scene = "depth-of-field";
+    request.settings.width = request.settings.height = 64;
+    request.settings.spp = 16;
+    const FramePlan plan = planScene(request);
+    CHECK(plan.pattern == "il-4x4-16-xy-lens");
+    CHECK(plan.backend == BackendKind::Grids);
+    CHECK(plan.dims == std::vector<std::string>{"x", "y", "lens"});
+    sp::DimSet lens;
+    lens.lens = true;
+    CHECK(defaultTableFor(4, lens) == "il-4x4-4-xy-lens");
+    CHECK_THAT([&] {
+        try {
+            (void)defaultTableFor(8, lens);
+        } catch (const RenderError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    }(), Catch::Contains("spp 8 with lens") && Catch::Contains("il-4x4-8-xy-lens"));
 }

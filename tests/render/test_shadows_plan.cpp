@@ -117,9 +117,11 @@ TEST_CASE("plan: what cannot render an area light says so", "[shadows][plan]") {
 }
 
 TEST_CASE("the default table of an area-light scene has the light dimension", "[shadows][plan]") {
-    CHECK(defaultTableFor(16, false, true) == "il-4x4-16-xyl");
-    CHECK(defaultTableFor(4, false, true) == "il-4x4-4-xyl");
-    CHECK_THROWS_AS(defaultTableFor(8, false, true), RenderError); // no il-*-8-xyl ships
+    sp::DimSet light;
+    light.light = true;
+    CHECK(defaultTableFor(16, light) == "il-4x4-16-xyl");
+    CHECK(defaultTableFor(4, light) == "il-4x4-4-xyl");
+    CHECK_THROWS_AS(defaultTableFor(8, light), RenderError); // no il-*-8-xyl ships
     RenderRequest request;
     request.scene = "soft-shadows";
     request.settings.width = 64;

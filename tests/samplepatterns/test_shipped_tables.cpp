@@ -25,7 +25,8 @@ TEST_CASE("the tables the issues name are shipped") {
     const auto names = shippedTableNames();
     for (const char* required :
          {"msaa4-standard", "accum-1x1-4", "accum-1x1-16", "il-2x2-4", "il-4x4-4", "il-8x8-4",
-          "il-4x4-1", "il-8x8-1", "il-2x2-16", "il-4x4-16", "il-2x2-16-xyt", "il-4x4-1-xys"}) {
+          "il-4x4-1", "il-8x8-1", "il-2x2-16", "il-4x4-16", "il-2x2-16-xyt", "il-4x4-1-xys",
+          "accum-1x1-16-xyl", "il-4x4-16-xyl", "accum-1x1-16-xy-lens", "il-4x4-16-xy-lens"}) {
         INFO(required);
         CHECK(std::find(names.begin(), names.end(), required) != names.end());
     }
@@ -33,7 +34,7 @@ TEST_CASE("the tables the issues name are shipped") {
 
 TEST_CASE("every shipped table is valid, named after its tile, spp and dims, and regenerates "
           "to the same bytes") {
-    const std::regex pattern(R"((accum|il)-(\d+)x(\d+)-(\d+)(-(xyt|xys|xyl))?)");
+    const std::regex pattern(R"((accum|il)-(\d+)x(\d+)-(\d+)(-(xyt|xys|xyl|xy-lens))?)");
     for (const std::string& name : shippedTableNames()) {
         INFO(name);
         const InterleavedTable table = loadTable(name);

@@ -54,7 +54,20 @@ TEST_CASE("unknown built-in names list the known ones") {
     const std::string message =
         weave::scene::test::sceneErrorOf([] { makeBuiltinScene("spinner", 8, 8); });
     weave::scene::test::checkMessage(
-        message, {"unknown scene \"spinner\"", "checker-horizon, fence", "triangles", "wheel", "zoneplate"});
+        message, {"unknown scene \"spinner\"", "checker-horizon, depth-of-field, fence", "triangles", "wheel", "zoneplate"});
+}
+
+TEST_CASE("depth-of-field is the fence through a lens focused on the fence") {
+    const Scene lens = makeBuiltinScene("depth-of-field", 256, 256);
+    const Scene pinhole = makeBuiltinScene("fence", 256, 256);
+    CHECK(lens.features().hasAperture);
+    CHECK_FALSE(pinhole.features().hasAperture);
+    CHECK(lens.camera.aperture == 0.04);
+    // The focal plane is the fence's: its strips keep their projected widths.
+    CHECK(lens.camera.focusDistance == 1.0);
+    CHECK(lens.camera.eye == pinhole.camera.eye);
+    CHECK(lens.objects.size() == pinhole.objects.size());
+    CHECK(lens.features().triangleCount == pinhole.features().triangleCount);
 }
 
 TEST_CASE("zoneplate covers the frame and reaches 1 cycle/pixel at the edge") {

@@ -36,18 +36,28 @@ nlohmann::json timingsJson(const PassTimings& t) {
 
 } // namespace
 
-std::string defaultTableFor(int spp, bool motion, bool light) {
+std::string defaultTableFor(int spp, const sp::DimSet& dims) {
     const std::vector<std::string> shipped = sp::shippedTableNames();
-    const std::string suffix = std::to_string(spp) + (motion ? "-xyt" : light ? "-xyl" : "");
+    const std::string suffix =
+        std::to_string(spp) + (dims.onlyXY() ? std::string() : "-" + dims.shortName());
     for (const std::string tile : {"4x4", "2x2"}) {
         const std::string name = "il-" + tile + "-" + suffix;
         if (std::find(shipped.begin(), shipped.end(), name) != shipped.end()) return name;
     }
-    throw RenderError("no shipped interleaved table for spp " + std::to_string(spp) +
-                      (motion ? " with a time dimension" : light ? " with a light dimension" : "") +
-                      " (il-4x4-" + suffix +
-                      " or il-2x2-" + suffix +
+    std::string extra;
+    for (const std::string& name : dims.names())
+        if (name != "x" && name != "y") extra += (extra.empty() ? " with " : " and ") + name;
+    throw RenderError("no shipped interleaved table for spp " + std::to_string(spp) + extra +
+                      " (il-4x4-" + suffix + " or il-2x2-" + suffix +
                       "): pass --pattern, or generate one with `weave pattern generate`");
+}
+
+sp::DimSet tableDimsFor(const scene::SceneFeatures& features) {
+    sp::DimSet dims;
+    dims.t = features.hasMotion;
+    dims.lens = features.hasAperture;
+    dims.light = features.hasAreaLight;
+    return dims;
 }
 
 RenderSettings resolveSettings(const RenderRequest& request, const scene::SceneFeatures* features) {
@@ -83,8 +93,7 @@ RenderSettings resolveSettings(const RenderRequest& request, const scene::SceneF
     const std::string tableName =
         !request.tableName.empty() ? request.tableName
         : volume                   ? std::string(kDefaultVolumeTable)
-                                   : defaultTableFor(settings.spp, features && features->hasMotion,
-                                                     features && features->hasAreaLight);
+                   : defaultTableFor(settings.spp, features ? tableDimsFor(*features) : sp::DimSet{});
     sp::InterleavedTable table = sp::loadTable(tableName);
     settings.backend = backend ? *backend : (table.dims.onlyXY() ? BackendKind::Mask : BackendKind::Grids);
     settings.spp = static_cast<int>(std::lround(table.samplesPerPixel()));

@@ -15,6 +15,11 @@ namespace weave::scene {
 namespace {
 
 constexpr double kFenceDepth = 1.0; // view depth of the fence: in front of the ground everywhere
+// Lens diameter of depth-of-field, in world units (the eye is 1 above the ground). With the
+// focus on the fence, a point at view depth z blurs to a circle of A |z - f| / z times
+// H / (2 f tan(fov / 2)) pixels: the ground at the horizon to 0.043 H (11 px at 256^2), at
+// the bottom edge (view depth 1.51) to 0.014 H.
+constexpr double kDepthOfFieldAperture = 0.04;
 constexpr int kFencePosts = 9;
 constexpr int kWiresPerAngle = 3;
 constexpr double kWireAngles[] = {0, 3, 15, 30, 45, 60, 75, -10, -45, -80};
@@ -109,6 +114,16 @@ Scene fence(int width, int height) {
     return scene;
 }
 
+// The fence seen through a thin lens focused on it: the posts and wires stay sharp (and
+// alias as in `fence`), the checker ground behind them blurs with distance, so a few lens
+// points per pixel show as ghost copies of the checker where every pixel shares them.
+Scene depthOfField(int width, int height) {
+    Scene scene = fence(width, height);
+    scene.camera.aperture = kDepthOfFieldAperture;
+    scene.camera.focusDistance = kFenceDepth;
+    return scene;
+}
+
 Scene triangles(int width, int height) {
     Scene scene;
     scene.background = glm::vec3(0.02f);
@@ -174,8 +189,8 @@ Scene triangles(int width, int height) {
 } // namespace
 
 std::vector<std::string> builtinSceneNames() {
-    return {"checker-horizon", "fence",  "marschner-lobb", "soft-shadows",
-            "triangles",       "walnut", "wheel",          "zoneplate"};
+    return {"checker-horizon", "depth-of-field", "fence", "marschner-lobb", "soft-shadows",
+            "triangles",       "walnut",         "wheel", "zoneplate"};
 }
 
 bool isBuiltinScene(const std::string& name) {
@@ -217,6 +232,8 @@ Scene makeBuiltinScene(const std::string& name, int width, int height) {
         scene = checkerHorizon();
     else if (name == "fence")
         scene = fence(width, height);
+    else if (name == "depth-of-field")
+        scene = depthOfField(width, height);
     else if (name == "triangles")
         scene = triangles(width, height);
     else if (name == "wheel")

@@ -45,18 +45,22 @@ struct RenderReport {
     nlohmann::json toJson() const;
 };
 
-// The shipped interleaved table for spp samples per pixel: il-4x4-<spp> when shipped, else
-// il-2x2-<spp>; RenderError when neither is.
-// With `motion`, the table with a time dimension: il-4x4-<spp>-xyt, else il-2x2-<spp>-xyt;
-// with `light` (an area light), the one with a light dimension: il-4x4-<spp>-xyl, ...
-std::string defaultTableFor(int spp, bool motion = false, bool light = false);
+// The shipped interleaved table for spp samples per pixel with the dimensions `dims`:
+// il-4x4-<spp>[-<dims.shortName()>] when shipped, else il-2x2-...; RenderError when neither
+// is. xy alone gives il-4x4-<spp>; with t il-4x4-<spp>-xyt, with light ...-xyl, with lens
+// ...-xy-lens.
+std::string defaultTableFor(int spp, const sp::DimSet& dims = {});
+// The dimensions a scene asks of its table beyond xy (DESIGN.md section 4): t when something
+// moves, lens with an aperture, light with an area light. Volumes take xys tables of their own
+// (kDefaultVolumeTable).
+sp::DimSet tableDimsFor(const scene::SceneFeatures& features);
 // The table of a volume scene when none is given: interleaved slice offsets over 4x4 grids.
 inline constexpr const char* kDefaultVolumeTable = "il-4x4-1-xys";
 
 // The backend and table a request resolves to (loads the table); RenderError / sp::TableError
 // for bad names. settings.spp becomes the table's samples per pixel when it has a table.
-// With the scene's features, a default table fits the scene (defaultTableFor(spp, hasMotion,
-// hasAreaLight)).
+// With the scene's features, a default table fits the scene
+// (defaultTableFor(spp, tableDimsFor(features))).
 RenderSettings resolveSettings(const RenderRequest& request,
                                const scene::SceneFeatures* features = nullptr);
 

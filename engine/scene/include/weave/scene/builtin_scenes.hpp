@@ -14,6 +14,9 @@
 //                   0.29 pixels wide as projected at this resolution (flat strips facing the
 //                   camera at constant depth, so the width is the same along them; the margin
 //                   keeps float-rounded vertices within 0.1-0.3 px).
+//  depth-of-field   fence through a thin lens focused on the fence (aperture 0.04, focus
+//                   distance 1): the posts and wires sharp, the ground blurring with distance
+//                   to a circle of 0.043 H at the horizon (depth of field, a lens dimension).
 //  triangles        pixel camera; flat triangles at distinct z (smaller nearer): three large
 //                   overlapping ones, a fan of 24 wedges with edges every 7.5 degrees, a nearly
 //                   horizontal edge (slope 1/64), long slivers 0.1-0.5 px wide and a grid of

@@ -96,6 +96,8 @@ TEST_CASE("compare rejects bad input with one line and writes no results") {
              Case{"--planes 20", "no volume"},
              Case{"--framebuffer rgba8", "no volume"},
              Case{"--scene wheel --spp 8", "accum-1x1-8-xyt"},
+             Case{"--scene depth-of-field --spp 8", "accum-1x1-8-xy-lens is not shipped"},
+             Case{"--scene soft-shadows --spp 2", "accum-1x1-2-xyl is not shipped"},
          }) {
         INFO(c.arguments);
         const std::string scene =

@@ -4,7 +4,10 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
+#include <iostream>
 #include <iterator>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,10 +15,17 @@
 
 #include "hash.hpp"
 #include "weave/compare/metrics.hpp"
+#include "weave/compare/sweep.hpp"
+#include "weave/render/backend.hpp"
+#include "weave/render/gpu_scene.hpp"
 #include "weave/render/renderer.hpp"
 #include "weave/resolve/random_pattern.hpp"
+#include "weave/samplepatterns/generator.hpp"
 #include "weave/scene/builtin_scenes.hpp"
+#include "weave/scene/render_geometry.hpp"
+#include "weave/scene/scene_loader.hpp"
 #include "weave/shaders/registry.hpp"
+#include "weave/vk/context.hpp"
 
 namespace weave::compare {
 
@@ -61,12 +71,17 @@ void validate(const ReferenceOptions& options) {
         throw std::invalid_argument("volume reference steps per voxel must be between 1 and 1024");
 }
 
-std::string referenceKey(const std::string& scene, int width, int height,
-                         const resolve::Filter& filter, const ReferenceOptions& options) {
+namespace {
+
+// The key of a pass reference made by `method` ("random", "jittered-tables").
+std::string passReferenceKey(const std::string& method, const std::string& scene, int width,
+                             int height, const resolve::Filter& filter,
+                             const ReferenceOptions& options) {
     Fnv1a hash;
     hash.addString(kCacheFormat);
     hash.addString(std::to_string(kCacheVersion));
     hash.addString(WEAVE_VERSION);
+    if (method != "random") hash.addString(method); // the random key as it always was
     if (scene::isBuiltinScene(scene)) {
         hash.addString("builtin:" + scene);
     } else {
@@ -86,6 +101,56 @@ std::string referenceKey(const std::string& scene, int width, int height,
         hash.add(words.data(), words.size_bytes());
     }
     return hash.hex();
+}
+
+// The reference `reference` describes (key, filter, method, spp, passes set): loaded from the
+// cache when valid, else the mean of renderPass(0 .. passes - 1), its halves' error estimate,
+// stored in the cache.
+Reference passReference(Reference reference, int width, int height, const ReferenceOptions& options,
+                        const ReferenceLog& log, const std::function<io::Image(int)>& renderPass) {
+    std::filesystem::path file;
+    if (!options.cacheDir.empty()) {
+        file = options.cacheDir / ("reference-" + reference.key + ".bin");
+        std::string whyInvalid;
+        if (std::optional<Reference> cached =
+                readReferenceCache(file, reference.key, width, height, whyInvalid))
+            return *cached;
+        if (whyInvalid != "missing" && log)
+            log("reference cache " + file.string() + " is invalid: " + whyInvalid +
+                "; rendering it again");
+    }
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<io::Image> passes;
+    for (int pass = 0; pass < reference.passes; ++pass) passes.push_back(renderPass(pass));
+    reference.renderMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::vector<const io::Image*> even, odd, all;
+    for (std::size_t i = 0; i < passes.size(); ++i) {
+        (i % 2 == 0 ? even : odd).push_back(&passes[i]);
+        all.push_back(&passes[i]);
+    }
+    const io::Image halfA = meanOf(even), halfB = meanOf(odd);
+    reference.rmseEstimate = rmse(halfA, halfB) / 2;
+    reference.lowpassRmseEstimate = lowpassRmse(halfA, halfB) / 2;
+    reference.image = meanOf(all);
+
+    if (!file.empty()) {
+        try {
+            std::filesystem::create_directories(options.cacheDir);
+            writeReferenceCache(reference, file);
+            reference.cacheFile = file;
+        } catch (const std::exception& e) {
+            if (log) log(std::string("reference not cached: ") + e.what());
+        }
+    }
+    return reference;
+}
+
+} // namespace
+
+std::string referenceKey(const std::string& scene, int width, int height,
+                         const resolve::Filter& filter, const ReferenceOptions& options) {
+    return passReferenceKey("random", scene, width, height, filter, options);
 }
 
 void writeReferenceCache(const Reference& reference, const std::filesystem::path& file) {
@@ -180,27 +245,16 @@ Reference makeReference(const std::string& scene, int width, int height,
                         const resolve::Filter& filter, const ReferenceOptions& options,
                         const vulkan::ContextOptions& context, const ReferenceLog& log) {
     validate(options);
-    const std::string key = referenceKey(scene, width, height, filter, options);
-    std::filesystem::path file;
-    if (!options.cacheDir.empty()) {
-        file = options.cacheDir / ("reference-" + key + ".bin");
-        std::string whyInvalid;
-        if (std::optional<Reference> cached = readReferenceCache(file, key, width, height, whyInvalid))
-            return *cached;
-        if (whyInvalid != "missing" && log)
-            log("reference cache " + file.string() + " is invalid: " + whyInvalid +
-                "; rendering it again");
-    }
-
     Reference reference;
-    reference.key = key;
+    reference.key = referenceKey(scene, width, height, filter, options);
     reference.filter = filter.name();
     reference.spp = options.spp;
     reference.passSpp = options.passSpp;
     reference.passes = options.spp / options.passSpp;
-    const auto start = std::chrono::steady_clock::now();
-    std::vector<io::Image> passes;
-    for (int pass = 0; pass < reference.passes; ++pass) {
+    for (int pass = 0; pass < reference.passes; ++pass)
+        reference.seeds.push_back(options.firstSeed + std::uint32_t(pass));
+    std::size_t validationMessages = 0;
+    reference = passReference(std::move(reference), width, height, options, log, [&](int pass) {
         render::RenderRequest request;
         request.scene = scene;
         request.settings.width = width;
@@ -213,31 +267,75 @@ Reference makeReference(const std::string& scene, int width, int height,
         request.repeat = 1;
         request.warmup = 0;
         request.context = context;
-        reference.seeds.push_back(request.seed);
         render::RenderReport report = render::renderScene(request);
-        reference.validationMessages += report.validationMessages;
-        passes.push_back(std::move(report.frame.image));
-    }
-    reference.renderMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    std::vector<const io::Image*> even, odd, all;
-    for (std::size_t i = 0; i < passes.size(); ++i) {
-        (i % 2 == 0 ? even : odd).push_back(&passes[i]);
-        all.push_back(&passes[i]);
-    }
-    const io::Image halfA = meanOf(even), halfB = meanOf(odd);
-    reference.rmseEstimate = rmse(halfA, halfB) / 2;
-    reference.lowpassRmseEstimate = lowpassRmse(halfA, halfB) / 2;
-    reference.image = meanOf(all);
+        validationMessages += report.validationMessages;
+        return std::move(report.frame.image);
+    });
+    reference.validationMessages = validationMessages;
+    return reference;
+}
 
-    if (!file.empty()) {
-        try {
-            std::filesystem::create_directories(options.cacheDir);
-            writeReferenceCache(reference, file);
-            reference.cacheFile = file;
-        } catch (const std::exception& e) {
-            if (log) log(std::string("reference not cached: ") + e.what());
+Reference makeTableReference(const std::string& sceneName, int width, int height,
+                             const resolve::Filter& filter, const ReferenceOptions& options,
+                             const vulkan::ContextOptions& context, const ReferenceLog& log) {
+    validate(options);
+    const scene::Scene scene = scene::loadScene(sceneName, width, height);
+    const scene::SceneFeatures features = scene.features();
+    if (features.hasAperture == features.hasAreaLight)
+        throw CompareError("scene '" + sceneName + "': a jittered-table reference needs a lens "
+                           "aperture or an area light (" +
+                           (features.hasAperture ? "it has both" : "it has neither") + ")");
+    Reference reference;
+    reference.method = "jittered-tables";
+    reference.key =
+        passReferenceKey(reference.method, sceneName, width, height, filter, options);
+    reference.filter = filter.name();
+    reference.spp = options.spp;
+    reference.passSpp = options.passSpp;
+    reference.passes = options.spp / options.passSpp;
+    for (int pass = 0; pass < reference.passes; ++pass)
+        reference.seeds.push_back(options.firstSeed + std::uint32_t(pass));
+
+    // One context for every pass; the scene is uploaded once (the passes differ only in the
+    // values of their samples, not in what the frame needs).
+    std::shared_ptr<const vulkan::ValidationLog> validation;
+    std::optional<vulkan::Context> ctx;
+    std::optional<render::GpuScene> gpuScene;
+    const scene::RenderGeometry geometry = scene::buildRenderGeometry(scene, width, height);
+    reference = passReference(std::move(reference), width, height, options, log, [&](int pass) {
+        if (!ctx) {
+            ctx.emplace(vulkan::withEnvironment(context));
+            validation = ctx->sharedValidationLog();
         }
+        sp::GeneratorOptions generator;
+        generator.method = sp::Method::Jitter;
+        generator.spp = options.passSpp;
+        generator.dims.lens = features.hasAperture;
+        generator.dims.light = features.hasAreaLight;
+        generator.seed = options.firstSeed + std::uint32_t(pass);
+        generator.subPixelBits = 12;
+        render::RenderSettings settings;
+        settings.width = width;
+        settings.height = height;
+        settings.filter = filter;
+        settings.spp = options.passSpp;
+        settings.backend = render::BackendKind::Multipass;
+        settings.table = sp::generateTable(generator);
+        const render::FramePlan plan = render::makeFramePlan(
+            features, settings, render::PlanLimits::fromDevice(ctx->info()));
+        if (!gpuScene) gpuScene.emplace(render::uploadScene(*ctx, scene, geometry, plan));
+        const std::unique_ptr<render::Backend> backend =
+            render::makeBackend(*ctx, plan, *gpuScene, settings);
+        return std::move(backend->renderFrame().image);
+    });
+    gpuScene.reset();
+    ctx.reset(); // its last messages (object destruction) are in the log now
+    if (validation) {
+        reference.validationMessages = validation->count();
+        if (reference.validationMessages > 0)
+            std::cerr << "weave: " << reference.validationMessages
+                      << " validation message(s) in the reference:\n"
+                      << validation->summary() << "\n";
     }
     return reference;
 }

@@ -96,6 +96,9 @@ std::string describeReference(const Reference& ref) {
     if (ref.method == "wheel-exact")
         return "exact time integral, " + std::to_string(ref.spp) + " stratified points per pixel";
     if (ref.method == "volume-rays") return "CPU ray integral at the rays of " + ref.pattern;
+    if (ref.method == "jittered-tables")
+        return "jittered, " + std::to_string(ref.spp) + " spp in " + std::to_string(ref.passes) +
+               " independent tables of " + std::to_string(ref.passSpp);
     return "random, " + std::to_string(ref.spp) + " spp";
 }
 
@@ -197,11 +200,12 @@ nlohmann::json resultsJson(const SweepResult& result, const SweepRequest& given)
         const Reference& ref = result.references[i];
         const SweepResult::ReferenceCheck& check = result.referenceChecks[i];
         const bool random = ref.method == "random";
+        const bool tables = ref.method == "jittered-tables";
         references.push_back({{"filter", ref.filter},
                               {"method", ref.method},
                               {"pattern", ref.pattern},
                               {"scheme", random ? "random" : ""},
-                              {"backend", random ? "mask" : "cpu"},
+                              {"backend", random ? "mask" : tables ? "multipass" : "cpu"},
                               {"spp", ref.spp},
                               {"passes", ref.passes},
                               {"pass_spp", ref.passSpp},
@@ -386,6 +390,10 @@ void writeReport(const SweepResult& result, const SweepRequest& request,
                        ? "the CPU ray integral in double precision at each table's own rays, "
                          "resolved with the same filter: what remains is the slicing's error "
                          "(depth aliasing, quantisation). "
+                   : result.kind == SceneKind::Lens || result.kind == SceneKind::Lit
+                       ? "the mean of many independent 1x1 tables of jittered samples (position "
+                         "and lens or light point stratified in every pixel, a new seed per "
+                         "table) through multipass. "
                        : "a reference of uncorrelated stratified samples (random scheme, mask "
                          "backend). ")
          << "Low-pass RMSE blurs both images "

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "weave/compare/exact_reference.hpp"
@@ -64,6 +65,24 @@ const char* kRandomMotionReason =
     "table's few times would not be random";
 const char* kRandomVolumeReason =
     "random needs a per-pixel random slice offset; the slicing pass offsets planes per grid";
+const char* kRandomLensReason =
+    "random needs every sample of every pixel to have its own lens point; grids and multipass "
+    "share one lens point per grid and mask rasterises once, through the pinhole";
+const char* kRandomLightReason =
+    "random needs every sample of every pixel to have its own light point, each a shadow map "
+    "of its own; grids and multipass share one light point (one shadow map) per grid and mask "
+    "serves xy tables only";
+
+const char* randomSkipReason(SceneKind kind) {
+    switch (kind) {
+    case SceneKind::Moving: return kRandomMotionReason;
+    case SceneKind::Volume: return kRandomVolumeReason;
+    case SceneKind::Lens: return kRandomLensReason;
+    case SceneKind::Lit: return kRandomLightReason;
+    case SceneKind::Flat: break;
+    }
+    return "";
+}
 
 std::vector<Configuration> configurations(const SweepRequest& request, SceneKind kind,
                                           const resolve::Filter& filter) {
@@ -76,8 +95,7 @@ std::vector<Configuration> configurations(const SweepRequest& request, SceneKind
                 Configuration c{toString(scheme), backend, spp, filter,
                                 tableForScheme(scheme, spp, kind), random ? request.seeds : 1,
                                 planes, format, {}};
-                if (random && kind == SceneKind::Moving) c.skipReason = kRandomMotionReason;
-                if (random && kind == SceneKind::Volume) c.skipReason = kRandomVolumeReason;
+                if (random) c.skipReason = randomSkipReason(kind);
                 out.push_back(std::move(c));
             }
         for (BackendKind backend : request.backends) {
@@ -137,6 +155,10 @@ Reference referenceFor(const SweepRequest& request, SceneKind kind, const resolv
     case SceneKind::Volume:
         return makeVolumeReference(request.scene, request.width, request.height, filter, pattern,
                                    request.reference, log);
+    case SceneKind::Lens:
+    case SceneKind::Lit:
+        return makeTableReference(request.scene, request.width, request.height, filter,
+                                  request.reference, request.context, log);
     case SceneKind::Flat: break;
     }
     return makeReference(request.scene, request.width, request.height, filter, request.reference,
@@ -181,6 +203,8 @@ std::string toString(SceneKind kind) {
     case SceneKind::Flat: return "flat";
     case SceneKind::Moving: return "moving";
     case SceneKind::Volume: return "volume";
+    case SceneKind::Lens: return "lens";
+    case SceneKind::Lit: return "lit";
     }
     return "?";
 }
@@ -188,6 +212,8 @@ std::string toString(SceneKind kind) {
 SceneKind sceneKindOf(const scene::SceneFeatures& features) {
     if (features.hasVolume) return SceneKind::Volume;
     if (features.hasMotion) return SceneKind::Moving;
+    if (features.hasAperture) return SceneKind::Lens;
+    if (features.hasAreaLight) return SceneKind::Lit;
     return SceneKind::Flat;
 }
 
@@ -205,17 +231,28 @@ std::string tableForScheme(Scheme scheme, int spp, SceneKind kind) {
     if (kind == SceneKind::Volume) {
         return scheme == Scheme::Accum ? "accum-1x1-1-xys" : "il-4x4-1-xys";
     }
-    if (kind == SceneKind::Moving) {
+    if (kind == SceneKind::Moving || kind == SceneKind::Lens || kind == SceneKind::Lit) {
+        const char* dims = kind == SceneKind::Moving ? "xyt" : kind == SceneKind::Lens ? "xy-lens" : "xyl";
+        const char* what = kind == SceneKind::Moving ? "a time dimension on this moving scene"
+                           : kind == SceneKind::Lens ? "a lens dimension on this scene with an aperture"
+                                                     : "a light dimension on this scene with an area light";
+        const std::string suffix = s + "-" + dims;
         std::vector<std::string> candidates;
-        if (scheme == Scheme::Accum) candidates = {"accum-1x1-" + s + "-xyt"};
-        else if (spp == 16) candidates = {"il-2x2-16-xyt"};
-        else candidates = {"il-4x4-" + s + "-xyt", "il-2x2-" + s + "-xyt"};
+        if (scheme == Scheme::Accum) candidates = {"accum-1x1-" + suffix};
+        else if (kind == SceneKind::Moving && spp == 16) candidates = {"il-2x2-16-xyt"};
+        else candidates = {"il-4x4-" + suffix, "il-2x2-" + suffix};
         for (const std::string& table : candidates)
             if (isShipped(table)) return table;
-        throw CompareError("--spp: scheme " + name + " has no table with a time dimension for " + s +
-                           " spp on this moving scene (" + candidates.front() +
-                           " is not shipped; accum has accum-1x1-4-xyt and accum-1x1-16-xyt, "
-                           "interleaved il-4x4-4-xyt and il-2x2-16-xyt)");
+        std::string shipped;
+        for (const std::string& table : sp::shippedTableNames())
+            if (table.size() > std::strlen(dims) + 1 &&
+                table.compare(table.size() - std::strlen(dims) - 1, std::string::npos,
+                              "-" + std::string(dims)) == 0 &&
+                table.rfind(scheme == Scheme::Accum ? "accum-" : "il-", 0) == 0)
+                shipped += (shipped.empty() ? "" : ", ") + table;
+        throw CompareError("--spp: scheme " + name + " has no table with " + what + " for " + s +
+                           " spp (" + candidates.front() + " is not shipped; " + name +
+                           " has " + shipped + ")");
     }
     if (scheme == Scheme::Interleaved) {
         try {
@@ -235,6 +272,8 @@ std::vector<int> defaultSpp(SceneKind kind) {
     switch (kind) {
     case SceneKind::Moving: return {16};
     case SceneKind::Volume: return {1};
+    case SceneKind::Lens:
+    case SceneKind::Lit: return {4, 16};
     case SceneKind::Flat: break;
     }
     return {1, 4, 16};
@@ -242,7 +281,9 @@ std::vector<int> defaultSpp(SceneKind kind) {
 
 std::vector<render::BackendKind> defaultBackends(SceneKind kind) {
     switch (kind) {
-    case SceneKind::Moving: return {BackendKind::Grids, BackendKind::Multipass};
+    case SceneKind::Moving:
+    case SceneKind::Lens:
+    case SceneKind::Lit: return {BackendKind::Grids, BackendKind::Multipass};
     case SceneKind::Volume: return {BackendKind::Grids};
     case SceneKind::Flat: break;
     }
@@ -313,7 +354,18 @@ void validate(const SweepRequest& given) {
     // The scene first: a missing file or malformed JSON fails here, before any device is
     // touched, and its kind decides the tables and the defaults of empty fields.
     const scene::Scene scene = scene::loadScene(given.scene, given.width, given.height);
-    const SceneKind kind = sceneKindOf(scene.features());
+    const scene::SceneFeatures features = scene.features();
+    if (!features.hasVolume &&
+        int(features.hasMotion) + int(features.hasAperture) + int(features.hasAreaLight) > 1) {
+        std::string needs;
+        if (features.hasMotion) needs += "motion (t)";
+        if (features.hasAperture) needs += std::string(needs.empty() ? "" : " and ") + "a lens aperture (lens)";
+        if (features.hasAreaLight) needs += std::string(needs.empty() ? "" : " and ") + "an area light (light)";
+        throw CompareError("--scene: '" + given.scene + "' has " + needs +
+                           "; compare ships tables with one dimension beyond xy (xyt, xy-lens or "
+                           "xyl), so it compares one of them at a time");
+    }
+    const SceneKind kind = sceneKindOf(features);
     if (kind != SceneKind::Volume) {
         if (!given.planes.empty())
             throw CompareError("--planes: scene '" + given.scene + "' has no volume");
@@ -371,7 +423,8 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
     };
     std::vector<FilterWork> work;
     int total = 0, done = 0;
-    const int referenceSteps = kind == SceneKind::Flat ? request.reference.spp / request.reference.passSpp : 1;
+    const bool passReference = kind == SceneKind::Flat || kind == SceneKind::Lens || kind == SceneKind::Lit;
+    const int referenceSteps = passReference ? request.reference.spp / request.reference.passSpp : 1;
     for (const resolve::Filter& filter : request.filters) {
         FilterWork w{filter, configurations(request, kind, filter), {}};
         if (kind != SceneKind::Volume) w.patterns = {""};

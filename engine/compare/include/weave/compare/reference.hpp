@@ -90,6 +90,21 @@ Reference makeReference(const std::string& scene, int width, int height,
                         const resolve::Filter& filter, const ReferenceOptions& options,
                         const vulkan::ContextOptions& context, const ReferenceLog& log = {});
 
+// The reference of a scene whose samples also carry a lens or a light point (compare's lens
+// and lit scenes, sweep.hpp), which the random scheme cannot sample: the mean of
+// options.spp / options.passSpp passes through multipass, each with its own 1x1 table of
+// options.passSpp jittered samples (sp::Method::Jitter, seed firstSeed + pass, on a 1/4096
+// sub-pixel lattice): in every pixel the positions are stratified on an a x b grid and the
+// lens or light points stratified too and decorrelated from them. Every pixel shares one
+// pass's pattern, so a single pass's error is structured, but the passes are independent and
+// unbiased, so their mean converges to the integral over pixel area and lens (or light), and
+// the two halves estimate its error as above. Cached and checked as makeReference, with
+// method "jittered-tables". Throws CompareError for a scene with neither a lens aperture nor
+// an area light (or with both), and what rendering throws.
+Reference makeTableReference(const std::string& scene, int width, int height,
+                             const resolve::Filter& filter, const ReferenceOptions& options,
+                             const vulkan::ContextOptions& context, const ReferenceLog& log = {});
+
 // The cache file format on its own (for tests): write, and read back with every check;
 // readReferenceCache returns nullopt and sets `whyInvalid` when the file is missing,
 // truncated, of another key or size, or its checksum does not match.

@@ -29,6 +29,16 @@
 //            Figure 5); reference per (filter, table): the CPU ray integral at the table's
 //            rays (exact_reference.hpp). `random` is skipped: slicing offsets planes per grid,
 //            there is no per-pixel random offset.
+//   lens     (hasAperture) xy-lens tables, tableForScheme; default backends grids and multipass
+//            at 4 and 16 spp (every grid rasterises through its own lens point); reference:
+//            makeTableReference (reference.hpp), passes of independent jittered xy + lens
+//            samples. `random` is skipped: a per-pixel lens point per sample would need a
+//            rasterisation per sample.
+//   lit      (hasAreaLight) xyl tables, as lens with light points (one shadow map per grid);
+//            reference the same. `random` is skipped: a light point per sample of every
+//            pixel would need a shadow map per sample.
+// A scene that needs two dimensions beyond xy (motion and a lens, ...) is refused: compare
+// ships tables with one of t, lens, light.
 // A combination that cannot be rendered (msaa at 16 spp, random through grids, a filter
 // ssaa does not resolve with, more layers than the device has, ...) is skipped with the
 // reason the engine gives, and the skip is reported; a scheme that cannot give a requested
@@ -55,8 +65,8 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-enum class SceneKind { Flat, Moving, Volume };
-std::string toString(SceneKind kind); // "flat", "moving", "volume"
+enum class SceneKind { Flat, Moving, Volume, Lens, Lit };
+std::string toString(SceneKind kind); // "flat", "moving", "volume", "lens", "lit"
 SceneKind sceneKindOf(const scene::SceneFeatures& features);
 // Loads the scene (a built-in name or a file) at width x height; throws what loadScene throws.
 SceneKind loadSceneKind(const std::string& scene, int width, int height);
@@ -75,11 +85,16 @@ Scheme parseScheme(const std::string& name);
 //   volume  1 spp only; accum: accum-1x1-1-xys (the classic slicing, one grid); interleaved:
 //           il-4x4-1-xys (16 slice offsets over a 4x4 tile, the renderer's default: finer
 //           dither than Figure 3's four grids of il-2x2-1-xys)
+//   lens    accum: accum-1x1-S-xy-lens; interleaved: il-4x4-S-xy-lens, else il-2x2-S-xy-lens
+//           (shipped at 4 and 16 spp)
+//   lit     accum: accum-1x1-S-xyl; interleaved: il-4x4-S-xyl, else il-2x2-S-xyl (the same)
 std::string tableForScheme(Scheme scheme, int spp, SceneKind kind = SceneKind::Flat);
 
 // The defaults of a scene kind, for request fields left empty.
-std::vector<int> defaultSpp(SceneKind kind);                      // 1,4,16 | 16 | 1
-std::vector<render::BackendKind> defaultBackends(SceneKind kind); // mask | grids,multipass | grids
+// flat 1,4,16 | moving 16 | volume 1 | lens, lit 4,16
+std::vector<int> defaultSpp(SceneKind kind);
+// flat mask | moving, lens, lit grids,multipass | volume grids
+std::vector<render::BackendKind> defaultBackends(SceneKind kind);
 std::vector<int> defaultPlanes();                                  // 20, 40, 128 (volumes)
 std::vector<render::FramebufferFormat> defaultFramebuffers();      // rgba8, rgba16f (volumes)
 

@@ -57,34 +57,29 @@ TEST_CASE("plan: what cannot render motion or a lens says so", "[motion][plan][e
                Catch::Contains("no lens dimension") && Catch::Contains("--dims xy,lens"));
 }
 
-TEST_CASE("plan: a moving scene's default table has a time dimension", "[motion][plan]") {
-    RenderRequest request;
-    request.scene = "wheel";
-    request.settings.width = request.settings.height = 64;
-    request.settings.spp = 16;
-    const FramePlan plan = planScene(request);
-    CHECK(plan.pattern == "il-4x4-16-xyt");
-    CHECK(plan.backend == BackendKind::Grids); // the default backend follows the table
-    CHECK(plan.dims == std::vector<std::string>{"x", "y", "t"});
-    sp::DimSet time;
+TEST_CASE("plan: a moving scene's default table has a time dimension, a lens scene's a lens "
+          "dimension", "[motion][dof][plan]") {
+    struct Case {
+        std::string scene, table, extra;
+    };
+    for (const Case& c : {Case{"wheel", "il-4x4-16-xyt", "t"},
+                          Case{"depth-of-field", "il-4x4-16-xy-lens", "lens"}}) {
+        INFO(c.scene);
+        RenderRequest request;
+        request.scene = c.scene;
+        request.settings.width = request.settings.height = 64;
+        request.settings.spp = 16;
+        const FramePlan plan = planScene(request);
+        CHECK(plan.pattern == c.table);
+        CHECK(plan.backend == BackendKind::Grids); // the default backend follows the table
+        CHECK(plan.dims == std::vector<std::string>{"x", "y", c.extra});
+    }
+    sp::DimSet time, lens;
     time.t = true;
-    CHECK(defaultTableFor(4, time) == "il-4x4-4-xyt");
-    CHECK_THROWS_AS(defaultTableFor(8, time), RenderError); // no il-*-8-xyt ships
-}
-
-TEST_CASE("plan: a scene with an aperture defaults to a table with a lens dimension",
-          "[dof][plan]") {
-    RenderRequest request;
-    request.scene = "depth-of-field";
-    request.settings.width = request.settings.height = 64;
-    request.settings.spp = 16;
-    const FramePlan plan = planScene(request);
-    CHECK(plan.pattern == "il-4x4-16-xy-lens");
-    CHECK(plan.backend == BackendKind::Grids);
-    CHECK(plan.dims == std::vector<std::string>{"x", "y", "lens"});
-    sp::DimSet lens;
     lens.lens = true;
+    CHECK(defaultTableFor(4, time) == "il-4x4-4-xyt");
     CHECK(defaultTableFor(4, lens) == "il-4x4-4-xy-lens");
+    CHECK_THROWS_AS(defaultTableFor(8, time), RenderError); // no il-*-8-xyt ships
     CHECK_THAT([&] {
         try {
             (void)defaultTableFor(8, lens);

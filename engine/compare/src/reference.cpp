@@ -103,7 +103,23 @@ std::string passReferenceKey(const std::string& method, const std::string& scene
     return hash.hex();
 }
 
-// The reference `reference` describes (key, filter, method, spp, passes set): loaded from the
+// A pass reference before its passes: method, key, filter, spp, passes and their seeds.
+Reference passReferenceHeader(const std::string& method, const std::string& scene, int width,
+                              int height, const resolve::Filter& filter,
+                              const ReferenceOptions& options) {
+    Reference reference;
+    reference.method = method;
+    reference.key = passReferenceKey(method, scene, width, height, filter, options);
+    reference.filter = filter.name();
+    reference.spp = options.spp;
+    reference.passSpp = options.passSpp;
+    reference.passes = options.spp / options.passSpp;
+    for (int pass = 0; pass < reference.passes; ++pass)
+        reference.seeds.push_back(options.firstSeed + std::uint32_t(pass));
+    return reference;
+}
+
+// The reference `reference` describes (passReferenceHeader): loaded from the
 // cache when valid, else the mean of renderPass(0 .. passes - 1), its halves' error estimate,
 // stored in the cache.
 Reference passReference(Reference reference, int width, int height, const ReferenceOptions& options,
@@ -245,14 +261,7 @@ Reference makeReference(const std::string& scene, int width, int height,
                         const resolve::Filter& filter, const ReferenceOptions& options,
                         const vulkan::ContextOptions& context, const ReferenceLog& log) {
     validate(options);
-    Reference reference;
-    reference.key = referenceKey(scene, width, height, filter, options);
-    reference.filter = filter.name();
-    reference.spp = options.spp;
-    reference.passSpp = options.passSpp;
-    reference.passes = options.spp / options.passSpp;
-    for (int pass = 0; pass < reference.passes; ++pass)
-        reference.seeds.push_back(options.firstSeed + std::uint32_t(pass));
+    Reference reference = passReferenceHeader("random", scene, width, height, filter, options);
     std::size_t validationMessages = 0;
     reference = passReference(std::move(reference), width, height, options, log, [&](int pass) {
         render::RenderRequest request;
@@ -285,16 +294,8 @@ Reference makeTableReference(const std::string& sceneName, int width, int height
         throw CompareError("scene '" + sceneName + "': a jittered-table reference needs a lens "
                            "aperture or an area light (" +
                            (features.hasAperture ? "it has both" : "it has neither") + ")");
-    Reference reference;
-    reference.method = "jittered-tables";
-    reference.key =
-        passReferenceKey(reference.method, sceneName, width, height, filter, options);
-    reference.filter = filter.name();
-    reference.spp = options.spp;
-    reference.passSpp = options.passSpp;
-    reference.passes = options.spp / options.passSpp;
-    for (int pass = 0; pass < reference.passes; ++pass)
-        reference.seeds.push_back(options.firstSeed + std::uint32_t(pass));
+    Reference reference =
+        passReferenceHeader("jittered-tables", sceneName, width, height, filter, options);
 
     // One context for every pass; the scene is uploaded once (the passes differ only in the
     // values of their samples, not in what the frame needs).

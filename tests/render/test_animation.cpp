@@ -93,7 +93,11 @@ TEST_CASE_METHOD(ValidatedContext, "animation: an open shutter blurs the Fox bet
     const double open = 0.3, close = 0.4;
     ForwardRun blurRun(ctx, runningFox(open, close), tableSettings("il-4x4-16-xyt", BackendKind::Grids));
     CHECK(blurRun.plan.dims == std::vector<std::string>{"x", "y", "t"});
-    CHECK(blurRun.plan.motionTransforms == blurRun.plan.layers); // one moving object
+    // The Fox is skinned: posed vertex copies, one per layer, and no layer transform.
+    CHECK(blurRun.plan.motionTransforms == 0);
+    CHECK(blurRun.plan.posedObjects == 1);
+    CHECK(blurRun.plan.posedVertices == 1728u * blurRun.plan.layers);
+    CHECK(toJson(blurRun.plan)["motion"]["posed_vertices"] == 1728u * blurRun.plan.layers);
     const io::Image blur = blurRun.render().image;
     CHECK(blurRun.render().nanSamples == 0);
     const RenderSettings still = tableSettings("il-4x4-16", BackendKind::Grids);

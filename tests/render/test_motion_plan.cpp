@@ -54,7 +54,7 @@ TEST_CASE("plan: what cannot render motion or a lens says so", "[motion][plan][e
     scene::SceneFeatures lens = scene::makeBuiltinScene("checker-horizon", 64, 64).features();
     lens.hasAperture = true;
     CHECK_THAT(planError(lens, planSettings(BackendKind::Grids, "il-4x4-16")),
-               Catch::Contains("no lens dimension") && Catch::Contains("--dims xy,lens"));
+               Catch::Contains("no lens dimension") && Catch::Contains("il-4x4-16-xy-lens"));
 }
 
 TEST_CASE("plan: a moving scene's default table has a time dimension, a lens scene's a lens "

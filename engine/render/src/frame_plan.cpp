@@ -208,7 +208,8 @@ void planSceneDims(FramePlan& plan, const scene::SceneFeatures& features,
     need(features.hasMotion, "t", "motion (an open shutter)",
          "use an xyt table (il-2x2-16-xyt, il-4x4-16-xyt, accum-1x1-16-xyt, il-4x4-4-xyt)");
     need(features.hasAperture, "lens", "a lens aperture (depth of field)",
-         "generate one, e.g. `weave pattern generate --tile 4x4 --spp 16 --dims xy,lens -o T.json`");
+         "use an xy-lens table (il-4x4-16-xy-lens, il-2x2-16-xy-lens, il-4x4-4-xy-lens, "
+         "accum-1x1-16-xy-lens)");
     need(features.hasAreaLight, "light", "an area light (soft shadows)",
          "use an xyl table (il-4x4-16-xyl, il-2x2-16-xyl, il-4x4-4-xyl, accum-1x1-16-xyl)");
     need(features.hasVolume, "slice", "a volume (slice offsets per grid)",
@@ -307,8 +308,12 @@ FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettin
     case BackendKind::Ssaa: planSsaa(plan, settings, limits); break;
     case BackendKind::Msaa: planMsaa(plan, settings); break;
     }
-    if (features.hasMotion) // grids / multipass: N transforms per moving draw
-        plan.motionTransforms = std::uint32_t(features.movingObjects) * plan.layers;
+    if (features.hasMotion) { // grids / multipass (planSceneDims refuses the others)
+        plan.motionTransforms =
+            std::uint32_t(features.movingObjects - features.posedObjects) * plan.layers;
+        plan.posedObjects = std::uint32_t(features.posedObjects);
+        plan.posedVertices = std::uint64_t(features.posedVertices) * plan.layers;
+    }
     if (plan.backend == BackendKind::Ssaa || plan.backend == BackendKind::Msaa) {
         // They bring their own patterns: a regular sx x sy grid per pixel, or Vulkan's
         // standard 4x locations (the msaa4-standard table).
@@ -369,9 +374,11 @@ nlohmann::json toJson(const FramePlan& plan) {
     j["materials"] = plan.materials.names();
     if (plan.hasVolume) j["volume"] = volumePlanJson(plan);
     if (plan.hasAreaLight) j["shadows"] = shadowPlanJson(plan);
-    if (plan.motionTransforms > 0)
-        j["motion"] = {{"moving_objects", plan.motionTransforms / plan.layers},
-                       {"layer_transforms", plan.motionTransforms}};
+    if (plan.motionTransforms > 0 || plan.posedObjects > 0)
+        j["motion"] = {{"moving_objects", plan.motionTransforms / plan.layers + plan.posedObjects},
+                       {"layer_transforms", plan.motionTransforms},
+                       {"posed_objects", plan.posedObjects},
+                       {"posed_vertices", plan.posedVertices}};
     if (plan.layers > 0)
         j["sample_buffer"] = {{"layers", plan.layers}, {"width", plan.gridWidth}, {"height", plan.gridHeight}};
     if (plan.backend == BackendKind::Mask) {

@@ -197,7 +197,14 @@ SceneFeatures Scene::features() const {
         const Material& m = materials[static_cast<std::size_t>(mesh.material)];
         f.triangleCount += mesh.triangleCount();
         f.vertexCount += mesh.positions.size();
-        if (objectMoves(*this, object) && shutter.close > shutter.open) ++f.movingObjects;
+        if (objectMoves(*this, object) && shutter.close > shutter.open) {
+            ++f.movingObjects;
+            // As the grids pose them: a rigid motion first, else the skin's joints.
+            if (!object.motion.moves() && object.skin >= 0) {
+                ++f.posedObjects;
+                f.posedVertices += mesh.positions.size();
+            }
+        }
         f.usesFlat = f.usesFlat || m.kind == MaterialKind::flat;
         f.usesVertexColor = f.usesVertexColor || m.kind == MaterialKind::vertexColor;
         f.usesChecker = f.usesChecker || m.kind == MaterialKind::checker;

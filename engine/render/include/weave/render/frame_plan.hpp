@@ -124,9 +124,13 @@ struct FramePlan {
     bool needsTextures = false; // textures uploaded, textured shader variants compiled
     PlanMaterials materials;
 
-    // Motion blur: one clip-space transform per (moving draw, layer) after the shared layer
-    // table (forward_pipeline.hpp); 0 for a static scene (no motion resources).
+    // Motion blur: one clip-space transform per (rigidly moving draw, layer) after the shared
+    // layer table (forward_pipeline.hpp), and for skinned draws whose joints move one posed
+    // copy of their vertices per layer (posedObjects draws, posedVertices vertices in all
+    // copies); 0 for a static scene (no motion resources).
     std::uint32_t motionTransforms = 0;
+    std::uint32_t posedObjects = 0;
+    std::uint64_t posedVertices = 0;
     // Sample buffer (mask, grids, multipass): N layers of gridWidth x gridHeight.
     std::uint32_t layers = 0;
     std::uint32_t gridWidth = 0;
@@ -167,7 +171,8 @@ FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettin
 
 // At least: backend, pattern, spp, width, height, dims, filter, passes [{name, kind}],
 // attachments [{name, format, width, height, layers, samples}], pipelines, needs_depth,
-// needs_textures, materials, and for mask lattice / bands.
+// needs_textures, materials, and for mask lattice / bands; with motion, motion
+// {moving_objects, layer_transforms, posed_objects, posed_vertices}.
 nlohmann::json toJson(const FramePlan& plan);
 
 // "R32G32B32A32_SFLOAT" etc. (vk::to_string without the 'e').

@@ -210,6 +210,10 @@ struct SceneFeatures {
     bool hasVertexColours = false;
     bool hasMotion = false;      // an object moves and the shutter is open (close > open)
     std::size_t movingObjects = 0; // objects that move, counted only with hasMotion
+    // Of those, the skinned glTF objects whose joints move: posed per vertex (one copy of
+    // their vertices per grid), not by a per-layer transform; and their vertex count.
+    std::size_t posedObjects = 0;
+    std::size_t posedVertices = 0;
     bool hasAperture = false; // perspective camera with aperture > 0
     bool hasVolume = false;   // Scene::volume is set: the volume pass (and only then)
     glm::ivec3 volumeDims{0}; // its grid, with hasVolume

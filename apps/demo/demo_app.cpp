@@ -223,8 +223,8 @@ void DemoApp::update(double dt) {
         cameraDirty_ = false;
     }
     if (timeDirty_) {
-        // Each session rebuilds its GPU scene and backend for the new moment (the backends
-        // bake the per-layer poses into what they build, as they bake the camera).
+        // Each session rewrites its posed vertices and per-layer poses for the new moment
+        // (RenderSession::setShutter); pipelines and tables stay.
         for (auto& pane : panes_) pane->setShutter(frameShutter());
         timeDirty_ = false;
     }

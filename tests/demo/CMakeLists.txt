@@ -8,6 +8,6 @@ add_dependencies(test_demo weave-demo)
 catch_discover_tests(test_demo TEST_PREFIX "demo." PROPERTIES TIMEOUT 300)
 
 # RenderSession, the engine's persistent renderer that the panes use: no window needed.
-add_executable(test_demo_session test_session.cpp)
+add_executable(test_demo_session test_session.cpp test_session_view.cpp)
 target_link_libraries(test_demo_session PRIVATE weave_render weave_catch_main weave_compile_options)
 catch_discover_tests(test_demo_session TEST_PREFIX "demo." PROPERTIES TIMEOUT 300)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
+#include <span>
 #include <string>
 
 #include "weave/vk/barriers.hpp"
@@ -226,6 +227,23 @@ GpuScene uploadScene(const vulkan::Context& ctx, const scene::Scene& scene,
     out.indexCount = static_cast<std::uint32_t>(geometry.indices.size());
     out.triangleCount = static_cast<std::uint32_t>(geometry.triangleCount());
     return out;
+}
+
+void updateSceneView(const vulkan::Context& ctx, GpuScene& gpuScene, const scene::Scene& scene,
+                     const scene::RenderGeometry& geometry) {
+    if (geometry.vertices.size() != gpuScene.vertexCount ||
+        geometry.indices.size() != gpuScene.indexCount ||
+        geometry.draws.size() != gpuScene.drawRecords.size())
+        throw RenderError("scene " + scene.name +
+                          ": a new camera or shutter changed the geometry's vertex, index or "
+                          "draw counts");
+    // An empty scene uploaded 16 bytes of padding: nothing to rewrite.
+    if (!geometry.vertices.empty())
+        vulkan::uploadBuffer(ctx, gpuScene.vertices, std::as_bytes(std::span(geometry.vertices)));
+    gpuScene.matrices = geometry.matrices;
+    gpuScene.camera = geometry.camera;
+    gpuScene.shutter = scene.shutter;
+    gpuScene.worldBounds = geometry.worldBounds;
 }
 
 std::vector<vulkan::DescriptorBinding> sceneBindings(vk::ShaderStageFlags stages,

@@ -35,13 +35,7 @@ FrameResult RenderSession::renderFrame() {
 void RenderSession::setCamera(const scene::Camera& camera) {
     if (camera.type != scene_.camera.type)
         throw RenderError(scene_.name + ": setCamera cannot change the camera type");
-    const scene::Camera previous = std::exchange(scene_.camera, camera);
-    try {
-        build();
-    } catch (...) {
-        scene_.camera = previous;
-        throw;
-    }
+    changeView(scene_.camera, camera);
 }
 
 void RenderSession::setShutter(const scene::Shutter& shutter) {
@@ -51,11 +45,19 @@ void RenderSession::setShutter(const scene::Shutter& shutter) {
     if (open != (scene_.shutter.close > scene_.shutter.open))
         throw RenderError(scene_.name + ": setShutter cannot open or close the shutter (the plan's "
                                         "time dimension)");
-    const scene::Shutter previous = std::exchange(scene_.shutter, shutter);
+    changeView(scene_.shutter, shutter);
+}
+
+template <class T>
+void RenderSession::changeView(T& field, const T& value) {
+    const T previous = std::exchange(field, value);
     try {
-        build();
+        updateView();
     } catch (...) {
-        scene_.shutter = previous;
+        // The failure may have come after the GPU scene was rewritten: the previous view,
+        // which was applied before, is applied again.
+        field = previous;
+        updateView();
         throw;
     }
 }
@@ -63,12 +65,18 @@ void RenderSession::setShutter(const scene::Shutter& shutter) {
 void RenderSession::build() {
     const scene::RenderGeometry geometry =
         scene::buildRenderGeometry(scene_, settings_.width, settings_.height);
-    auto gpuScene = std::make_unique<GpuScene>(uploadScene(ctx_, scene_, geometry, plan_));
-    std::unique_ptr<Backend> backend = plan_.hasVolume ? makeVolumeBackend(ctx_, plan_, scene_, settings_)
-                                                       : makeBackend(ctx_, plan_, *gpuScene, settings_);
-    // The old backend refers to the old GPU scene: it goes first.
-    backend_ = std::move(backend);
-    gpuScene_ = std::move(gpuScene);
+    gpuScene_ = std::make_unique<GpuScene>(uploadScene(ctx_, scene_, geometry, plan_));
+    backend_ = plan_.hasVolume ? makeVolumeBackend(ctx_, plan_, scene_, settings_)
+                               : makeBackend(ctx_, plan_, *gpuScene_, settings_);
+}
+
+void RenderSession::updateView() {
+    // Everything that may reject the view (a vertex that does not fit a float) runs on the
+    // CPU first, before the GPU scene is touched.
+    const scene::RenderGeometry geometry =
+        scene::buildRenderGeometry(scene_, settings_.width, settings_.height);
+    updateSceneView(ctx_, *gpuScene_, scene_, geometry);
+    backend_->updateView(scene_);
 }
 
 } // namespace weave::render

@@ -99,12 +99,9 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
     for (const std::uint32_t table : desc_.drawTable)
         if (table > desc_.movingLayers.size() / layerCount)
             throw RenderError(name + ": a draw's layer table is beyond the moving layer tables");
-    std::vector<gpu::ForwardLayerGpu> table = desc_.layers;
-    table.insert(table.end(), desc_.movingLayers.begin(), desc_.movingLayers.end());
-    layerBuffer_ = vulkan::createBuffer(ctx, table.size() * sizeof(gpu::ForwardLayerGpu),
-                                        vk::BufferUsageFlagBits::eStorageBuffer,
-                                        vulkan::MemoryUse::Upload, name + " layers");
-    vulkan::uploadBuffer(ctx, layerBuffer_, std::as_bytes(std::span(table)));
+    layerBuffer_ = vulkan::createBuffer(
+        ctx, (layerCount + desc_.movingLayers.size()) * sizeof(gpu::ForwardLayerGpu),
+        vk::BufferUsageFlagBits::eStorageBuffer, vulkan::MemoryUse::Upload, name + " layers");
     if (!desc_.posedVertices.empty()) {
         if (desc_.posedFirst.size() != scene.drawRecords.size())
             throw RenderError(name + ": posed vertices do not match the draws");
@@ -112,8 +109,8 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
             ctx, desc_.posedVertices.size() * sizeof(scene::RenderVertex),
             vk::BufferUsageFlagBits::eVertexBuffer, vulkan::MemoryUse::Upload,
             name + " posed vertices"));
-        vulkan::uploadBuffer(ctx, *posedBuffer_, std::as_bytes(std::span(desc_.posedVertices)));
     }
+    writeLayerTables();
 
     writeSceneDescriptors(ctx, sceneSet_, scene);
     vulkan::DescriptorWriter(layerSet_).storageBuffer(gpu::kForwardLayersBinding, layerBuffer_).update(ctx);
@@ -186,6 +183,31 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
     pushTemplate_.screen = glm::vec4(float(plan.width), float(plan.height),
                                      1.0f / float(plan.width), 1.0f / float(plan.height));
     pushTemplate_.pixelScale = glm::vec4(desc_.pixelScale, 0.0f, 0.0f);
+}
+
+void ForwardPipeline::writeLayerTables() const {
+    std::vector<gpu::ForwardLayerGpu> table = desc_.layers;
+    table.insert(table.end(), desc_.movingLayers.begin(), desc_.movingLayers.end());
+    vulkan::uploadBuffer(*ctx_, layerBuffer_, std::as_bytes(std::span(table)));
+    if (posedBuffer_)
+        vulkan::uploadBuffer(*ctx_, *posedBuffer_, std::as_bytes(std::span(desc_.posedVertices)));
+}
+
+void ForwardPipeline::updateView(ForwardPipelineDesc desc) {
+    const ForwardPipelineDesc& d = desc_;
+    const bool same =
+        desc.name == d.name && desc.colorFormat == d.colorFormat && desc.samples == d.samples &&
+        desc.depth == d.depth && desc.layered == d.layered &&
+        desc.perSampleShading == d.perSampleShading && desc.layers.size() == d.layers.size() &&
+        desc.movingLayers.size() == d.movingLayers.size() && desc.drawTable == d.drawTable &&
+        desc.posedVertices.size() == d.posedVertices.size() && desc.posedFirst == d.posedFirst &&
+        desc.pixelScale == d.pixelScale && desc.shadows == d.shadows;
+    if (!same)
+        throw RenderError(d.name + ": a new view may change the layer transforms and posed "
+                                   "vertices only, not the pipeline's layout");
+    desc_ = std::move(desc);
+    writeLayerTables();
+    pushTemplate_.viewProj = scene_->matrices.viewProjF();
 }
 
 void ForwardPipeline::recordDraws(const vk::raii::CommandBuffer& cmd, std::uint32_t layerBase,

@@ -118,13 +118,23 @@ vk::ClearValue backgroundClear(const GpuScene& scene) {
 
 } // namespace
 
+namespace {
+
+const sp::InterleavedTable& requireTable(const RenderSettings& settings, bool multipass) {
+    if (!settings.table)
+        throw RenderError(std::string(multipass ? "multipass" : "grids") +
+                          ": the backend needs an interleaved table (--pattern)");
+    return *settings.table;
+}
+
+} // namespace
+
 GridsBackend::GridsBackend(const vulkan::Context& ctx, const FramePlan& plan,
                            const GpuScene& scene, const RenderSettings& settings, bool multipass)
-    : ctx_(ctx), plan_(plan), scene_(scene), multipass_(multipass) {
+    : ctx_(ctx), plan_(plan), scene_(scene), table_(requireTable(settings, multipass)),
+      multipass_(multipass) {
     const std::string name = multipass ? "multipass" : "grids";
-    if (!settings.table)
-        throw RenderError(name + ": the backend needs an interleaved table (--pattern)");
-    const sp::InterleavedTable& table = *settings.table;
+    const sp::InterleavedTable& table = table_;
     layers_ = static_cast<std::uint32_t>(table.sampleCount());
     gridWidth_ = plan.gridWidth;
     gridHeight_ = plan.gridHeight;
@@ -169,12 +179,7 @@ GridsBackend::GridsBackend(const vulkan::Context& ctx, const FramePlan& plan,
     const vk::PhysicalDeviceLimits limits = ctx.physicalDevice().getProperties().limits;
     guard_ = {guardBand(gridWidth_, limits.maxViewportDimensions[0]),
               guardBand(gridHeight_, limits.maxViewportDimensions[1])};
-    ForwardPipelineDesc desc{.name = name,
-                             .depth = plan.needsDepth,
-                             .layered = !multipass,
-                             .layers = gridLayers(table, scene, plan, guard_),
-                             .pixelScale = glm::vec2(table.tileWidth, table.tileHeight)};
-    addMotion(desc, table, scene, plan, guard_);
+    ForwardPipelineDesc desc = pipelineDesc();
     if (plan.hasAreaLight) { // grid k lit from light point k, shadowed by its map
         shadows_.emplace(ctx, plan, scene, table, desc.layers, glm::uvec2(gridWidth_, gridHeight_),
                          guard_, !multipass);
@@ -190,6 +195,25 @@ GridsBackend::GridsBackend(const vulkan::Context& ctx, const FramePlan& plan,
                                   name + " output");
     if (ctx.has(vulkan::Feature::Timestamps))
         timer_.emplace(ctx, 3, name + " timestamps");
+}
+
+ForwardPipelineDesc GridsBackend::pipelineDesc() const {
+    ForwardPipelineDesc desc{.name = multipass_ ? "multipass" : "grids",
+                             .depth = plan_.needsDepth,
+                             .layered = !multipass_,
+                             .layers = gridLayers(table_, scene_, plan_, guard_),
+                             .pixelScale = glm::vec2(table_.tileWidth, table_.tileHeight)};
+    addMotion(desc, table_, scene_, plan_, guard_);
+    return desc;
+}
+
+void GridsBackend::updateView(const scene::Scene&) {
+    ForwardPipelineDesc desc = pipelineDesc();
+    if (shadows_) {
+        shadows_->updateView(table_, desc.layers);
+        desc.shadows = &*shadows_;
+    }
+    pipeline_->updateView(std::move(desc));
 }
 
 void GridsBackend::record(const vk::raii::CommandBuffer& cmd) {

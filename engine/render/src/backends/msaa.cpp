@@ -69,9 +69,7 @@ public:
                                               .samples = kSamples,
                                               .depth = plan.needsDepth,
                                               .perSampleShading = true,
-                                              .layers = {forwardLayer(scene.matrices, plan.width,
-                                                                      plan.height, {0.5, 0.5},
-                                                                      {1.0, 1.0}, size_)}});
+                                              .layers = {layer()}});
         if (ctx.has(vulkan::Feature::Timestamps))
             timer_.emplace(ctx, 3, "msaa timestamps");
     }
@@ -93,7 +91,19 @@ public:
         return result;
     }
 
+    void updateView(const scene::Scene&) override {
+        ForwardPipelineDesc desc = pipeline_->desc();
+        desc.layers = {layer()};
+        pipeline_->updateView(std::move(desc));
+    }
+
 private:
+    // The screen's layer transform for the GpuScene's current camera.
+    gpu::ForwardLayerGpu layer() const {
+        return forwardLayer(scene_.matrices, int(size_.x), int(size_.y), {0.5, 0.5}, {1.0, 1.0},
+                            size_);
+    }
+
     void record(const vk::raii::CommandBuffer& cmd) {
         if (timer_) {
             timer_->reset(cmd);

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <span>
 #include <string>
@@ -121,7 +122,7 @@ ShadowPass::ShadowPass(const vulkan::Context& ctx, const FramePlan& plan, const 
                        const sp::InterleavedTable& table,
                        const std::vector<gpu::ForwardLayerGpu>& forwardLayers, glm::uvec2 grid,
                        glm::uvec2 guard, bool layered)
-    : scene_(&scene), layered_(layered), size_(plan.shadowMapSize) {
+    : scene_(&scene), layered_(layered), size_(plan.shadowMapSize), grid_(grid), guard_(guard) {
     const std::string name = layered ? "grids shadow" : "multipass shadow";
     if (layered && !ctx.has(vulkan::Feature::GeometryShader))
         throw RenderError(name + ": the device has no geometry shaders (layered shadow maps); use "
@@ -233,6 +234,15 @@ ShadowPass::ShadowPass(const vulkan::Context& ctx, const FramePlan& plan, const 
     info.setPNext(&rendering);
     pipeline_ = vk::raii::Pipeline(ctx.device(), nullptr, info);
     ctx.name(pipeline_, name + " pipeline");
+}
+
+void ShadowPass::updateView(const sp::InterleavedTable& table,
+                            const std::vector<gpu::ForwardLayerGpu>& forwardLayers) {
+    const std::vector<gpu::ShadowLayerGpu> layerTable =
+        shadowLayers(*scene_, table, forwardLayers, grid_, guard_, size_);
+    if (layerTable.size() != layers_)
+        throw RenderError("shadow maps: a new view cannot change the number of maps");
+    std::memcpy(layerBuffer_.mapped, layerTable.data(), layerTable.size() * sizeof(gpu::ShadowLayerGpu));
 }
 
 void ShadowPass::record(const vk::raii::CommandBuffer& cmd) const {

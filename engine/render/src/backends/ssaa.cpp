@@ -50,14 +50,11 @@ public:
              .extent = {size_.x, size_.y},
              .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc},
             "ssaa output");
-        const glm::dvec2 texel = 1.0 / glm::dvec2(scale_);
-        pipeline_.emplace(
-            ctx, plan, scene,
-            ForwardPipelineDesc{.name = "ssaa",
-                                .depth = plan.needsDepth,
-                                .layers = {forwardLayer(scene.matrices, plan.width, plan.height,
-                                                        0.5 * texel, texel, extent_)},
-                                .pixelScale = glm::vec2(texel)});
+        pipeline_.emplace(ctx, plan, scene,
+                          ForwardPipelineDesc{.name = "ssaa",
+                                              .depth = plan.needsDepth,
+                                              .layers = {layer()},
+                                              .pixelScale = glm::vec2(texelSize())});
         const vulkan::DescriptorBinding bindings[] = {
             {gpu::kDownsampleSourceBinding, vk::DescriptorType::eStorageImage},
             {gpu::kDownsampleTargetBinding, vk::DescriptorType::eStorageImage}};
@@ -94,7 +91,20 @@ public:
         return result;
     }
 
+    void updateView(const scene::Scene&) override {
+        ForwardPipelineDesc desc = pipeline_->desc();
+        desc.layers = {layer()};
+        pipeline_->updateView(std::move(desc));
+    }
+
 private:
+    glm::dvec2 texelSize() const { return 1.0 / glm::dvec2(scale_); }
+    // The supersampled image's layer transform for the GpuScene's current camera.
+    gpu::ForwardLayerGpu layer() const {
+        return forwardLayer(scene_.matrices, int(size_.x), int(size_.y), 0.5 * texelSize(),
+                            texelSize(), extent_);
+    }
+
     void record(const vk::raii::CommandBuffer& cmd) {
         if (timer_) {
             timer_->reset(cmd);

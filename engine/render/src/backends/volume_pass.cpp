@@ -109,14 +109,17 @@ public:
                   const RenderSettings& settings);
     BackendKind kind() const override { return plan_.backend; }
     FrameResult renderFrame() override;
+    // The frame uniform, grid push constants and scissors for the new camera.
+    void updateView(const scene::Scene& scene) override { computeFrame(scene); }
 
 private:
     void buildPipeline();
-    void computeFrame(const scene::Scene& scene, const sp::InterleavedTable& table);
+    void computeFrame(const scene::Scene& scene);
     void record(const vk::raii::CommandBuffer& cmd);
 
     const vulkan::Context& ctx_;
     FramePlan plan_;
+    sp::InterleavedTable table_;
     glm::vec3 background_;
     vk::Format targetFormat_;
     bool converts_; // the framebuffer is not the RGBA32F sample buffer: blit it there
@@ -147,7 +150,8 @@ VolumeBackend::VolumeBackend(const vulkan::Context& ctx, const FramePlan& plan, 
       converts_(plan.framebuffer != FramebufferFormat::Rgba32f) {
     if (!plan.hasVolume || !scene.volume || !settings.table)
         throw RenderError("volume pass: the plan, the scene or the table has no volume part");
-    const sp::InterleavedTable& table = *settings.table;
+    table_ = *settings.table;
+    const sp::InterleavedTable& table = table_;
     if (plan.layers != table.sampleCount())
         throw RenderError("volume pass: the frame plan does not match table " + table.name);
     requireFormat(ctx, targetFormat_,
@@ -175,7 +179,7 @@ VolumeBackend::VolumeBackend(const vulkan::Context& ctx, const FramePlan& plan, 
     std::memcpy(transferBuffer_.mapped, points.data(), points.size() * sizeof(gpu::TransferPointGpu));
     frameBuffer_ = vulkan::createBuffer(ctx, sizeof(gpu::VolumeFrameGpu), vk::BufferUsageFlagBits::eUniformBuffer,
                                         vulkan::MemoryUse::Upload, "volume frame");
-    computeFrame(scene, table);
+    computeFrame(scene);
     buildPipeline();
 
     const vk::Extent2D grid(plan.gridWidth, plan.gridHeight);
@@ -211,7 +215,8 @@ VolumeBackend::VolumeBackend(const vulkan::Context& ctx, const FramePlan& plan, 
 }
 
 // The frame uniform, and per grid its push constants and the scissor around the box.
-void VolumeBackend::computeFrame(const scene::Scene& scene, const sp::InterleavedTable& table) {
+void VolumeBackend::computeFrame(const scene::Scene& scene) {
+    const sp::InterleavedTable& table = table_;
     const volume::Volume& v = *scene.volume;
     const scene::CameraMatrices m = scene::cameraMatrices(scene.camera, plan_.width, plan_.height);
     const volume::VolumeView view = volumeView(scene.camera, plan_.width, plan_.height);
@@ -248,6 +253,8 @@ void VolumeBackend::computeFrame(const scene::Scene& scene, const sp::Interleave
     }
     const glm::dvec2 tile(table.tileWidth, table.tileHeight);
     const glm::ivec2 texels(int(plan_.gridWidth), int(plan_.gridHeight));
+    gridPush_.clear();
+    scissors_.clear();
     for (const sp::Sample& s : table.samples) {
         const glm::dvec2 pos(s.pos[0], s.pos[1]);
         gridPush_.push_back({glm::vec4(glm::vec2(pos), glm::vec2(tile)), glm::vec4(float(s.slice), 0, 0, 0)});

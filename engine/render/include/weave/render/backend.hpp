@@ -1,5 +1,7 @@
 // A backend renders frames of one (scene, plan, settings): it builds everything the plan
 // lists when it is made, and each renderFrame() records, submits and waits for one frame.
+// updateView() follows a new camera or shutter without rebuilding: pipelines, tables,
+// images and descriptor sets stay, only what the backend derived from the view is rewritten.
 //
 // Every backend's own factory (declared in its header under weave/render/backends/) has the
 // parameter list of makeBackend. The references passed in must outlive the backend.
@@ -10,6 +12,7 @@
 #include "weave/render/frame.hpp"
 #include "weave/render/frame_plan.hpp"
 #include "weave/render/gpu_scene.hpp"
+#include "weave/scene/scene.hpp"
 
 namespace weave::vulkan {
 class Context;
@@ -25,6 +28,17 @@ public:
     // the GPU timestamps (raster, resolve, total; 0 where the queue has no timestamps), the
     // modelled cost, and the resolve's NaN / empty-pixel counters where it has a resolve.
     virtual FrameResult renderFrame() = 0;
+
+    // The scene's camera or shutter changed, and nothing else: `scene` is the scene as it is
+    // now, and the GpuScene the backend was made with has already been rewritten for it
+    // (updateSceneView, gpu_scene.hpp). Rewrites what the backend derived from the camera and
+    // the shutter (layer transforms, push templates, posed vertices, shadow and volume
+    // frusta), so that the next frame is bit for bit the one a backend made for `scene` would
+    // render. Precondition: no renderFrame() is running. Throws scene::SceneError when a
+    // posed vertex does not fit a float (as buildRenderGeometry), RenderError or
+    // vulkan::VulkanError; a backend that threw must be brought back with another
+    // updateView() before its next frame.
+    virtual void updateView(const scene::Scene& scene) = 0;
 };
 
 // The backend plan.backend names. Throws RenderError("backend X is not built yet") for a

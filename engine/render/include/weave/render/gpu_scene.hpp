@@ -60,7 +60,8 @@ struct GpuScene {
     scene::Shutter shutter;
     std::vector<scene::ObjectMotion> drawMotion;
     // With glTF animation playing over an open shutter: the scene (textures dropped) that
-    // poses the animated draws at other moments (animation.hpp); null otherwise.
+    // poses the animated draws at other moments (animation.hpp); null otherwise. Only its
+    // objects and rigs are read: its camera and shutter stay those of the first upload.
     std::shared_ptr<const scene::Scene> animation;
     glm::vec3 background{0.0f}; // linear RGB of the clear colour
     // Soft shadows (backends/shadow_pass.hpp): the scene's area light (world space) and the
@@ -83,6 +84,16 @@ struct GpuScene {
 // A scene without triangles gets one-element buffers (nothing is drawn from them).
 GpuScene uploadScene(const vulkan::Context& ctx, const scene::Scene& scene,
                      const scene::RenderGeometry& geometry, const FramePlan& plan);
+
+// Rewrites the view-dependent part of `gpuScene` in place for `scene`, which differs from
+// the uploaded one only in camera and shutter, and its `geometry`: the camera-relative
+// vertices (into the same buffer), matrices, camera, shutter and world bounds. Indices, draws,
+// materials, textures and samplers stay, and so do the descriptor sets that refer to them.
+// Precondition: no GPU work reads the scene. Throws RenderError when the geometry's vertex,
+// index or draw counts are not those uploaded (then nothing has changed), VulkanError from
+// the upload.
+void updateSceneView(const vulkan::Context& ctx, GpuScene& gpuScene, const scene::Scene& scene,
+                     const scene::RenderGeometry& geometry);
 
 // The material records for the GPU (what uploadScene uploads), also for CPU tests:
 // lighting is the area light's for every material of a scene with one (kLightingArea), else

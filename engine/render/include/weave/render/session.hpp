@@ -4,9 +4,13 @@
 // Context for its swapchain and every pane, so it makes sessions on it instead.
 //
 // A session holds the scene, the resolved settings, the frame plan, the GPU scene and the
-// backend. The backends bake the camera into what they build (per-layer transforms, push
-// templates) and the GPU scene is camera-relative, so a new camera or new settings mean a
-// new GPU scene and backend: setCamera() rebuilds them, a settings change is a new session.
+// backend, all made once. A new camera or shutter changes only what depends on the view:
+// setCamera() and setShutter() rebuild the render geometry on the CPU, rewrite the
+// camera-relative vertices into the GPU scene's own buffer (updateSceneView) and let the
+// backend rewrite its per-layer transforms, push templates, posed vertices and frusta
+// (Backend::updateView); pipelines, gather and mask tables, textures, images and descriptor
+// sets stay. The frame after that is bit for bit the one a fresh session with that camera or
+// shutter renders. A settings change (table, backend, filter, size) is a new session.
 //
 // Threading and lifetime as for the Context (context.hpp): one thread records and submits;
 // renderFrame() waits for its frame, so the session can be destroyed or rebuilt whenever no
@@ -45,14 +49,15 @@ public:
     // Records, submits and waits for one frame (Backend::renderFrame).
     FrameResult renderFrame();
 
-    // Replaces the scene's camera and rebuilds the GPU scene and the backend for it; the
-    // plan stays (a camera does not change what a frame needs, as long as its type stays:
-    // changing pixel <-> perspective is a RenderError). The new GPU scene and backend are made
-    // before the old ones go, so whatever it throws (scene::SceneError for a camera that
-    // buildRenderGeometry rejects, Vulkan errors) leaves the session as it was.
+    // Replaces the scene's camera and updates the GPU scene and the backend for it (see
+    // above); the plan stays (a camera does not change what a frame needs, as long as its
+    // type stays: changing pixel <-> perspective is a RenderError). Whatever it throws
+    // (scene::SceneError for a camera whose camera-relative vertices do not fit a float,
+    // Vulkan errors) leaves the session as it was: the previous camera is applied again.
+    // Should even that fail, its error is thrown instead and the session may only be destroyed.
     void setCamera(const scene::Camera& camera);
 
-    // Replaces the scene's shutter (a moving scene's next frame: the demo clock) and rebuilds
+    // Replaces the scene's shutter (a moving scene's next frame: the demo clock) and updates
     // as setCamera does; the plan stays, so the shutter must keep its length's sign (open vs
     // closed: whether the frame has a time dimension), else RenderError. Throws as setCamera,
     // leaving the session as it was.
@@ -63,9 +68,14 @@ public:
     const FramePlan& plan() const { return plan_; }
 
 private:
-    // The GPU scene and backend for scene_ as it is now, replacing the current ones only once
-    // both exist.
+    // The GPU scene and backend for scene_ as it is now.
     void build();
+    // The GPU scene and backend brought to scene_'s camera and shutter.
+    void updateView();
+    // Sets `field` (scene_.camera or scene_.shutter) to `value` and updates the view; on
+    // failure puts the previous value back, updates again and rethrows.
+    template <class T>
+    void changeView(T& field, const T& value);
 
     const vulkan::Context& ctx_;
     scene::Scene scene_;

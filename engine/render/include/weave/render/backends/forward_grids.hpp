@@ -36,6 +36,9 @@ public:
 
     BackendKind kind() const override { return multipass_ ? BackendKind::Multipass : BackendKind::Grids; }
     FrameResult renderFrame() override;
+    // New layer transforms, moving layers, posed vertices and shadow frusta, made as the
+    // constructor makes them; everything else stays.
+    void updateView(const scene::Scene& scene) override;
 
     // The sample buffer of the last frame, layer after layer (ceil(W/Tw) x ceil(H/Th)
     // RGBA32F texels each, row-major): texel (a, b) of layer k is the sample at
@@ -46,11 +49,15 @@ public:
     std::uint32_t layers() const { return layers_; }
 
 private:
+    // The pipeline's description for the GpuScene's current camera and shutter (shadows
+    // not set).
+    ForwardPipelineDesc pipelineDesc() const;
     void record(const vk::raii::CommandBuffer& cmd);
 
     const vulkan::Context& ctx_;
     const FramePlan& plan_;
     const GpuScene& scene_;
+    sp::InterleavedTable table_;
     bool multipass_;
     std::uint32_t layers_ = 0;
     std::uint32_t gridWidth_ = 0;

@@ -83,6 +83,14 @@ public:
     ForwardPipeline(const vulkan::Context& ctx, const FramePlan& plan, const GpuScene& scene,
                     ForwardPipelineDesc desc);
 
+    // A new view (Backend::updateView): `desc` must be the one the pipeline was made with but
+    // for the view-dependent fields - layers, movingLayers and posedVertices (same sizes),
+    // recomputed for the GpuScene's new camera and shutter - and the scene's matrices are read
+    // again for the push template. Rewrites the layer table and posed vertices in their
+    // buffers; pipeline, layouts and descriptor sets stay. Precondition: no recorded draw is
+    // executing. Throws RenderError when anything else differs.
+    void updateView(ForwardPipelineDesc desc);
+
     // Inside a rendering scope whose viewport/scissor the caller set: binds everything and
     // draws every object into layers [layerBase, layerBase + layerCount) - layered: in
     // chunks of kForwardMaxLayersPerDraw layers per draw; otherwise layerCount must be 1.
@@ -100,6 +108,8 @@ public:
     const ForwardPipelineDesc& desc() const { return desc_; }
 
 private:
+    // Writes desc_'s layer tables and posed vertices into their buffers.
+    void writeLayerTables() const;
     // A skinned draw's layers [push.layerBase, + layerCount), each from its posed copy.
     void recordPosedDraw(const vk::raii::CommandBuffer& cmd, vk::ShaderStageFlags stages,
                          gpu::DrawPush push, const scene::DrawRecord& draw,

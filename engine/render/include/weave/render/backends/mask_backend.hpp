@@ -66,6 +66,10 @@ public:
 
     BackendKind kind() const override { return BackendKind::Mask; }
     FrameResult renderFrame() override;
+    // Nothing to rewrite: the frame reads the GpuScene's matrices when it is recorded and its
+    // vertices through the scene's descriptor sets, and tables, masks and the gather table
+    // do not depend on the view.
+    void updateView(const scene::Scene&) override {}
 
     // Debugging and tests: the sample buffer of the last frame, read back (CPU layout of
     // resolve::SampleBuffer). Precondition: renderFrame() has run.

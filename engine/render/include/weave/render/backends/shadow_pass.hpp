@@ -63,6 +63,13 @@ public:
                const std::vector<gpu::ForwardLayerGpu>& forwardLayers, glm::uvec2 grid,
                glm::uvec2 guard, bool layered);
 
+    // A new camera (Backend::updateView): recomputes the layer table from the GpuScene's new
+    // matrices and `forwardLayers` (as many as before, for the same table) and rewrites it in
+    // its buffer; maps, sets and pipeline stay. Precondition: no recorded pass is executing.
+    // Throws RenderError as shadowLayers, or when the layer count differs.
+    void updateView(const sp::InterleavedTable& table,
+                    const std::vector<gpu::ForwardLayerGpu>& forwardLayers);
+
     // Renders every map (from Undefined: cleared to 1) and leaves them in
     // SHADER_READ_ONLY_OPTIMAL for the fragment shaders that follow.
     void record(const vk::raii::CommandBuffer& cmd) const;
@@ -78,6 +85,7 @@ private:
     bool layered_;
     std::uint32_t layers_ = 0;
     std::uint32_t size_ = 0;
+    glm::uvec2 grid_{0, 0}, guard_{0, 0}; // as shadowLayers takes them
     vulkan::Buffer layerBuffer_;
     vulkan::Image maps_;
     std::vector<vk::raii::ImageView> layerViews_; // per-layer passes: one 2D view per layer

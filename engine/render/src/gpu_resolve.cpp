@@ -165,10 +165,10 @@ void recordResolveEnd(const vk::raii::CommandBuffer& cmd, const vulkan::Buffer& 
                            .dstAccess = Access::eHostRead});
 }
 
-FrameResult resolvedFrameResult(const vulkan::Context& ctx, const vulkan::Image& output,
-                                const vulkan::TimestampQueries* timer, const GpuResolve& resolve) {
+FrameResult resolvedFrameResult(const OutputReadback& output, const vulkan::TimestampQueries* timer,
+                                const GpuResolve& resolve) {
     FrameResult result;
-    result.image = downloadImage(ctx, output);
+    result.image = output.read();
     if (timer) result.timings = threeStampTimings(timer->readMilliseconds());
     const ResolveCounters counters = resolve.readCounters();
     result.nanSamples = counters.nanSamples;

@@ -301,11 +301,60 @@ vk::SpecializationInfo sceneSpecialization(const GpuScene& scene,
     return info;
 }
 
+namespace {
+
+void requireRgba32f(const vulkan::Image& image, const char* what) {
+    if (image.format != vk::Format::eR32G32B32A32Sfloat)
+        throw RenderError(std::string(what) + ": expected an R32G32B32A32_SFLOAT image, got " +
+                          vk::to_string(image.format));
+}
+
+} // namespace
+
+OutputReadback::OutputReadback(const vulkan::Context& ctx, const vulkan::Image& image,
+                               const std::string& name)
+    : image_(&image) {
+    requireRgba32f(image, "OutputReadback");
+    buffer_ = vulkan::createBuffer(
+        ctx, vk::DeviceSize(image.extent.width) * image.extent.height * sizeof(io::Rgba),
+        vk::BufferUsageFlagBits::eTransferDst, vulkan::MemoryUse::Readback, name + " readback");
+}
+
+void OutputReadback::record(const vk::raii::CommandBuffer& cmd, vk::ImageLayout layout) const {
+    vulkan::imageBarrier(cmd, *image_,
+                         {.srcStage = Stage::eAllCommands,
+                          .srcAccess = Access::eMemoryWrite,
+                          .oldLayout = layout,
+                          .dstStage = Stage::eCopy,
+                          .dstAccess = Access::eTransferRead,
+                          .newLayout = vk::ImageLayout::eTransferSrcOptimal});
+    const vk::BufferImageCopy region(0, 0, 0, {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
+                                     {0, 0, 0}, {image_->extent.width, image_->extent.height, 1});
+    cmd.copyImageToBuffer(*image_->image, vk::ImageLayout::eTransferSrcOptimal, *buffer_.buffer,
+                          region);
+    vulkan::imageBarrier(cmd, *image_,
+                         {.srcStage = Stage::eCopy,
+                          .srcAccess = {}, // a read: later work need only wait
+                          .oldLayout = vk::ImageLayout::eTransferSrcOptimal,
+                          .dstStage = Stage::eAllCommands,
+                          .dstAccess = Access::eMemoryRead | Access::eMemoryWrite,
+                          .newLayout = layout});
+    vulkan::bufferBarrier(cmd, buffer_,
+                          {.srcStage = Stage::eCopy,
+                           .srcAccess = Access::eTransferWrite,
+                           .dstStage = Stage::eHost,
+                           .dstAccess = Access::eHostRead});
+}
+
+io::Image OutputReadback::read() const {
+    io::Image out(static_cast<int>(image_->extent.width), static_cast<int>(image_->extent.height));
+    std::memcpy(out.data(), buffer_.mapped, out.pixelCount() * sizeof(io::Rgba));
+    return out;
+}
+
 io::Image downloadImageIn(const vulkan::Context& ctx, const vulkan::Image& image,
                           vk::ImageLayout currentLayout) {
-    if (image.format != vk::Format::eR32G32B32A32Sfloat)
-        throw RenderError("downloadImage: expected an R32G32B32A32_SFLOAT image, got " +
-                          vk::to_string(image.format));
+    requireRgba32f(image, "downloadImage");
     const auto bytes = vulkan::downloadImage(ctx, image, currentLayout);
     io::Image out(static_cast<int>(image.extent.width), static_cast<int>(image.extent.height));
     const std::size_t layerBytes = out.pixelCount() * sizeof(io::Rgba);

@@ -193,6 +193,7 @@ GridsBackend::GridsBackend(const vulkan::Context& ctx, const FramePlan& plan,
                                    .usage = vk::ImageUsageFlagBits::eStorage |
                                             vk::ImageUsageFlagBits::eTransferSrc},
                                   name + " output");
+    readback_.emplace(ctx, output_, name + " output");
     if (ctx.has(vulkan::Feature::Timestamps))
         timer_.emplace(ctx, 3, name + " timestamps");
 }
@@ -259,12 +260,13 @@ void GridsBackend::record(const vk::raii::CommandBuffer& cmd) {
     resolve_->record(cmd, samples_, output_);
     if (timer_)
         timer_->write(cmd, Stage::eAllCommands);
+    readback_->record(cmd, vk::ImageLayout::eGeneral);
 }
 
 FrameResult GridsBackend::renderFrame() {
     vulkan::submitAndWait(ctx_, multipass_ ? "multipass frame" : "grids frame",
                           [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
-    FrameResult result = resolvedFrameResult(ctx_, output_, timer_ ? &*timer_ : nullptr, *resolve_);
+    FrameResult result = resolvedFrameResult(*readback_, timer_ ? &*timer_ : nullptr, *resolve_);
     const std::uint64_t texels = std::uint64_t{gridWidth_} * gridHeight_ * layers_;
     result.cost.primitives = pipeline_->primitives(layers_) + (shadows_ ? shadows_->primitives() : 0);
     result.cost.candidatesTested = texels; // every grid texel is one coverage test

@@ -95,6 +95,7 @@ struct MaskBackend::Impl {
     std::optional<vulkan::Image> depth;
     vulkan::Image sampleBuffer;
     vulkan::Image output;
+    std::optional<OutputReadback> readback;
     vulkan::Buffer cells;
     vulkan::Buffer samples;
     vulkan::Buffer counters;
@@ -163,6 +164,7 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
               .extent = {static_cast<std::uint32_t>(rs.width), static_cast<std::uint32_t>(rs.height)},
               .usage = Usage::eStorage | Usage::eTransferSrc},
         "mask.output");
+    readback.emplace(ctx, output, "mask.output");
     visibilitySampler = vk::raii::Sampler(
         ctx.device(), vk::SamplerCreateInfo({}, vk::Filter::eNearest, vk::Filter::eNearest,
                                             vk::SamplerMipmapMode::eNearest,
@@ -357,6 +359,7 @@ void MaskBackend::Impl::recordFrame(const vk::raii::CommandBuffer& cmd) {
     else
         randomResolve->record(cmd, sampleBuffer, output);
     if (timer) timer->write(cmd, Stage::eAllCommands);
+    readback->record(cmd, Layout::eGeneral);
 }
 
 MaskBackend::MaskBackend(const vulkan::Context& ctx, const FramePlan& plan, const GpuScene& scene,
@@ -374,7 +377,7 @@ FrameResult MaskBackend::renderFrame() {
     vulkan::submitAndWait(m.ctx, "mask frame",
                           [&](const vk::raii::CommandBuffer& cmd) { m.recordFrame(cmd); });
     FrameResult result;
-    result.image = downloadImage(m.ctx, m.output);
+    result.image = m.readback->read();
     if (m.timer) {
         const std::vector<double> ms = m.timer->readMilliseconds();
         for (std::size_t i = 0; i < m.bands.size(); ++i)

@@ -64,6 +64,7 @@ public:
              .extent = {size_.x, size_.y},
              .usage = vk::ImageUsageFlagBits::eTransferDst | vk::ImageUsageFlagBits::eTransferSrc},
             "msaa resolved");
+        readback_.emplace(ctx, resolved_, "msaa resolved");
         pipeline_.emplace(ctx, plan, scene,
                           ForwardPipelineDesc{.name = "msaa",
                                               .samples = kSamples,
@@ -79,7 +80,7 @@ public:
     FrameResult renderFrame() override {
         vulkan::submitAndWait(ctx_, "msaa frame", [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
         FrameResult result;
-        result.image = downloadImageIn(ctx_, resolved_, vk::ImageLayout::eTransferDstOptimal);
+        result.image = readback_->read();
         if (timer_) result.timings = threeStampTimings(timer_->readMilliseconds());
         const std::uint64_t pixels = std::uint64_t{size_.x} * size_.y;
         result.cost.primitives = pipeline_->primitives(1);
@@ -140,6 +141,7 @@ private:
                               .newLayout = vk::ImageLayout::eTransferDstOptimal});
         if (timer_)
             timer_->write(cmd, Stage::eAllCommands);
+        readback_->record(cmd, vk::ImageLayout::eTransferDstOptimal);
     }
 
     const vulkan::Context& ctx_;
@@ -148,6 +150,7 @@ private:
     vulkan::Image color_;
     std::optional<vulkan::Image> depth_;
     vulkan::Image resolved_;
+    std::optional<OutputReadback> readback_;
     std::optional<ForwardPipeline> pipeline_;
     std::optional<vulkan::TimestampQueries> timer_;
 };

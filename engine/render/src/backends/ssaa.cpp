@@ -50,6 +50,7 @@ public:
              .extent = {size_.x, size_.y},
              .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc},
             "ssaa output");
+        readback_.emplace(ctx, output_, "ssaa output");
         pipeline_.emplace(ctx, plan, scene,
                           ForwardPipelineDesc{.name = "ssaa",
                                               .depth = plan.needsDepth,
@@ -79,7 +80,7 @@ public:
     FrameResult renderFrame() override {
         vulkan::submitAndWait(ctx_, "ssaa frame", [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
         FrameResult result;
-        result.image = downloadImage(ctx_, output_);
+        result.image = readback_->read();
         if (timer_) result.timings = threeStampTimings(timer_->readMilliseconds());
         const std::uint64_t texels = std::uint64_t{extent_.x} * extent_.y;
         result.cost.primitives = pipeline_->primitives(1);
@@ -141,6 +142,7 @@ private:
                               .newLayout = vk::ImageLayout::eGeneral});
         if (timer_)
             timer_->write(cmd, Stage::eAllCommands);
+        readback_->record(cmd, vk::ImageLayout::eGeneral);
     }
 
     const vulkan::Context& ctx_;
@@ -151,6 +153,7 @@ private:
     vulkan::Image color_;
     std::optional<vulkan::Image> depth_;
     vulkan::Image output_;
+    std::optional<OutputReadback> readback_;
     std::optional<ForwardPipeline> pipeline_;
     vulkan::ComputePipeline downsample_;
     std::optional<vulkan::DescriptorPool> pool_;

@@ -140,6 +140,7 @@ private:
     std::vector<vk::raii::ImageView> layerViews_;
     std::optional<GpuResolve> resolve_;
     vulkan::Image output_;
+    std::optional<OutputReadback> readback_;
     std::optional<vulkan::TimestampQueries> timer_;
 };
 
@@ -211,6 +212,7 @@ VolumeBackend::VolumeBackend(const vulkan::Context& ctx, const FramePlan& plan, 
                                    .extent = {std::uint32_t(plan.width), std::uint32_t(plan.height)},
                                    .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc},
                                   "volume output");
+    readback_.emplace(ctx, output_, "volume output");
     if (ctx.has(vulkan::Feature::Timestamps)) timer_.emplace(ctx, 3, "volume timestamps");
 }
 
@@ -380,11 +382,12 @@ void VolumeBackend::record(const vk::raii::CommandBuffer& cmd) {
     }
     resolve_->record(cmd, samples_, output_);
     if (timer_) timer_->write(cmd, Stage::eAllCommands);
+    readback_->record(cmd, vk::ImageLayout::eGeneral);
 }
 
 FrameResult VolumeBackend::renderFrame() {
     vulkan::submitAndWait(ctx_, "volume frame", [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
-    FrameResult result = resolvedFrameResult(ctx_, output_, timer_ ? &*timer_ : nullptr, *resolve_);
+    FrameResult result = resolvedFrameResult(*readback_, timer_ ? &*timer_ : nullptr, *resolve_);
     std::uint64_t fragments = 0;
     if (!empty_)
         for (const vk::Rect2D& s : scissors_)

@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "weave/render/frame.hpp"
+#include "weave/render/gpu_scene.hpp"
 #include "weave/resolve/filter.hpp"
 #include "weave/resolve/gather_table.hpp"
 #include "weave/samplepatterns/table.hpp"
@@ -94,7 +95,7 @@ private:
 // What every backend that ends in this resolve reports alike, after the frame's fence: the
 // output read back, the timings of its three timestamps (threeStampTimings; none without a
 // timer), the resolve's counters and bytes. The backend adds the rest of its modelled cost.
-FrameResult resolvedFrameResult(const vulkan::Context& ctx, const vulkan::Image& output,
-                                const vulkan::TimestampQueries* timer, const GpuResolve& resolve);
+FrameResult resolvedFrameResult(const OutputReadback& output, const vulkan::TimestampQueries* timer,
+                                const GpuResolve& resolve);
 
 } // namespace weave::render

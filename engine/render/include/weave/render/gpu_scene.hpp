@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -118,6 +119,27 @@ void writeSceneDescriptors(const vulkan::Context& ctx, vk::DescriptorSet set, co
 vk::SpecializationInfo sceneSpecialization(const GpuScene& scene,
                                            std::vector<vk::SpecializationMapEntry>& entries,
                                            std::uint32_t& storage);
+
+// A backend's RGBA32F output image read back through a buffer that lives as long as the
+// backend: record() copies the image at the end of the frame's own command buffer, read()
+// makes the io::Image once that submission has finished. What downloadImage does, without
+// its staging allocation (whose fresh pages the host then faults in) and second submission
+// on every frame.
+class OutputReadback {
+public:
+    // For `image` (RGBA32F, level 0, layer 0; RenderError for another format), which must
+    // outlive this object.
+    OutputReadback(const vulkan::Context& ctx, const vulkan::Image& image, const std::string& name);
+    // Copies the image, in `layout` (not Undefined) before and after, into the buffer and
+    // makes the copy visible to the host; after every write of the image in the recording.
+    void record(const vk::raii::CommandBuffer& cmd, vk::ImageLayout layout) const;
+    // The image as the last finished recording copied it.
+    io::Image read() const;
+
+private:
+    const vulkan::Image* image_;
+    vulkan::Buffer buffer_;
+};
 
 // An RGBA32F image (level 0, layer 0) read back into an io::Image. The image must be in
 // VK_IMAGE_LAYOUT_GENERAL (the resolve leaves its output there) and stays there; no GPU

@@ -70,6 +70,7 @@ private:
     std::optional<ForwardPipeline> pipeline_;
     std::optional<GpuResolve> resolve_;
     vulkan::Image output_;
+    std::optional<OutputReadback> readback_;
     std::optional<vulkan::TimestampQueries> timer_;
 };
 

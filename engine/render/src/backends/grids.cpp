@@ -116,10 +116,6 @@ vk::ClearValue backgroundClear(const GpuScene& scene) {
         std::array<float, 4>{scene.background.r, scene.background.g, scene.background.b, 1.0f});
 }
 
-} // namespace
-
-namespace {
-
 const sp::InterleavedTable& requireTable(const RenderSettings& settings, bool multipass) {
     if (!settings.table)
         throw RenderError(std::string(multipass ? "multipass" : "grids") +

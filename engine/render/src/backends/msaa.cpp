@@ -64,14 +64,13 @@ public:
              .extent = {size_.x, size_.y},
              .usage = vk::ImageUsageFlagBits::eTransferDst | vk::ImageUsageFlagBits::eTransferSrc},
             "msaa resolved");
+        readback_.emplace(ctx, resolved_, "msaa resolved");
         pipeline_.emplace(ctx, plan, scene,
                           ForwardPipelineDesc{.name = "msaa",
                                               .samples = kSamples,
                                               .depth = plan.needsDepth,
                                               .perSampleShading = true,
-                                              .layers = {forwardLayer(scene.matrices, plan.width,
-                                                                      plan.height, {0.5, 0.5},
-                                                                      {1.0, 1.0}, size_)}});
+                                              .layers = {layer()}});
         if (ctx.has(vulkan::Feature::Timestamps))
             timer_.emplace(ctx, 3, "msaa timestamps");
     }
@@ -81,7 +80,7 @@ public:
     FrameResult renderFrame() override {
         vulkan::submitAndWait(ctx_, "msaa frame", [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
         FrameResult result;
-        result.image = downloadImageIn(ctx_, resolved_, vk::ImageLayout::eTransferDstOptimal);
+        result.image = readback_->read();
         if (timer_) result.timings = threeStampTimings(timer_->readMilliseconds());
         const std::uint64_t pixels = std::uint64_t{size_.x} * size_.y;
         result.cost.primitives = pipeline_->primitives(1);
@@ -93,7 +92,19 @@ public:
         return result;
     }
 
+    void updateView(const scene::Scene&) override {
+        ForwardPipelineDesc desc = pipeline_->desc();
+        desc.layers = {layer()};
+        pipeline_->updateView(std::move(desc));
+    }
+
 private:
+    // The screen's layer transform for the GpuScene's current camera.
+    gpu::ForwardLayerGpu layer() const {
+        return forwardLayer(scene_.matrices, int(size_.x), int(size_.y), {0.5, 0.5}, {1.0, 1.0},
+                            size_);
+    }
+
     void record(const vk::raii::CommandBuffer& cmd) {
         if (timer_) {
             timer_->reset(cmd);
@@ -130,6 +141,7 @@ private:
                               .newLayout = vk::ImageLayout::eTransferDstOptimal});
         if (timer_)
             timer_->write(cmd, Stage::eAllCommands);
+        readback_->record(cmd, vk::ImageLayout::eTransferDstOptimal);
     }
 
     const vulkan::Context& ctx_;
@@ -138,6 +150,7 @@ private:
     vulkan::Image color_;
     std::optional<vulkan::Image> depth_;
     vulkan::Image resolved_;
+    std::optional<OutputReadback> readback_;
     std::optional<ForwardPipeline> pipeline_;
     std::optional<vulkan::TimestampQueries> timer_;
 };

@@ -50,14 +50,12 @@ public:
              .extent = {size_.x, size_.y},
              .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc},
             "ssaa output");
-        const glm::dvec2 texel = 1.0 / glm::dvec2(scale_);
-        pipeline_.emplace(
-            ctx, plan, scene,
-            ForwardPipelineDesc{.name = "ssaa",
-                                .depth = plan.needsDepth,
-                                .layers = {forwardLayer(scene.matrices, plan.width, plan.height,
-                                                        0.5 * texel, texel, extent_)},
-                                .pixelScale = glm::vec2(texel)});
+        readback_.emplace(ctx, output_, "ssaa output");
+        pipeline_.emplace(ctx, plan, scene,
+                          ForwardPipelineDesc{.name = "ssaa",
+                                              .depth = plan.needsDepth,
+                                              .layers = {layer()},
+                                              .pixelScale = glm::vec2(texelSize())});
         const vulkan::DescriptorBinding bindings[] = {
             {gpu::kDownsampleSourceBinding, vk::DescriptorType::eStorageImage},
             {gpu::kDownsampleTargetBinding, vk::DescriptorType::eStorageImage}};
@@ -82,7 +80,7 @@ public:
     FrameResult renderFrame() override {
         vulkan::submitAndWait(ctx_, "ssaa frame", [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
         FrameResult result;
-        result.image = downloadImage(ctx_, output_);
+        result.image = readback_->read();
         if (timer_) result.timings = threeStampTimings(timer_->readMilliseconds());
         const std::uint64_t texels = std::uint64_t{extent_.x} * extent_.y;
         result.cost.primitives = pipeline_->primitives(1);
@@ -94,7 +92,20 @@ public:
         return result;
     }
 
+    void updateView(const scene::Scene&) override {
+        ForwardPipelineDesc desc = pipeline_->desc();
+        desc.layers = {layer()};
+        pipeline_->updateView(std::move(desc));
+    }
+
 private:
+    glm::dvec2 texelSize() const { return 1.0 / glm::dvec2(scale_); }
+    // The supersampled image's layer transform for the GpuScene's current camera.
+    gpu::ForwardLayerGpu layer() const {
+        return forwardLayer(scene_.matrices, int(size_.x), int(size_.y), 0.5 * texelSize(),
+                            texelSize(), extent_);
+    }
+
     void record(const vk::raii::CommandBuffer& cmd) {
         if (timer_) {
             timer_->reset(cmd);
@@ -131,6 +142,7 @@ private:
                               .newLayout = vk::ImageLayout::eGeneral});
         if (timer_)
             timer_->write(cmd, Stage::eAllCommands);
+        readback_->record(cmd, vk::ImageLayout::eGeneral);
     }
 
     const vulkan::Context& ctx_;
@@ -141,6 +153,7 @@ private:
     vulkan::Image color_;
     std::optional<vulkan::Image> depth_;
     vulkan::Image output_;
+    std::optional<OutputReadback> readback_;
     std::optional<ForwardPipeline> pipeline_;
     vulkan::ComputePipeline downsample_;
     std::optional<vulkan::DescriptorPool> pool_;

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -60,7 +61,8 @@ struct GpuScene {
     scene::Shutter shutter;
     std::vector<scene::ObjectMotion> drawMotion;
     // With glTF animation playing over an open shutter: the scene (textures dropped) that
-    // poses the animated draws at other moments (animation.hpp); null otherwise.
+    // poses the animated draws at other moments (animation.hpp); null otherwise. Only its
+    // objects and rigs are read: its camera and shutter stay those of the first upload.
     std::shared_ptr<const scene::Scene> animation;
     glm::vec3 background{0.0f}; // linear RGB of the clear colour
     // Soft shadows (backends/shadow_pass.hpp): the scene's area light (world space) and the
@@ -83,6 +85,16 @@ struct GpuScene {
 // A scene without triangles gets one-element buffers (nothing is drawn from them).
 GpuScene uploadScene(const vulkan::Context& ctx, const scene::Scene& scene,
                      const scene::RenderGeometry& geometry, const FramePlan& plan);
+
+// Rewrites the view-dependent part of `gpuScene` in place for `scene`, which differs from
+// the uploaded one only in camera and shutter, and its `geometry`: the camera-relative
+// vertices (into the same buffer), matrices, camera, shutter and world bounds. Indices, draws,
+// materials, textures and samplers stay, and so do the descriptor sets that refer to them.
+// Precondition: no GPU work reads the scene. Throws RenderError when the geometry's vertex,
+// index or draw counts are not those uploaded (then nothing has changed), VulkanError from
+// the upload.
+void updateSceneView(const vulkan::Context& ctx, GpuScene& gpuScene, const scene::Scene& scene,
+                     const scene::RenderGeometry& geometry);
 
 // The material records for the GPU (what uploadScene uploads), also for CPU tests:
 // lighting is the area light's for every material of a scene with one (kLightingArea), else
@@ -107,6 +119,27 @@ void writeSceneDescriptors(const vulkan::Context& ctx, vk::DescriptorSet set, co
 vk::SpecializationInfo sceneSpecialization(const GpuScene& scene,
                                            std::vector<vk::SpecializationMapEntry>& entries,
                                            std::uint32_t& storage);
+
+// A backend's RGBA32F output image read back through a buffer that lives as long as the
+// backend: record() copies the image at the end of the frame's own command buffer, read()
+// makes the io::Image once that submission has finished. What downloadImage does, without
+// its staging allocation (whose fresh pages the host then faults in) and second submission
+// on every frame.
+class OutputReadback {
+public:
+    // For `image` (RGBA32F, level 0, layer 0; RenderError for another format), which must
+    // outlive this object.
+    OutputReadback(const vulkan::Context& ctx, const vulkan::Image& image, const std::string& name);
+    // Copies the image, in `layout` (not Undefined) before and after, into the buffer and
+    // makes the copy visible to the host; after every write of the image in the recording.
+    void record(const vk::raii::CommandBuffer& cmd, vk::ImageLayout layout) const;
+    // The image as the last finished recording copied it.
+    io::Image read() const;
+
+private:
+    const vulkan::Image* image_;
+    vulkan::Buffer buffer_;
+};
 
 // An RGBA32F image (level 0, layer 0) read back into an io::Image. The image must be in
 // VK_IMAGE_LAYOUT_GENERAL (the resolve leaves its output there) and stays there; no GPU

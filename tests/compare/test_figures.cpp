@@ -131,12 +131,21 @@ TEST_CASE("a moving scene sweeps xyt tables through grids and multipass against 
     // grids and multipass render the same samples: the same image.
     CHECK(findRow(first, "accum", "grids", 16)->metrics.rmse ==
           Approx(findRow(first, "accum", "multipass", 16)->metrics.rmse).epsilon(1e-4));
-    CHECK(findRow(first, "random", "grids", 16) == nullptr);
-    bool randomSkipped = false;
-    for (const SkippedCombination& s : first.skipped)
-        randomSkipped |=
-            s.scheme == "random" && s.reason.find("continuous sample times") != std::string::npos;
-    CHECK(randomSkipped);
+    // random: a fresh 8x8 tile of independent jittered xyt patterns per seed, kept under
+    // tables/; two seeds, two different images; no structure left for the low-pass to see
+    // beyond accum's.
+    for (const char* backend : {"grids", "multipass"}) {
+        INFO(backend);
+        const SweepRow* random = findRow(first, "random", backend, 16);
+        REQUIRE(random);
+        CHECK(random->pattern == "random-8x8-16-xyt");
+        CHECK(random->seeds == 2);
+        CHECK(random->rmseStd > 0);
+        CHECK(random->metrics.rmse < 0.2);
+        CHECK(random->metrics.lowpassRmse < findRow(first, "accum", backend, 16)->metrics.lowpassRmse);
+    }
+    CHECK(std::filesystem::exists(a / "tables" / "random-8x8-16-xyt-seed2.json"));
+    CHECK(first.skipped.empty());
     REQUIRE(first.references.size() == 1);
     CHECK(first.references[0].method == "wheel-exact");
     REQUIRE(first.referenceChecks.size() == 1);

@@ -10,6 +10,7 @@
 #include "weave/io/image_io.hpp"
 #include "weave/resolve/error.hpp"
 #include "weave/resolve/random_pattern.hpp"
+#include "weave/samplepatterns/generator.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 #include "weave/scene/builtin_scenes.hpp"
 #include "weave/scene/scene_loader.hpp"
@@ -59,10 +60,6 @@ struct Configuration {
     std::string skipReason; // not rendered at all: why (random on moving and volume scenes)
 };
 
-const char* kRandomMotionReason =
-    "random needs every pixel to have its own continuous sample times; grids and multipass "
-    "share one time per grid and mask cannot move geometry, and quantising time into a "
-    "table's few times would not be random";
 const char* kRandomVolumeReason =
     "random needs a per-pixel random slice offset; the slicing pass offsets planes per grid";
 const char* kRandomLensReason =
@@ -75,13 +72,35 @@ const char* kRandomLightReason =
 
 const char* randomSkipReason(SceneKind kind) {
     switch (kind) {
-    case SceneKind::Moving: return kRandomMotionReason;
     case SceneKind::Volume: return kRandomVolumeReason;
     case SceneKind::Lens: return kRandomLensReason;
     case SceneKind::Lit: return kRandomLightReason;
-    case SceneKind::Flat: break;
+    case SceneKind::Flat:
+    case SceneKind::Moving: break;
     }
     return "";
+}
+
+// `random` on a moving scene (sweep.hpp): a fresh table per seed, kRandomMotionTile^2 pixels
+// of independent jittered xyt patterns, written under outDir/tables so that the row can be
+// rerun; returns its path, and its name in `name`.
+constexpr int kRandomMotionTile = 8;
+
+std::string randomMotionTable(int spp, int seed, const std::filesystem::path& outDir,
+                              std::string& name) {
+    sp::GeneratorOptions options;
+    options.tileWidth = options.tileHeight = kRandomMotionTile;
+    options.spp = spp;
+    options.method = sp::Method::Jitter;
+    options.dims.t = true;
+    options.seed = std::uint64_t(seed);
+    name = "random-" + std::to_string(kRandomMotionTile) + "x" + std::to_string(kRandomMotionTile) +
+           "-" + std::to_string(spp) + "-xyt";
+    options.name = name + "-seed" + std::to_string(seed);
+    std::filesystem::create_directories(outDir / "tables");
+    const std::filesystem::path file = outDir / "tables" / (options.name + ".json");
+    sp::writeTableFile(sp::generateTable(options), file.string());
+    return file.string();
 }
 
 std::vector<Configuration> configurations(const SweepRequest& request, SceneKind kind,
@@ -491,7 +510,11 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
             try {
                 for (int seed = 1; seed <= c.seeds; ++seed) {
                     render::RenderRequest r = renderRequest(request, c);
-                    if (c.tableName == "random") r.seed = std::uint32_t(seed);
+                    std::string randomTable;
+                    if (c.tableName == "random" && kind == SceneKind::Moving)
+                        r.tableName = randomMotionTable(c.spp, seed, outDir, randomTable);
+                    else if (c.tableName == "random")
+                        r.seed = std::uint32_t(seed);
                     const render::RenderReport report = render::renderScene(r);
                     if (result.device.empty()) result.device = report.device;
                     result.validationMessages += report.validationMessages;
@@ -508,8 +531,9 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
                     row.nanSamples += report.frame.nanSamples;
                     if (seed == 1) {
                         const nlohmann::json j = report.toJson();
-                        row.pattern = c.tableName == "random" ? "random"
-                                                              : j.value("pattern", std::string{});
+                        row.pattern = !randomTable.empty()      ? randomTable
+                                      : c.tableName == "random" ? "random"
+                                                                : j.value("pattern", std::string{});
                         row.rendered = report.frame.image;
                     }
                 }

@@ -20,10 +20,12 @@
 //   moving   (hasMotion) xyt tables, tableForScheme; default backends grids and multipass
 //            (mask rasterises once and cannot move geometry); reference: the exact time
 //            integral of the scene's wheels (exact_reference.hpp; other moving scenes have
-//            none and are refused). `random` is skipped, with the reason in the report: the
-//            engine cannot give every pixel its own continuous sample times (grids share one
-//            time per grid, mask has no time at all), and quantising time into the few times
-//            of a table's grids would not be random.
+//            none and are refused). `random` cannot hash a pattern per pixel here (grids share
+//            one time per grid, mask has no time at all), so each seed renders a fresh table
+//            of independent jittered xyt patterns, one per pixel of an 8x8 tile
+//            (random-8x8-S-xyt, seed 1..seeds, written to outDir/tables/): uncorrelated
+//            within 8 pixels, repeating beyond, 64 S grids (grids up to the device's layer
+//            limit, else skipped with the engine's reason; multipass always).
 //   volume   (hasVolume) xys tables at 1 spp, tableForScheme; default backend grids; two more
 //            axes, planes and framebuffer (default 20, 40, 128 planes in rgba8 and rgba16f:
 //            Figure 5); reference per (filter, table): the CPU ray integral at the table's

@@ -24,12 +24,13 @@ void main() {
     for (uint i = 0u; i < count; ++i) {
         const uint layer = push.layerBase + i;
         const mat4 clipFromWorld = forwardLayers[push.layerTable + layer].clipFromWorld;
+        const mat3 normalFromWorld = mat3(forwardLayers[push.layerTable + layer].normalFromWorld);
         for (int v = 0; v < 3; ++v) {
             gl_Position = clipFromWorld * gl_in[v].gl_Position;
             gl_Layer = int(layer); // the pass renders all layers of the sample buffer
             outUv = inUv[v];
             outColor = inColor[v];
-            outNormal = inNormal[v];
+            outNormal = normalFromWorld * inNormal[v];
             outLayer = layer;
             EmitVertex();
         }

@@ -21,7 +21,8 @@ layout(location = 3) flat out uint outLayer;
 void main() {
     outUv = inUv;
     outColor = inColor;
-    outNormal = inNormal;
+    outNormal = kLayered ? inNormal // forward.geom turns it per layer
+                         : mat3(forwardLayers[push.layerTable + push.layerBase].normalFromWorld) * inNormal;
     outLayer = push.layerBase;
     if (kLayered)
         gl_Position = vec4(inPosition, 1.0);

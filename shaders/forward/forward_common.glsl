@@ -12,11 +12,6 @@ layout(std430, set = 0, binding = kSceneDrawsBinding) readonly buffer SceneDraws
     DrawGpu draws[];
 };
 
-struct ForwardLayer {
-    mat4 clipFromWorld;
-    vec4 screenOrigin;
-};
-
 layout(std430, set = 1, binding = kForwardLayersBinding) readonly buffer ForwardLayers {
-    ForwardLayer forwardLayers[];
+    ForwardLayerGpu forwardLayers[]; // forward_interop.h, shared with the C++
 };

@@ -23,15 +23,19 @@ WEAVE_CONSTANT(uint, kForwardMaxLayersPerDraw, 16u)
 // the layers' transforms), false when the vertex shader applies layer layerBase itself.
 WEAVE_CONSTANT(uint, kForwardLayeredSpecId, 0u)
 
-// std430, 80 bytes.
-//   clipFromWorld  camera-relative world -> clip of this layer's target: the camera's
-//                  viewProj followed by the layer's clip-space affine (grids: texel centre
-//                  (a + 0.5, b + 0.5) of layer k sits at screen position pos_k + (a Tw, b Th))
-//   screenOrigin   xy: screen position (pixels) of the centre of texel (0, 0) of the layer,
-//                  so a fragment's sample lies at (gl_FragCoord.xy - 0.5) * pixelScale + xy
+// std430, 144 bytes.
+//   clipFromWorld    camera-relative world -> clip of this layer's target: the camera's
+//                    viewProj followed by the layer's clip-space affine (grids: texel centre
+//                    (a + 0.5, b + 0.5) of layer k sits at screen position pos_k + (a Tw, b Th))
+//   screenOrigin     xy: screen position (pixels) of the centre of texel (0, 0) of the layer,
+//                    so a fragment's sample lies at (gl_FragCoord.xy - 0.5) * pixelScale + xy
+//   normalFromWorld  upper 3x3: what a world-space normal becomes in this layer, the inverse
+//                    transpose of a moving draw's motion to the layer's moment (its rotation);
+//                    the identity for the shared table and static draws
 struct ForwardLayerGpu {
     mat4 clipFromWorld;
     vec4 screenOrigin;
+    mat4 normalFromWorld;
 };
 
 // downsample.comp: box-averages factor.x * factor.y texels of the supersampled image
@@ -47,7 +51,7 @@ struct DownsamplePush {
 WEAVE_GPU_END
 
 #ifdef __cplusplus
-static_assert(sizeof(weave::gpu::ForwardLayerGpu) == 80, "std430: mat4 + vec4");
+static_assert(sizeof(weave::gpu::ForwardLayerGpu) == 144, "std430: mat4 + vec4 + mat4");
 static_assert(sizeof(weave::gpu::DownsamplePush) == 16, "push constants: 2 x uvec2");
 #endif
 

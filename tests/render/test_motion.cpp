@@ -220,3 +220,72 @@ TEST_CASE_METHOD(ValidatedContext, "motion: very fast motion stays finite and in
         }
     CHECK(bad == 0);
 }
+
+TEST_CASE_METHOD(ValidatedContext, "motion: a turning lit surface turns its normals with it",
+                 "[motion][shading]") {
+    // A plane lit by the fixed Lambert light (texture materials under a perspective camera),
+    // turning about z at 1/6 turn per unit time, seen through a one-sample table at t = 0.75:
+    // every pixel sees the plane turned by 45 degrees. A still plane turned 45 degrees by its
+    // transform (normals turned on the CPU) is what it must look like; with rest-pose normals
+    // the moving one would be lit as the unturned plane is.
+    const int size = 48;
+    const auto litPlane = [](const glm::dmat4& transform, scene::ObjectMotion motion,
+                             scene::Shutter shutter) {
+        scene::Scene s;
+        s.name = "turning lit plane";
+        s.camera.type = scene::CameraType::perspective;
+        s.camera.eye = {0.0, 4.0, 3.0};
+        s.camera.target = {0.0, 0.0, 0.0};
+        s.camera.fovYDegrees = 40.0;
+        s.camera.nearPlane = 0.5;
+        s.camera.farPlane = 20.0;
+        s.shutter = shutter;
+        scene::Material m;
+        m.kind = scene::MaterialKind::texture; // no image: its base colour factor, lit
+        m.texture.baseColorFactor = glm::vec4(1.0f);
+        scene::Mesh plane = scene::makePlane({0.0, 0.0, 0.0}, {2.0, 2.0});
+        plane.material = scene::addMaterial(s, m);
+        const int object = scene::addObject(s, plane, transform);
+        s.objects[std::size_t(object)].motion = motion;
+        scene::validateScene(s);
+        return s;
+    };
+    scene::ObjectMotion turning;
+    turning.axis = {0.0, 0.0, 1.0};
+    turning.turnsPerTime = 1.0 / 6.0;
+    const scene::Scene moving = litPlane(glm::dmat4(1.0), turning, {0.0, 1.0});
+    const scene::Scene still =
+        litPlane(scene::motionBetween(turning, 0.0, 0.75), scene::ObjectMotion{}, {0.0, 0.0});
+    const scene::Scene rest = litPlane(glm::dmat4(1.0), scene::ObjectMotion{}, {0.0, 0.0});
+
+    sp::InterleavedTable oneMoment;
+    oneMoment.name = "one sample at t = 0.75";
+    oneMoment.subPixelBits = 1;
+    oneMoment.dims.t = true;
+    sp::Sample sample;
+    sample.pos = {0.5, 0.5};
+    sample.t = 0.75;
+    oneMoment.samples = {sample};
+    for (const BackendKind backend : {BackendKind::Grids, BackendKind::Multipass}) {
+        INFO(toString(backend)); // the geometry shader's path and the vertex shader's
+        ForwardRun run(ctx, moving, forwardSettings(backend, size, size, 1, oneMoment));
+        REQUIRE(run.plan.dims == std::vector<std::string>{"x", "y", "t"});
+        const io::Image a = run.render().image;
+        const io::Image b = ForwardRun(ctx, still, forwardSettings(backend, size, size, 1, oneMoment))
+                                .render()
+                                .image;
+        const io::Image flat =
+            ForwardRun(ctx, rest, forwardSettings(backend, size, size, 1, oneMoment)).render().image;
+        const float centre = a.at(size / 2, size / 2).r;
+        INFO("centre: turning " << centre << ", turned still " << b.at(size / 2, size / 2).r
+                                << ", unturned " << flat.at(size / 2, size / 2).r);
+        CHECK(std::abs(centre - flat.at(size / 2, size / 2).r) > 0.2f); // its light changed
+        // The same pose two ways: equal up to float rounding (an edge sample could flip,
+        // hence the mean).
+        double difference = 0;
+        for (std::size_t i = 0; i < a.pixelCount(); ++i)
+            difference += std::abs(double(a.data()[i].r) - double(b.data()[i].r));
+        CHECK(difference / double(a.pixelCount()) < 1e-3);
+        CHECK(std::abs(centre - b.at(size / 2, size / 2).r) < 1e-4f);
+    }
+}

@@ -58,6 +58,7 @@ gpu::ForwardLayerGpu forwardLayer(const scene::CameraMatrices& matrices, int wid
     gpu::ForwardLayerGpu layer{};
     layer.clipFromWorld = glm::mat4(affine * matrices.viewProj);
     layer.screenOrigin = glm::vec4(glm::vec2(origin), 0.0f, 0.0f);
+    layer.normalFromWorld = glm::mat4(1.0f);
     return layer;
 }
 

@@ -44,17 +44,20 @@ std::vector<gpu::ForwardLayerGpu> gridLayers(
     layers.reserve(table.sampleCount());
     for (const sp::Sample& sample : table.samples) {
         scene::CameraMatrices camera = sampleCamera(scene, plan, sample);
+        glm::dmat3 normalMotion(1.0);
         if (motion) {
             glm::dmat4 toOrigin(1.0), fromOrigin(1.0);
             toOrigin[3] = glm::dvec4(-origin, 1.0);
             fromOrigin[3] = glm::dvec4(origin, 1.0);
-            const double time = scene::shutterTime(scene.shutter, sample.t);
-            camera.viewProj = camera.viewProj * toOrigin * motion(time) * fromOrigin;
+            const glm::dmat4 moved = motion(scene::shutterTime(scene.shutter, sample.t));
+            camera.viewProj = camera.viewProj * toOrigin * moved * fromOrigin;
+            normalMotion = glm::transpose(glm::inverse(glm::dmat3(moved)));
         }
         layers.push_back(forwardLayer(camera, plan.width, plan.height,
                                       {sample.pos[0], sample.pos[1]},
                                       {double(table.tileWidth), double(table.tileHeight)},
                                       {plan.gridWidth, plan.gridHeight}, guard));
+        layers.back().normalFromWorld = glm::mat4(glm::mat3(normalMotion));
     }
     return layers;
 }

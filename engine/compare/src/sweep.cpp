@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include "weave/compare/exact_reference.hpp"
@@ -262,12 +261,10 @@ std::string tableForScheme(Scheme scheme, int spp, SceneKind kind) {
         else candidates = {"il-4x4-" + suffix, "il-2x2-" + suffix};
         for (const std::string& table : candidates)
             if (isShipped(table)) return table;
+        const std::string family = scheme == Scheme::Accum ? "accum-" : "il-";
         std::string shipped;
         for (const std::string& table : sp::shippedTableNames())
-            if (table.size() > std::strlen(dims) + 1 &&
-                table.compare(table.size() - std::strlen(dims) - 1, std::string::npos,
-                              "-" + std::string(dims)) == 0 &&
-                table.rfind(scheme == Scheme::Accum ? "accum-" : "il-", 0) == 0)
+            if (table.starts_with(family) && table.ends_with(std::string("-") + dims))
                 shipped += (shipped.empty() ? "" : ", ") + table;
         throw CompareError("--spp: scheme " + name + " has no table with " + what + " for " + s +
                            " spp (" + candidates.front() + " is not shipped; " + name +

@@ -36,6 +36,18 @@ struct ForwardRun {
     FrameResult render() { return backend->renderFrame(); }
 };
 
+// A perspective camera from eye to target, fov 40 degrees, depth range [0.5, 20].
+inline scene::Camera perspectiveCamera(glm::dvec3 eye, glm::dvec3 target) {
+    scene::Camera c;
+    c.type = scene::CameraType::perspective;
+    c.eye = eye;
+    c.target = target;
+    c.fovYDegrees = 40.0;
+    c.nearPlane = 0.5;
+    c.farPlane = 20.0;
+    return c;
+}
+
 inline RenderSettings forwardSettings(BackendKind backend, int width, int height, int spp,
                                       std::optional<sp::InterleavedTable> table = std::nullopt) {
     RenderSettings s;

@@ -233,12 +233,7 @@ TEST_CASE_METHOD(ValidatedContext, "motion: a turning lit surface turns its norm
                              scene::Shutter shutter) {
         scene::Scene s;
         s.name = "turning lit plane";
-        s.camera.type = scene::CameraType::perspective;
-        s.camera.eye = {0.0, 4.0, 3.0};
-        s.camera.target = {0.0, 0.0, 0.0};
-        s.camera.fovYDegrees = 40.0;
-        s.camera.nearPlane = 0.5;
-        s.camera.farPlane = 20.0;
+        s.camera = perspectiveCamera({0.0, 4.0, 3.0}, {0.0, 0.0, 0.0});
         s.shutter = shutter;
         scene::Material m;
         m.kind = scene::MaterialKind::texture; // no image: its base colour factor, lit

@@ -40,12 +40,7 @@ int checker(scene::Scene& s, glm::vec3 a, glm::vec3 b, double scale) {
 scene::Scene dofScene(double aperture) {
     scene::Scene s;
     s.name = "dof test";
-    s.camera.type = scene::CameraType::perspective;
-    s.camera.eye = {0.0, 0.0, 5.0};
-    s.camera.target = {0.0, 0.0, 0.0};
-    s.camera.fovYDegrees = 40.0;
-    s.camera.nearPlane = 0.5;
-    s.camera.farPlane = 20.0;
+    s.camera = perspectiveCamera({0.0, 0.0, 5.0}, {0.0, 0.0, 0.0});
     s.camera.aperture = aperture;
     s.camera.focusDistance = 5.0;
     scene::Mesh board = scene::makeQuad({-3.0, -3.0}, {3.0, 3.0}, 0.0);

@@ -13,6 +13,7 @@
 #extension GL_GOOGLE_include_directive : require
 
 #include "resolve/resolve_interop.h"
+#include "resolve/resolve_rules.glsl"
 
 layout(local_size_x = kResolveGroupSize, local_size_y = kResolveGroupSize) in;
 
@@ -31,13 +32,6 @@ layout(push_constant) uniform Push {
     ResolvePush pc;
 };
 
-// Rule 2: any NaN or +-Inf channel (exponent all ones), tested on the bits so that no
-// fast-math assumption can remove it.
-bool nonFinite(vec4 c) {
-    uvec4 exponent = floatBitsToUint(c) & 0x7f800000u;
-    return any(equal(exponent, uvec4(0x7f800000u)));
-}
-
 void main() {
     uint c = gl_WorkGroupID.z;
     ivec2 cell = ivec2(int(c) % pc.tile.x, int(c) / pc.tile.x);
@@ -47,8 +41,7 @@ void main() {
     uint begin = offsets[c];
     uint end = offsets[c + 1u];
 
-    float signedSum = 0.0, positiveSum = 0.0;
-    vec4 signedColour = vec4(0.0), positiveColour = vec4(0.0);
+    ResolveSum sum = resolveStart();
     uint nonFiniteHere = 0u;
     for (uint i = begin; i < end; ++i) {
         uvec4 e = entries[i];
@@ -61,30 +54,18 @@ void main() {
             any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, pc.texels)))
             continue;
         vec4 s = imageLoad(samples, ivec3(texel, int(e.x)));
-        if (nonFinite(s)) {
+        if (resolveNonFinite(s)) {
             if (pixelOffset == ivec2(0)) ++nonFiniteHere; // counted by the pixel it lies in
             continue;
         }
-        s = clamp(s, vec4(-kResolveMaxMagnitude), vec4(kResolveMaxMagnitude)); // rule 3
-        float w = uintBitsToFloat(e.w);
-        if (pc.hdrRobust != 0u) // rule 4: 1 / (1 + max(0, Rec. 709 luma))
-            w *= 1.0 / (1.0 + max(0.0, 0.2126 * s.r + 0.7152 * s.g + 0.0722 * s.b));
-        signedSum += w;
-        signedColour += w * s;
-        if (w > 0.0) {
-            positiveSum += w;
-            positiveColour += w * s;
-        }
+        resolveAdd(sum, s, uintBitsToFloat(e.w), pc.hdrRobust != 0u);
     }
 
     vec4 result = vec4(0.0);
-    if (positiveSum > 0.0) { // rule 5
-        result = signedSum >= kResolveMinSignedFraction * positiveSum ? signedColour / signedSum
-                                                                       : positiveColour / positiveSum;
-        result = max(result, vec4(0.0)); // rule 6
-    } else {
+    if (resolveEmpty(sum))
         atomicAdd(counters.emptyPixels, 1u);
-    }
+    else
+        result = resolveResult(sum, false);
     if (nonFiniteHere > 0u) atomicAdd(counters.nonFiniteSamples, nonFiniteHere);
     imageStore(outputImage, pixel, result);
 }

@@ -10,6 +10,7 @@
 
 #include "resolve/random_interop.h"
 #include "resolve/resolve_interop.h"
+#include "resolve/resolve_rules.glsl"
 
 layout(local_size_x = kRandomGroupSize, local_size_y = kRandomGroupSize) in;
 
@@ -59,11 +60,6 @@ float axisWeight(int pixels, float frac) {
     return profile(float(pixels) + (frac - 0.5));
 }
 
-bool nonFinite(vec4 c) {
-    uvec4 exponent = floatBitsToUint(c) & 0x7f800000u;
-    return any(equal(exponent, uvec4(0x7f800000u)));
-}
-
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(pixel, pc.size))) return;
@@ -72,8 +68,7 @@ void main() {
     int reach = int(pc.reach);
 
     float fullSigned = 0.0, fullPositive = 0.0;
-    float signedSum = 0.0, positiveSum = 0.0;
-    vec4 signedColour = vec4(0.0), positiveColour = vec4(0.0);
+    ResolveSum sum = resolveStart();
     uint nonFiniteHere = 0u;
     for (int dy = -reach; dy <= reach; ++dy) {
         for (int dx = -reach; dx <= reach; ++dx) {
@@ -88,32 +83,20 @@ void main() {
                 if (base > 0.0) fullPositive += base;
                 if (!onScreen) continue;
                 vec4 c = imageLoad(samples, ivec3(q, int(s)));
-                if (nonFinite(c)) {
+                if (resolveNonFinite(c)) {
                     if (dx == 0 && dy == 0) ++nonFiniteHere;
                     continue;
                 }
-                c = clamp(c, vec4(-kResolveMaxMagnitude), vec4(kResolveMaxMagnitude));
-                float w = base;
-                if (pc.hdrRobust != 0u)
-                    w *= 1.0 / (1.0 + max(0.0, 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b));
-                signedSum += w;
-                signedColour += w * c;
-                if (w > 0.0) {
-                    positiveSum += w;
-                    positiveColour += w * c;
-                }
+                resolveAdd(sum, c, base, pc.hdrRobust != 0u);
             }
         }
     }
 
     vec4 result = vec4(0.0);
-    if (positiveSum > 0.0) {
-        bool listPositiveOnly = fullSigned < kResolveMinSignedFraction * fullPositive;
-        bool keepSigned = !listPositiveOnly && signedSum >= kResolveMinSignedFraction * positiveSum;
-        result = max(keepSigned ? signedColour / signedSum : positiveColour / positiveSum, vec4(0.0));
-    } else {
+    if (resolveEmpty(sum))
         atomicAdd(counters.emptyPixels, 1u);
-    }
+    else
+        result = resolveResult(sum, fullSigned < kResolveMinSignedFraction * fullPositive);
     if (nonFiniteHere > 0u) atomicAdd(counters.nonFiniteSamples, nonFiniteHere);
     imageStore(outputImage, pixel, result);
 }

@@ -27,6 +27,7 @@ struct RenderFlags {
     std::string size = "512x512";
     std::string shading = "per-sample";
     std::string shadingCost = "cheap";
+    std::string maskResolve = "auto";
     int planes = 128;                   // volume scenes
     std::string framebuffer = "rgba32f"; // volume scenes
     std::vector<std::string> outputs;
@@ -67,6 +68,14 @@ render::RenderRequest toRequest(const RenderFlags& f) {
         s.shadingCost = render::ShadingCost::Expensive;
     } else {
         throw UsageError("--shading-cost: '" + f.shadingCost + "' (expected cheap or expensive)");
+    }
+    if (f.maskResolve == "auto") {
+        s.maskResolve = render::MaskResolve::Auto;
+    } else if (f.maskResolve == "sample-buffer") {
+        s.maskResolve = render::MaskResolve::SampleBuffer;
+    } else {
+        throw UsageError("--mask-resolve: '" + f.maskResolve +
+                         "' (expected auto or sample-buffer)");
     }
     if (f.planes < 1 || f.planes > render::kMaxVolumePlanes)
         throw UsageError("--planes: " + std::to_string(f.planes) + " must be between 1 and " +
@@ -137,6 +146,11 @@ void addSharedFlags(CLI::App* cmd, RenderFlags& f) {
         ->capture_default_str();
     cmd->add_option("--shading-cost", f.shadingCost, "cheap | expensive (adds ALU work per "
                                                       "shading evaluation, for benchmarks)")
+        ->capture_default_str();
+    cmd->add_option("--mask-resolve", f.maskResolve,
+                    "mask: auto (resolve in the shade pass where each pixel's gather list is its "
+                    "own mask: box filter) | sample-buffer (write the sample buffer, then the "
+                    "gather resolve)")
         ->capture_default_str();
     cmd->add_option("--planes", f.planes, "Volume scenes: view-aligned slicing planes")
         ->capture_default_str();

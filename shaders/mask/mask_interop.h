@@ -13,7 +13,25 @@ WEAVE_CONSTANT(uint, kMaskVisibilityBinding, 16u)   // usampler2D: the band's vi
 WEAVE_CONSTANT(uint, kMaskSampleBufferBinding, 17u) // image2DArray rgba32f: the sample buffer
 WEAVE_CONSTANT(uint, kMaskCellsBinding, 18u)        // uint cellOffsets[cells + 1], then samples
 WEAVE_CONSTANT(uint, kMaskSamplesBinding, 19u)      // MaskSampleGpu samples[N]
-WEAVE_CONSTANT(uint, kMaskCountersBinding, 20u)     // uint counters[4]: [0] samples shaded
+// uint counters[4]: [0] samples shaded; resolving in the shade pass also [1] non-finite
+// samples dropped and [2] empty pixels (the gather resolve's counters).
+WEAVE_CONSTANT(uint, kMaskCountersBinding, 20u)
+WEAVE_CONSTANT(uint, kMaskSetupStoreBinding, 21u)   // image2D rgba32f: setup.comp writes
+WEAVE_CONSTANT(uint, kMaskSetupBinding, 22u)        // sampler2D: the same image, shade reads
+// Resolving in the shade pass (shade_resolve*.comp, WEAVE_MASK_RESOLVE), instead of the
+// sample buffer at binding 17: the output image.
+WEAVE_CONSTANT(uint, kMaskOutputBinding, 23u) // image2D rgba32f: W x H
+
+// The triangle setup table (setup.comp, once per frame before the bands): what shading any
+// sample of a triangle needs, as planes over the NDC point q = (qx, qy, 1). With the clip
+// corners c0..c2 and r_i the adjugate rows (r0 = c1.xyw x c2.xyw and cyclic), the
+// perspective-correct attribute a at q is (P(a) . q) / (P(1) . q), P(a) = a0 r0 + a1 r1 +
+// a2 r2. Twelve planes in three groups of four: group 0 = (1, u, v, nx), group 1 = (r, g, b,
+// a), group 2 = (ny, nz, material, 0), where the material slot holds the material index as
+// a float (exact below 2^24) in its q.x coefficient and 0 in the others. Texel (x, y) of triangle t, coefficient k
+// (0: q.x, 1: q.y, 2: constant) of group g: x = t % width, y = (t / width) * 9 + 3 k + g.
+WEAVE_CONSTANT(uint, kMaskSetupTexels, 9u)
+WEAVE_CONSTANT(uint, kMaskSetupGroupSize, 64u) // triangles per setup.comp workgroup
 
 // Specialization constant ids of shade.comp (below 100: the pass's own).
 WEAVE_CONSTANT(uint, kMaskPerPixelSpecId, 0u)  // bool: ShadingRate::PerPixel
@@ -25,6 +43,7 @@ WEAVE_CONSTANT(uint, kMaskRandomSppSpecId, 3u)      // uint spp
 WEAVE_CONSTANT(uint, kMaskRandomStrataXSpecId, 4u)  // uint strataX
 WEAVE_CONSTANT(uint, kMaskRandomStrataYSpecId, 5u)  // uint strataY
 WEAVE_CONSTANT(uint, kMaskRandomSeedSpecId, 6u)     // uint seed
+WEAVE_CONSTANT(uint, kMaskHdrRobustSpecId, 7u)      // bool: resolving, the HDR-robust weights
 
 // Per-pixel shading remembers up to this many samples' triangles in registers; cells with
 // more re-read the visibility buffer (correct, slower).
@@ -33,11 +52,13 @@ WEAVE_CONSTANT(uint, kMaskCachedSamples, 32u)
 // One table sample as the shade pass needs it, 16 bytes:
 //   lattice  (i, j) = round(frac(pos) * K): the candidate inside its pixel, in [0, K)
 //   layer    the sample index k (= the sample buffer's layer)
+//   weight   resolving in the shade pass: the sample's weight in its pixel's gather list
+//            (which then lists exactly the cell's mask, in mask order); else 0
 struct MaskSampleGpu {
     uint latticeX;
     uint latticeY;
     uint layer;
-    uint pad0;
+    float weight;
 };
 
 // visibility.vert/.frag push constants, 112 bytes:
@@ -56,18 +77,26 @@ struct MaskVisibilityPush {
     vec2 bandOrigin;
 };
 
+// setup.comp push constants, 80 bytes:
+//   viewProj         as above
+//   counts           (triangles, draws, table width in triangles, 0)
+struct MaskSetupPush {
+    mat4 viewProj;
+    uvec4 counts;
+};
+
 // shade.comp push constants, 128 bytes:
 //   viewProj         as above (analytic derivatives, perspective-correct)
 //   background       linear RGBA of uncovered samples
 //   screen           (W, H, K, 1/K)
 //   band             pixels (x0, y0, width, height) of the band
-//   tile             (Tw, Th, drawCount, shadingIterations)
+//   tile             (Tw, Th, setup table width in triangles, shadingIterations)
 struct MaskShadePush {
     mat4 viewProj;
     vec4 background;
     vec4 screen; // (W, H, K, 1/K)
     uvec4 band;  // (x0, y0, width, height) pixels
-    uvec4 tile;  // (Tw, Th, drawCount, shadingIterations)
+    uvec4 tile;  // (Tw, Th, setup table width, shadingIterations)
 };
 
 WEAVE_GPU_END
@@ -76,6 +105,7 @@ WEAVE_GPU_END
 static_assert(sizeof(weave::gpu::MaskSampleGpu) == 16, "std430: one uvec4");
 static_assert(sizeof(weave::gpu::MaskVisibilityPush) == 112, "push constants: 7 x 16 bytes");
 static_assert(sizeof(weave::gpu::MaskShadePush) == 128, "push constants: 8 x 16 bytes");
+static_assert(sizeof(weave::gpu::MaskSetupPush) == 80, "push constants: 5 x 16 bytes");
 #endif
 
 #endif // WEAVE_SHADERS_MASK_MASK_INTEROP_H

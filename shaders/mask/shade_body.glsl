@@ -1,11 +1,15 @@
 // Shade pass (included by shade.comp and shade_textured.comp): one invocation per pixel of
 // the band, 8x8 per workgroup. The pixel's sample mask is its cell's list (cells[]: offsets,
 // samples[] in mask order); each enabled sample reads its lattice candidate from the
-// visibility buffer and, when covered, is shaded from its triangle: attributes interpolated
-// with perspective-correct barycentrics, uv derivatives per screen pixel computed analytically from
-// the triangle's clip-space corners (perspective-correct), the material evaluated at the
-// sample's exact screen position. Uncovered samples take the background. Every enabled
-// sample is written into the sample buffer: layer k, texel (x div Tw, y div Th).
+// visibility buffer and, when covered, is shaded from its triangle's planes in the setup
+// table (setup.comp): attributes perspective-correct, uv derivatives per screen pixel
+// analytic, the material evaluated at the sample's exact screen position. Uncovered samples
+// take the background. Every enabled sample is written into the sample buffer (layer k,
+// texel (x div Tw, y div Th)) for the gather resolve; or, with WEAVE_MASK_RESOLVE (shade_
+// resolve*.comp: the plan's in-shade resolve, where each pixel's gather list is exactly its
+// own mask), added to the pixel's sums by the gather rules and the pixel written: in mask
+// order, so per-sample shading gives the gather resolve's image bit for bit (per-pixel
+// shading adds a primitive's samples together: the same up to rounding).
 // kPerPixel: one evaluation per pixel and primitive, at the primitive's first covered sample
 // in mask order, its colour given to all the samples it covers.
 // kRandom: the random scheme; the pixel's mask is its kRandomSpp samples from the hash
@@ -13,6 +17,9 @@
 #include "mask/mask_scene.glsl"
 #include "common/materials.glsl"
 #include "resolve/random_interop.h"
+#ifdef WEAVE_MASK_RESOLVE
+#include "resolve/resolve_rules.glsl"
+#endif
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
@@ -22,13 +29,16 @@ layout(constant_id = kMaskRandomSppSpecId) const uint kRandomSpp = 1u;
 layout(constant_id = kMaskRandomStrataXSpecId) const uint kRandomStrataX = 1u;
 layout(constant_id = kMaskRandomStrataYSpecId) const uint kRandomStrataY = 1u;
 layout(constant_id = kMaskRandomSeedSpecId) const uint kRandomSeed = 1u;
+layout(constant_id = kMaskHdrRobustSpecId) const bool kHdrRobust = false;
 
-layout(std430, set = 0, binding = kSceneDrawsBinding) readonly buffer MaskSceneDraws {
-    DrawGpu maskDraws[];
-};
 layout(set = 0, binding = kMaskVisibilityBinding) uniform usampler2D visibility;
+layout(set = 0, binding = kMaskSetupBinding) uniform sampler2D setupTable;
+#ifdef WEAVE_MASK_RESOLVE
+layout(set = 0, binding = kMaskOutputBinding, rgba32f) uniform writeonly image2D outputImage;
+#else
 layout(set = 0, binding = kMaskSampleBufferBinding, rgba32f) uniform writeonly image2DArray
     sampleBuffer;
+#endif
 layout(std430, set = 0, binding = kMaskCellsBinding) readonly buffer MaskCells {
     uint cellOffsets[]; // cellCount + 1: cell c owns samples [cellOffsets[c], cellOffsets[c+1])
 };
@@ -42,21 +52,6 @@ layout(std430, set = 0, binding = kMaskCountersBinding) buffer MaskCounters {
 layout(push_constant) uniform MaskShadePushBlock { MaskShadePush pc; };
 
 shared uint groupShaded;
-
-// The material of global triangle `triangle`: the last draw whose firstIndex <= 3 triangle
-// (draws are in index order; empty draws share their successor's firstIndex).
-uint materialOf(uint triangle) {
-    uint index = triangle * 3u;
-    uint lo = 0u, hi = pc.tile.z;
-    while (hi - lo > 1u) {
-        uint mid = (lo + hi) / 2u;
-        if (maskDraws[mid].firstIndex <= index)
-            lo = mid;
-        else
-            hi = mid;
-    }
-    return maskDraws[lo].material;
-}
 
 // Sample m of the pixel's mask: entry m of the table's list, or sample m of the random pattern.
 MaskSampleGpu maskSample(uvec2 pixel, uint m) {
@@ -74,70 +69,64 @@ uvec2 fetchVisibility(uvec2 bandPixel, MaskSampleGpu s) {
     return texelFetch(visibility, texel, 0).xy;
 }
 
-// What shading a triangle needs that does not depend on the sample: its corners' attributes,
-// the adjugate of its clip-space corner matrix and its material. Built once per pixel and
-// triangle and reused by every sample of the pixel that the triangle covers (the same
-// arithmetic as building it per sample, so the images do not change).
+// What shading a triangle needs that does not depend on the sample: its twelve planes from
+// the setup table (mask_interop.h), fetched once per pixel and triangle and reused by every
+// sample of the pixel that the triangle covers.
 struct TriangleSetup {
     uint triangle;
     uint material;
-    mat3 adj;
-    vec2 uv0, uv1, uv2;
-    vec4 color0, color1, color2;
-    vec3 normal0, normal1, normal2;
+    vec4 planes[9]; // [3 k + g]: coefficient k of group g
 };
 
 TriangleSetup setupTriangle(uint triangle) {
     TriangleSetup t;
     t.triangle = triangle;
-    uint i0 = maskSceneIndices[3u * triangle];
-    uint i1 = maskSceneIndices[3u * triangle + 1u];
-    uint i2 = maskSceneIndices[3u * triangle + 2u];
-    t.uv0 = maskVertexUv(i0);
-    t.uv1 = maskVertexUv(i1);
-    t.uv2 = maskVertexUv(i2);
-    t.color0 = maskVertexColor(i0);
-    t.color1 = maskVertexColor(i1);
-    t.color2 = maskVertexColor(i2);
-    t.normal0 = maskVertexNormal(i0);
-    t.normal1 = maskVertexNormal(i1);
-    t.normal2 = maskVertexNormal(i2);
-    // Perspective-correct barycentrics as a function of the NDC point q = (qx, qy, 1):
-    // f(q) = adj(C) q with C = (c0.xyw | c1.xyw | c2.xyw), b = f / (f . 1).
-    vec4 c0 = pc.viewProj * vec4(maskVertexPosition(i0), 1.0);
-    vec4 c1 = pc.viewProj * vec4(maskVertexPosition(i1), 1.0);
-    vec4 c2 = pc.viewProj * vec4(maskVertexPosition(i2), 1.0);
-    t.adj = transpose(mat3(cross(c1.xyw, c2.xyw), cross(c2.xyw, c0.xyw), cross(c0.xyw, c1.xyw)));
-    t.material = materialOf(triangle);
+    uint width = pc.tile.z;
+    ivec2 base = ivec2(int(triangle % width), int((triangle / width) * kMaskSetupTexels));
+    for (int j = 0; j < 9; ++j)
+        t.planes[j] = texelFetch(setupTable, base + ivec2(0, j), 0);
+    t.material = uint(t.planes[2].z + 0.5);
     return t;
 }
 
-// Shades the set-up triangle at screen position `screen` with barycentrics (b1, b2).
-vec4 shadeTriangle(TriangleSetup t, vec2 b12, vec2 screen) {
-    vec3 b = vec3(1.0 - b12.x - b12.y, b12.x, b12.y);
-    // The barycentrics' gradient, db/dq = (df/dq - b (df/dq . 1)) / (f . 1), times
-    // dq/dscreen = 2 / (W, H).
-    vec3 q = vec3(screen / pc.screen.xy * 2.0 - 1.0, 1.0);
-    vec3 f = t.adj * q;
-    float sum = f.x + f.y + f.z;
-    vec2 duvdx = vec2(0.0), duvdy = vec2(0.0);
-    if (abs(sum) > 1e-30) {
-        vec3 bf = f / sum;
-        b = bf;
-        vec3 gx = t.adj[0], gy = t.adj[1];
-        vec3 dbdx = (gx - bf * (gx.x + gx.y + gx.z)) / sum * (2.0 / pc.screen.x);
-        vec3 dbdy = (gy - bf * (gy.x + gy.y + gy.z)) / sum * (2.0 / pc.screen.y);
-        duvdx = dbdx.x * t.uv0 + dbdx.y * t.uv1 + dbdx.z * t.uv2;
-        duvdy = dbdy.x * t.uv0 + dbdy.y * t.uv1 + dbdy.z * t.uv2;
-    }
-
+// The corners' attributes at barycentrics b, for the degenerate case below (where the
+// planes' normaliser vanishes): pulled from the vertex buffer.
+SurfacePoint cornerPoint(uint triangle, vec3 b) {
+    uint i0 = maskSceneIndices[3u * triangle];
+    uint i1 = maskSceneIndices[3u * triangle + 1u];
+    uint i2 = maskSceneIndices[3u * triangle + 2u];
     SurfacePoint p;
-    p.uv = b.x * t.uv0 + b.y * t.uv1 + b.z * t.uv2;
-    p.duvdx = duvdx;
-    p.duvdy = duvdy;
-    p.color = b.x * t.color0 + b.y * t.color1 + b.z * t.color2;
-    vec3 n = b.x * t.normal0 + b.y * t.normal1 + b.z * t.normal2;
-    p.normal = dot(n, n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0);
+    p.uv = b.x * maskVertexUv(i0) + b.y * maskVertexUv(i1) + b.z * maskVertexUv(i2);
+    p.duvdx = vec2(0.0);
+    p.duvdy = vec2(0.0);
+    p.color = b.x * maskVertexColor(i0) + b.y * maskVertexColor(i1) + b.z * maskVertexColor(i2);
+    vec3 n = b.x * maskVertexNormal(i0) + b.y * maskVertexNormal(i1) + b.z * maskVertexNormal(i2);
+    p.normal = n;
+    return p;
+}
+
+// Shades the set-up triangle at screen position `screen` (visibility barycentrics b12 for
+// the degenerate case).
+vec4 shadeTriangle(TriangleSetup t, vec2 b12, vec2 screen) {
+    // Each group at q: h = P_x qx + P_y qy + P_1; the attribute is h / den with den = h0.x,
+    // its screen derivative (P_x - (h / den) P_x.x) / den * dq/dscreen, dq/dscreen = 2 / (W, H).
+    vec2 q = screen / pc.screen.xy * 2.0 - 1.0;
+    vec4 h0 = t.planes[0] * q.x + t.planes[3] * q.y + t.planes[6];
+    float den = h0.x;
+    SurfacePoint p;
+    if (abs(den) > 1e-30) {
+        vec4 h1 = t.planes[1] * q.x + t.planes[4] * q.y + t.planes[7];
+        vec4 h2 = t.planes[2] * q.x + t.planes[5] * q.y + t.planes[8];
+        float inv = 1.0 / den;
+        p.uv = h0.yz * inv;
+        p.duvdx = (t.planes[0].yz - p.uv * t.planes[0].x) * inv * (2.0 / pc.screen.x);
+        p.duvdy = (t.planes[3].yz - p.uv * t.planes[3].x) * inv * (2.0 / pc.screen.y);
+        p.color = h1 * inv;
+        p.normal = vec3(h0.w, h2.xy) * inv;
+    } else {
+        p = cornerPoint(t.triangle, vec3(1.0 - b12.x - b12.y, b12.x, b12.y));
+    }
+    p.normal = dot(p.normal, p.normal) > 0.0 ? normalize(p.normal) : vec3(0.0, 0.0, 1.0);
     p.screen = screen;
     vec4 c = evaluateMaterial(t.material, p);
     if (pc.tile.w > 0u)
@@ -145,8 +134,23 @@ vec4 shadeTriangle(TriangleSetup t, vec2 b12, vec2 screen) {
     return vec4(c.rgb, 1.0);
 }
 
-void storeSample(uvec2 pixel, uint layer, vec4 value) {
-    imageStore(sampleBuffer, ivec3(ivec2(pixel / pc.tile.xy), int(layer)), value);
+#ifdef WEAVE_MASK_RESOLVE
+// Resolving here: the invocation's pixel's sums (resolve/resolve_rules.glsl).
+ResolveSum pixelSum;
+uint pixelNonFinite;
+#endif
+
+// An enabled sample's value: into the sample buffer (layer k, texel (x div Tw, y div Th)),
+// or, resolving here, into the pixel's sums with its gather weight.
+void emitSample(uvec2 pixel, MaskSampleGpu s, vec4 value) {
+#ifdef WEAVE_MASK_RESOLVE
+    if (resolveNonFinite(value))
+        ++pixelNonFinite;
+    else
+        resolveAdd(pixelSum, value, s.weight, kHdrRobust);
+#else
+    imageStore(sampleBuffer, ivec3(ivec2(pixel / pc.tile.xy), int(s.layer)), value);
+#endif
 }
 
 // Per sample: every covered enabled sample is one evaluation.
@@ -165,7 +169,7 @@ uint shadePerSample(uvec2 pixel, uvec2 bandPixel, uint first, uint last) {
             value = shadeTriangle(setup, unpackUnorm2x16(vis.y), screen);
             ++shaded;
         }
-        storeSample(pixel, s.layer, value);
+        emitSample(pixel, s, value);
     }
     return shaded;
 }
@@ -196,7 +200,7 @@ uint shadePerPixel(uvec2 pixel, uvec2 bandPixel, uint first, uint last) {
         for (uint n = m; n < last; ++n) {
             uint id = n - first < cached ? ids[n - first] : fetchVisibility(bandPixel, maskSample(pixel, n)).x;
             if (id == vis.x)
-                storeSample(pixel, maskSample(pixel, n).layer, value);
+                emitSample(pixel, maskSample(pixel, n), value);
         }
     }
     return shaded;
@@ -217,8 +221,22 @@ void main() {
             first = cellOffsets[c];
             last = cellOffsets[c + 1u];
         }
+#ifdef WEAVE_MASK_RESOLVE
+        pixelSum = resolveStart();
+        pixelNonFinite = 0u;
+#endif
         shaded = kPerPixel ? shadePerPixel(pixel, bandPixel, first, last)
                            : shadePerSample(pixel, bandPixel, first, last);
+#ifdef WEAVE_MASK_RESOLVE
+        vec4 result = vec4(0.0);
+        if (resolveEmpty(pixelSum))
+            atomicAdd(maskCounters[2], 1u);
+        else
+            result = resolveResult(pixelSum, false);
+        if (pixelNonFinite > 0u)
+            atomicAdd(maskCounters[1], pixelNonFinite);
+        imageStore(outputImage, ivec2(pixel), result);
+#endif
     }
     if (shaded > 0u)
         atomicAdd(groupShaded, shaded);

@@ -39,7 +39,7 @@ void checkPrimitiveIds(const vulkan::Context& ctx, const sp::InterleavedTable& t
         triangles.push_back({{p[0] - r, p[1] - r}, {p[0] + r, p[1] - r}, {p[0], p[1] + r},
                              {}, {float(k + 1), float(a), float(b)}});
     });
-    BackendRun run(ctx, flatScene(triangles), maskSettings(w, h, table));
+    BackendRun run(ctx, flatScene(triangles), maskSampleBufferSettings(w, h, table));
     const FrameResult frame = run.render();
     const resolve::SampleBuffer samples = run.mask().downloadSampleBuffer();
     std::size_t wrong = 0;
@@ -87,7 +87,7 @@ TEST_CASE_METHOD(ValidatedContext, "mask: varyings are interpolated at the exact
         quad.material = scene::addMaterial(s, m);
         scene::addObject(s, std::move(quad));
         scene::validateScene(s);
-        BackendRun run(ctx, std::move(s), maskSettings(w, h, table));
+        BackendRun run(ctx, std::move(s), maskSampleBufferSettings(w, h, table));
         run.render();
         const resolve::SampleBuffer samples = run.mask().downloadSampleBuffer();
         double worst = 0;
@@ -127,7 +127,7 @@ TEST_CASE_METHOD(ValidatedContext, "mask: depth is tested at the emulated sample
         {{{0, -1}, {24, -1}, {0, 24}, {}, {0, 1, 0}},
          {{0, -1}, {24, -1}, {0, 24}, {0 - 5.3, 24 - 5.3, 0 - 5.3}, {1, 0, 0}}});
     for (const sp::InterleavedTable& table : {sp::msaa4StandardTable(), testTable(2, 4)}) {
-        BackendRun run(ctx, s, maskSettings(w, h, table));
+        BackendRun run(ctx, s, maskSampleBufferSettings(w, h, table));
         REQUIRE(run.plan.needsDepth);
         run.render();
         const resolve::SampleBuffer samples = run.mask().downloadSampleBuffer();

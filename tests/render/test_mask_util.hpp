@@ -65,6 +65,15 @@ inline RenderSettings maskSettings(int width, int height, sp::InterleavedTable t
     return backendSettings(BackendKind::Mask, width, height, std::move(table), filter);
 }
 
+// As maskSettings, keeping the sample buffer (for downloadSampleBuffer) where the box filter
+// would let the shade pass resolve in place.
+inline RenderSettings maskSampleBufferSettings(int width, int height, sp::InterleavedTable table,
+                                               const std::string& filter = "box") {
+    RenderSettings s = maskSettings(width, height, std::move(table), filter);
+    s.maskResolve = MaskResolve::SampleBuffer;
+    return s;
+}
+
 // A deterministic generated table (tables are not looked up by name: tests do not depend on
 // the shipped files).
 inline sp::InterleavedTable testTable(int tile, int spp, sp::Method method = sp::Method::Jitter,

@@ -56,12 +56,83 @@ TEST_CASE("a flat 2D scene with mask has no depth attachment and no texture pipe
     CHECK(plan.latticeWidth == 256);
     CHECK(plan.latticeHeight == 192);
     CHECK(plan.bands.size() == 1);
-    const PlanAttachment* samples = plan.attachment("samples");
-    REQUIRE(samples != nullptr);
-    CHECK(samples->layers == 64); // one layer per table sample
-    CHECK(samples->width == 16);  // ceil(64 / 4)
-    CHECK(samples->height == 12); // ceil(48 / 4)
     CHECK(plan.materials.names() == std::vector<std::string>{"flat"});
+    // Box: the shade pass resolves, so no sample buffer exists (the grids are the table's).
+    CHECK(plan.resolveInShade);
+    CHECK(plan.attachment("samples") == nullptr);
+    CHECK(plan.layers == 64);
+    CHECK(plan.gridWidth == 16);  // ceil(64 / 4)
+    CHECK(plan.gridHeight == 12); // ceil(48 / 4)
+    // With the sample buffer asked for: one layer per table sample.
+    RenderSettings separate = settingsFor(BackendKind::Mask, "il-4x4-4");
+    separate.maskResolve = MaskResolve::SampleBuffer;
+    const PlanAttachment* samples = makeFramePlan(flat2D(), separate).attachment("samples");
+    REQUIRE(samples != nullptr);
+    CHECK(samples->layers == 64);
+    CHECK(samples->width == 16);
+    CHECK(samples->height == 12);
+}
+
+TEST_CASE("mask resolves in its shade pass exactly where each pixel's gather list is its own mask",
+          "[plan]") {
+    const auto planFor = [](const std::string& table, const std::string& filter,
+                            MaskResolve resolve = MaskResolve::Auto) {
+        RenderSettings s = settingsFor(BackendKind::Mask, table);
+        s.filter = resolve::parseFilter(filter);
+        s.maskResolve = resolve;
+        return makeFramePlan(flat2D(), s);
+    };
+    // The box filter (and its HDR-robust variant) on tables with a sample in every pixel.
+    for (const std::string filter : {"box", "box-hdr"}) {
+        const FramePlan plan = planFor("il-4x4-4", filter);
+        INFO(filter);
+        CHECK(plan.resolveInShade);
+        CHECK(plan.hasPass("shade+resolve band 0"));
+        CHECK_FALSE(plan.hasPass("resolve"));
+        CHECK(plan.hasPipeline("mask.shade+resolve"));
+        CHECK_FALSE(plan.hasPipeline("resolve.gather"));
+        CHECK(toJson(plan)["resolve"] == "in-shade");
+        CHECK_FALSE(toJson(plan).contains("sample_buffer"));
+    }
+    // Wider filters gather from neighbours: the sample buffer and the gather pass.
+    for (const std::string filter : {"tent", "gaussian", "mitchell", "lanczos3"}) {
+        const FramePlan plan = planFor("il-4x4-4", filter);
+        INFO(filter);
+        CHECK_FALSE(plan.resolveInShade);
+        CHECK(plan.attachment("samples") != nullptr);
+        CHECK(plan.hasPass("shade band 0"));
+        CHECK(plan.hasPass("resolve"));
+        CHECK(plan.hasPipeline("resolve.gather"));
+        CHECK(toJson(plan)["resolve"] == "sample-buffer");
+    }
+    // Asked for, and the random scheme: always the sample buffer.
+    CHECK_FALSE(planFor("il-4x4-4", "box", MaskResolve::SampleBuffer).resolveInShade);
+    RenderSettings random = settingsFor(BackendKind::Mask, "il-4x4-4");
+    random.table.reset();
+    random.random = resolve::makeRandomPattern(4, 1);
+    CHECK_FALSE(makeFramePlan(flat2D(), random).resolveInShade);
+    // A table with pixels that hold no sample: their gather lists reach the neighbours.
+    sp::InterleavedTable sparse = sp::loadTable("il-4x4-4");
+    sparse.tileWidth = 8; // the same 64 samples over an 8x4 tile: columns 4..7 are empty
+    sparse.name = "sparse";
+    CHECK_FALSE(masksResolveInShade(sparse, resolve::parseFilter("box")));
+    CHECK(masksResolveInShade(sp::loadTable("il-4x4-4"), resolve::parseFilter("box")));
+}
+
+TEST_CASE("the mask plan sizes the triangle setup table from the triangle count", "[plan]") {
+    const vk::Extent2D small = maskSetupExtent(206, 16384);
+    CHECK(small.width == 206);
+    CHECK(small.height == 9);
+    const vk::Extent2D large = maskSetupExtent(94000, 16384);
+    CHECK(large.width == 16384);
+    CHECK(large.height == 9 * 6); // ceil(94000 / 16384) rows of 9 texels
+    CHECK(maskSetupExtent(0, 16384).width == 1);
+    CHECK_THROWS_AS(maskSetupExtent(std::size_t{16384} * 1821, 16384), RenderError);
+    const FramePlan plan = makeFramePlan(flat2D(), settingsFor(BackendKind::Mask, "il-4x4-4"));
+    const PlanAttachment* setup = plan.attachment("triangle setup");
+    REQUIRE(setup != nullptr);
+    CHECK(setup->width == std::max<std::uint32_t>(1, std::uint32_t(flat2D().triangleCount)));
+    CHECK(plan.passes.front().name == "triangle setup");
 }
 
 TEST_CASE("the plan follows the scene's own features: triangles and zoneplate", "[plan]") {
@@ -156,7 +227,7 @@ TEST_CASE("mask lattices beyond 16384 texels are split into bands", "[plan]") {
     CHECK(plan.bands.size() >= 2);
     for (const MaskBand& band : plan.bands) CHECK(band.width == 2048); // rows only
     checkTiling(plan, 2048, 4096);
-    CHECK(plan.passes.front().name == "visibility band 0");
+    CHECK(plan.passes[1].name == "visibility band 0"); // after the triangle setup
     // Twice as wide: a lattice row passes 16384 texels, so the rows split into columns too.
     s.width = 4096;
     plan = makeFramePlan(flat2D(), s);

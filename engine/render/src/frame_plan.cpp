@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "mask/mask_interop.h"
 #include "weave/render/backends/shadow_pass.hpp"
 #include "weave/render/backends/volume_pass.hpp"
 #include "weave/vk/device_info.hpp"
@@ -93,32 +94,54 @@ void addRandomSampleBuffer(FramePlan& plan, const PlanLimits& limits) {
     plan.attachments.push_back(samples);
 }
 
-void planMaskRandom(FramePlan& plan, const PlanLimits& limits) {
+// The triangle setup pass and its table (setup.comp), before the bands.
+void planTriangleSetup(FramePlan& plan, std::size_t triangles, const PlanLimits& limits) {
+    const vk::Extent2D extent = maskSetupExtent(triangles, limits.maxImageDimension2D);
+    plan.attachments.push_back(
+        {"triangle setup", vk::Format::eR32G32B32A32Sfloat, extent.width, extent.height, 1, 1});
+    plan.passes.push_back({"triangle setup", "compute"});
+}
+
+void planMaskRandom(FramePlan& plan, std::size_t triangles, const PlanLimits& limits) {
     planBands(plan, limits, plan.random->lattice());
     addRandomSampleBuffer(plan, limits);
+    planTriangleSetup(plan, triangles, limits);
     for (std::size_t i = 0; i < plan.bands.size(); ++i) {
         plan.passes.push_back({"visibility band " + std::to_string(i), "graphics"});
         plan.passes.push_back({"shade band " + std::to_string(i), "compute"});
     }
     plan.passes.push_back({"resolve", "compute"});
-    plan.pipelines = {"mask.visibility", rasterPipeline("mask.shade (random)", plan),
+    plan.pipelines = {"mask.visibility", "mask.setup", rasterPipeline("mask.shade (random)", plan),
                       "resolve.random"};
 }
 
-void planMask(FramePlan& plan, const RenderSettings& s, const PlanLimits& limits) {
-    if (plan.random) return planMaskRandom(plan, limits);
+void planMask(FramePlan& plan, const RenderSettings& s, std::size_t triangles,
+              const PlanLimits& limits) {
+    if (plan.random) return planMaskRandom(plan, triangles, limits);
     const sp::InterleavedTable& table = requireTable(s);
     if (!table.dims.onlyXY())
         fail("backend mask serves xy tables only; table " + table.name + " has dims " +
              table.dims.shortName() + ": use --backend grids");
     planBands(plan, limits, table.lattice());
+    plan.resolveInShade =
+        s.maskResolve == MaskResolve::Auto && masksResolveInShade(table, s.filter);
     addSampleBuffer(plan, table);
+    if (plan.resolveInShade) plan.attachments.pop_back(); // the grids' sizes, no buffer
+    planTriangleSetup(plan, triangles, limits);
     for (std::size_t i = 0; i < plan.bands.size(); ++i) {
         plan.passes.push_back({"visibility band " + std::to_string(i), "graphics"});
-        plan.passes.push_back({"shade band " + std::to_string(i), "compute"});
+        plan.passes.push_back(
+            {(plan.resolveInShade ? "shade+resolve band " : "shade band ") + std::to_string(i),
+             "compute"});
+    }
+    if (plan.resolveInShade) {
+        plan.pipelines = {"mask.visibility", "mask.setup",
+                          rasterPipeline("mask.shade+resolve", plan)};
+        return;
     }
     plan.passes.push_back({"resolve", "compute"});
-    plan.pipelines = {"mask.visibility", rasterPipeline("mask.shade", plan), "resolve.gather"};
+    plan.pipelines = {"mask.visibility", "mask.setup", rasterPipeline("mask.shade", plan),
+                      "resolve.gather"};
 }
 
 void planGrids(FramePlan& plan, const RenderSettings& s, const PlanLimits& limits, bool multipass) {
@@ -241,6 +264,26 @@ std::vector<std::string> PlanMaterials::names() const {
     return out;
 }
 
+vk::Extent2D maskSetupExtent(std::size_t triangles, std::uint32_t maxDimension) {
+    const std::uint64_t width = std::clamp<std::uint64_t>(triangles, 1, maxDimension);
+    const std::uint64_t height =
+        std::uint64_t{gpu::kMaskSetupTexels} * ((std::max<std::uint64_t>(triangles, 1) + width - 1) / width);
+    if (height > maxDimension)
+        fail("backend mask: the triangle setup table of " + std::to_string(triangles) +
+             " triangles needs " + std::to_string(width) + " x " + std::to_string(height) +
+             " texels, more than maxImageDimension2D " + std::to_string(maxDimension) +
+             ": use --backend grids");
+    return {static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height)};
+}
+
+bool masksResolveInShade(const sp::InterleavedTable& table, const resolve::Filter& filter) {
+    if (filter.kind != resolve::FilterKind::Box) return false;
+    const sp::CellMasks masks = sp::buildCellMasks(table);
+    for (int c = 0; c < table.cellCount(); ++c)
+        if (masks.offsets[c + 1] == masks.offsets[c]) return false;
+    return true;
+}
+
 bool FramePlan::usesGatherResolve() const {
     return backend == BackendKind::Mask || backend == BackendKind::Grids ||
            backend == BackendKind::Multipass;
@@ -297,7 +340,7 @@ FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettin
     planSceneDims(plan, features, settings);
     planAreaLight(plan, features);
     switch (settings.backend) {
-    case BackendKind::Mask: planMask(plan, settings, limits); break;
+    case BackendKind::Mask: planMask(plan, settings, features.triangleCount, limits); break;
     case BackendKind::Grids:
     case BackendKind::Multipass:
         if (features.hasVolume)
@@ -379,10 +422,11 @@ nlohmann::json toJson(const FramePlan& plan) {
                        {"layer_transforms", plan.motionTransforms},
                        {"posed_objects", plan.posedObjects},
                        {"posed_vertices", plan.posedVertices}};
-    if (plan.layers > 0)
+    if (plan.attachment("samples"))
         j["sample_buffer"] = {{"layers", plan.layers}, {"width", plan.gridWidth}, {"height", plan.gridHeight}};
     if (plan.backend == BackendKind::Mask) {
         j["lattice"] = {{"k", plan.lattice}, {"width", plan.latticeWidth}, {"height", plan.latticeHeight}};
+        j["resolve"] = plan.resolveInShade ? "in-shade" : "sample-buffer";
         j["bands"] = nlohmann::json::array();
         for (const auto& b : plan.bands)
             j["bands"].push_back({{"x", b.x}, {"y", b.y}, {"width", b.width}, {"height", b.height}});

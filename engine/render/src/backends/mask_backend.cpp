@@ -47,10 +47,13 @@ struct MaskTables {
 // The random scheme reads no table: its one 1x1 cell owns spp samples, taken from the hash;
 // the samples buffer (declared by the shared layout) holds one unused entry.
 MaskTables randomMaskTables(const resolve::RandomPattern& random) {
-    return {{0u, static_cast<std::uint32_t>(random.spp)}, {gpu::MaskSampleGpu{0, 0, 0, 0}}};
+    return {{0u, static_cast<std::uint32_t>(random.spp)}, {gpu::MaskSampleGpu{0, 0, 0, 0.0f}}};
 }
 
-MaskTables buildMaskTables(const sp::InterleavedTable& table) {
+// resolveWith: the shade pass resolves with this filter (the plan's resolveInShade), so each
+// sample carries its weight from the gather table, whose lists must then be the masks.
+MaskTables buildMaskTables(const sp::InterleavedTable& table,
+                           const std::optional<resolve::Filter>& resolveWith) {
     const sp::CellMasks masks = sp::buildCellMasks(table);
     const double k = table.lattice();
     MaskTables tables{masks.offsets, {}};
@@ -59,7 +62,21 @@ MaskTables buildMaskTables(const sp::InterleavedTable& table) {
         const auto candidate = [&](double p) {
             return static_cast<std::uint32_t>(std::lround((p - std::floor(p)) * k));
         };
-        tables.samples.push_back({candidate(pos[0]), candidate(pos[1]), index, 0});
+        tables.samples.push_back({candidate(pos[0]), candidate(pos[1]), index, 0.0f});
+    }
+    if (!resolveWith) return tables;
+    const resolve::GatherTable gather = resolve::buildGatherTable(table, *resolveWith);
+    if (gather.offsets != masks.offsets)
+        throw RenderError("backend mask: the gather lists of " + table.name + " with filter " +
+                          resolveWith->name() + " are not the masks; cannot resolve in shade");
+    for (std::size_t i = 0; i < gather.entries.size(); ++i) {
+        const resolve::GatherEntry& e = gather.entries[i];
+        if (e.layer != masks.indices[i] || e.pixelDx != 0 || e.pixelDy != 0 || e.texelDx != 0 ||
+            e.texelDy != 0)
+            throw RenderError("backend mask: the gather list of " + table.name + " with filter " +
+                              resolveWith->name() + " reaches beyond its pixel; cannot resolve "
+                              "in shade");
+        tables.samples[i].weight = e.weight;
     }
     return tables;
 }
@@ -83,6 +100,7 @@ struct MaskBackend::Impl {
     const GpuScene& scene;
     RenderSettings settings;
     std::optional<sp::InterleavedTable> table; // or settings.random
+    bool resolveInShade; // the plan's: no sample buffer, no gather resolve
     int lattice;
     std::uint32_t tileWidth;  // 1x1 for random: sample s of pixel p in layer s, texel p
     std::uint32_t tileHeight;
@@ -91,9 +109,11 @@ struct MaskBackend::Impl {
     float snap;              // 2^subPixelPrecisionBits
     std::array<std::uint32_t, 2> maxViewport; // maxViewportDimensions
 
+    vulkan::Image setupTable; // setup.comp's planes (maskSetupExtent)
+    std::uint32_t setupWidth; // triangles per row
     vulkan::Image visibility;
     std::optional<vulkan::Image> depth;
-    vulkan::Image sampleBuffer;
+    std::optional<vulkan::Image> sampleBuffer; // unless resolveInShade
     vulkan::Image output;
     std::optional<OutputReadback> readback;
     vulkan::Buffer cells;
@@ -101,6 +121,7 @@ struct MaskBackend::Impl {
     vulkan::Buffer counters;
     vk::raii::Sampler visibilitySampler = nullptr;
     mask::VisibilityPipeline visibilityPipeline;
+    vulkan::ComputePipeline setupPipeline;
     vulkan::ComputePipeline shadePipeline;
     vulkan::DescriptorPool pool;
     vk::DescriptorSet visibilitySet;
@@ -114,12 +135,14 @@ struct MaskBackend::Impl {
     void upload(const MaskTables& tables);
     void writeSets();
     void recordFrame(const vk::raii::CommandBuffer& cmd);
+    void recordSetup(const vk::raii::CommandBuffer& cmd);
     void recordBand(const vk::raii::CommandBuffer& cmd, const MaskBand& band);
 };
 
 MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const GpuScene& s,
                         const RenderSettings& rs, const Options& options)
     : ctx(c), scene(s), settings(rs), table(requireTable(rs)),
+      resolveInShade(plan.resolveInShade && table),
       lattice(table ? table->lattice() : rs.random->lattice()),
       tileWidth(table ? static_cast<std::uint32_t>(table->tileWidth) : 1u),
       tileHeight(table ? static_cast<std::uint32_t>(table->tileHeight) : 1u),
@@ -128,15 +151,21 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
                                 c.physicalDevice().getProperties().limits.subPixelPrecisionBits))),
       maxViewport{c.physicalDevice().getProperties().limits.maxViewportDimensions[0],
                   c.physicalDevice().getProperties().limits.maxViewportDimensions[1]},
+      setupWidth(maskSetupExtent(s.triangleCount, c.info().limits.maxImageDimension2D).width),
       visibilityPipeline(mask::makeVisibilityPipeline(
           c, s, plan.materials.alphaMask, plan.needsDepth)),
-      shadePipeline(mask::makeShadePipeline(c, s, rs.shading == ShadingRate::PerPixel,
-                                            rs.random ? &*rs.random : nullptr)),
-      pool(c, mask::shadeBindings(s), 2, "mask sets") {
-    if (table)
-        gatherResolve.emplace(c, *table, rs.filter, rs.width, rs.height);
-    else
+      setupPipeline(mask::makeSetupPipeline(c, s, resolveInShade)),
+      shadePipeline(mask::makeShadePipeline(
+          c, s,
+          {.perPixel = rs.shading == ShadingRate::PerPixel,
+           .random = rs.random ? &*rs.random : nullptr,
+           .resolve = resolveInShade,
+           .hdrRobust = rs.filter.hdrRobust})),
+      pool(c, mask::shadeBindings(s, resolveInShade), 2, "mask sets") {
+    if (!table)
         randomResolve.emplace(c, *rs.random, rs.filter, rs.width, rs.height);
+    else if (!resolveInShade)
+        gatherResolve.emplace(c, *table, rs.filter, rs.width, rs.height);
     std::uint32_t maxW = 0, maxH = 0;
     for (const MaskBand& band : bands) {
         maxW = std::max(maxW, static_cast<std::uint32_t>(band.width * lattice));
@@ -144,6 +173,11 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
     }
     bandExtent = vk::Extent2D(maxW, maxH);
     using Usage = vk::ImageUsageFlagBits;
+    setupTable = vulkan::createImage(
+        ctx, {.format = vk::Format::eR32G32B32A32Sfloat,
+              .extent = maskSetupExtent(s.triangleCount, ctx.info().limits.maxImageDimension2D),
+              .usage = Usage::eStorage | Usage::eSampled},
+        "mask.setup table");
     visibility = vulkan::createImage(
         ctx, {.format = mask::kVisibilityFormat, .extent = bandExtent,
               .usage = Usage::eColorAttachment | Usage::eSampled},
@@ -154,11 +188,12 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
                                     "mask.depth");
     const auto gridW = (static_cast<std::uint32_t>(rs.width) + tileWidth - 1) / tileWidth;
     const auto gridH = (static_cast<std::uint32_t>(rs.height) + tileHeight - 1) / tileHeight;
-    sampleBuffer = vulkan::createImage(
-        ctx, {.format = vk::Format::eR32G32B32A32Sfloat, .extent = {gridW, gridH},
-              .layers = static_cast<std::uint32_t>(table ? table->sampleCount() : rs.random->spp),
-              .usage = Usage::eStorage | Usage::eTransferSrc, .arrayView = true},
-        "mask.samples");
+    if (!resolveInShade)
+        sampleBuffer = vulkan::createImage(
+            ctx, {.format = vk::Format::eR32G32B32A32Sfloat, .extent = {gridW, gridH},
+                  .layers = static_cast<std::uint32_t>(table ? table->sampleCount() : rs.random->spp),
+                  .usage = Usage::eStorage | Usage::eTransferSrc, .arrayView = true},
+            "mask.samples");
     output = vulkan::createImage(
         ctx, {.format = vk::Format::eR32G32B32A32Sfloat,
               .extent = {static_cast<std::uint32_t>(rs.width), static_cast<std::uint32_t>(rs.height)},
@@ -172,7 +207,8 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
                                             vk::SamplerAddressMode::eClampToEdge,
                                             vk::SamplerAddressMode::eClampToEdge));
     ctx.name(visibilitySampler, "mask.visibility sampler");
-    upload(table ? buildMaskTables(*table) : randomMaskTables(*rs.random));
+    upload(table ? buildMaskTables(*table, resolveInShade ? std::optional(rs.filter) : std::nullopt)
+                 : randomMaskTables(*rs.random));
     writeSets();
     if (ctx.has(vulkan::Feature::Timestamps))
         timer.emplace(ctx, static_cast<std::uint32_t>(2 * bands.size() + 2), "mask timer");
@@ -200,13 +236,45 @@ void MaskBackend::Impl::writeSets() {
 
     shadeSet = pool.allocate(ctx, *shadePipeline.setLayout, "mask.shade set");
     writeSceneDescriptors(ctx, shadeSet, scene);
-    vulkan::DescriptorWriter(shadeSet)
-        .sampledImage(gpu::kMaskVisibilityBinding, visibility, *visibilitySampler)
-        .storageImage(gpu::kMaskSampleBufferBinding, sampleBuffer)
+    vulkan::DescriptorWriter writer(shadeSet);
+    if (sampleBuffer)
+        writer.storageImage(gpu::kMaskSampleBufferBinding, *sampleBuffer);
+    else
+        writer.storageImage(gpu::kMaskOutputBinding, output);
+    writer.sampledImage(gpu::kMaskVisibilityBinding, visibility, *visibilitySampler)
         .storageBuffer(gpu::kMaskCellsBinding, cells)
         .storageBuffer(gpu::kMaskSamplesBinding, samples)
         .storageBuffer(gpu::kMaskCountersBinding, counters)
+        .storageImage(gpu::kMaskSetupStoreBinding, setupTable)
+        .sampledImage(gpu::kMaskSetupBinding, setupTable, *visibilitySampler, Layout::eGeneral)
         .update(ctx);
+}
+
+// Every triangle's planes for this frame's view; the bands' shade passes read them.
+void MaskBackend::Impl::recordSetup(const vk::raii::CommandBuffer& cmd) {
+    // The last frame's shade passes read the table: wait for them, then discard it.
+    vulkan::imageBarrier(cmd, setupTable,
+                         {.srcStage = Stage::eComputeShader, .srcAccess = {},
+                          .oldLayout = Layout::eUndefined,
+                          .dstStage = Stage::eComputeShader,
+                          .dstAccess = Access::eShaderStorageWrite,
+                          .newLayout = Layout::eGeneral});
+    if (scene.triangleCount > 0) {
+        setupPipeline.bind(cmd, shadeSet);
+        setupPipeline.push(cmd, gpu::MaskSetupPush{
+                                    scene.matrices.viewProjF(),
+                                    {scene.triangleCount,
+                                     static_cast<std::uint32_t>(scene.drawRecords.size()),
+                                     setupWidth, 0u}});
+        cmd.dispatch(vulkan::groupCount(scene.triangleCount, gpu::kMaskSetupGroupSize), 1, 1);
+    }
+    vulkan::imageBarrier(cmd, setupTable,
+                         {.srcStage = Stage::eComputeShader,
+                          .srcAccess = Access::eShaderStorageWrite,
+                          .oldLayout = Layout::eGeneral,
+                          .dstStage = Stage::eComputeShader,
+                          .dstAccess = Access::eShaderSampledRead,
+                          .newLayout = Layout::eGeneral});
 }
 
 void MaskBackend::Impl::recordBand(const vk::raii::CommandBuffer& cmd, const MaskBand& band) {
@@ -307,7 +375,7 @@ void MaskBackend::Impl::recordBand(const vk::raii::CommandBuffer& cmd, const Mas
     shade.background = glm::vec4(scene.background, 1.0f);
     shade.screen = {float(settings.width), float(settings.height), float(lattice), float(1.0 / k)};
     shade.band = {band.x, band.y, band.width, band.height};
-    shade.tile = {tileWidth, tileHeight, scene.drawRecords.size(),
+    shade.tile = {tileWidth, tileHeight, setupWidth,
                   settings.shadingCost == ShadingCost::Expensive ? kExpensiveShadingIterations : 0u};
     shadePipeline.push(cmd, shade);
     cmd.dispatch(vulkan::groupCount(static_cast<std::uint32_t>(band.width), 8),
@@ -325,13 +393,15 @@ void MaskBackend::Impl::recordFrame(const vk::raii::CommandBuffer& cmd) {
                            .srcAccess = Access::eTransferWrite,
                            .dstStage = Stage::eComputeShader,
                            .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
-    // The last frame's resolve read the sample buffer: wait for it, then discard it.
-    vulkan::imageBarrier(cmd, sampleBuffer,
+    // The last frame's resolve read the sample buffer (or its readback the output, which the
+    // shade passes write when they resolve): wait for it, then discard it.
+    vulkan::imageBarrier(cmd, sampleBuffer ? *sampleBuffer : output,
                          {.srcStage = Stage::eComputeShader | Stage::eCopy, .srcAccess = {},
                           .oldLayout = Layout::eUndefined,
                           .dstStage = Stage::eComputeShader,
                           .dstAccess = Access::eShaderStorageWrite,
                           .newLayout = Layout::eGeneral});
+    recordSetup(cmd);
     for (std::size_t i = 0; i < bands.size(); ++i) {
         if (i > 0) // bands write disjoint texels of the sample buffer; order them anyway
             vulkan::memoryBarrier(cmd, {.srcStage = Stage::eComputeShader,
@@ -342,22 +412,23 @@ void MaskBackend::Impl::recordFrame(const vk::raii::CommandBuffer& cmd) {
                                                      Access::eShaderStorageRead});
         recordBand(cmd, bands[i]);
     }
-    vulkan::imageBarrier(cmd, sampleBuffer,
-                         {.srcStage = Stage::eComputeShader,
-                          .srcAccess = Access::eShaderStorageWrite,
-                          .oldLayout = Layout::eGeneral,
-                          .dstStage = Stage::eComputeShader,
-                          .dstAccess = Access::eShaderStorageRead,
-                          .newLayout = Layout::eGeneral});
+    if (sampleBuffer)
+        vulkan::imageBarrier(cmd, *sampleBuffer,
+                             {.srcStage = Stage::eComputeShader,
+                              .srcAccess = Access::eShaderStorageWrite,
+                              .oldLayout = Layout::eGeneral,
+                              .dstStage = Stage::eComputeShader,
+                              .dstAccess = Access::eShaderStorageRead,
+                              .newLayout = Layout::eGeneral});
     vulkan::bufferBarrier(cmd, counters,
                           {.srcStage = Stage::eComputeShader,
                            .srcAccess = Access::eShaderStorageWrite,
                            .dstStage = Stage::eHost,
                            .dstAccess = Access::eHostRead});
     if (gatherResolve)
-        gatherResolve->record(cmd, sampleBuffer, output);
-    else
-        randomResolve->record(cmd, sampleBuffer, output);
+        gatherResolve->record(cmd, *sampleBuffer, output);
+    else if (randomResolve)
+        randomResolve->record(cmd, *sampleBuffer, output);
     if (timer) timer->write(cmd, Stage::eAllCommands);
     readback->record(cmd, Layout::eGeneral);
 }
@@ -389,7 +460,18 @@ FrameResult MaskBackend::renderFrame() {
     result.cost.primitives = m.scene.triangleCount;
     result.cost.candidatesTested = k * k * static_cast<std::uint64_t>(m.settings.width) *
                                    static_cast<std::uint64_t>(m.settings.height);
-    result.cost.samplesShaded = vulkan::fromBytes<std::uint32_t>(m.counters.bytes())[0];
+    const std::vector<std::uint32_t> maskCounters = vulkan::fromBytes<std::uint32_t>(m.counters.bytes());
+    result.cost.samplesShaded = maskCounters[0];
+    if (m.resolveInShade) {
+        // The samples stay in the shade pass; it reads the masks with their weights and
+        // writes the image.
+        result.cost.resolveBytesRead = m.cells.size + m.samples.size;
+        result.cost.resolveBytesWritten = std::uint64_t(m.settings.width) *
+                                          std::uint64_t(m.settings.height) * 4 * sizeof(float);
+        result.nanSamples = maskCounters[1];
+        result.emptyPixels = maskCounters[2];
+        return result;
+    }
     result.cost.resolveBytesRead =
         m.gatherResolve ? m.gatherResolve->bytesRead() : m.randomResolve->bytesRead();
     result.cost.resolveBytesWritten =
@@ -403,11 +485,14 @@ FrameResult MaskBackend::renderFrame() {
 
 resolve::SampleBuffer MaskBackend::downloadSampleBuffer() const {
     const Impl& m = *impl_;
+    if (!m.sampleBuffer)
+        throw RenderError("backend mask: this frame resolved in the shade pass and kept no "
+                          "sample buffer (MaskResolve::SampleBuffer keeps one)");
     resolve::SampleBuffer buffer =
         m.table ? resolve::SampleBuffer::zeros(*m.table, m.settings.width, m.settings.height)
                 : resolve::randomSampleBuffer(*m.settings.random, m.settings.width, m.settings.height);
     buffer.rgba = vulkan::fromBytes<float>(
-        vulkan::downloadImage(m.ctx, m.sampleBuffer, Layout::eGeneral));
+        vulkan::downloadImage(m.ctx, *m.sampleBuffer, Layout::eGeneral));
     return buffer;
 }
 

@@ -13,7 +13,8 @@ namespace weave::render::mask {
 namespace {
 
 // Specialization constants: the scene's texture array size, one pass-own bool, and for the
-// shade pass of the random scheme its pattern (mask_interop.h's ids). 32-bit values each.
+// shade pass of the random scheme its pattern (mask_interop.h's ids), and whatever add()
+// appends. 32-bit values each.
 struct Specialization {
     std::vector<vk::SpecializationMapEntry> entries;
     std::vector<std::uint32_t> values;
@@ -30,16 +31,15 @@ struct Specialization {
             add(gpu::kMaskRandomStrataYSpecId, static_cast<std::uint32_t>(random->strataY));
             add(gpu::kMaskRandomSeedSpecId, random->seed);
         }
-        info = vk::SpecializationInfo(static_cast<std::uint32_t>(entries.size()), entries.data(),
-                                      values.size() * sizeof(std::uint32_t), values.data());
     }
     Specialization(const Specialization&) = delete; // info points into the vectors
 
-private:
     void add(std::uint32_t id, std::uint32_t value) {
         entries.emplace_back(id, static_cast<std::uint32_t>(values.size() * sizeof(std::uint32_t)),
                              sizeof(std::uint32_t));
         values.push_back(value);
+        info = vk::SpecializationInfo(static_cast<std::uint32_t>(entries.size()), entries.data(),
+                                      values.size() * sizeof(std::uint32_t), values.data());
     }
 };
 
@@ -95,30 +95,50 @@ VisibilityPipeline makeVisibilityPipeline(const vulkan::Context& ctx, const GpuS
     return result;
 }
 
-std::vector<vulkan::DescriptorBinding> shadeBindings(const GpuScene& scene) {
+std::vector<vulkan::DescriptorBinding> shadeBindings(const GpuScene& scene, bool resolve) {
     using Type = vk::DescriptorType;
     std::vector<vulkan::DescriptorBinding> bindings =
         sceneBindings(vk::ShaderStageFlagBits::eCompute, scene.textureCount());
     bindings.push_back({gpu::kMaskVisibilityBinding, Type::eCombinedImageSampler});
-    bindings.push_back({gpu::kMaskSampleBufferBinding, Type::eStorageImage});
+    bindings.push_back(
+        {resolve ? gpu::kMaskOutputBinding : gpu::kMaskSampleBufferBinding, Type::eStorageImage});
     bindings.push_back({gpu::kMaskCellsBinding, Type::eStorageBuffer});
     bindings.push_back({gpu::kMaskSamplesBinding, Type::eStorageBuffer});
     bindings.push_back({gpu::kMaskCountersBinding, Type::eStorageBuffer});
+    bindings.push_back({gpu::kMaskSetupStoreBinding, Type::eStorageImage});
+    bindings.push_back({gpu::kMaskSetupBinding, Type::eCombinedImageSampler});
     return bindings;
 }
 
 vulkan::ComputePipeline makeShadePipeline(const vulkan::Context& ctx, const GpuScene& scene,
-                                          bool perPixel, const resolve::RandomPattern* random) {
-    const Specialization specialization(scene, gpu::kMaskPerPixelSpecId, perPixel, random);
+                                          const ShadeVariant& variant) {
+    Specialization specialization(scene, gpu::kMaskPerPixelSpecId, variant.perPixel,
+                                  variant.random);
+    specialization.add(gpu::kMaskHdrRobustSpecId, variant.hdrRobust ? 1u : 0u);
     const bool textured = scene.textureCount() > 0;
+    const char* shader = variant.resolve ? (textured ? "mask/shade_resolve_textured.comp"
+                                                     : "mask/shade_resolve.comp")
+                                         : (textured ? "mask/shade_textured.comp"
+                                                     : "mask/shade.comp");
     return vulkan::makeComputePipeline(
         ctx,
-        {.shader = textured ? "mask/shade_textured.comp" : "mask/shade.comp",
-         .bindings = shadeBindings(scene),
+        {.shader = shader,
+         .bindings = shadeBindings(scene, variant.resolve),
          .pushConstantSize = sizeof(gpu::MaskShadePush),
          .specialization = &specialization.info},
-        std::string(perPixel ? "mask.shade (per pixel" : "mask.shade (per sample") +
-            (random ? ", random)" : ")"));
+        std::string(variant.perPixel ? "mask.shade (per pixel" : "mask.shade (per sample") +
+            (variant.random ? ", random" : "") + (variant.resolve ? ", resolving)" : ")"));
+}
+
+vulkan::ComputePipeline makeSetupPipeline(const vulkan::Context& ctx, const GpuScene& scene,
+                                          bool resolve) {
+    const Specialization specialization(scene, gpu::kMaskPerPixelSpecId, false);
+    return vulkan::makeComputePipeline(ctx,
+                                       {.shader = "mask/setup.comp",
+                                        .bindings = shadeBindings(scene, resolve),
+                                        .pushConstantSize = sizeof(gpu::MaskSetupPush),
+                                        .specialization = &specialization.info},
+                                       "mask.setup");
 }
 
 } // namespace weave::render::mask

@@ -1,5 +1,6 @@
 // The mask backend's pipelines: the visibility pass (graphics, dynamic rendering, vertex
-// pulling) and the shade pass (compute), with their set-0 bindings. Private to mask_*.cpp.
+// pulling), the triangle setup and shade passes (compute), with their set-0 bindings.
+// Private to mask_*.cpp.
 #pragma once
 
 #include <cstdint>
@@ -32,12 +33,22 @@ struct VisibilityPipeline {
 VisibilityPipeline makeVisibilityPipeline(const vulkan::Context& ctx, const GpuScene& scene,
                                           bool alphaTest, bool depth);
 
-// The shade pass's set-0 bindings: the scene's, then the mask's (mask_interop.h).
-std::vector<vulkan::DescriptorBinding> shadeBindings(const GpuScene& scene);
+// The shade pass's set-0 bindings: the scene's, then the mask's (mask_interop.h): the sample
+// buffer, or with `resolve` the output image.
+std::vector<vulkan::DescriptorBinding> shadeBindings(const GpuScene& scene, bool resolve);
 
-// random: the random scheme's variant (samples from the hash), else the table's.
+struct ShadeVariant {
+    bool perPixel = false;                         // ShadingRate::PerPixel
+    const resolve::RandomPattern* random = nullptr; // the random scheme (samples from the hash)
+    bool resolve = false;   // the plan's resolveInShade: shade_resolve*.comp
+    bool hdrRobust = false; // with resolve: the filter's HDR-robust weights
+};
 vulkan::ComputePipeline makeShadePipeline(const vulkan::Context& ctx, const GpuScene& scene,
-                                          bool perPixel,
-                                          const resolve::RandomPattern* random = nullptr);
+                                          const ShadeVariant& variant);
+
+// The triangle setup pass (setup.comp). It takes the shade pass's bindings, so that one
+// set (allocated with either layout: they are identically defined) serves both.
+vulkan::ComputePipeline makeSetupPipeline(const vulkan::Context& ctx, const GpuScene& scene,
+                                          bool resolve);
 
 } // namespace weave::render::mask

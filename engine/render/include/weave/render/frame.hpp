@@ -34,6 +34,15 @@ BackendKind parseBackend(const std::string& name);
 // primitive with per-sample coverage (multisampling).
 enum class ShadingRate { PerSample, PerPixel };
 
+// Mask backend with a table only: where the samples are resolved (DESIGN.md section 3).
+//   Auto          in the shade pass when every pixel's gather list is exactly its own mask
+//                 (the box filter, plain or HDR-robust, on a table with a sample in every
+//                 pixel): no sample buffer, no gather pass, the image bit for bit the same
+//                 with per-sample shading (masksResolveInShade); else as SampleBuffer
+//   SampleBuffer  the shade pass writes the sample buffer, the gather resolve reads it
+// The random scheme always resolves through its sample buffer.
+enum class MaskResolve { Auto, SampleBuffer };
+
 // How expensive the material evaluation is: `cheap` = the material itself; `expensive` adds
 // kExpensiveShadingIterations of dependent ALU work per evaluation (the same in fragment and
 // compute shaders), so that benchmarks can show shading-bound behaviour.
@@ -69,6 +78,7 @@ struct RenderSettings {
     resolve::Filter filter;
     ShadingRate shading = ShadingRate::PerSample;
     ShadingCost shadingCost = ShadingCost::Cheap;
+    MaskResolve maskResolve = MaskResolve::Auto;
     // Volume scenes only: view-aligned planes over the volume's depth range, in [1,
     // kMaxVolumePlanes], and the framebuffer they are composited in.
     int planes = 128;

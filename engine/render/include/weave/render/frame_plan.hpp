@@ -82,6 +82,12 @@ struct MaskBand {
 // Bytes per lattice texel: visibility (8) + depth (4) when depth is needed.
 std::uint64_t maskLatticeTexelBytes(bool depth);
 
+// The mask backend's triangle setup table (RGBA32F, mask_interop.h's layout) for `triangles`:
+// min(triangles, maxDimension) (at least 1) triangles per row, 9 texels each, rows stacked.
+// Throws RenderError when its height passes maxDimension (about 29 million triangles at
+// 16384).
+vk::Extent2D maskSetupExtent(std::size_t triangles, std::uint32_t maxDimension);
+
 // The bands for a width x height screen at lattice K: the fewest equal-ish pixel-aligned
 // rectangles (rows, split into columns only where one row does not fit) whose lattice extent
 // is <= maxDimension on each axis and whose lattice texels x texelBytes is <= budgetBytes.
@@ -135,7 +141,9 @@ struct FramePlan {
     std::uint32_t layers = 0;
     std::uint32_t gridWidth = 0;
     std::uint32_t gridHeight = 0;
-    // Mask: the lattice and its bands.
+    // Mask: the lattice and its bands; whether the shade pass resolves (MaskResolve: then
+    // the grids above are the table's, but no sample buffer exists).
+    bool resolveInShade = false;
     std::uint32_t lattice = 0; // K
     std::uint32_t latticeWidth = 0;
     std::uint32_t latticeHeight = 0;
@@ -168,6 +176,12 @@ struct FramePlan {
 // below K rows.
 FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettings& settings,
                         const PlanLimits& limits = {});
+
+// Whether the mask shade pass can resolve `table` with `filter` itself: every pixel's gather
+// list must be exactly its own samples in mask order, which holds for the box filter (plain or
+// HDR-robust) when every cell of the tile holds a sample (an empty cell gathers its nearest
+// samples from other pixels).
+bool masksResolveInShade(const sp::InterleavedTable& table, const resolve::Filter& filter);
 
 // At least: backend, pattern, spp, width, height, dims, filter, passes [{name, kind}],
 // attachments [{name, format, width, height, layers, samples}], pipelines, needs_depth,

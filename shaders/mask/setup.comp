@@ -1,0 +1,64 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Triangle setup (mask backend), once per frame before the bands: one invocation per
+// triangle writes its planes (mask_interop.h, "The triangle setup table"), so that the shade
+// pass fetches 9 texels per pixel and triangle instead of pulling three corners' vertices
+// through the index buffer, transforming them and searching the draw list per pixel.
+#include "mask/mask_scene.glsl"
+
+layout(local_size_x = kMaskSetupGroupSize, local_size_y = 1, local_size_z = 1) in;
+
+layout(std430, set = 0, binding = kSceneDrawsBinding) readonly buffer MaskSetupDraws {
+    DrawGpu setupDraws[];
+};
+layout(set = 0, binding = kMaskSetupStoreBinding, rgba32f) uniform writeonly image2D setupTable;
+
+layout(push_constant) uniform MaskSetupPushBlock { MaskSetupPush pc; };
+
+// The material of global triangle `triangle`: the last draw whose firstIndex <= 3 triangle
+// (draws are in index order; empty draws share their successor's firstIndex).
+uint materialOf(uint triangle) {
+    uint index = triangle * 3u;
+    uint lo = 0u, hi = pc.counts.y;
+    while (hi - lo > 1u) {
+        uint mid = (lo + hi) / 2u;
+        if (setupDraws[mid].firstIndex <= index)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return setupDraws[lo].material;
+}
+
+void main() {
+    uint t = gl_GlobalInvocationID.x;
+    if (t >= pc.counts.x) return;
+    uint i0 = maskSceneIndices[3u * t];
+    uint i1 = maskSceneIndices[3u * t + 1u];
+    uint i2 = maskSceneIndices[3u * t + 2u];
+    vec4 c0 = pc.viewProj * vec4(maskVertexPosition(i0), 1.0);
+    vec4 c1 = pc.viewProj * vec4(maskVertexPosition(i1), 1.0);
+    vec4 c2 = pc.viewProj * vec4(maskVertexPosition(i2), 1.0);
+    // f_i(q) = r_i . q are the unnormalised barycentrics (b = f / (f . 1)).
+    vec3 r0 = cross(c1.xyw, c2.xyw);
+    vec3 r1 = cross(c2.xyw, c0.xyw);
+    vec3 r2 = cross(c0.xyw, c1.xyw);
+    // The corners' attributes, one column per plane of a group: P = r0 a0 + r1 a1 + r2 a2.
+    vec2 uv0 = maskVertexUv(i0), uv1 = maskVertexUv(i1), uv2 = maskVertexUv(i2);
+    vec3 n0 = maskVertexNormal(i0), n1 = maskVertexNormal(i1), n2 = maskVertexNormal(i2);
+    mat3x4 corners0 = mat3x4(vec4(1.0, uv0, n0.x), vec4(1.0, uv1, n1.x), vec4(1.0, uv2, n2.x));
+    mat3x4 corners1 = mat3x4(maskVertexColor(i0), maskVertexColor(i1), maskVertexColor(i2));
+    mat3x4 corners2 = mat3x4(vec4(n0.yz, 0.0, 0.0), vec4(n1.yz, 0.0, 0.0), vec4(n2.yz, 0.0, 0.0));
+    mat3 rows = transpose(mat3(r0, r1, r2)); // column k: the three r_i's coefficient k
+    float material = float(materialOf(t)); // exact: materials are far fewer than 2^24
+
+    uint width = pc.counts.z;
+    ivec2 base = ivec2(int(t % width), int((t / width) * kMaskSetupTexels));
+    for (int k = 0; k < 3; ++k) {
+        vec4 g2 = corners2 * rows[k];
+        g2.z = k == 0 ? material : 0.0;
+        imageStore(setupTable, base + ivec2(0, 3 * k), corners0 * rows[k]);
+        imageStore(setupTable, base + ivec2(0, 3 * k + 1), corners1 * rows[k]);
+        imageStore(setupTable, base + ivec2(0, 3 * k + 2), g2);
+    }
+}

@@ -18,6 +18,7 @@ add_executable(weave-demo
     demo_app.cpp
     demo_input.cpp
     demo_hud.cpp
+    window_events.cpp
 )
 target_include_directories(weave-demo SYSTEM PRIVATE
     ${WEAVE_IMGUI_INCLUDE_DIR} ${WEAVE_IMGUI_INCLUDE_DIR}/backends)

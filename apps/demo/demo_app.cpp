@@ -189,8 +189,8 @@ std::string DemoApp::nextOutputName(const std::string& suffix) {
 }
 
 bool DemoApp::handleResize() {
+    if (window_.minimised()) return false; // nothing to draw into, or nobody to see it
     const vk::Extent2D size = window_.framebufferSize();
-    if (size.width == 0 || size.height == 0) return false; // minimised: nothing to draw into
     const vk::Extent2D current = swapchain_->extent();
     if (swapchain_->needsRecreate() || size != current) {
         swapchain_->recreate(size);
@@ -414,19 +414,36 @@ void DemoApp::writePaneExrs(const std::string& prefix) {
 
 int DemoApp::run() {
     int frame = 0;
+    int keyFrame = -1; // the frame whose --keys key was pressed (a frame can run twice)
+    std::size_t nextEvent = 0;
+    bool lastMinimised = false;
     auto last = Clock::now();
     double frameMs = 0;
     while (!window_.shouldClose() && (options_.frames == 0 || frame < options_.frames)) {
+        for (; nextEvent < options_.events.size() && options_.events[nextEvent].frame <= frame;
+             ++nextEvent)
+            applyScripted(options_.events[nextEvent]);
         glfwPollEvents();
         if (!handleResize()) {
-            glfwWaitEvents(); // minimised: sleep until something happens
+            if (options_.frames > 0) {
+                // Scripted: the frame passes unrendered, paced like one, so that the run goes
+                // on to its scripted restore and ends.
+                glfwWaitEventsTimeout(kScriptedStep);
+                ++minimisedFrames_;
+                lastMinimised = ++frame == options_.frames;
+            } else {
+                glfwWaitEvents(); // sleep until something happens
+            }
             last = Clock::now();
             continue;
         }
         const auto now = Clock::now();
         const double dt = std::chrono::duration<double>(now - last).count();
         last = now;
-        if (frame < static_cast<int>(options_.keys.size())) pressScripted(options_.keys[frame]);
+        if (frame < static_cast<int>(options_.keys.size()) && keyFrame != frame) {
+            pressScripted(options_.keys[frame]);
+            keyFrame = frame;
+        }
         update(dt);
         drawHud(frameMs);
         const bool lastFrame = options_.frames > 0 && frame + 1 == options_.frames;
@@ -447,6 +464,9 @@ int DemoApp::run() {
         ++frame;
     }
     ctx_->waitIdle();
+    if (lastMinimised && !options_.screenshot.empty())
+        setMessage("the window was minimised at the last frame: no screenshot " +
+                   options_.screenshot + " (a scripted restore had no effect?)");
     if (!options_.paneExr.empty()) writePaneExrs(options_.paneExr);
     if (options_.stats) {
         nlohmann::json j;
@@ -463,6 +483,16 @@ int DemoApp::run() {
         j["scene_moves"] = sceneMoves_;
         j["paused"] = paused_;
         j["scene_time"] = shownTime_; // the shutter open of the last frame
+        j["minimised_frames"] = minimisedFrames_;
+        const Swapchain::Counts& counts = swapchain_->counts();
+        j["swapchain"] = {{"recreated", counts.recreated},
+                          {"out_of_date", counts.outOfDate},
+                          {"suboptimal", counts.suboptimal}};
+        j["events"] = nlohmann::json::array();
+        for (const AppliedEvent& e : appliedEvents_)
+            j["events"].push_back({{"event", e.text},
+                                   {"took_effect", e.outcome.tookEffect},
+                                   {"waited_ms", e.outcome.waitedMs}});
         for (std::size_t i = 0; i < panes_.size(); ++i) {
             const render::FramePlan& plan = panes_[i]->session().plan();
             j["panes"].push_back({{"pattern", plan.pattern},
@@ -492,7 +522,7 @@ int DemoApp::run() {
                      log_->summary().c_str());
         return 1;
     }
-    return 0;
+    return lastMinimised && !options_.screenshot.empty() ? 1 : 0;
 }
 
 } // namespace detail

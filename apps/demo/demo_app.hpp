@@ -12,8 +12,9 @@
 namespace weave::demo {
 
 // Runs until the window closes (or --frames are done). Returns the exit status: 0, or 1
-// when validation was on and reported messages. Throws for set-up failures (no display,
-// no device, bad scene or pane) with one-line messages.
+// when validation was on and reported messages, or when --screenshot found the window
+// minimised at the last frame. Throws for set-up failures (no display, no device, bad
+// scene or pane) with one-line messages.
 int runDemo(const DemoOptions& options);
 
 } // namespace weave::demo

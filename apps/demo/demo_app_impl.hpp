@@ -17,6 +17,7 @@
 #include "weave/vk/context.hpp"
 #include "weave/vk/memory.hpp"
 #include "window.hpp"
+#include "window_events.hpp"
 
 namespace weave::demo::detail {
 
@@ -59,6 +60,9 @@ private:
     // Input
     void onKey(int key, int mods);
     void pressScripted(char c); // --keys
+    // --events: applies `event` through GLFW, waits (bounded) for it to take effect, and
+    // keeps what happened for --stats; says so on stderr when it did not take effect.
+    void applyScripted(const WindowEvent& event);
     void onMouseButton(int button, int action);
     void onCursor(double x, double y);
     void onScroll(double dy);
@@ -113,6 +117,12 @@ private:
     int outputCounter_ = 0;
     std::string pendingScreenshot_; // the p key: written after the next frame
     std::vector<double> frameMs_;
+    int minimisedFrames_ = 0; // --frames counted while minimised, not rendered
+    struct AppliedEvent {
+        std::string text; // as written in --events
+        EventOutcome outcome;
+    };
+    std::vector<AppliedEvent> appliedEvents_;
     std::vector<std::vector<double>> paneMs_, paneGpuMs_;
 };
 

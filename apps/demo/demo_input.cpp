@@ -97,6 +97,20 @@ void DemoApp::pressScripted(char c) {
         onKey(GLFW_KEY_SPACE, 0);
 }
 
+void DemoApp::applyScripted(const WindowEvent& event) {
+    // Long enough for a window manager on a loaded machine; X11 without one answers a resize
+    // at once and ignores an iconify, which then costs this wait.
+    constexpr double kEventTimeout = 2.0;
+    const EventOutcome outcome = applyWindowEvent(window_.handle(), event, kEventTimeout);
+    appliedEvents_.push_back({toString(event), outcome});
+    if (!outcome.tookEffect)
+        setMessage("--events: " + toString(event) + " had no effect after " +
+                   std::to_string(static_cast<int>(kEventTimeout)) + " s" +
+                   (event.kind == WindowEvent::Kind::Resize
+                        ? ""
+                        : " (under X11 only a window manager iconifies and restores)"));
+}
+
 void DemoApp::onMouseButton(int button, int action) {
     if (button != GLFW_MOUSE_BUTTON_LEFT) return;
     if (action == GLFW_RELEASE) {

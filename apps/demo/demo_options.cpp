@@ -19,10 +19,8 @@ bool parseInt(const std::string& text, int& value) {
 }
 
 void parseSize(const std::string& text, DemoOptions& options) {
-    const auto x = text.find('x');
     int w = 0, h = 0;
-    if (x == std::string::npos || !parseInt(text.substr(0, x), w) ||
-        !parseInt(text.substr(x + 1), h))
+    if (!parseWxH(text, w, h))
         throw UsageError("--size: '" + text + "' is not of the form WxH (e.g. 512x512)");
     if (w < 1 || h < 1 || w > kMaxWindowSide || h > kMaxWindowSide)
         throw UsageError("--size: '" + text + "' must have both sides between 1 and " +
@@ -41,6 +39,12 @@ void checkOutput(const std::string& flag, const std::string& path, const std::st
 }
 
 } // namespace
+
+bool parseWxH(const std::string& text, int& width, int& height) {
+    const auto x = text.find('x');
+    return x != std::string::npos && parseInt(text.substr(0, x), width) &&
+           parseInt(text.substr(x + 1), height);
+}
 
 std::vector<PaneSpec> defaultPanes() {
     std::vector<PaneSpec> panes = {{"accum-1x1-4", ""}, {"il-4x4-4", ""}};
@@ -93,7 +97,7 @@ render::RenderRequest paneRequest(const DemoOptions& options, const PaneSpec& sp
 bool parseDemoOptions(int argc, char** argv, DemoOptions& options) {
     CLI::App app{"weave-demo: the Accumulation Buffer, interleaved and random sampling side by "
                  "side, live, with their cost (press h in the window for the key bindings)"};
-    std::string size = "512x512", shading = "per-sample", shadingCost = "cheap";
+    std::string size = "512x512", events, shading = "per-sample", shadingCost = "cheap";
     std::vector<std::string> panes;
     app.add_option("--scene", options.scene,
                    "Built-in scene (zoneplate, checker-horizon, fence, "
@@ -131,6 +135,11 @@ bool parseDemoOptions(int argc, char** argv, DemoOptions& options) {
     app.add_option("--keys", options.keys,
                    "Keys to press, one per frame from the first (e.g. "
                    "'2bm': pane 2, next backend, magnifier)");
+    const CLI::Option* eventsOption =
+        app.add_option("--events", events,
+                       "With --frames: window changes at the start of frames (from 0), e.g. "
+                       "'3:resize=640x360,6:minimise,9:restore'; each is waited for up to 2 s, "
+                       "minimised frames render nothing");
     app.add_flag("--stats", options.stats, "Print a JSON summary of frame times on stdout at exit");
     try {
         app.parse(argc, argv);
@@ -170,6 +179,11 @@ bool parseDemoOptions(int argc, char** argv, DemoOptions& options) {
     if (!options.paneExr.empty()) {
         if (options.frames == 0) throw UsageError("--pane-exr needs --frames N");
         checkOutput("--pane-exr", options.paneExr + "_0.exr", ".exr");
+    }
+    if (eventsOption->count() > 0) {
+        if (options.frames == 0) throw UsageError("--events needs --frames N");
+        options.events =
+            parseWindowEvents(events, options.frames, kMaxWindowSide, !options.screenshot.empty());
     }
     for (char c : options.keys)
         if (!std::isalnum(static_cast<unsigned char>(c)) && c != ' ')

@@ -8,6 +8,7 @@
 
 #include "weave/render/renderer.hpp"
 #include "weave/scene/scene.hpp"
+#include "window_events.hpp"
 
 namespace weave::demo {
 
@@ -26,7 +27,7 @@ struct PaneSpec {
 
 struct DemoOptions {
     std::string scene = "fence";
-    std::vector<PaneSpec> panes; // 2 to 4
+    std::vector<PaneSpec> panes;   // 2 to 4
     bool panesFromDefault = false; // no --panes: defaultPanesFor(the scene) replaces them
     std::string filter = "box";
     int width = 512; // the window's framebuffer at start; panes render at its size
@@ -44,10 +45,15 @@ struct DemoOptions {
     // Keys pressed one per frame from the first (upper case = with shift), as if typed: for
     // scripted runs and tests of the bindings. Letters, digits and space.
     std::string keys;
+    // With frames: window changes at the start of given frames (--events; window_events.hpp).
+    std::vector<WindowEvent> events;
 };
 
 inline constexpr int kMaxPanes = 4;
 inline constexpr int kMaxWindowSide = 8192;
+
+// "640x360" -> 640, 360: two whole numbers around an 'x', nothing else; false otherwise.
+bool parseWxH(const std::string& text, int& width, int& height);
 
 // The default panes: accum-1x1-4 | il-4x4-4, and the random pattern when the engine has one.
 std::vector<PaneSpec> defaultPanes();

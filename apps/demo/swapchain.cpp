@@ -71,6 +71,7 @@ void Swapchain::recreate(vk::Extent2D size) {
     framebuffers_.clear();
     views_.clear();
     create(size);
+    ++counts_.recreated;
 }
 
 void Swapchain::create(vk::Extent2D size) {
@@ -111,10 +112,14 @@ std::optional<uint32_t> Swapchain::acquire(vk::Semaphore acquired) {
     try {
         const auto [result, index] =
             swapchain_.acquireNextImage(std::numeric_limits<uint64_t>::max(), acquired, nullptr);
-        if (result == vk::Result::eSuboptimalKHR) needsRecreate_ = true;
+        if (result == vk::Result::eSuboptimalKHR) {
+            needsRecreate_ = true;
+            ++counts_.suboptimal;
+        }
         return index;
     } catch (const vk::OutOfDateKHRError&) {
         needsRecreate_ = true;
+        ++counts_.outOfDate;
         return std::nullopt;
     }
 }
@@ -124,9 +129,13 @@ void Swapchain::present(uint32_t index, vk::Semaphore rendered) {
     try {
         const vk::Result result =
             ctx_.queue().presentKHR(vk::PresentInfoKHR(rendered, handle, index));
-        if (result == vk::Result::eSuboptimalKHR) needsRecreate_ = true;
+        if (result == vk::Result::eSuboptimalKHR) {
+            needsRecreate_ = true;
+            ++counts_.suboptimal;
+        }
     } catch (const vk::OutOfDateKHRError&) {
         needsRecreate_ = true;
+        ++counts_.outOfDate;
     }
 }
 

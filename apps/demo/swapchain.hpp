@@ -35,6 +35,12 @@ public:
     // surface says so.
     void present(uint32_t index, vk::Semaphore rendered);
     bool needsRecreate() const { return needsRecreate_; }
+    // What happened to this swapchain so far (weave-demo --stats): recreations, and the
+    // acquires and presents the surface answered out of date or suboptimal.
+    struct Counts {
+        int recreated = 0, outOfDate = 0, suboptimal = 0;
+    };
+    const Counts& counts() const { return counts_; }
 
     vk::Format format() const { return format_; }
     vk::Extent2D extent() const { return extent_; }
@@ -55,6 +61,7 @@ private:
     vk::Extent2D extent_;
     uint32_t minImageCount_ = 2;
     bool needsRecreate_ = false;
+    Counts counts_;
     vk::raii::SwapchainKHR swapchain_ = nullptr;
     std::vector<vk::Image> images_;
     std::vector<vk::raii::ImageView> views_;

@@ -76,4 +76,10 @@ vk::Extent2D Window::framebufferSize() const {
     return {static_cast<uint32_t>(w), static_cast<uint32_t>(h)};
 }
 
+bool Window::minimised() const {
+    const vk::Extent2D size = framebufferSize();
+    return glfwGetWindowAttrib(window_, GLFW_ICONIFIED) == GLFW_TRUE || size.width == 0 ||
+           size.height == 0;
+}
+
 } // namespace weave::demo

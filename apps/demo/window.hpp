@@ -37,8 +37,11 @@ public:
 
     bool shouldClose() const;
     void requestClose();
-    // The framebuffer size now; 0 x 0 while minimised.
+    // The framebuffer size now; 0 x 0 while minimised on some platforms, not on X11.
     vk::Extent2D framebufferSize() const;
+    // Nothing to draw into: iconified (X11 keeps the size of an iconified window: the window
+    // manager unmaps it) or a 0 x 0 framebuffer.
+    bool minimised() const;
 
 private:
     GLFWwindow* window_ = nullptr;

@@ -1,9 +1,11 @@
 # test_demo: the real weave-demo binary in a window under Xvfb (GLFW 3.3 has X11 only), with
-# the validation layer on, plus its command-line errors. xvfb-run comes from tools/setup.
-add_executable(test_demo test_demo.cpp)
+# the validation layer on, plus its command-line errors; test_demo_events resizes and
+# minimises it (minimising under twm). xvfb-run, twm and xwininfo come from tools/setup.
+add_executable(test_demo test_demo.cpp test_demo_events.cpp demo_run.cpp)
 target_include_directories(test_demo SYSTEM PRIVATE /usr/include/stb)
 target_link_libraries(test_demo PRIVATE weave_io nlohmann_json::nlohmann_json weave_catch_main stb weave_compile_options)
-target_compile_definitions(test_demo PRIVATE WEAVE_DEMO_BINARY="$<TARGET_FILE:weave-demo>")
+target_compile_definitions(test_demo PRIVATE WEAVE_DEMO_BINARY="$<TARGET_FILE:weave-demo>"
+                                             WEAVE_DEMO_TWMRC="${CMAKE_CURRENT_SOURCE_DIR}/twmrc")
 add_dependencies(test_demo weave-demo)
 catch_discover_tests(test_demo TEST_PREFIX "demo." EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300)
 

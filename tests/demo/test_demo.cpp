@@ -2,111 +2,17 @@
 // window whose screenshot must show each pane's own image in its strip.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
-#include <stb_image.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <vector>
 
+#include "demo_run.hpp"
 #include "weave/io/image.hpp"
 #include "weave/io/image_io.hpp"
 
-namespace {
-
-struct Run {
-    int status = -1;
-    std::string out, err;
-};
-
-std::string slurp(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::filesystem::path tempDir(const std::string& tag) {
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("weave_demo_" + tag + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
-
-enum class Display { AsIs, Xvfb, None };
-
-// The demo with `arguments`; Xvfb: in a fresh Xvfb server (timeout inside, so that xvfb-run
-// cleans its server up whatever the demo does); None: with no display variables at all.
-Run runDemo(const std::string& arguments, Display display) {
-    static int counter = 0;
-    const auto dir = tempDir("run" + std::to_string(counter++));
-    std::string command = std::string(WEAVE_DEMO_BINARY) + " " + arguments;
-    if (display == Display::Xvfb)
-        command = "xvfb-run -a -s '-screen 0 1024x768x24' timeout 120 " + command;
-    if (display == Display::None) command = "env -u DISPLAY -u WAYLAND_DISPLAY " + command;
-    command += " >" + (dir / "out").string() + " 2>" + (dir / "err").string() + " </dev/null";
-    const int raw = std::system(command.c_str());
-    Run run;
-    run.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.out = slurp(dir / "out");
-    run.err = slurp(dir / "err");
-    std::filesystem::remove_all(dir);
-    return run;
-}
-
-bool haveXvfb() {
-    return std::system("command -v xvfb-run >/dev/null 2>&1") == 0;
-}
-
-struct Rgb8 {
-    int width = 0, height = 0;
-    std::vector<unsigned char> pixels; // RGB
-    const unsigned char* at(int x, int y) const {
-        return &pixels[3 * (std::size_t(y) * width + x)];
-    }
-};
-
-Rgb8 readPng(const std::string& path) {
-    Rgb8 image;
-    int channels = 0;
-    unsigned char* data = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
-    REQUIRE(data != nullptr);
-    image.pixels.assign(data, data + std::size_t(image.width) * image.height * 3);
-    stbi_image_free(data);
-    return image;
-}
-
-int encode(float linear) {
-    return static_cast<int>(std::lround(255.0f * weave::io::linearToSrgb(linear)));
-}
-
-// Fraction of the pixels of rows [y0, y1), columns [x0, x1) where the screenshot equals the
-// pane's sRGB encoding to within one step of 8-bit rounding.
-double matchFraction(const Rgb8& shot, const weave::io::Image& pane, int x0, int x1, int y0,
-                     int y1) {
-    int match = 0, total = 0;
-    for (int y = y0; y < y1; ++y) {
-        for (int x = x0; x < x1; ++x) {
-            const unsigned char* s = shot.at(x, y);
-            const weave::io::Rgba& p = pane.at(x, y);
-            const bool same = std::abs(s[0] - encode(p.r)) <= 1 &&
-                              std::abs(s[1] - encode(p.g)) <= 1 &&
-                              std::abs(s[2] - encode(p.b)) <= 1;
-            match += same ? 1 : 0;
-            ++total;
-        }
-    }
-    return double(match) / total;
-}
-
-} // namespace
+using namespace weave::demotest;
 
 TEST_CASE("--help lists the flags and exits 0") {
     const Run r = runDemo("--help", Display::AsIs);
@@ -158,33 +64,7 @@ TEST_CASE("validated frames in a window: the screenshot shows each pane's image 
     REQUIRE(shot.height == H);
     const weave::io::Image accum = weave::io::readExr(exrPrefix + "_0.exr");
     const weave::io::Image interleaved = weave::io::readExr(exrPrefix + "_1.exr");
-    REQUIRE(accum.width() == W);
-    REQUIRE(interleaved.height() == H);
-
-    // Not blank: the fence over the checkerboard spans most of the byte range.
-    int lo = 255, hi = 0;
-    for (unsigned char v : shot.pixels) {
-        lo = std::min<int>(lo, v);
-        hi = std::max<int>(hi, v);
-    }
-    CHECK(hi - lo > 100);
-
-    // The schemes differ: the Accumulation Buffer aliases the sub-pixel wires where
-    // interleaving turns it into noise, so many pixels differ by more than a few bytes.
-    int differing = 0;
-    for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x)
-            differing +=
-                std::abs(encode(accum.at(x, y).g) - encode(interleaved.at(x, y).g)) > 4 ? 1 : 0;
-    CHECK(differing > W * H / 50);
-
-    // Between the pane labels (top) and the HUD (bottom), the left strip is pane 1's image
-    // and the right strip pane 2's, pixel for pixel; and not the other's.
-    const int y0 = 28, y1 = H / 2;
-    CHECK(matchFraction(shot, accum, 4, W / 2 - 4, y0, y1) > 0.99);
-    CHECK(matchFraction(shot, interleaved, W / 2 + 4, W - 4, y0, y1) > 0.99);
-    CHECK(matchFraction(shot, interleaved, 4, W / 2 - 4, y0, y1) < 0.95);
-    CHECK(matchFraction(shot, accum, W / 2 + 4, W - 4, y0, y1) < 0.95);
+    checkTwoPaneScreenshot(shot, accum, interleaved);
     std::filesystem::remove_all(dir);
 }
 

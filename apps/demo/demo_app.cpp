@@ -415,14 +415,21 @@ void DemoApp::writePaneExrs(const std::string& prefix) {
 int DemoApp::run() {
     int frame = 0;
     int keyFrame = -1; // the frame whose --keys key was pressed (a frame can run twice)
-    std::size_t nextEvent = 0;
+    std::vector<bool> applied(options_.events.size(), false);
+    // --events up to this frame, those before the frame's size check or those after it.
+    auto applyEvents = [&](bool late) {
+        for (std::size_t i = 0; i < options_.events.size(); ++i) {
+            const WindowEvent& event = options_.events[i];
+            if (applied[i] || event.frame > frame || event.late != late) continue;
+            applyScripted(event);
+            applied[i] = true;
+        }
+    };
     bool lastMinimised = false;
     auto last = Clock::now();
     double frameMs = 0;
     while (!window_.shouldClose() && (options_.frames == 0 || frame < options_.frames)) {
-        for (; nextEvent < options_.events.size() && options_.events[nextEvent].frame <= frame;
-             ++nextEvent)
-            applyScripted(options_.events[nextEvent]);
+        applyEvents(false);
         glfwPollEvents();
         if (!handleResize()) {
             if (options_.frames > 0) {
@@ -437,6 +444,7 @@ int DemoApp::run() {
             last = Clock::now();
             continue;
         }
+        applyEvents(true);
         const auto now = Clock::now();
         const double dt = std::chrono::duration<double>(now - last).count();
         last = now;

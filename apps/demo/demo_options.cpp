@@ -138,8 +138,9 @@ bool parseDemoOptions(int argc, char** argv, DemoOptions& options) {
     const CLI::Option* eventsOption =
         app.add_option("--events", events,
                        "With --frames: window changes at the start of frames (from 0), e.g. "
-                       "'3:resize=640x360,6:minimise,9:restore'; each is waited for up to 2 s, "
-                       "minimised frames render nothing");
+                       "'3:resize=640x360,6:minimise,9:restore' (late-resize=WxH: after the "
+                       "frame's size check); each is waited for up to 2 s, minimised frames "
+                       "render nothing");
     app.add_flag("--stats", options.stats, "Print a JSON summary of frame times on stdout at exit");
     try {
         app.parse(argc, argv);

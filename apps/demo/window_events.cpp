@@ -12,7 +12,8 @@ namespace weave::demo {
 
 namespace {
 
-constexpr const char* kExpected = "expected FRAME:resize=WxH, FRAME:minimise or FRAME:restore";
+constexpr const char* kExpected =
+    "expected FRAME:resize=WxH, FRAME:late-resize=WxH, FRAME:minimise or FRAME:restore";
 
 [[noreturn]] void fail(const std::string& item, const std::string& why) {
     throw UsageError("--events: '" + item + "': " + why);
@@ -31,9 +32,10 @@ WindowEvent parseOne(const std::string& item, int maxSide) {
         event.kind = WindowEvent::Kind::Minimise;
     } else if (what == "restore") {
         event.kind = WindowEvent::Kind::Restore;
-    } else if (what.starts_with("resize=")) {
+    } else if (what.starts_with("resize=") || what.starts_with("late-resize=")) {
         event.kind = WindowEvent::Kind::Resize;
-        const std::string size = what.substr(7);
+        event.late = what.starts_with("late-");
+        const std::string size = what.substr(what.find('=') + 1);
         if (!parseWxH(size, event.width, event.height))
             fail(item, "the size '" + size + "' is not of the form WxH (e.g. 640x360)");
         if (event.width < 1 || event.height < 1 || event.width > maxSide || event.height > maxSide)
@@ -70,7 +72,8 @@ std::string toString(const WindowEvent& event) {
     const std::string frame = std::to_string(event.frame) + ":";
     switch (event.kind) {
     case WindowEvent::Kind::Resize:
-        return frame + "resize=" + std::to_string(event.width) + "x" + std::to_string(event.height);
+        return frame + (event.late ? "late-resize=" : "resize=") + std::to_string(event.width) +
+               "x" + std::to_string(event.height);
     case WindowEvent::Kind::Minimise:
         return frame + "minimise";
     case WindowEvent::Kind::Restore:

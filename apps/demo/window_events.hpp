@@ -5,10 +5,13 @@
 // Syntax: a comma-separated list of FRAME:EVENT in frame order, FRAME counted from 0 (the
 // first frame) and below --frames, EVENT one of
 //   resize=WxH   glfwSetWindowSize(W, H), both sides 1 to kMaxWindowSide
+//   late-resize=WxH  the same, but after the frame's size check: the frame then acquires
+//                and presents with the swapchain of the old size, as when a user resizes
+//                mid-frame, so the surface's suboptimal / out-of-date answers are what flag it
 //   minimise     glfwIconifyWindow (the window must not be minimised already)
 //   restore      glfwRestoreWindow (the window must be minimised)
 // e.g. "3:resize=640x360,6:minimise,9:restore". Events of one frame apply in the order given,
-// at the start of that frame, before it polls the window's events.
+// at the start of that frame, before it polls the window's events (late-resize: after).
 #pragma once
 
 #include <string>
@@ -23,6 +26,7 @@ struct WindowEvent {
     int frame = 0;
     Kind kind = Kind::Resize;
     int width = 0, height = 0; // Resize only
+    bool late = false;         // Resize only: after the frame's size check
 };
 
 // "6:minimise", "3:resize=640x360": the text the event was written as.

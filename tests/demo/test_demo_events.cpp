@@ -51,6 +51,7 @@ TEST_CASE("bad --events are one line naming the culprit, exit 2, before any wind
         {"--frames 5 --events 3:resize=640xabc", "'640xabc' is not of the form WxH"},
         {"--frames 5 --events 1:resize=0x360", "'0x360' must have both sides between 1 and 8192"},
         {"--frames 5 --events 1:resize=9000x100", "'9000x100' must have both sides between"},
+        {"--frames 5 --events 1:late-resize=64x0", "'64x0' must have both sides between"},
         {"--frames 5 --events 5:minimise", "'5:minimise': frame 5 is past the last frame"},
         {"--frames 5 --events x:minimise", "the frame 'x' is not a whole number"},
         {"--frames 5 --events -1:minimise", "the frame '-1' is not a whole number"},
@@ -93,6 +94,22 @@ TEST_CASE("a resize mid-run: the swapchain and panes follow, the screenshot has 
     CHECK(stats["swapchain"]["recreated"].get<int>() >= 1);
     REQUIRE(stats["events"].size() == 1);
     CHECK(stats["events"][0]["event"] == "2:resize=400x200");
+    CHECK(stats["events"][0]["took_effect"] == true);
+}
+
+TEST_CASE("a resize mid-frame: the stale swapchain is flagged by the surface and recreated") {
+    REQUIRE(haveXvfb());
+    // late-resize: after frame 2's size check, so frame 2 acquires and presents 320x240
+    // images into a 400x200 window; Mesa's X11 surface answers that suboptimal (or out of
+    // date), and frame 3 recreates the swapchain.
+    const auto stats = eventsRun("late", "2:late-resize=400x200", 5, 400, 200, Display::Xvfb);
+    CHECK(stats["width"] == 400);
+    CHECK(stats["swapchain"]["recreated"].get<int>() >= 1);
+    CHECK(stats["swapchain"]["suboptimal"].get<int>() +
+              stats["swapchain"]["out_of_date"].get<int>() >=
+          1);
+    REQUIRE(stats["events"].size() == 1);
+    CHECK(stats["events"][0]["event"] == "2:late-resize=400x200");
     CHECK(stats["events"][0]["took_effect"] == true);
 }
 

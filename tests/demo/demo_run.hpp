@@ -25,9 +25,9 @@ enum class Display {
 // A fresh empty folder under the temp directory, named after `tag` and this process.
 std::filesystem::path tempDir(const std::string& tag);
 
-// The demo with `arguments` (shell-quoted as needed). Under Xvfb the demo runs with
-// `timeout` inside xvfb-run, so that xvfb-run cleans its server (and twm) up whatever the
-// demo does.
+// The demo with `arguments` (shell-quoted as needed; under XvfbTwm without single quotes,
+// which the twm wrapper uses). Under Xvfb the demo runs with `timeout` inside xvfb-run, so
+// that xvfb-run cleans its server (and twm) up whatever the demo does.
 Run runDemo(const std::string& arguments, Display display);
 
 bool haveXvfb();

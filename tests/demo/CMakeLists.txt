@@ -7,7 +7,9 @@ target_link_libraries(test_demo PRIVATE weave_io nlohmann_json::nlohmann_json we
 target_compile_definitions(test_demo PRIVATE WEAVE_DEMO_BINARY="$<TARGET_FILE:weave-demo>"
                                              WEAVE_DEMO_TWMRC="${CMAKE_CURRENT_SOURCE_DIR}/twmrc")
 add_dependencies(test_demo weave-demo)
-catch_discover_tests(test_demo TEST_PREFIX "demo." EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300)
+# One X server at a time: concurrent `xvfb-run -a` can pick the same display number.
+catch_discover_tests(test_demo TEST_PREFIX "demo." EXTRA_ARGS --warn NoTests
+                     PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 
 # RenderSession, the engine's persistent renderer that the panes use: no window needed.
 add_executable(test_demo_session test_session.cpp test_session_view.cpp)

@@ -17,6 +17,7 @@ struct BenchFlags {
     std::string backends = "mask,grids,ssaa";
     std::string spp = "4,16";
     std::string shadingCosts = "cheap,expensive";
+    std::string maskResolves = "auto";
     std::string size = "1024x1024";
     int repeat = 5;
     int warmup = 1;
@@ -66,6 +67,12 @@ void runBenchCommand(const BenchFlags& f) {
         else if (name == "expensive") request.shadingCosts.push_back(render::ShadingCost::Expensive);
         else throw UsageError("--shading-cost: '" + name + "' (expected cheap or expensive)");
     }
+    request.maskResolves.clear();
+    for (const auto& name : splitList("--mask-resolve", f.maskResolves)) {
+        if (name == "auto") request.maskResolves.push_back(render::MaskResolve::Auto);
+        else if (name == "sample-buffer") request.maskResolves.push_back(render::MaskResolve::SampleBuffer);
+        else throw UsageError("--mask-resolve: '" + name + "' (expected auto or sample-buffer)");
+    }
     request.sizes.clear();
     for (const auto& item : splitList("--size", f.size)) {
         const Size2 size = parseSize("--size", item, 16384);
@@ -106,6 +113,9 @@ void addBenchCommand(CLI::App& app, Actions& actions) {
     cmd->add_option("--backends", flags->backends, "Comma-separated backends")->capture_default_str();
     cmd->add_option("--spp", flags->spp, "Comma-separated samples per pixel")->capture_default_str();
     cmd->add_option("--shading-cost", flags->shadingCosts, "cheap,expensive")->capture_default_str();
+    cmd->add_option("--mask-resolve", flags->maskResolves,
+                    "mask: auto (in the shade pass where the filter allows), sample-buffer, or both")
+        ->capture_default_str();
     cmd->add_option("--size", flags->size, "Comma-separated image sizes WxH")->capture_default_str();
     cmd->add_option("--repeat", flags->repeat, "Timed frames per configuration")->capture_default_str();
     cmd->add_option("--warmup", flags->warmup, "Untimed frames first")->capture_default_str();

@@ -67,3 +67,33 @@ TEST_CASE("bench measures the resolve's bandwidth against a copy in the same run
     CHECK(bad.status != 0);
     CHECK_THAT(bad.err, Catch::Contains("--size"));
 }
+
+TEST_CASE("bench runs mask with both resolves side by side when asked") {
+    const std::string dir = freshTempDir("bench-mask-resolve");
+    const auto r = runWeave("bench --scenes triangles --backends mask,ssaa --spp 4 --size 32x32 "
+                            "--shading-cost cheap --mask-resolve auto,sample-buffer --repeat 1 "
+                            "--warmup 0 --csv " + dir + "/b.csv");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    std::ifstream csv(dir + "/b.csv");
+    std::string line;
+    std::getline(csv, line);
+    const std::vector<std::string> header = splitCsvLine(line);
+    std::map<std::string, std::size_t> column;
+    for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
+    REQUIRE(column.count("mask_resolve") == 1);
+    std::map<std::string, int> resolves; // backend:mask_resolve -> rows
+    while (std::getline(csv, line)) {
+        const std::vector<std::string> f = splitCsvLine(line);
+        const std::string where = column["mask_resolve"] < f.size() ? f[column["mask_resolve"]] : "";
+        ++resolves[f[column["backend"]] + ":" + where];
+    }
+    // The box filter: auto resolves in the shade pass; ssaa runs once.
+    CHECK(resolves == std::map<std::string, int>{
+                          {"mask:in-shade", 1}, {"mask:sample-buffer", 1}, {"ssaa:", 1}});
+    std::filesystem::remove_all(dir);
+
+    const auto bad = runWeave("bench --mask-resolve auto,nowhere");
+    CHECK(bad.status != 0);
+    CHECK_THAT(bad.err, Catch::Contains("--mask-resolve: 'nowhere'"));
+}

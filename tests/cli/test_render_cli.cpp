@@ -85,6 +85,7 @@ TEST_CASE("bad render input gives one clear line naming the culprit and a non-ze
         {"render --scene " + dir + "/badwheel.json" + out, "objects[0].duty"},
         {"render --scene wheel --backend mask" + out, "backend mask cannot render it"},
         {"render --scene wheel --pattern il-4x4-16" + out, "has no t dimension"},
+        {"render --scene triangles --mask-resolve later" + out, "--mask-resolve: 'later'"},
     };
     for (const Case& c : cases) {
         INFO(c.arguments);

@@ -83,7 +83,8 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
     std::optional<vulkan::Context> copyContext;
     if (std::any_of(order.begin(), order.end(), resolveIsGatherOnly)) copyContext.emplace(request.context);
 
-    using Key = std::tuple<std::string, int, int, int, int, int>; // scene, w, h, spp, cost, backend
+    // scene, w, h, spp, cost, backend, mask resolve
+    using Key = std::tuple<std::string, int, int, int, int, int, int>;
     std::map<Key, Samples> samples;
     std::vector<Key> keys;
     for (int round = 0; round < request.rounds; ++round) {
@@ -91,20 +92,26 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
             for (const auto& [width, height] : request.sizes)
                 for (int spp : request.spp)
                     for (render::ShadingCost cost : request.shadingCosts)
-                        for (render::BackendKind backend : order) {
+                        for (render::BackendKind backend : order)
+                        for (render::MaskResolve maskResolve : request.maskResolves) {
                             if (backend == render::BackendKind::Msaa && spp != 4) continue;
+                            if (backend != render::BackendKind::Mask &&
+                                maskResolve != request.maskResolves.front())
+                                continue;
                             render::RenderRequest r;
                             r.scene = scene;
                             r.settings.width = width;
                             r.settings.height = height;
                             r.settings.spp = spp;
                             r.settings.shadingCost = cost;
+                            r.settings.maskResolve = maskResolve;
                             r.backendName = render::toString(backend);
                             r.repeat = request.repeat;
                             r.warmup = request.warmup;
                             r.context = request.context;
                             const render::RenderReport report = render::renderScene(r);
-                            const Key key{scene, width, height, spp, int(cost), int(backend)};
+                            const Key key{scene, width, height, spp, int(cost), int(backend),
+                                          backend == render::BackendKind::Mask ? int(maskResolve) : 0};
                             auto [it, fresh] = samples.try_emplace(key);
                             Samples& s = it->second;
                             if (fresh) keys.push_back(key);
@@ -129,6 +136,9 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
                                 pattern != j.end() && pattern->is_string() ? pattern->get<std::string>() : "";
                             s.row.spp = spp;
                             s.row.shadingCost = costName(cost);
+                            if (backend == render::BackendKind::Mask)
+                                s.row.maskResolve =
+                                    report.plan.resolveInShade ? "in-shade" : "sample-buffer";
                             s.row.width = width;
                             s.row.height = height;
                             s.row.samplesShaded = c.samplesShaded;
@@ -154,6 +164,7 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
         row.resolveShare = row.totalMs > 0 ? row.resolveMs / row.totalMs : 0;
         Key ssaa = key;
         std::get<5>(ssaa) = int(render::BackendKind::Ssaa);
+        std::get<6>(ssaa) = 0;
         if (const auto it = samples.find(ssaa); it != samples.end()) {
             const double base = median(it->second.total);
             row.ratioToSsaa = base > 0 ? row.totalMs / base : 0;
@@ -170,7 +181,7 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
 void writeBenchCsv(const std::vector<BenchRow>& rows, std::ostream& out) {
     out << "scene,backend,pattern,spp,shading_cost,width,height,raster_ms,resolve_ms,total_ms,"
            "total_min_ms,total_max_ms,wall_ms,ratio_to_ssaa,resolve_share,resolve_gbps,copy_gbps,"
-           "modelled_samples_shaded,modelled_primitives,device\n";
+           "modelled_samples_shaded,modelled_primitives,mask_resolve,device\n";
     for (const BenchRow& r : rows) {
         char numbers[320];
         std::snprintf(numbers, sizeof numbers, "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f",
@@ -178,15 +189,16 @@ void writeBenchCsv(const std::vector<BenchRow>& rows, std::ostream& out) {
                       r.ratioToSsaa, r.resolveShare, r.resolveGBps, r.copyGBps);
         out << r.scene << "," << r.backend << "," << r.pattern << "," << r.spp << ","
             << r.shadingCost << "," << r.width << "," << r.height << "," << numbers << ","
-            << r.samplesShaded << "," << r.primitives << ",\"" << r.device << "\"\n";
+            << r.samplesShaded << "," << r.primitives << "," << r.maskResolve << ",\""
+            << r.device << "\"\n";
     }
 }
 
 void writeBenchTable(const std::vector<BenchRow>& rows, std::ostream& out) {
     char line[320];
-    std::snprintf(line, sizeof line, "%-24s %-9s %-10s %-14s %4s %-9s %10s %12s %8s %8s %9s\n",
+    std::snprintf(line, sizeof line, "%-24s %-9s %-10s %-14s %4s %-9s %10s %12s %8s %8s %9s %s\n",
                   "scene", "size", "backend", "pattern", "spp", "shading", "total_ms", "range",
-                  "vs_ssaa", "resolve", "bw/copy");
+                  "vs_ssaa", "resolve", "bw/copy", "resolved");
     out << line;
     for (const BenchRow& r : rows) {
         char size[32], range[32], share[16], bandwidth[16];
@@ -197,9 +209,11 @@ void writeBenchTable(const std::vector<BenchRow>& rows, std::ostream& out) {
             std::snprintf(bandwidth, sizeof bandwidth, "%.0f%%", 100.0 * r.resolveGBps / r.copyGBps);
         else
             std::snprintf(bandwidth, sizeof bandwidth, "-");
-        std::snprintf(line, sizeof line, "%-24.24s %-9s %-10s %-14.14s %4d %-9s %10.2f %12s %8.2f %8s %9s\n",
+        std::snprintf(line, sizeof line,
+                      "%-24.24s %-9s %-10s %-14.14s %4d %-9s %10.2f %12s %8.2f %8s %9s %s\n",
                       r.scene.c_str(), size, r.backend.c_str(), r.pattern.c_str(), r.spp,
-                      r.shadingCost.c_str(), r.totalMs, range, r.ratioToSsaa, share, bandwidth);
+                      r.shadingCost.c_str(), r.totalMs, range, r.ratioToSsaa, share, bandwidth,
+                      r.maskResolve.empty() ? "-" : r.maskResolve.c_str());
         out << line;
     }
 }

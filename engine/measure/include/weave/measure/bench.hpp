@@ -30,6 +30,8 @@ struct BenchRequest {
     std::vector<int> spp{4, 16};
     std::vector<render::ShadingCost> shadingCosts{render::ShadingCost::Cheap,
                                                   render::ShadingCost::Expensive};
+    // The mask backend runs once per entry (render::MaskResolve); the others once.
+    std::vector<render::MaskResolve> maskResolves{render::MaskResolve::Auto};
     // Image sizes (width, height); every configuration runs at each.
     std::vector<std::pair<int, int>> sizes{{1024, 1024}};
     int repeat = 5; // timed frames per configuration and round
@@ -46,6 +48,7 @@ struct BenchRow {
     std::string pattern; // table name; ssaa "regular-SxxSy", msaa "msaa4-standard"
     int spp = 0;
     std::string shadingCost;
+    std::string maskResolve; // mask: "in-shade" or "sample-buffer" (the plan's); else ""
     int width = 0;
     int height = 0;
     double rasterMs = 0;

@@ -321,29 +321,7 @@ OutputReadback::OutputReadback(const vulkan::Context& ctx, const vulkan::Image& 
 }
 
 void OutputReadback::record(const vk::raii::CommandBuffer& cmd, vk::ImageLayout layout) const {
-    vulkan::imageBarrier(cmd, *image_,
-                         {.srcStage = Stage::eAllCommands,
-                          .srcAccess = Access::eMemoryWrite,
-                          .oldLayout = layout,
-                          .dstStage = Stage::eCopy,
-                          .dstAccess = Access::eTransferRead,
-                          .newLayout = vk::ImageLayout::eTransferSrcOptimal});
-    const vk::BufferImageCopy region(0, 0, 0, {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
-                                     {0, 0, 0}, {image_->extent.width, image_->extent.height, 1});
-    cmd.copyImageToBuffer(*image_->image, vk::ImageLayout::eTransferSrcOptimal, *buffer_.buffer,
-                          region);
-    vulkan::imageBarrier(cmd, *image_,
-                         {.srcStage = Stage::eCopy,
-                          .srcAccess = {}, // a read: later work need only wait
-                          .oldLayout = vk::ImageLayout::eTransferSrcOptimal,
-                          .dstStage = Stage::eAllCommands,
-                          .dstAccess = Access::eMemoryRead | Access::eMemoryWrite,
-                          .newLayout = layout});
-    vulkan::bufferBarrier(cmd, buffer_,
-                          {.srcStage = Stage::eCopy,
-                           .srcAccess = Access::eTransferWrite,
-                           .dstStage = Stage::eHost,
-                           .dstAccess = Access::eHostRead});
+    vulkan::recordImageDownload(cmd, *image_, layout, buffer_);
 }
 
 io::Image OutputReadback::read() const {

@@ -120,32 +120,41 @@ void uploadImage(const Context& ctx, const Image& dst, std::span<const std::byte
     });
 }
 
-std::vector<std::byte> downloadImage(const Context& ctx, const Image& src,
-                                     vk::ImageLayout currentLayout) {
+void recordImageDownload(const vk::raii::CommandBuffer& cmd, const Image& src,
+                         vk::ImageLayout currentLayout, const Buffer& dst) {
     checkCopyable(src, "download");
     if (currentLayout == vk::ImageLayout::eUndefined)
         throw VulkanError("download of an image in layout Undefined: its contents are undefined");
+    if (dst.size < imageBytes(src))
+        throw VulkanError("download of " + std::to_string(imageBytes(src)) + " bytes into a " +
+                          std::to_string(dst.size) + "-byte buffer");
+    imageBarrier(cmd, src,
+                 {.srcStage = Stage::eAllCommands,
+                  .srcAccess = Access::eMemoryWrite,
+                  .oldLayout = currentLayout,
+                  .dstStage = Stage::eCopy,
+                  .dstAccess = Access::eTransferRead,
+                  .newLayout = vk::ImageLayout::eTransferSrcOptimal});
+    cmd.copyImageToBuffer(*src.image, vk::ImageLayout::eTransferSrcOptimal, *dst.buffer,
+                          wholeLevelZero(src));
+    imageBarrier(cmd, src,
+                 {.srcStage = Stage::eCopy,
+                  .srcAccess = {}, // a read: later work need only wait, nothing to flush
+                  .oldLayout = vk::ImageLayout::eTransferSrcOptimal,
+                  .dstStage = Stage::eAllCommands,
+                  .dstAccess = Access::eMemoryRead | Access::eMemoryWrite,
+                  .newLayout = currentLayout});
+    bufferBarrier(cmd, dst, kCopyWriteThenHost);
+}
+
+std::vector<std::byte> downloadImage(const Context& ctx, const Image& src,
+                                     vk::ImageLayout currentLayout) {
+    checkCopyable(src, "download");
     const vk::DeviceSize size = imageBytes(src);
     Buffer staging = createBuffer(ctx, size, vk::BufferUsageFlagBits::eTransferDst,
                                   MemoryUse::Readback, "image download staging");
     submitAndWait(ctx, "download image", [&](const vk::raii::CommandBuffer& cmd) {
-        imageBarrier(cmd, src,
-                     {.srcStage = Stage::eAllCommands,
-                      .srcAccess = Access::eMemoryWrite,
-                      .oldLayout = currentLayout,
-                      .dstStage = Stage::eCopy,
-                      .dstAccess = Access::eTransferRead,
-                      .newLayout = vk::ImageLayout::eTransferSrcOptimal});
-        cmd.copyImageToBuffer(*src.image, vk::ImageLayout::eTransferSrcOptimal, *staging.buffer,
-                              wholeLevelZero(src));
-        imageBarrier(cmd, src,
-                     {.srcStage = Stage::eCopy,
-                      .srcAccess = {}, // a read: later work need only wait, nothing to flush
-                      .oldLayout = vk::ImageLayout::eTransferSrcOptimal,
-                      .dstStage = Stage::eAllCommands,
-                      .dstAccess = Access::eMemoryRead | Access::eMemoryWrite,
-                      .newLayout = currentLayout});
-        bufferBarrier(cmd, staging, kCopyWriteThenHost);
+        recordImageDownload(cmd, src, currentLayout, staging);
     });
     std::vector<std::byte> result(size);
     std::memcpy(result.data(), staging.mapped, result.size());

@@ -38,6 +38,13 @@ void uploadImage(const Context& ctx, const Image& dst, std::span<const std::byte
 std::vector<std::byte> downloadImage(const Context& ctx, const Image& src,
                                      vk::ImageLayout currentLayout);
 
+// Records what downloadImage submits, into `cmd`: level 0 of every layer of `src` (in
+// `currentLayout`, not Undefined, before and after) copied packed into `dst` (at least that
+// many bytes, host-readable once the submission completes), for readbacks that ride on a
+// frame's own command buffer. Throws VulkanError as downloadImage does, or for a short dst.
+void recordImageDownload(const vk::raii::CommandBuffer& cmd, const Image& src,
+                         vk::ImageLayout currentLayout, const Buffer& dst);
+
 // Typed data goes in as std::as_bytes(std::span(values)) and comes out with fromBytes:
 // the bytes of `bytes` reinterpreted as Ts (a trailing partial T is dropped).
 template <class T>

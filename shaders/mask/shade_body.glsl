@@ -14,6 +14,8 @@
 // in mask order, its colour given to all the samples it covers.
 // kRandom: the random scheme; the pixel's mask is its kRandomSpp samples from the hash
 // (resolve/random_interop.h), in sample order, sample s written into layer s.
+#extension GL_KHR_shader_subgroup_basic : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 #include "mask/mask_scene.glsl"
 #include "common/materials.glsl"
 #include "resolve/random_interop.h"
@@ -51,7 +53,6 @@ layout(std430, set = 0, binding = kMaskCountersBinding) buffer MaskCounters {
 
 layout(push_constant) uniform MaskShadePushBlock { MaskShadePush pc; };
 
-shared uint groupShaded;
 
 // Sample m of the pixel's mask: entry m of the table's list, or sample m of the random pattern.
 MaskSampleGpu maskSample(uvec2 pixel, uint m) {
@@ -207,9 +208,6 @@ uint shadePerPixel(uvec2 pixel, uvec2 bandPixel, uint first, uint last) {
 }
 
 void main() {
-    if (gl_LocalInvocationIndex == 0u)
-        groupShaded = 0u;
-    barrier();
     uvec2 bandPixel = gl_GlobalInvocationID.xy;
     uint shaded = 0u;
     if (bandPixel.x < pc.band.z && bandPixel.y < pc.band.w) {
@@ -238,9 +236,9 @@ void main() {
         imageStore(outputImage, ivec2(pixel), result);
 #endif
     }
-    if (shaded > 0u)
-        atomicAdd(groupShaded, shaded);
-    barrier();
-    if (gl_LocalInvocationIndex == 0u && groupShaded > 0u)
-        atomicAdd(maskCounters[0], groupShaded);
+    // One atomic per subgroup (a workgroup-wide sum would need barriers, which cost llvmpipe
+    // its registers across them: measured 4-8 % of the frame).
+    uint subgroupShaded = subgroupAdd(shaded);
+    if (subgroupElect() && subgroupShaded > 0u)
+        atomicAdd(maskCounters[0], subgroupShaded);
 }

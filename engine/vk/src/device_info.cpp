@@ -25,6 +25,8 @@ std::string_view featureName(Feature feature) {
         return "hostQueryReset";
     case Feature::Timestamps:
         return "timestamps";
+    case Feature::ComputeSubgroupArithmetic:
+        return "computeSubgroupArithmetic";
     }
     return "unknown feature";
 }
@@ -45,6 +47,8 @@ bool DeviceFeatures::has(Feature feature) const {
         return hostQueryReset;
     case Feature::Timestamps:
         return timestamps;
+    case Feature::ComputeSubgroupArithmetic:
+        return computeSubgroupArithmetic;
     }
     return false;
 }
@@ -55,7 +59,7 @@ std::string DeviceInfo::describe() const {
     for (Feature f :
          {Feature::GeometryShader, Feature::SampleRateShading, Feature::FragmentStoresAndAtomics,
           Feature::ShaderInt64, Feature::StorageImageExtendedFormats, Feature::HostQueryReset,
-          Feature::Timestamps})
+          Feature::Timestamps, Feature::ComputeSubgroupArithmetic})
         featureList += fmt::format(" {}{}", features.has(f) ? "+" : "-", featureName(f));
     return fmt::format(
         "{} ({}, Vulkan {}), driver {} {}\n"
@@ -123,7 +127,8 @@ DeviceProbe probeDevice(const vk::raii::Instance& instance,
     DeviceInfo& info = probe.info;
     const auto properties =
         physicalDevice
-            .getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties>();
+            .getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties,
+                            vk::PhysicalDeviceSubgroupProperties>();
     const auto& core = properties.get<vk::PhysicalDeviceProperties2>().properties;
     const auto& driver = properties.get<vk::PhysicalDeviceDriverProperties>();
     info.name = core.deviceName.data();
@@ -166,6 +171,11 @@ DeviceProbe probeDevice(const vk::raii::Instance& instance,
     features.storageImageExtendedFormats = f10.shaderStorageImageExtendedFormats;
     features.hostQueryReset = f12.hostQueryReset;
     features.timestamps = info.timestampValidBits > 0;
+    const auto& subgroup = properties.get<vk::PhysicalDeviceSubgroupProperties>();
+    features.computeSubgroupArithmetic =
+        (subgroup.supportedStages & vk::ShaderStageFlagBits::eCompute) &&
+        (subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eBasic) &&
+        (subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eArithmetic);
 
     if (!f13.synchronization2 || !f13.dynamicRendering) {
         probe.problem = "lacks synchronization2 or dynamicRendering";

@@ -26,8 +26,14 @@ using Layout = vk::ImageLayout;
 
 namespace {
 
-// The table, or nothing for the random scheme.
-std::optional<sp::InterleavedTable> requireTable(const RenderSettings& settings) {
+// The table, or nothing for the random scheme. The shade pass counts its samples with a
+// subgroup sum, so the device must offer subgroup arithmetic in compute shaders (every
+// Vulkan 1.1+ desktop GPU and lavapipe do).
+std::optional<sp::InterleavedTable> requireTable(const vulkan::Context& ctx,
+                                                 const RenderSettings& settings) {
+    if (!ctx.has(vulkan::Feature::ComputeSubgroupArithmetic))
+        throw RenderError("backend mask needs subgroup arithmetic in compute shaders, which " +
+                          ctx.info().name + " lacks: use --backend grids");
     if (settings.random) return std::nullopt;
     if (!settings.table)
         throw RenderError("backend mask needs an interleaved table (--pattern) or the random pattern");
@@ -141,7 +147,7 @@ struct MaskBackend::Impl {
 
 MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const GpuScene& s,
                         const RenderSettings& rs, const Options& options)
-    : ctx(c), scene(s), settings(rs), table(requireTable(rs)),
+    : ctx(c), scene(s), settings(rs), table(requireTable(c, rs)),
       resolveInShade(plan.resolveInShade && table),
       lattice(table ? table->lattice() : rs.random->lattice()),
       tileWidth(table ? static_cast<std::uint32_t>(table->tileWidth) : 1u),

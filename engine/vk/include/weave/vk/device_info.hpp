@@ -21,6 +21,7 @@ enum class Feature {
     StorageImageExtendedFormats, // storage images of e.g. rg32ui (visibility buffer)
     HostQueryReset,              // vkResetQueryPool from the host
     Timestamps,                  // the queue writes timestamps (timestampValidBits > 0)
+    ComputeSubgroupArithmetic,   // mask shade pass: subgroup basic + arithmetic in compute
 };
 std::string_view featureName(Feature feature); // "geometryShader", ...
 
@@ -32,6 +33,7 @@ struct DeviceFeatures {
     bool storageImageExtendedFormats = false;
     bool hostQueryReset = false;
     bool timestamps = false;
+    bool computeSubgroupArithmetic = false;
 
     bool has(Feature feature) const;
 };

@@ -4,6 +4,7 @@ include(Catch)
 # One Catch2 main for every test executable.
 add_library(weave_catch_main STATIC catch_main.cpp)
 target_link_libraries(weave_catch_main PUBLIC Catch2::Catch2 PRIVATE weave_compile_options)
+target_include_directories(weave_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}) # test_files.hpp
 target_compile_definitions(weave_catch_main PUBLIC
     WEAVE_SHARED_DATA_DIR="${WEAVE_SHARED_DATA_DIR}"
     WEAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -5,19 +5,9 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include "test_files.hpp"
 
 namespace weave::test {
-
-namespace {
-std::string slurp(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-} // namespace
 
 CommandResult runWeave(const std::string& arguments) {
     static int counter = 0;
@@ -30,8 +20,8 @@ CommandResult runWeave(const std::string& arguments) {
     const int raw = std::system(command.c_str());
     CommandResult result;
     result.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-    result.out = slurp(outPath);
-    result.err = slurp(errPath);
+    result.out = readWholeFile(outPath);
+    result.err = readWholeFile(errPath);
     std::filesystem::remove(outPath);
     std::filesystem::remove(errPath);
     return result;

@@ -23,6 +23,25 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
     return fields;
 }
 
+// A bench CSV: its header's column indices and its rows, split at commas (the columns the
+// tests read come before `device`, whose quoted value holds a comma).
+struct BenchCsv {
+    std::map<std::string, std::size_t> column;
+    std::vector<std::vector<std::string>> rows;
+
+    explicit BenchCsv(const std::string& path) {
+        std::ifstream csv(path);
+        std::string line;
+        std::getline(csv, line);
+        const std::vector<std::string> header = splitCsvLine(line);
+        for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
+        while (std::getline(csv, line)) rows.push_back(splitCsvLine(line));
+    }
+    const std::string& at(const std::vector<std::string>& row, const std::string& name) {
+        return row.at(column.at(name));
+    }
+};
+
 } // namespace
 
 TEST_CASE("bench measures the resolve's bandwidth against a copy in the same run, at each size") {
@@ -32,25 +51,19 @@ TEST_CASE("bench measures the resolve's bandwidth against a copy in the same run
                             dir + "/b.csv");
     INFO(r.err);
     REQUIRE(r.status == 0);
-    std::ifstream csv(dir + "/b.csv");
-    std::string line;
-    std::getline(csv, line);
-    const std::vector<std::string> header = splitCsvLine(line);
-    std::map<std::string, std::size_t> column;
-    for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
+    BenchCsv csv(dir + "/b.csv");
     for (const char* name : {"width", "height", "resolve_share", "resolve_gbps", "copy_gbps", "modelled_primitives"})
-        REQUIRE(column.count(name) == 1);
+        REQUIRE(csv.column.count(name) == 1);
     int rows = 0, gridsRows = 0;
-    while (std::getline(csv, line)) {
-        const std::vector<std::string> f = splitCsvLine(line);
+    for (const std::vector<std::string>& f : csv.rows) {
         ++rows;
-        INFO(line);
-        const double share = std::stod(f[column["resolve_share"]]);
+        INFO(csv.at(f, "backend") << " " << csv.at(f, "width"));
+        const double share = std::stod(csv.at(f, "resolve_share"));
         CHECK(share > 0.0);
         CHECK(share < 1.0);
-        const double resolveGBps = std::stod(f[column["resolve_gbps"]]);
-        const double copyGBps = std::stod(f[column["copy_gbps"]]);
-        if (f[column["backend"]] == "grids") {
+        const double resolveGBps = std::stod(csv.at(f, "resolve_gbps"));
+        const double copyGBps = std::stod(csv.at(f, "copy_gbps"));
+        if (csv.at(f, "backend") == "grids") {
             ++gridsRows;
             CHECK(resolveGBps > 0.0); // grids' resolve pass is the gather resolve alone
             CHECK(copyGBps > 0.0);
@@ -75,19 +88,11 @@ TEST_CASE("bench runs mask with both resolves side by side when asked") {
                             "--warmup 0 --csv " + dir + "/b.csv");
     INFO(r.err);
     REQUIRE(r.status == 0);
-    std::ifstream csv(dir + "/b.csv");
-    std::string line;
-    std::getline(csv, line);
-    const std::vector<std::string> header = splitCsvLine(line);
-    std::map<std::string, std::size_t> column;
-    for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
-    REQUIRE(column.count("mask_resolve") == 1);
+    BenchCsv csv(dir + "/b.csv");
+    REQUIRE(csv.column.count("mask_resolve") == 1);
     std::map<std::string, int> resolves; // backend:mask_resolve -> rows
-    while (std::getline(csv, line)) {
-        const std::vector<std::string> f = splitCsvLine(line);
-        const std::string where = column["mask_resolve"] < f.size() ? f[column["mask_resolve"]] : "";
-        ++resolves[f[column["backend"]] + ":" + where];
-    }
+    for (const std::vector<std::string>& f : csv.rows)
+        ++resolves[csv.at(f, "backend") + ":" + csv.at(f, "mask_resolve")];
     // The box filter: auto resolves in the shade pass; ssaa runs once.
     CHECK(resolves == std::map<std::string, int>{
                           {"mask:in-shade", 1}, {"mask:sample-buffer", 1}, {"ssaa:", 1}});

@@ -8,21 +8,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
-
+#include "test_files.hpp"
 #include "weave/io/image_io.hpp"
 
 namespace weave::demotest {
 
 namespace {
-
-std::string slurp(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 // Inside xvfb-run: twm in the background, the demo once twm's icon manager exists (so the
 // demo's window is managed from its first map), then twm killed; the demo's status is kept.
@@ -55,8 +46,8 @@ Run runDemo(const std::string& arguments, Display display) {
     const int raw = std::system(command.c_str());
     Run run;
     run.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.out = slurp(dir / "out");
-    run.err = slurp(dir / "err");
+    run.out = weave::test::readWholeFile(dir / "out");
+    run.err = weave::test::readWholeFile(dir / "err");
     std::filesystem::remove_all(dir);
     return run;
 }

@@ -66,7 +66,8 @@ TEST_CASE("a flat 2D scene with mask has no depth attachment and no texture pipe
     // With the sample buffer asked for: one layer per table sample.
     RenderSettings separate = settingsFor(BackendKind::Mask, "il-4x4-4");
     separate.maskResolve = MaskResolve::SampleBuffer;
-    const PlanAttachment* samples = makeFramePlan(flat2D(), separate).attachment("samples");
+    const FramePlan separatePlan = makeFramePlan(flat2D(), separate);
+    const PlanAttachment* samples = separatePlan.attachment("samples");
     REQUIRE(samples != nullptr);
     CHECK(samples->layers == 64);
     CHECK(samples->width == 16);

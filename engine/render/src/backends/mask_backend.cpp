@@ -1,5 +1,6 @@
-// The mask backend: visibility over the candidate lattice, band by band, then the shade pass
-// into the sample buffer, then the gather resolve (see mask_backend.hpp).
+// The mask backend: the triangle setup, then visibility over the candidate lattice and the
+// shade pass, band by band, into the sample buffer and the gather resolve, or resolving in
+// the shade pass (see mask_backend.hpp).
 #include "weave/render/backends/mask_backend.hpp"
 
 #include <algorithm>

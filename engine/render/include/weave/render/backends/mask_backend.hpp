@@ -1,20 +1,23 @@
 // The `mask` backend: the modelled hardware (DESIGN.md section 2, first row).
 //
-// One rasterisation of the scene over the K x K candidate lattice of every pixel
+// A triangle setup pass (setup.comp: each triangle's attribute planes, once per frame), one
+// rasterisation of the scene over the K x K candidate lattice of every pixel
 // (K = table.lattice()) into a visibility buffer, then one compute pass that visits each
 // pixel's sample mask (the table's samples of cell (x mod Tw, y mod Th)), shades exactly the
 // enabled samples from the visibility buffer and writes them into the GPU sample buffer
-// (frame.hpp), which core's GpuResolve filters into the image.
+// (frame.hpp), which core's GpuResolve filters into the image. Where each pixel's gather
+// list is its own mask (FramePlan::resolveInShade: the box filter, MaskResolve::Auto), the
+// shade pass applies the gather rules itself and writes the image: no sample buffer.
 //
 // Visibility buffer: R32G32_UINT, K*W x K*H lattice texels (split into pixel-aligned bands
 // when that passes maxImageDimension2D or the band memory budget; each band is rasterised
 // and shaded before the next one overwrites the band-sized target):
 //   .x  global triangle index + 1 (firstIndex/3 + primitive; 0 = background)
 //   .y  perspective-correct barycentrics (b1, b2) as 2 x unorm16 (packUnorm2x16), b0 = 1-b1-b2
-//       (1.5e-5 steps). The shade pass recomputes them in fp32 from the triangle's clip-space
-//       corners at the sample's exact position (it needs that inverse for the derivatives
-//       anyway): unorm16 steps times uv ~1e4 on the fence's plane flipped checker squares.
-//       The stored ones are used only for degenerate (zero-area in clip space) triangles.
+//       (1.5e-5 steps). The shade pass evaluates the triangle's planes in fp32 at the sample's
+//       exact position instead (it needs them for the derivatives anyway): unorm16 steps
+//       times uv ~1e4 on the fence's plane flipped checker squares. The stored ones are used
+//       only where the planes' normaliser vanishes (degenerate triangles).
 // plus D32_SFLOAT depth (LESS_OR_EQUAL: equal depths, the later draw wins) when the plan
 // needs depth. Lattice texel (i, j) is the screen point (i/K, j/K): the clip-space transform
 // moves texel centres onto the lattice (half a lattice texel) and snaps vertices to the
@@ -23,13 +26,12 @@
 // pulling: a non-indexed draw whose gl_VertexIndex reads the index buffer, so that the
 // corner is gl_VertexIndex % 3 (gl_BaryCoordEXT is not on lavapipe 22.3).
 //
-// Shading (shade.comp, 8x8 pixels per workgroup): uv derivatives per screen pixel are
-// analytic (the perspective-correct barycentric gradient from the triangle's clip-space
-// vertices); SurfacePoint.screen is the sample's exact position. ShadingRate::PerPixel shades
-// once per pixel and primitive, at the first covered sample of that primitive in mask order,
-// and gives that colour to all its samples. Per-triangle work (corner attributes, the
-// clip-space adjugate, the material) is done once per pixel and triangle and reused by the
-// pixel's following samples on the same triangle.
+// Shading (shade.comp, 8x8 pixels per workgroup): attributes and their analytic uv
+// derivatives per screen pixel come from the triangle's planes in the setup table (9
+// RGBA32F texels per triangle, fetched once per pixel and triangle); SurfacePoint.screen is
+// the sample's exact position. ShadingRate::PerPixel shades once per pixel and primitive, at
+// the first covered sample of that primitive in mask order, and gives that colour to all its
+// samples.
 //
 // The random scheme (settings.random instead of a table, resolve/random_pattern.hpp): the
 // pixel's mask is its spp samples from the hash (same lattice, same visibility pass), sample s

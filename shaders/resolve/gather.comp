@@ -5,17 +5,25 @@
 // accumulating in fp32 in list order.
 //
 // Invocations are laid out by cell: workgroup (gx, gy, c) holds the pixels of cell c in the
-// 8x8 tiles (8 gx .. 8 gx + 7, 8 gy .. 8 gy + 7), invocation (a, b) the pixel
+// tiles (Gw gx .. Gw gx + Gw - 1, Gh gy .. Gh gy + Gh - 1), invocation (a, b) the pixel
 // (a Tw + cx, b Th + cy). So every invocation of a workgroup walks the same list (uniform
 // loop, uniform entry loads, no divergence) and neighbouring invocations read neighbouring
-// texels of the same layer: on llvmpipe's 8-wide SIMD rows, one contiguous 128-byte run per
-// entry instead of a gather from several layers.
+// texels of the same layer. The group is a row of Gw x Gh = 64 texels, Gw = 64 where the
+// grid is that wide (GpuResolve picks it): each list entry then reads one contiguous 1 KiB
+// run of a layer, where 8 x 8 groups read 8 runs of 128 bytes from 8 rows, and llvmpipe
+// resolves box-filtered grids about 1.7x faster (fence, 16 layers per cell).
+//
+// Where every list is the pixel's own samples with positive weights (kOwnPixel, the box
+// filter), the on-screen test cannot fail and the signed sums are the positive ones: the
+// loop is just load, test, add, another 1.3x.
 #extension GL_GOOGLE_include_directive : require
 
 #include "resolve/resolve_interop.h"
 #include "resolve/resolve_rules.glsl"
 
-layout(local_size_x = kResolveGroupSize, local_size_y = kResolveGroupSize) in;
+layout(local_size_x_id = kResolveGroupWidthSpecId, local_size_y_id = kResolveGroupHeightSpecId) in;
+layout(constant_id = kResolveOwnPixelSpecId) const bool kOwnPixel = false;
+layout(constant_id = kResolveHdrRobustSpecId) const bool kHdrRobust = false;
 
 layout(binding = kResolveSamplesBinding, rgba32f) uniform readonly image2DArray samples;
 layout(binding = kResolveOutputBinding, rgba32f) uniform writeonly image2D outputImage;
@@ -43,22 +51,33 @@ void main() {
 
     ResolveSum sum = resolveStart();
     uint nonFiniteHere = 0u;
-    for (uint i = begin; i < end; ++i) {
-        uvec4 e = entries[i];
-        ivec2 texelOffset = ivec2(bitfieldExtract(int(e.y), 0, 16), bitfieldExtract(int(e.y), 16, 16));
-        ivec2 pixelOffset = ivec2(bitfieldExtract(int(e.z), 0, 16), bitfieldExtract(int(e.z), 16, 16));
-        ivec2 samplePixel = pixel + pixelOffset;
-        ivec2 texel = ownTexel + texelOffset;
-        // Rule 1: on screen (which implies a texel inside the grid; both tested as the CPU does).
-        if (any(lessThan(samplePixel, ivec2(0))) || any(greaterThanEqual(samplePixel, pc.size)) ||
-            any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, pc.texels)))
-            continue;
-        vec4 s = imageLoad(samples, ivec3(texel, int(e.x)));
-        if (resolveNonFinite(s)) {
-            if (pixelOffset == ivec2(0)) ++nonFiniteHere; // counted by the pixel it lies in
-            continue;
+    if (kOwnPixel) {
+        for (uint i = begin; i < end; ++i) {
+            uvec4 e = entries[i];
+            vec4 s = imageLoad(samples, ivec3(ownTexel, int(e.x)));
+            bool dropped = resolveNonFinite(s);
+            nonFiniteHere += dropped ? 1u : 0u;
+            resolveAddPositive(sum, s, uintBitsToFloat(e.w), dropped, kHdrRobust);
         }
-        resolveAdd(sum, s, uintBitsToFloat(e.w), pc.hdrRobust != 0u);
+        resolveOwnPixelDone(sum);
+    } else {
+        for (uint i = begin; i < end; ++i) {
+            uvec4 e = entries[i];
+            ivec2 texelOffset = ivec2(bitfieldExtract(int(e.y), 0, 16), bitfieldExtract(int(e.y), 16, 16));
+            ivec2 pixelOffset = ivec2(bitfieldExtract(int(e.z), 0, 16), bitfieldExtract(int(e.z), 16, 16));
+            ivec2 samplePixel = pixel + pixelOffset;
+            ivec2 texel = ownTexel + texelOffset;
+            // Rule 1: on screen (which implies a texel inside the grid; both tested as the CPU does).
+            if (any(lessThan(samplePixel, ivec2(0))) || any(greaterThanEqual(samplePixel, pc.size)) ||
+                any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, pc.texels)))
+                continue;
+            vec4 s = imageLoad(samples, ivec3(texel, int(e.x)));
+            if (resolveNonFinite(s)) {
+                if (pixelOffset == ivec2(0)) ++nonFiniteHere; // counted by the pixel it lies in
+                continue;
+            }
+            resolveAdd(sum, s, uintBitsToFloat(e.w), kHdrRobust);
+        }
     }
 
     vec4 result = vec4(0.0);

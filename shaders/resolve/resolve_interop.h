@@ -12,7 +12,16 @@ WEAVE_CONSTANT(uint, kResolveOutputBinding, 1u)   // rgba32f image2D: W x H
 WEAVE_CONSTANT(uint, kResolveOffsetsBinding, 2u)  // uint offsets[cells + 1], cellFlags[cells]
 WEAVE_CONSTANT(uint, kResolveEntriesBinding, 3u)  // uvec4 entries[]
 WEAVE_CONSTANT(uint, kResolveCountersBinding, 4u) // ResolveCountersGpu
-WEAVE_CONSTANT(uint, kResolveGroupSize, 8u)       // 8 x 8 pixels per workgroup
+// Workgroups of kResolveGroupInvocations texels of one tile cell, a row as wide as the grid
+// allows (GpuResolve picks the shape; see gather.comp), through these specialization ids.
+WEAVE_CONSTANT(uint, kResolveGroupInvocations, 64u)
+WEAVE_CONSTANT(uint, kResolveGroupWidthSpecId, 0u)
+WEAVE_CONSTANT(uint, kResolveGroupHeightSpecId, 1u)
+// True when every gather list is its own pixel's samples with positive weights
+// (resolve::GatherTable::ownPixelOnly: the box filter): the lean loop of gather.comp.
+WEAVE_CONSTANT(uint, kResolveOwnPixelSpecId, 2u)
+// The filter's HDR-robust weights (a specialization constant, so the loop has no branch on it).
+WEAVE_CONSTANT(uint, kResolveHdrRobustSpecId, 3u)
 
 // The CPU resolve's constants (cpu_resolve.hpp, gather_table.hpp).
 WEAVE_CONSTANT(float, kResolveMaxMagnitude, 1e36f)
@@ -22,8 +31,8 @@ struct ResolvePush {
     ivec2 size;   // W, H
     ivec2 tile;   // Tw, Th
     ivec2 texels; // ceil(W / Tw), ceil(H / Th)
-    uint hdrRobust;
     uint pad0;
+    uint pad1;
 };
 
 struct ResolveCountersGpu {

@@ -37,6 +37,25 @@ void resolveAdd(inout ResolveSum r, vec4 c, float w, bool hdrRobust) {
     }
 }
 
+// resolveAdd for a list whose weights are all positive (GatherTable::ownPixelOnly), where the
+// positive sums are the signed ones: only those are kept, and resolveOwnPixelDone copies them.
+// A non-finite sample (`dropped`: the caller counts it) adds weight 0 to colour 0, which
+// leaves every sum's bits as they are (a sum that starts at +0 never becomes -0), so the
+// result is resolveAdd's bit for bit without a branch around the sample.
+void resolveAddPositive(inout ResolveSum r, vec4 c, float w, bool dropped, bool hdrRobust) {
+    c = dropped ? vec4(0.0) : clamp(c, vec4(-kResolveMaxMagnitude), vec4(kResolveMaxMagnitude));
+    w = dropped ? 0.0 : w;
+    if (hdrRobust)
+        w *= 1.0 / (1.0 + max(0.0, 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b));
+    r.signedSum += w;
+    r.signedColour += w * c;
+}
+
+void resolveOwnPixelDone(inout ResolveSum r) {
+    r.positiveSum = r.signedSum;
+    r.positiveColour = r.signedColour;
+}
+
 // Rule 5: no positive weight on screen leaves the pixel empty (0, counted by the caller).
 bool resolveEmpty(ResolveSum r) {
     return !(r.positiveSum > 0.0);

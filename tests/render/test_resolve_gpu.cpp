@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "render_test_util.hpp"
@@ -153,4 +154,31 @@ TEST_CASE_METHOD(ValidatedContext, "GpuResolve writes 0 and counts pixels with n
     CHECK(gpu.counters.nanSamples == 9 * 6 * 4); // 4 samples per pixel, all on screen
     for (std::size_t i = 0; i < gpu.image.pixelCount(); ++i) CHECK(gpu.image.data()[i].r == 0.0f);
     checkAgainstCpu(ctx, table, resolve::parseFilter("tent"), samples, "empty_il-2x2-4");
+    // The same through the own-pixel loop of the box filter.
+    const GpuResult box = resolveOnGpu(ctx, table, resolve::parseFilter("box"), samples);
+    CHECK(box.counters.emptyPixels == 9 * 6);
+    CHECK(box.counters.nanSamples == 9 * 6 * 4);
+    checkAgainstCpu(ctx, table, resolve::parseFilter("box"), samples, "empty_box_il-2x2-4");
+}
+
+TEST_CASE_METHOD(ValidatedContext, "GpuResolve takes the own-pixel loop for box lists only, in rows of 64",
+                 "[resolve]") {
+    // The lean loop (no on-screen test, signed sums only) is correct only for lists of the
+    // pixel's own samples with positive weights; the tests above compare both loops with the CPU.
+    const sp::InterleavedTable il4 = sp::loadTable("il-4x4-4");
+    CHECK(GpuResolve(ctx, il4, resolve::parseFilter("box"), 300, 280).ownPixel());
+    CHECK(GpuResolve(ctx, il4, resolve::parseFilter("box-hdr"), 300, 280).ownPixel());
+    CHECK_FALSE(GpuResolve(ctx, il4, resolve::parseFilter("tent"), 300, 280).ownPixel());
+    CHECK_FALSE(GpuResolve(ctx, table3x5(), resolve::parseFilter("box"), 300, 280).ownPixel()); // fallback cells
+    // Workgroups are rows of 64 texels, narrower only where the grid is: 300 / 4 = 75 texels
+    // across, 7 / 3 = 3 (a group of 4 x 16), 1 (1 x 64).
+    const auto shape = [&](const sp::InterleavedTable& t, int width) {
+        const GpuResolve r(ctx, t, resolve::parseFilter("box"), width, 5);
+        return std::pair{r.groupWidth(), r.groupHeight()};
+    };
+    CHECK(shape(il4, 300) == std::pair{64u, 1u});
+    CHECK(shape(il4, 256) == std::pair{64u, 1u});
+    CHECK(shape(il4, 100) == std::pair{32u, 2u});
+    CHECK(shape(table3x5(), 7) == std::pair{4u, 16u});
+    CHECK(shape(table3x5(), 1) == std::pair{1u, 64u});
 }

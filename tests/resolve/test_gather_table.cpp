@@ -109,6 +109,40 @@ TEST_CASE("box gathers exactly each cell's sample mask, equally weighted", "[gat
     }
 }
 
+TEST_CASE("ownPixelOnly: box over a table with a sample in every cell, and nothing else", "[gather]") {
+    // The GPU resolve's lean loop rests on it: no entry can be off screen, no weight <= 0.
+    for (const auto& table : someTables()) {
+        const sp::CellMasks masks = sp::buildCellMasks(table);
+        bool everyCell = true;
+        for (int c = 0; c < table.cellCount(); ++c) everyCell = everyCell && masks.count(c) > 0;
+        INFO(table.name);
+        CHECK(buildGatherTable(table, parseFilter("box")).ownPixelOnly() == everyCell);
+        CHECK(buildGatherTable(table, parseFilter("box-hdr")).ownPixelOnly() == everyCell);
+    }
+    // Wider filters reach the neighbours' samples...
+    for (const auto& table : {randomTable(4, 4, 2, true, 1), regularTable(1, 1, 4), regularTable(1, 1, 2)})
+        for (const std::string name : {"tent", "gaussian", "mitchell", "lanczos3"})
+            CHECK_FALSE(buildGatherTable(table, parseFilter(name)).ownPixelOnly());
+    // ...except where they cannot: a sample at each pixel centre is 1 px from the next one,
+    // where the tent's weight is 0, so the tent gathers the pixel's own sample alone.
+    CHECK(buildGatherTable(regularTable(2, 2, 1), parseFilter("tent")).ownPixelOnly());
+    // Empty cells fall back to neighbours' samples.
+    const GatherTable clustered = buildGatherTable(clusteredTable(7), parseFilter("box"));
+    REQUIRE(clustered.fallbackCells() > 0);
+    CHECK_FALSE(clustered.ownPixelOnly());
+    // One entry that is not its own pixel's, or a weight that is not positive, is enough.
+    GatherTable g = buildGatherTable(regularTable(2, 2, 1), parseFilter("box"));
+    REQUIRE(g.ownPixelOnly());
+    g.entries[1].pixelDy = 1;
+    CHECK_FALSE(g.ownPixelOnly());
+    g = buildGatherTable(regularTable(2, 2, 1), parseFilter("box"));
+    g.entries[2].texelDx = -1;
+    CHECK_FALSE(g.ownPixelOnly());
+    g = buildGatherTable(regularTable(2, 2, 1), parseFilter("box"));
+    g.entries[0].weight = 0.0f;
+    CHECK_FALSE(g.ownPixelOnly());
+}
+
 TEST_CASE("a sample exactly on a pixel edge belongs to the right/lower pixel", "[gather]") {
     // Tile 2x1, one sample at x = 1.0: [1, 2) holds it, so box puts it in cell 1 only.
     const auto table = handTable("edge", 2, 1, 1, {{1.0, 0.5}});

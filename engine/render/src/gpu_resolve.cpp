@@ -1,5 +1,8 @@
 #include "weave/render/gpu_resolve.hpp"
 
+#include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -46,6 +49,36 @@ vulkan::Buffer uploadVector(const vulkan::Context& ctx, const std::vector<T>& a,
     return buffer;
 }
 
+std::uint32_t texelsAcross(int size, int tile) {
+    return static_cast<std::uint32_t>((std::max(size, 1) + tile - 1) / tile);
+}
+
+// The workgroup's width in texels: the whole row of 64 where the grid is that wide, else the
+// grid's width rounded up to a power of two, so that few invocations fall off the grid.
+std::uint32_t groupWidthFor(std::uint32_t texelsX) {
+    return std::min(gpu::kResolveGroupInvocations, std::bit_ceil(std::max(texelsX, 1u)));
+}
+
+vulkan::ComputePipeline makeGatherPipeline(const vulkan::Context& ctx, std::uint32_t groupWidth,
+                                           bool ownPixel, bool hdrRobust) {
+    const std::array<std::uint32_t, 4> values = {groupWidth, gpu::kResolveGroupInvocations / groupWidth,
+                                                 ownPixel ? 1u : 0u, hdrRobust ? 1u : 0u};
+    constexpr auto size = sizeof(std::uint32_t);
+    const std::array<vk::SpecializationMapEntry, 4> entries = {
+        vk::SpecializationMapEntry(gpu::kResolveGroupWidthSpecId, 0 * size, size),
+        vk::SpecializationMapEntry(gpu::kResolveGroupHeightSpecId, 1 * size, size),
+        vk::SpecializationMapEntry(gpu::kResolveOwnPixelSpecId, 2 * size, size),
+        vk::SpecializationMapEntry(gpu::kResolveHdrRobustSpecId, 3 * size, size)};
+    const vk::SpecializationInfo specialization(static_cast<std::uint32_t>(entries.size()), entries.data(),
+                                                sizeof values, values.data());
+    return vulkan::makeComputePipeline(ctx,
+                                       {.shader = "resolve/gather.comp",
+                                        .bindings = resolveBindings(),
+                                        .pushConstantSize = sizeof(gpu::ResolvePush),
+                                        .specialization = &specialization},
+                                       ownPixel ? "resolve gather (own pixel)" : "resolve gather");
+}
+
 // Sample texels whose position lies on screen: what one frame reads at least once.
 std::uint64_t onScreenSamples(const sp::InterleavedTable& table, int width, int height) {
     std::uint64_t total = 0;
@@ -75,11 +108,9 @@ GpuResolve::GpuResolve(const vulkan::Context& ctx, const sp::InterleavedTable& t
                                      vk::BufferUsageFlagBits::eStorageBuffer |
                                          vk::BufferUsageFlagBits::eTransferDst,
                                      vulkan::MemoryUse::Readback, "resolve counters")),
-      pipeline_(vulkan::makeComputePipeline(ctx,
-                                            {.shader = "resolve/gather.comp",
-                                             .bindings = resolveBindings(),
-                                             .pushConstantSize = sizeof(gpu::ResolvePush)},
-                                            "resolve gather")),
+      groupWidth_(groupWidthFor(texelsAcross(width, gather_.tileWidth))),
+      ownPixel_(gather_.ownPixelOnly()),
+      pipeline_(makeGatherPipeline(ctx, groupWidth_, ownPixel_, gather_.filter.hdrRobust)),
       pool_(ctx, resolveBindings(), 1, "resolve descriptors"),
       set_(pool_.allocate(ctx, *pipeline_.setLayout, "resolve set")) {
     if (width < 1 || height < 1)
@@ -119,14 +150,15 @@ void GpuResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image&
     pipeline_.push(cmd, gpu::ResolvePush{{width_, height_},
                                          {gather_.tileWidth, gather_.tileHeight},
                                          {static_cast<int>(texelsX), static_cast<int>(texelsY)},
-                                         gather_.filter.hdrRobust ? 1u : 0u,
-                                         0u});
-    // One workgroup layer per tile cell (see gather.comp): 8x8 texels of one cell each.
-    cmd.dispatch(vulkan::groupCount(texelsX, gpu::kResolveGroupSize),
-                 vulkan::groupCount(texelsY, gpu::kResolveGroupSize),
+                                         0u, 0u});
+    // One workgroup layer per tile cell (see gather.comp): a row of texels of one cell each.
+    cmd.dispatch(vulkan::groupCount(texelsX, groupWidth_),
+                 vulkan::groupCount(texelsY, groupHeight()),
                  static_cast<std::uint32_t>(gather_.cellCount()));
     recordResolveEnd(cmd, counters_, output);
 }
+
+std::uint32_t GpuResolve::groupHeight() const { return gpu::kResolveGroupInvocations / groupWidth_; }
 
 ResolveCounters GpuResolve::readCounters() const { return readResolveCounters(counters_); }
 

@@ -156,6 +156,12 @@ int GatherTable::positiveOnlyCells() const {
                                           [](std::uint32_t f) { return f & kCellPositiveOnly; }));
 }
 
+bool GatherTable::ownPixelOnly() const {
+    return std::all_of(entries.begin(), entries.end(), [](const GatherEntry& e) {
+        return e.texelDx == 0 && e.texelDy == 0 && e.pixelDx == 0 && e.pixelDy == 0 && e.weight > 0.0f;
+    });
+}
+
 std::size_t GatherTable::byteSize() const {
     return offsets.size() * sizeof(std::uint32_t) + cellFlags.size() * sizeof(std::uint32_t) +
            entries.size() * sizeof(GatherEntry);

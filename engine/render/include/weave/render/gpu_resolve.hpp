@@ -2,9 +2,11 @@
 // through the gather table of (table, filter) and writes the W x H RGBA32F image, following
 // resolve::resolveWithGatherTable's rules exactly (cpu_resolve.hpp: on-screen test, non-
 // finite samples dropped and counted, magnitudes clamped to 1e36, HDR weights, S >= P/4,
-// empty pixels 0 and counted, output >= 0). Workgroups of 8x8 pixels that all lie in one
-// tile cell (8x8 tiles, the same cell of each): one uniform gather list per workgroup, and
-// neighbouring invocations read neighbouring texels of one layer (see gather.comp).
+// empty pixels 0 and counted, output >= 0). Workgroups of 64 pixels that all lie in one
+// tile cell (a row of 64 tiles where the image is that wide, the same cell of each): one
+// uniform gather list per workgroup, and neighbouring invocations read neighbouring texels
+// of one layer (see gather.comp). A box filter's lists (GatherTable::ownPixelOnly) take a
+// leaner loop that gives the same bits.
 //
 // Lifetime: the object owns the gather table buffers, the pipeline, one descriptor set and
 // the counters; it must outlive the GPU work recorded with it. record() rewrites the
@@ -76,6 +78,12 @@ public:
 
     const resolve::GatherTable& gatherTable() const { return gather_; }
 
+    // The pipeline chosen: the workgroup's shape in texels (width x height = 64) and whether
+    // it runs the own-pixel loop (gatherTable().ownPixelOnly()).
+    std::uint32_t groupWidth() const { return groupWidth_; }
+    std::uint32_t groupHeight() const;
+    bool ownPixel() const { return ownPixel_; }
+
 private:
     const vulkan::Context* ctx_;
     int width_;
@@ -85,6 +93,8 @@ private:
     vulkan::Buffer offsets_;
     vulkan::Buffer entries_;
     vulkan::Buffer counters_;
+    std::uint32_t groupWidth_;
+    bool ownPixel_;
     vulkan::ComputePipeline pipeline_;
     vulkan::DescriptorPool pool_;
     vk::DescriptorSet set_;

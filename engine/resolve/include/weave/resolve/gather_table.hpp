@@ -92,6 +92,10 @@ struct GatherTable {
     std::uint32_t maxCount() const;
     int fallbackCells() const;
     int positiveOnlyCells() const;
+    // True when every entry is a sample of the pixel itself (zero texel and pixel offsets)
+    // with a positive weight: the box filter on a table with a sample in every cell. Then
+    // no entry can be off screen and the signed and positive sums of the resolve coincide.
+    bool ownPixelOnly() const;
     std::size_t byteSize() const; // of the three arrays together, as uploaded
 };
 

@@ -26,11 +26,20 @@ WEAVE_CONSTANT(uint, kMaskOutputBinding, 23u) // image2D rgba32f: W x H
 // sample of a triangle needs, as planes over the NDC point q = (qx, qy, 1). With the clip
 // corners c0..c2 and r_i the adjugate rows (r0 = c1.xyw x c2.xyw and cyclic), the
 // perspective-correct attribute a at q is (P(a) . q) / (P(1) . q), P(a) = a0 r0 + a1 r1 +
-// a2 r2. Twelve planes in three groups of four: group 0 = (1, u, v, nx), group 1 = (r, g, b,
-// a), group 2 = (ny, nz, material, 0), where the material slot holds the material index as
-// a float (exact below 2^24) in its q.x coefficient and 0 in the others. Texel (x, y) of triangle t, coefficient k
-// (0: q.x, 1: q.y, 2: constant) of group g: x = t % width, y = (t / width) * 9 + 3 k + g.
-WEAVE_CONSTANT(uint, kMaskSetupTexels, 9u)
+// a2 r2. Twelve planes in three groups of four: group 0 = (1, u, v, material), group 1 =
+// (r, g, b, a), group 2 = (nx, ny, nz, 0), where the material slot holds the material index
+// as a float (exact below 2^24) in its q.x coefficient and 0 in the others. Texel (x, y) of
+// triangle t, coefficient k (0: q.x, 1: q.y, 2: constant) of group g: x = t % width,
+// y = (t / width) * 18 + 3 k + g.
+// Then the corners' own attributes, for a triangle whose planes degenerate (P(1) . q = 0:
+// the shade pass interpolates them with the rasteriser's barycentrics instead): texel
+// 9 + i = (1, u, v, 0) of corner i, 12 + i its colour, 15 + i (nx, ny, nz, 0).
+// The shade pass fetches groups 1 and 2 (and their corners) only where a material of the
+// scene reads the vertex colour or the normal (kMaskColourSpecId, kMaskNormalSpecId):
+// llvmpipe executes both sides of every branch, so every fetch in the shader costs on every
+// sample, and the fence needs 6 of the 18.
+WEAVE_CONSTANT(uint, kMaskSetupTexels, 18u)
+WEAVE_CONSTANT(uint, kMaskSetupCornerTexel, 9u) // the first corner texel
 WEAVE_CONSTANT(uint, kMaskSetupGroupSize, 64u) // triangles per setup.comp workgroup
 
 // Specialization constant ids of shade.comp (below 100: the pass's own).
@@ -44,6 +53,8 @@ WEAVE_CONSTANT(uint, kMaskRandomStrataXSpecId, 4u)  // uint strataX
 WEAVE_CONSTANT(uint, kMaskRandomStrataYSpecId, 5u)  // uint strataY
 WEAVE_CONSTANT(uint, kMaskRandomSeedSpecId, 6u)     // uint seed
 WEAVE_CONSTANT(uint, kMaskHdrRobustSpecId, 7u)      // bool: resolving, the HDR-robust weights
+WEAVE_CONSTANT(uint, kMaskColourSpecId, 8u)         // bool: a material reads the vertex colour
+WEAVE_CONSTANT(uint, kMaskNormalSpecId, 9u)         // bool: a material is lit (reads the normal)
 
 // Per-pixel shading remembers up to this many samples' triangles in registers; cells with
 // more re-read the visibility buffer (correct, slower).

@@ -2,7 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // Triangle setup (mask backend), once per frame before the bands: one invocation per
 // triangle writes its planes (mask_interop.h, "The triangle setup table"), so that the shade
-// pass fetches 9 texels per pixel and triangle instead of pulling three corners' vertices
+// pass fetches at most 9 texels per pixel and triangle instead of pulling three corners' vertices
 // through the index buffer, transforming them and searching the draw list per pixel.
 #include "mask/mask_scene.glsl"
 
@@ -46,19 +46,24 @@ void main() {
     // The corners' attributes, one column per plane of a group: P = r0 a0 + r1 a1 + r2 a2.
     vec2 uv0 = maskVertexUv(i0), uv1 = maskVertexUv(i1), uv2 = maskVertexUv(i2);
     vec3 n0 = maskVertexNormal(i0), n1 = maskVertexNormal(i1), n2 = maskVertexNormal(i2);
-    mat3x4 corners0 = mat3x4(vec4(1.0, uv0, n0.x), vec4(1.0, uv1, n1.x), vec4(1.0, uv2, n2.x));
+    mat3x4 corners0 = mat3x4(vec4(1.0, uv0, 0.0), vec4(1.0, uv1, 0.0), vec4(1.0, uv2, 0.0));
     mat3x4 corners1 = mat3x4(maskVertexColor(i0), maskVertexColor(i1), maskVertexColor(i2));
-    mat3x4 corners2 = mat3x4(vec4(n0.yz, 0.0, 0.0), vec4(n1.yz, 0.0, 0.0), vec4(n2.yz, 0.0, 0.0));
+    mat3x4 corners2 = mat3x4(vec4(n0, 0.0), vec4(n1, 0.0), vec4(n2, 0.0));
     mat3 rows = transpose(mat3(r0, r1, r2)); // column k: the three r_i's coefficient k
     float material = float(materialOf(t)); // exact: materials are far fewer than 2^24
 
     uint width = pc.counts.z;
     ivec2 base = ivec2(int(t % width), int((t / width) * kMaskSetupTexels));
     for (int k = 0; k < 3; ++k) {
-        vec4 g2 = corners2 * rows[k];
-        g2.z = k == 0 ? material : 0.0;
-        imageStore(setupTable, base + ivec2(0, 3 * k), corners0 * rows[k]);
+        vec4 g0 = corners0 * rows[k];
+        g0.w = k == 0 ? material : 0.0;
+        imageStore(setupTable, base + ivec2(0, 3 * k), g0);
         imageStore(setupTable, base + ivec2(0, 3 * k + 1), corners1 * rows[k]);
-        imageStore(setupTable, base + ivec2(0, 3 * k + 2), g2);
+        imageStore(setupTable, base + ivec2(0, 3 * k + 2), corners2 * rows[k]);
+    }
+    for (int i = 0; i < 3; ++i) {
+        imageStore(setupTable, base + ivec2(0, int(kMaskSetupCornerTexel) + i), corners0[i]);
+        imageStore(setupTable, base + ivec2(0, int(kMaskSetupCornerTexel) + 3 + i), corners1[i]);
+        imageStore(setupTable, base + ivec2(0, int(kMaskSetupCornerTexel) + 6 + i), corners2[i]);
     }
 }

@@ -32,6 +32,8 @@ layout(constant_id = kMaskRandomStrataXSpecId) const uint kRandomStrataX = 1u;
 layout(constant_id = kMaskRandomStrataYSpecId) const uint kRandomStrataY = 1u;
 layout(constant_id = kMaskRandomSeedSpecId) const uint kRandomSeed = 1u;
 layout(constant_id = kMaskHdrRobustSpecId) const bool kHdrRobust = false;
+layout(constant_id = kMaskColourSpecId) const bool kColour = true;
+layout(constant_id = kMaskNormalSpecId) const bool kNormal = true;
 
 layout(set = 0, binding = kMaskVisibilityBinding) uniform usampler2D visibility;
 layout(set = 0, binding = kMaskSetupBinding) uniform sampler2D setupTable;
@@ -84,25 +86,34 @@ TriangleSetup setupTriangle(uint triangle) {
     t.triangle = triangle;
     uint width = pc.tile.z;
     ivec2 base = ivec2(int(triangle % width), int((triangle / width) * kMaskSetupTexels));
-    for (int j = 0; j < 9; ++j)
-        t.planes[j] = texelFetch(setupTable, base + ivec2(0, j), 0);
-    t.material = uint(t.planes[2].z + 0.5);
+    // Group 0 always; the colour and normal planes where a material reads them (kColour,
+    // kNormal: else their values are never used, so the image is the same).
+    for (int k = 0; k < 3; ++k) {
+        t.planes[3 * k] = texelFetch(setupTable, base + ivec2(0, 3 * k), 0);
+        t.planes[3 * k + 1] = kColour ? texelFetch(setupTable, base + ivec2(0, 3 * k + 1), 0) : vec4(0.0);
+        t.planes[3 * k + 2] = kNormal ? texelFetch(setupTable, base + ivec2(0, 3 * k + 2), 0) : vec4(0.0);
+    }
+    t.material = uint(t.planes[0].w + 0.5);
     return t;
 }
 
 // The corners' attributes at barycentrics b, for the degenerate case below (where the
-// planes' normaliser vanishes): pulled from the vertex buffer.
+// planes' normaliser vanishes): from the corner texels of the setup table.
 SurfacePoint cornerPoint(uint triangle, vec3 b) {
-    uint i0 = maskSceneIndices[3u * triangle];
-    uint i1 = maskSceneIndices[3u * triangle + 1u];
-    uint i2 = maskSceneIndices[3u * triangle + 2u];
+    uint width = pc.tile.z;
+    ivec2 base = ivec2(int(triangle % width), int((triangle / width) * kMaskSetupTexels + kMaskSetupCornerTexel));
+    vec4 g0[3], g1[3], g2[3];
+    for (int i = 0; i < 3; ++i) {
+        g0[i] = texelFetch(setupTable, base + ivec2(0, i), 0);
+        g1[i] = kColour ? texelFetch(setupTable, base + ivec2(0, 3 + i), 0) : vec4(1.0);
+        g2[i] = kNormal ? texelFetch(setupTable, base + ivec2(0, 6 + i), 0) : vec4(0.0, 0.0, 1.0, 0.0);
+    }
     SurfacePoint p;
-    p.uv = b.x * maskVertexUv(i0) + b.y * maskVertexUv(i1) + b.z * maskVertexUv(i2);
+    p.uv = b.x * g0[0].yz + b.y * g0[1].yz + b.z * g0[2].yz;
     p.duvdx = vec2(0.0);
     p.duvdy = vec2(0.0);
-    p.color = b.x * maskVertexColor(i0) + b.y * maskVertexColor(i1) + b.z * maskVertexColor(i2);
-    vec3 n = b.x * maskVertexNormal(i0) + b.y * maskVertexNormal(i1) + b.z * maskVertexNormal(i2);
-    p.normal = n;
+    p.color = b.x * g1[0] + b.y * g1[1] + b.z * g1[2];
+    p.normal = b.x * g2[0].xyz + b.y * g2[1].xyz + b.z * g2[2].xyz;
     return p;
 }
 
@@ -123,7 +134,7 @@ vec4 shadeTriangle(TriangleSetup t, vec2 b12, vec2 screen) {
         p.duvdx = (t.planes[0].yz - p.uv * t.planes[0].x) * inv * (2.0 / pc.screen.x);
         p.duvdy = (t.planes[3].yz - p.uv * t.planes[3].x) * inv * (2.0 / pc.screen.y);
         p.color = h1 * inv;
-        p.normal = vec3(h0.w, h2.xy) * inv;
+        p.normal = h2.xyz * inv;
     } else {
         p = cornerPoint(t.triangle, vec3(1.0 - b12.x - b12.y, b12.x, b12.y));
     }

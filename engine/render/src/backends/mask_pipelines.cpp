@@ -43,6 +43,20 @@ struct Specialization {
     }
 };
 
+// Whether any material of the scene reads the vertex colour (vertex-colour and texture
+// materials, common/materials.glsl) or the normal (Lambert lighting): the shade pass fetches
+// those planes only then (mask_interop.h).
+bool readsVertexColour(const GpuScene& scene) {
+    return std::any_of(scene.materialRecords.begin(), scene.materialRecords.end(), [](const gpu::MaterialGpu& m) {
+        return m.kind == gpu::kMaterialVertexColor || m.kind == gpu::kMaterialTexture;
+    });
+}
+
+bool readsNormal(const GpuScene& scene) {
+    return std::any_of(scene.materialRecords.begin(), scene.materialRecords.end(),
+                       [](const gpu::MaterialGpu& m) { return m.lighting == gpu::kLightingLambert; });
+}
+
 } // namespace
 
 VisibilityPipeline makeVisibilityPipeline(const vulkan::Context& ctx, const GpuScene& scene,
@@ -115,6 +129,8 @@ vulkan::ComputePipeline makeShadePipeline(const vulkan::Context& ctx, const GpuS
     Specialization specialization(scene, gpu::kMaskPerPixelSpecId, variant.perPixel,
                                   variant.random);
     specialization.add(gpu::kMaskHdrRobustSpecId, variant.hdrRobust ? 1u : 0u);
+    specialization.add(gpu::kMaskColourSpecId, readsVertexColour(scene) ? 1u : 0u);
+    specialization.add(gpu::kMaskNormalSpecId, readsNormal(scene) ? 1u : 0u);
     const bool textured = scene.textureCount() > 0;
     const char* shader = variant.resolve ? (textured ? "mask/shade_resolve_textured.comp"
                                                      : "mask/shade_resolve.comp")

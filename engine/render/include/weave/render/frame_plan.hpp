@@ -83,8 +83,8 @@ struct MaskBand {
 std::uint64_t maskLatticeTexelBytes(bool depth);
 
 // The mask backend's triangle setup table (RGBA32F, mask_interop.h's layout) for `triangles`:
-// min(triangles, maxDimension) (at least 1) triangles per row, 9 texels each, rows stacked.
-// Throws RenderError when its height passes maxDimension (about 29 million triangles at
+// min(triangles, maxDimension) (at least 1) triangles per row, 18 texels each, rows stacked.
+// Throws RenderError when its height passes maxDimension (about 14.9 million triangles at
 // 16384).
 vk::Extent2D maskSetupExtent(std::size_t triangles, std::uint32_t maxDimension);
 

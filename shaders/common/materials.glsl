@@ -46,10 +46,14 @@ const float kPi = 3.14159265358979;
 layout(constant_id = kSceneTextureCountSpecId) const uint kSceneTextureSlots = 1u;
 layout(set = 0, binding = kSceneTexturesBinding) uniform sampler2D sceneTextures[kMaxSceneTextures];
 
-// Constant indices only (see scene_interop.h): one case per element.
+// Constant indices only (see scene_interop.h): one case per element, and none beyond the
+// scene's real slots (kSceneTextureSlots folds the rest away: llvmpipe would otherwise
+// sample every case for every evaluation, as it executes both sides of every branch).
 vec4 sampleSceneTexture(int slot, SurfacePoint p) {
 #define WEAVE_TEXTURE_CASE(i) \
-    case i: return textureGrad(sceneTextures[i], p.uv, p.duvdx, p.duvdy);
+    case i: \
+        if (i < kSceneTextureSlots) return textureGrad(sceneTextures[i], p.uv, p.duvdx, p.duvdy); \
+        break;
     switch (slot) {
         WEAVE_TEXTURE_CASE(0) WEAVE_TEXTURE_CASE(1) WEAVE_TEXTURE_CASE(2) WEAVE_TEXTURE_CASE(3)
         WEAVE_TEXTURE_CASE(4) WEAVE_TEXTURE_CASE(5) WEAVE_TEXTURE_CASE(6) WEAVE_TEXTURE_CASE(7)

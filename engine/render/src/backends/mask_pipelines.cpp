@@ -12,7 +12,7 @@ namespace weave::render::mask {
 
 namespace {
 
-// Specialization constants: the scene's texture array size, one pass-own bool, and for the
+// Specialization constants: the scene's real texture slots (slotCount), one pass-own bool, and for the
 // shade pass of the random scheme its pattern (mask_interop.h's ids), and whatever add()
 // appends. 32-bit values each.
 struct Specialization {
@@ -22,7 +22,7 @@ struct Specialization {
 
     Specialization(const GpuScene& scene, std::uint32_t boolId, bool value,
                    const resolve::RandomPattern* random = nullptr) {
-        add(gpu::kSceneTextureCountSpecId, std::max(1u, scene.textureCount()));
+        add(gpu::kSceneTextureCountSpecId, std::max(1u, scene.slotCount()));
         add(boolId, value ? 1u : 0u);
         if (random) {
             add(gpu::kMaskRandomSpecId, 1u);

@@ -165,23 +165,36 @@ void emitSample(uvec2 pixel, MaskSampleGpu s, vec4 value) {
 #endif
 }
 
-// Per sample: every covered enabled sample is one evaluation.
+// Per sample: every covered enabled sample is one evaluation. The outer loop runs once per
+// covered sample, its inner loop first emits the uncovered samples before it (the
+// background), so every sample is emitted once, in mask order, as a plain loop over the
+// mask would. The shape is for llvmpipe, which executes both sides of every branch but
+// leaves a loop once no invocation of the SIMD row is left in it: a row of pixels with no
+// covered sample shades once (masked), not once per sample, and one with few covered
+// samples as many times as its most covered pixel has.
 uint shadePerSample(uvec2 pixel, uvec2 bandPixel, uint first, uint last) {
     uint shaded = 0u;
     TriangleSetup setup;
     setup.triangle = 0xffffffffu; // none yet
-    for (uint m = first; m < last; ++m) {
-        MaskSampleGpu s = maskSample(pixel, m);
-        uvec2 vis = fetchVisibility(bandPixel, s);
-        vec4 value = pc.background;
-        if (vis.x != 0u) {
-            if (vis.x - 1u != setup.triangle)
-                setup = setupTriangle(vis.x - 1u);
-            vec2 screen = vec2(pixel) + vec2(s.latticeX, s.latticeY) * pc.screen.w;
-            value = shadeTriangle(setup, unpackUnorm2x16(vis.y), screen);
-            ++shaded;
+    uint m = first;
+    for (;;) {
+        MaskSampleGpu s;
+        uvec2 vis = uvec2(0u);
+        for (; m < last; ++m) {
+            s = maskSample(pixel, m);
+            vis = fetchVisibility(bandPixel, s);
+            if (vis.x != 0u)
+                break;
+            emitSample(pixel, s, pc.background);
         }
-        emitSample(pixel, s, value);
+        if (m >= last)
+            break;
+        if (vis.x - 1u != setup.triangle)
+            setup = setupTriangle(vis.x - 1u);
+        vec2 screen = vec2(pixel) + vec2(s.latticeX, s.latticeY) * pc.screen.w;
+        emitSample(pixel, s, shadeTriangle(setup, unpackUnorm2x16(vis.y), screen));
+        ++shaded;
+        ++m;
     }
     return shaded;
 }

@@ -49,6 +49,7 @@ vulkan::Buffer uploadVector(const vulkan::Context& ctx, const std::vector<T>& a,
     return buffer;
 }
 
+// A grid's texels along one axis: ceil(size / tile).
 std::uint32_t texelsAcross(int size, int tile) {
     return static_cast<std::uint32_t>((std::max(size, 1) + tile - 1) / tile);
 }
@@ -127,8 +128,8 @@ GpuResolve::GpuResolve(const vulkan::Context& ctx, const sp::InterleavedTable& t
 
 void GpuResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image& sampleBuffer,
                         const vulkan::Image& output) {
-    const auto texelsX = static_cast<std::uint32_t>((width_ + gather_.tileWidth - 1) / gather_.tileWidth);
-    const auto texelsY = static_cast<std::uint32_t>((height_ + gather_.tileHeight - 1) / gather_.tileHeight);
+    const std::uint32_t texelsX = texelsAcross(width_, gather_.tileWidth);
+    const std::uint32_t texelsY = texelsAcross(height_, gather_.tileHeight);
     if (sampleBuffer.format != vk::Format::eR32G32B32A32Sfloat || sampleBuffer.layers != layers_ ||
         sampleBuffer.extent != vk::Extent2D(texelsX, texelsY))
         throw RenderError("GpuResolve: the sample buffer is not " + std::to_string(layers_) +

@@ -79,9 +79,6 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
     // ssaa first in every group: its total is the denominator of the others' ratios.
     std::stable_partition(order.begin(), order.end(),
                           [](render::BackendKind k) { return k == render::BackendKind::Ssaa; });
-    // The copies run on a context of their own, on the device the renders select.
-    std::optional<vulkan::Context> copyContext;
-    if (std::any_of(order.begin(), order.end(), resolveIsGatherOnly)) copyContext.emplace(request.context);
 
     // scene, w, h, spp, cost, backend, mask resolve
     using Key = std::tuple<std::string, int, int, int, int, int, int>;
@@ -124,9 +121,11 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
                             s.totalMax = std::max(s.totalMax, report.maxTimings.totalMs);
                             const render::ModelledCost& c = report.frame.cost;
                             s.resolveBytes = c.resolveBytesRead + c.resolveBytesWritten;
-                            if (copyContext && resolveIsGatherOnly(backend))
-                                s.copyGBps.push_back(measureCopyBandwidth(
-                                    *copyContext, s.resolveBytes, request.repeat));
+                            if (resolveIsGatherOnly(backend)) {
+                                const vulkan::Context copyContext(vulkan::withEnvironment(request.context));
+                                s.copyGBps.push_back(
+                                    measureCopyBandwidth(copyContext, s.resolveBytes, request.repeat));
+                            }
                             const nlohmann::json j = report.toJson();
                             s.row = BenchRow{};
                             s.row.scene = scene;

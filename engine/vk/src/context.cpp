@@ -40,7 +40,13 @@ ContextOptions withEnvironment(ContextOptions options) {
 void tuneAllocatorForLlvmpipe() {
 #if defined(__GLIBC__)
     static std::once_flag once;
-    std::call_once(once, [] { mallopt(M_TRIM_THRESHOLD, INT_MAX); });
+    std::call_once(once, [] {
+        mallopt(M_TRIM_THRESHOLD, INT_MAX);
+        // Setting the trim threshold freezes the mmap threshold at 128 KiB, and llvmpipe's
+        // geometry path allocates and frees buffers of a few MiB per draw: each would be a
+        // fresh mmap, faulted in page by page. 32 MiB is the most glibc accepts (64-bit).
+        mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    });
 #endif
 }
 

@@ -53,9 +53,12 @@ struct ContextOptions {
 // fills an empty device; WEAVE_VALIDATE=1 turns validation on (never off).
 ContextOptions withEnvironment(ContextOptions options);
 
-// mallopt(M_TRIM_THRESHOLD, INT_MAX), once per process: glibc otherwise returns freed heap
-// to the system and llvmpipe faults its buffers back in every frame (DESIGN.md section 2:
-// halved frame times). Harmless on a GPU. Context calls it; call it earlier if you like.
+// mallopt(M_TRIM_THRESHOLD, INT_MAX) and M_MMAP_THRESHOLD 32 MiB, once per process: glibc
+// otherwise returns freed heap to the system, or serves llvmpipe's per-draw buffers of a few
+// MiB by mmap, and llvmpipe faults its buffers back in every frame (DESIGN.md section 2:
+// halved frame times; the mmap threshold: grids on FlightHelmet 2-5x slower in a process
+// whose heap layout sent those buffers to mmap). Harmless on a GPU. Context calls it; call
+// it earlier if you like.
 void tuneAllocatorForLlvmpipe();
 
 class Context {

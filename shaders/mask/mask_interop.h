@@ -96,14 +96,16 @@ struct MaskSetupPush {
     uvec4 counts;
 };
 
-// shade.comp push constants, 128 bytes:
-//   viewProj         as above (analytic derivatives, perspective-correct)
+// shade.comp push constants, 80 bytes:
+//   order            (s, 0, 0, 0): workgroup row j shades the band's row of workgroups
+//                    (j * s) mod rows (render::shadeRowStride: a permutation that spreads
+//                    every contiguous run of rows over the band)
 //   background       linear RGBA of uncovered samples
 //   screen           (W, H, K, 1/K)
 //   band             pixels (x0, y0, width, height) of the band
 //   tile             (Tw, Th, setup table width in triangles, shadingIterations)
 struct MaskShadePush {
-    mat4 viewProj;
+    uvec4 order;
     vec4 background;
     vec4 screen; // (W, H, K, 1/K)
     uvec4 band;  // (x0, y0, width, height) pixels
@@ -115,7 +117,7 @@ WEAVE_GPU_END
 #ifdef __cplusplus
 static_assert(sizeof(weave::gpu::MaskSampleGpu) == 16, "std430: one uvec4");
 static_assert(sizeof(weave::gpu::MaskVisibilityPush) == 112, "push constants: 7 x 16 bytes");
-static_assert(sizeof(weave::gpu::MaskShadePush) == 128, "push constants: 8 x 16 bytes");
+static_assert(sizeof(weave::gpu::MaskShadePush) == 80, "push constants: 5 x 16 bytes");
 static_assert(sizeof(weave::gpu::MaskSetupPush) == 80, "push constants: 5 x 16 bytes");
 #endif
 

@@ -1,5 +1,5 @@
 // Shade pass (included by shade.comp and shade_textured.comp): one invocation per pixel of
-// the band, 8x8 per workgroup. The pixel's sample mask is its cell's list (cells[]: offsets,
+// the band, 8x8 per workgroup, rows of workgroups in a spread order (main). The pixel's sample mask is its cell's list (cells[]: offsets,
 // samples[] in mask order); each enabled sample reads its lattice candidate from the
 // visibility buffer and, when covered, is shaded from its triangle's planes in the setup
 // table (setup.comp): attributes perspective-correct, uv derivatives per screen pixel
@@ -232,7 +232,11 @@ uint shadePerPixel(uvec2 pixel, uvec2 bandPixel, uint first, uint last) {
 }
 
 void main() {
-    uvec2 bandPixel = gl_GlobalInvocationID.xy;
+    // Rows of workgroups in the order of pc.order.x (mask_interop.h): llvmpipe gives each of
+    // its threads one contiguous share of a dispatch's workgroups, and in image order the
+    // thread with the sky would idle while the other shades the ground.
+    uint groupRow = (gl_WorkGroupID.y * pc.order.x) % gl_NumWorkGroups.y;
+    uvec2 bandPixel = uvec2(gl_GlobalInvocationID.x, groupRow * gl_WorkGroupSize.y + gl_LocalInvocationID.y);
     uint shaded = 0u;
     if (bandPixel.x < pc.band.z && bandPixel.y < pc.band.w) {
         uvec2 pixel = pc.band.xy + bandPixel;

@@ -2,7 +2,12 @@
 // 16384 image limit are split): the split itself, and that a banded frame is the frame.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "test_mask_util.hpp"
+#include "weave/render/backends/mask_backend.hpp"
 #include "weave/samplepatterns/standard_tables.hpp"
 #include "weave/scene/scene_loader.hpp"
 
@@ -31,6 +36,47 @@ TEST_CASE("planMaskBands splits rows first and columns only where a row does not
     CHECK(area == 97 * 61);
     // One pixel's K x K lattice must fit: a clear error otherwise.
     CHECK_THROWS_AS(planMaskBands(8, 8, 8, 4, 256u << 20, 12), RenderError);
+}
+
+namespace {
+
+// The largest |(rows below k among a run's rows) / (run length) - k / rows| over k, for the
+// rows that dispatch rows [first, last) shade in the order j -> (j s) mod rows.
+double runUnevenness(std::uint32_t rows, std::uint32_t s, std::uint32_t first, std::uint32_t last) {
+    std::vector<std::uint32_t> shaded;
+    for (std::uint64_t j = first; j < last; ++j) shaded.push_back(static_cast<std::uint32_t>((j * s) % rows));
+    std::sort(shaded.begin(), shaded.end());
+    double worst = 0;
+    for (std::size_t i = 0; i < shaded.size(); ++i) {
+        const double n = double(shaded.size());
+        worst = std::max({worst, std::abs(double(i) / n - double(shaded[i]) / rows),
+                          std::abs(double(i + 1) / n - double(shaded[i] + 1) / rows)});
+    }
+    return worst;
+}
+
+} // namespace
+
+TEST_CASE("shadeRowStride visits every row once and spreads each thread's run over the band",
+          "[mask][bands]") {
+    // Every band height up to 5600 px, then some up to the 16384 px limit (2048 rows).
+    for (std::uint32_t rows = 1; rows <= 2048; rows += rows < 700 ? 1 : 53) {
+        const std::uint32_t s = shadeRowStride(rows);
+        REQUIRE(s >= 1);
+        REQUIRE((rows == 1 || s < rows));
+        std::vector<bool> seen(rows, false);
+        for (std::uint64_t j = 0; j < rows; ++j) seen[(j * s) % rows] = true;
+        INFO("rows " << rows << ", stride " << s);
+        REQUIRE(std::count(seen.begin(), seen.end(), true) == static_cast<long>(rows));
+        // llvmpipe's threads each take one contiguous run of the dispatch: for 2 and 4 of
+        // them, every run's rows are within 12 / rows of uniform over the band (in image
+        // order, the first half of the rows is the top half: 0.5 off).
+        if (rows < 32) continue;
+        for (std::uint32_t threads : {2u, 4u})
+            for (std::uint32_t t = 0; t < threads; ++t)
+                REQUIRE(runUnevenness(rows, s, t * rows / threads, (t + 1) * rows / threads) <= 12.0 / rows);
+    }
+    CHECK(runUnevenness(128, 1, 0, 64) == Approx(0.5));
 }
 
 TEST_CASE_METHOD(ValidatedContext, "mask: a banded frame equals the unbanded one",

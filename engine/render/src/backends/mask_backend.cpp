@@ -100,6 +100,14 @@ std::vector<MaskBand> chooseBands(const vulkan::Context& ctx, const FramePlan& p
         maskLatticeTexelBytes(plan.needsDepth));
 }
 
+// The shade pass's row order of each band (8 pixel rows per row of workgroups).
+std::vector<std::uint32_t> shadeRowStrides(const std::vector<MaskBand>& bands) {
+    std::vector<std::uint32_t> strides;
+    for (const MaskBand& band : bands)
+        strides.push_back(shadeRowStride(vulkan::groupCount(static_cast<std::uint32_t>(band.height), 8)));
+    return strides;
+}
+
 } // namespace
 
 struct MaskBackend::Impl {
@@ -112,6 +120,7 @@ struct MaskBackend::Impl {
     std::uint32_t tileWidth;  // 1x1 for random: sample s of pixel p in layer s, texel p
     std::uint32_t tileHeight;
     std::vector<MaskBand> bands;
+    std::vector<std::uint32_t> rowStrides; // each band's shadeRowStride (shade pass order)
     vk::Extent2D bandExtent; // the largest band, in lattice texels
     float snap;              // 2^subPixelPrecisionBits
     std::array<std::uint32_t, 2> maxViewport; // maxViewportDimensions
@@ -143,7 +152,7 @@ struct MaskBackend::Impl {
     void writeSets();
     void recordFrame(const vk::raii::CommandBuffer& cmd);
     void recordSetup(const vk::raii::CommandBuffer& cmd);
-    void recordBand(const vk::raii::CommandBuffer& cmd, const MaskBand& band);
+    void recordBand(const vk::raii::CommandBuffer& cmd, const MaskBand& band, std::uint32_t rowStride);
 };
 
 MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const GpuScene& s,
@@ -154,6 +163,7 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
       tileWidth(table ? static_cast<std::uint32_t>(table->tileWidth) : 1u),
       tileHeight(table ? static_cast<std::uint32_t>(table->tileHeight) : 1u),
       bands(chooseBands(c, plan, rs, lattice, options)),
+      rowStrides(shadeRowStrides(bands)),
       snap(std::ldexp(1.0f, static_cast<int>(
                                 c.physicalDevice().getProperties().limits.subPixelPrecisionBits))),
       maxViewport{c.physicalDevice().getProperties().limits.maxViewportDimensions[0],
@@ -284,7 +294,8 @@ void MaskBackend::Impl::recordSetup(const vk::raii::CommandBuffer& cmd) {
                           .newLayout = Layout::eGeneral});
 }
 
-void MaskBackend::Impl::recordBand(const vk::raii::CommandBuffer& cmd, const MaskBand& band) {
+void MaskBackend::Impl::recordBand(const vk::raii::CommandBuffer& cmd, const MaskBand& band,
+                                   std::uint32_t rowStride) {
     const vk::Extent2D extent(static_cast<std::uint32_t>(band.width * lattice),
                               static_cast<std::uint32_t>(band.height * lattice));
     // The previous band's (or frame's) shade pass read the target: wait for it, discard.
@@ -377,16 +388,17 @@ void MaskBackend::Impl::recordBand(const vk::raii::CommandBuffer& cmd, const Mas
                           .dstAccess = Access::eShaderSampledRead,
                           .newLayout = Layout::eShaderReadOnlyOptimal});
     shadePipeline.bind(cmd, shadeSet);
+    const std::uint32_t groupsX = vulkan::groupCount(static_cast<std::uint32_t>(band.width), 8);
+    const std::uint32_t groupsY = vulkan::groupCount(static_cast<std::uint32_t>(band.height), 8);
     gpu::MaskShadePush shade{};
-    shade.viewProj = scene.matrices.viewProjF();
+    shade.order = {rowStride, 0u, 0u, 0u};
     shade.background = glm::vec4(scene.background, 1.0f);
     shade.screen = {float(settings.width), float(settings.height), float(lattice), float(1.0 / k)};
     shade.band = {band.x, band.y, band.width, band.height};
     shade.tile = {tileWidth, tileHeight, setupWidth,
                   settings.shadingCost == ShadingCost::Expensive ? kExpensiveShadingIterations : 0u};
     shadePipeline.push(cmd, shade);
-    cmd.dispatch(vulkan::groupCount(static_cast<std::uint32_t>(band.width), 8),
-                 vulkan::groupCount(static_cast<std::uint32_t>(band.height), 8), 1);
+    cmd.dispatch(groupsX, groupsY, 1);
 }
 
 void MaskBackend::Impl::recordFrame(const vk::raii::CommandBuffer& cmd) {
@@ -417,7 +429,7 @@ void MaskBackend::Impl::recordFrame(const vk::raii::CommandBuffer& cmd) {
                                         .dstStage = Stage::eComputeShader,
                                         .dstAccess = Access::eShaderStorageWrite |
                                                      Access::eShaderStorageRead});
-        recordBand(cmd, bands[i]);
+        recordBand(cmd, bands[i], rowStrides[i]);
     }
     if (sampleBuffer)
         vulkan::imageBarrier(cmd, *sampleBuffer,

@@ -1,8 +1,14 @@
 // Splitting the mask backend's K W x K H candidate lattice into pixel-aligned bands
-// (frame_plan.hpp: the plan's bands, and the backend's when a test forces other limits).
+// (frame_plan.hpp: the plan's bands, and the backend's when a test forces other limits), and
+// the order its shade pass visits a band's rows in (mask_backend.hpp).
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
 #include <string>
+#include <vector>
 
+#include "weave/render/backends/mask_backend.hpp"
 #include "weave/render/frame_plan.hpp"
 
 namespace weave::render {
@@ -55,6 +61,51 @@ std::vector<MaskBand> planMaskBands(int width, int height, int lattice, std::uin
         for (const auto& [x, w] : split(width, columns))
             bands.push_back({x, y, w, h});
     return bands;
+}
+
+namespace {
+
+// How unevenly the order j -> (j s) mod rows hands rows to T threads that take one contiguous
+// run of j each, for T = 2 and 4: the largest |(rows below k in a run) / (its length) - k /
+// rows| over runs and k.
+double runDiscrepancy(std::uint32_t rows, std::uint32_t s) {
+    double worst = 0;
+    for (const std::uint32_t runs : {2u, 4u}) {
+        if (rows < runs) continue;
+        std::vector<std::uint8_t> runOf(rows);
+        std::array<std::uint32_t, 4> length{};
+        for (std::uint64_t j = 0; j < rows; ++j) {
+            const auto run = static_cast<std::uint8_t>(j * runs / rows);
+            runOf[(j * s) % rows] = run;
+            ++length[run];
+        }
+        std::array<std::uint32_t, 4> below{};
+        for (std::uint32_t k = 1; k <= rows; ++k) {
+            ++below[runOf[k - 1]];
+            for (std::uint32_t t = 0; t < runs; ++t)
+                worst = std::max(worst, std::abs(double(below[t]) / length[t] - double(k) / rows));
+        }
+    }
+    return worst;
+}
+
+} // namespace
+
+std::uint32_t shadeRowStride(std::uint32_t rows) {
+    if (rows <= 2) return 1;
+    // Strides coprime to rows near rows / phi^2 (the golden ratio's even spread), the most
+    // even one for 2 and 4 threads: at most about 7 / rows from uniform (tests).
+    std::uint32_t best = 1;
+    double bestDiscrepancy = runDiscrepancy(rows, 1);
+    for (std::uint32_t s = std::max<std::uint32_t>(2, rows * 3 / 10); s <= rows * 45 / 100 + 1 && s < rows; ++s) {
+        if (std::gcd(s, rows) != 1) continue;
+        const double d = runDiscrepancy(rows, s);
+        if (d < bestDiscrepancy) {
+            best = s;
+            bestDiscrepancy = d;
+        }
+    }
+    return best;
 }
 
 } // namespace weave::render

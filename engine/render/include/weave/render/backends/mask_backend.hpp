@@ -94,6 +94,15 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
+// The order of the shade pass's rows of workgroups (shade_body.glsl): dispatch row j shades
+// row (j * s) mod rows of the band, s = shadeRowStride(rows). llvmpipe hands each of its N
+// threads one contiguous N-th of a dispatch's workgroups; in image order the thread with
+// the sky idles while another shades the ground (fence, 2 threads: 1.5x from the second
+// thread where fragment shading gets 1.9x). s is coprime to rows (a permutation), between
+// 0.3 and 0.45 rows (near rows / phi^2) and, of those, the one that spreads each half and
+// each quarter of the dispatch rows most evenly over the band. 1 for rows <= 2; rows >= 1.
+std::uint32_t shadeRowStride(std::uint32_t rows);
+
 // The factory makeBackend calls for BackendKind::Mask.
 std::unique_ptr<Backend> makeMaskBackend(const vulkan::Context& ctx, const FramePlan& plan,
                                          const GpuScene& scene, const RenderSettings& settings);

@@ -1,17 +1,17 @@
-// Shade pass (included by shade.comp and shade_textured.comp): one invocation per pixel of
-// the band, 8x8 per workgroup, rows of workgroups in a spread order (main). The pixel's sample mask is its cell's list (cells[]: offsets,
-// samples[] in mask order); each enabled sample reads its lattice candidate from the
-// visibility buffer and, when covered, is shaded from its triangle's planes in the setup
-// table (setup.comp): attributes perspective-correct, uv derivatives per screen pixel
-// analytic, the material evaluated at the sample's exact screen position. Uncovered samples
-// take the background. Every enabled sample is written into the sample buffer (layer k,
-// texel (x div Tw, y div Th)) for the gather resolve; or, with WEAVE_MASK_RESOLVE (shade_
-// resolve*.comp: the plan's in-shade resolve, where each pixel's gather list is exactly its
-// own mask), added to the pixel's sums by the gather rules and the pixel written: in mask
-// order, so per-sample shading gives the gather resolve's image bit for bit (per-pixel
-// shading adds a primitive's samples together: the same up to rounding).
-// kPerPixel: one evaluation per pixel and primitive, at the primitive's first covered sample
-// in mask order, its colour given to all the samples it covers.
+// Shade pass (included by shade.comp and shade_textured.comp): one invocation per pixel of the
+// band, 8x8 per workgroup, rows of workgroups in a spread order (main). The pixel's sample mask is
+// its cell's list (cells[]: offsets, samples[] in mask order); each enabled sample reads its
+// lattice candidate from the visibility buffer and, when covered, is shaded from its triangle's
+// planes in the setup table (setup.comp): attributes perspective-correct, uv derivatives per screen
+// pixel analytic, the material evaluated at the sample's exact screen position. Uncovered samples
+// take the background. Every enabled sample is written into the sample buffer (layer k, texel (x
+// div Tw, y div Th)) for the gather resolve; or, with WEAVE_MASK_RESOLVE (shade_resolve*.comp: the
+// plan's in-shade resolve, where each pixel's gather list is exactly its own mask), added to the
+// pixel's sums by the gather rules and the pixel written: in mask order, so per-sample shading
+// gives the gather resolve's image bit for bit (per-pixel shading adds a primitive's samples
+// together: the same up to rounding).
+// kPerPixel: one evaluation per pixel and primitive, at the primitive's first covered sample in
+// mask order, its colour given to all the samples it covers.
 // kRandom: the random scheme; the pixel's mask is its kRandomSpp samples from the hash
 // (resolve/random_interop.h), in sample order, sample s written into layer s.
 #extension GL_KHR_shader_subgroup_basic : require
@@ -72,7 +72,7 @@ uvec2 fetchVisibility(uvec2 bandPixel, MaskSampleGpu s) {
     return texelFetch(visibility, texel, 0).xy;
 }
 
-// What shading a triangle needs that does not depend on the sample: its twelve planes from
+// What shading a triangle needs that does not depend on the sample: its planes (9 texels) from
 // the setup table (mask_interop.h), fetched once per pixel and triangle and reused by every
 // sample of the pixel that the triangle covers.
 struct TriangleSetup {
@@ -236,7 +236,8 @@ void main() {
     // its threads one contiguous share of a dispatch's workgroups, and in image order the
     // thread with the sky would idle while the other shades the ground.
     uint groupRow = (gl_WorkGroupID.y * pc.order.x) % gl_NumWorkGroups.y;
-    uvec2 bandPixel = uvec2(gl_GlobalInvocationID.x, groupRow * gl_WorkGroupSize.y + gl_LocalInvocationID.y);
+    uvec2 bandPixel =
+        uvec2(gl_GlobalInvocationID.x, groupRow * gl_WorkGroupSize.y + gl_LocalInvocationID.y);
     uint shaded = 0u;
     if (bandPixel.x < pc.band.z && bandPixel.y < pc.band.w) {
         uvec2 pixel = pc.band.xy + bandPixel;

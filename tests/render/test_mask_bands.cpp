@@ -1,10 +1,10 @@
 // Bands of the mask backend's candidate lattice (DESIGN.md section 10: lattices beyond the
 // 16384 image limit are split): the split itself, and that a banded frame is the frame.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "test_mask_util.hpp"
 #include "weave/render/backends/mask_backend.hpp"
@@ -44,7 +44,8 @@ namespace {
 // rows that dispatch rows [first, last) shade in the order j -> (j s) mod rows.
 double runUnevenness(std::uint32_t rows, std::uint32_t s, std::uint32_t first, std::uint32_t last) {
     std::vector<std::uint32_t> shaded;
-    for (std::uint64_t j = first; j < last; ++j) shaded.push_back(static_cast<std::uint32_t>((j * s) % rows));
+    for (std::uint64_t j = first; j < last; ++j)
+        shaded.push_back(static_cast<std::uint32_t>((j * s) % rows));
     std::sort(shaded.begin(), shaded.end());
     double worst = 0;
     for (std::size_t i = 0; i < shaded.size(); ++i) {
@@ -74,7 +75,8 @@ TEST_CASE("shadeRowStride visits every row once and spreads each thread's run ov
         if (rows < 32) continue;
         for (std::uint32_t threads : {2u, 4u})
             for (std::uint32_t t = 0; t < threads; ++t)
-                REQUIRE(runUnevenness(rows, s, t * rows / threads, (t + 1) * rows / threads) <= 12.0 / rows);
+                REQUIRE(runUnevenness(rows, s, t * rows / threads, (t + 1) * rows / threads) <=
+                        12.0 / rows);
     }
     CHECK(runUnevenness(128, 1, 0, 64) == Approx(0.5));
 }

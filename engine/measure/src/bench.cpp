@@ -122,9 +122,10 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
                             const render::ModelledCost& c = report.frame.cost;
                             s.resolveBytes = c.resolveBytesRead + c.resolveBytesWritten;
                             if (resolveIsGatherOnly(backend)) {
-                                const vulkan::Context copyContext(vulkan::withEnvironment(request.context));
-                                s.copyGBps.push_back(
-                                    measureCopyBandwidth(copyContext, s.resolveBytes, request.repeat));
+                                const vulkan::Context copyContext(
+                                    vulkan::withEnvironment(request.context));
+                                s.copyGBps.push_back(measureCopyBandwidth(
+                                    copyContext, s.resolveBytes, request.repeat));
                             }
                             const nlohmann::json j = report.toJson();
                             s.row = BenchRow{};

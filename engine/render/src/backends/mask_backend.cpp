@@ -104,7 +104,8 @@ std::vector<MaskBand> chooseBands(const vulkan::Context& ctx, const FramePlan& p
 std::vector<std::uint32_t> shadeRowStrides(const std::vector<MaskBand>& bands) {
     std::vector<std::uint32_t> strides;
     for (const MaskBand& band : bands)
-        strides.push_back(shadeRowStride(vulkan::groupCount(static_cast<std::uint32_t>(band.height), 8)));
+        strides.push_back(
+            shadeRowStride(vulkan::groupCount(static_cast<std::uint32_t>(band.height), 8)));
     return strides;
 }
 
@@ -152,7 +153,8 @@ struct MaskBackend::Impl {
     void writeSets();
     void recordFrame(const vk::raii::CommandBuffer& cmd);
     void recordSetup(const vk::raii::CommandBuffer& cmd);
-    void recordBand(const vk::raii::CommandBuffer& cmd, const MaskBand& band, std::uint32_t rowStride);
+    void recordBand(const vk::raii::CommandBuffer& cmd, const MaskBand& band,
+                    std::uint32_t rowStride);
 };
 
 MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const GpuScene& s,

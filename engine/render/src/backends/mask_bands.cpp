@@ -94,10 +94,11 @@ double runDiscrepancy(std::uint32_t rows, std::uint32_t s) {
 std::uint32_t shadeRowStride(std::uint32_t rows) {
     if (rows <= 2) return 1;
     // Strides coprime to rows near rows / phi^2 (the golden ratio's even spread), the most
-    // even one for 2 and 4 threads: at most about 7 / rows from uniform (tests).
+    // even one for 2 and 4 threads: within 12 / rows of uniform (tests).
     std::uint32_t best = 1;
     double bestDiscrepancy = runDiscrepancy(rows, 1);
-    for (std::uint32_t s = std::max<std::uint32_t>(2, rows * 3 / 10); s <= rows * 45 / 100 + 1 && s < rows; ++s) {
+    for (std::uint32_t s = std::max<std::uint32_t>(2, rows * 3 / 10);
+         s <= rows * 45 / 100 + 1 && s < rows; ++s) {
         if (std::gcd(s, rows) != 1) continue;
         const double d = runDiscrepancy(rows, s);
         if (d < bestDiscrepancy) {

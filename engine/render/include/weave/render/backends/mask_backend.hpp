@@ -26,9 +26,10 @@
 // pulling: a non-indexed draw whose gl_VertexIndex reads the index buffer, so that the
 // corner is gl_VertexIndex % 3 (gl_BaryCoordEXT is not on lavapipe 22.3).
 //
-// Shading (shade.comp, 8x8 pixels per workgroup): attributes and their analytic uv
-// derivatives per screen pixel come from the triangle's planes in the setup table (9
-// RGBA32F texels per triangle, fetched once per pixel and triangle); SurfacePoint.screen is
+// Shading (shade.comp, 8x8 pixels per workgroup, rows of workgroups in shadeRowStride's
+// order): attributes and their analytic uv derivatives per screen pixel come from the
+// triangle's planes in the setup table (up to 9 RGBA32F texels per triangle of its 18: the
+// groups the scene's materials read, fetched once per pixel and triangle); SurfacePoint.screen is
 // the sample's exact position. ShadingRate::PerPixel shades once per pixel and primitive, at
 // the first covered sample of that primitive in mask order, and gives that colour to all its
 // samples.

@@ -47,34 +47,60 @@ bool finite(const io::Rgba& p) {
     return std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b) && std::isfinite(p.a);
 }
 
+// The frames of one backend without and with `extra` in front of the base triangles.
+struct FramePair {
+    FrameResult base, changed;
+};
+
+FramePair renderPair(const vulkan::Context& ctx, const RenderSettings& settings,
+                     const std::vector<FlatTriangle>& extra) {
+    std::vector<FlatTriangle> changed = baseTriangles();
+    changed.insert(changed.end(), extra.begin(), extra.end());
+    BackendRun base(ctx, flatScene(baseTriangles()), settings);
+    BackendRun withExtra(ctx, flatScene(changed), settings);
+    return {base.render(), withExtra.render()};
+}
+
+// Pixels other than `except` whose colour differs between the frames, and non-finite ones.
+struct Differences {
+    int differing = 0;
+    int nonFinite = 0;
+};
+
+Differences compare(const FramePair& frames, glm::ivec2 except = {-1, -1}) {
+    Differences d;
+    const io::Image& a = frames.changed.image;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const io::Rgba& p = a.at(x, y);
+            const io::Rgba& e = frames.base.image.at(x, y);
+            d.nonFinite += !finite(p);
+            if (glm::ivec2(x, y) != except)
+                d.differing += p.r != e.r || p.g != e.g || p.b != e.b || p.a != e.a;
+        }
+    return d;
+}
+
 } // namespace
 
 TEST_CASE_METHOD(ValidatedContext, "zero-area triangles change no pixel on any backend",
                  "[render][extremes]") {
     const int w = 32, h = 32;
-    std::vector<FlatTriangle> withDegenerate = baseTriangles();
     // A repeated corner, three collinear corners (a line through many samples, diagonal and
     // along a pixel row's centres), and a single point at a pixel centre.
-    withDegenerate.push_back(inFront({3.0, 3.0}, {3.0, 3.0}, {28.0, 20.0}));
-    withDegenerate.push_back(inFront({0.25, 0.25}, {16.25, 16.25}, {31.75, 31.75}));
-    withDegenerate.push_back(inFront({0.0, 8.5}, {12.0, 8.5}, {32.0, 8.5}));
-    withDegenerate.push_back(inFront({20.5, 20.5}, {20.5, 20.5}, {20.5, 20.5}));
+    const std::vector<FlatTriangle> degenerate = {
+        inFront({3.0, 3.0}, {3.0, 3.0}, {28.0, 20.0}),
+        inFront({0.25, 0.25}, {16.25, 16.25}, {31.75, 31.75}),
+        inFront({0.0, 8.5}, {12.0, 8.5}, {32.0, 8.5}),
+        inFront({20.5, 20.5}, {20.5, 20.5}, {20.5, 20.5})};
     for (const Variant& v : variants(w, h)) {
         INFO(v.name);
-        BackendRun base(ctx, flatScene(baseTriangles()), v.settings);
-        BackendRun degenerate(ctx, flatScene(withDegenerate), v.settings);
-        const FrameResult expected = base.render();
-        const FrameResult actual = degenerate.render();
-        CHECK(actual.nanSamples == 0);
-        CHECK(actual.emptyPixels == expected.emptyPixels);
-        int differing = 0;
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                const io::Rgba& a = actual.image.at(x, y);
-                const io::Rgba& e = expected.image.at(x, y);
-                differing += a.r != e.r || a.g != e.g || a.b != e.b || a.a != e.a;
-            }
-        CHECK(differing == 0);
+        const FramePair frames = renderPair(ctx, v.settings, degenerate);
+        CHECK(frames.changed.nanSamples == 0);
+        CHECK(frames.changed.emptyPixels == frames.base.emptyPixels);
+        const Differences d = compare(frames);
+        CHECK(d.differing == 0);
+        CHECK(d.nonFinite == 0);
     }
 }
 
@@ -90,25 +116,16 @@ TEST_CASE_METHOD(ValidatedContext, "a sub-pixel triangle changes at most its own
     while (table.cellOf(k) != 2 * 4 + 1) ++k;
     const glm::dvec2 p(20.0 + table.samples[k].pos[0], 4.0 + table.samples[k].pos[1]);
     const double step = 1.0 / 256.0;
-    std::vector<FlatTriangle> withTiny = baseTriangles();
-    withTiny.push_back(inFront(p + step * glm::dvec2(-3, -2), p + step * glm::dvec2(3, -2),
-                               p + step * glm::dvec2(0, 3)));
+    const FlatTriangle tiny = inFront(p + step * glm::dvec2(-3, -2), p + step * glm::dvec2(3, -2),
+                                      p + step * glm::dvec2(0, 3));
     for (const Variant& v : variants(w, h)) {
         INFO(v.name);
-        BackendRun base(ctx, flatScene(baseTriangles()), v.settings);
-        BackendRun tiny(ctx, flatScene(withTiny), v.settings);
-        const FrameResult expected = base.render();
-        const FrameResult actual = tiny.render();
-        CHECK(actual.nanSamples == 0);
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                const io::Rgba& a = actual.image.at(x, y);
-                const io::Rgba& e = expected.image.at(x, y);
-                INFO("pixel " << x << ", " << y);
-                REQUIRE(finite(a));
-                if (x != 21 || y != 6) CHECK((a.r == e.r && a.g == e.g && a.b == e.b));
-            }
+        const FramePair frames = renderPair(ctx, v.settings, {tiny});
+        CHECK(frames.changed.nanSamples == 0);
+        const Differences d = compare(frames, {21, 6});
+        CHECK(d.differing == 0);
+        CHECK(d.nonFinite == 0);
         // One of four samples turns white over (0.2, 0.6, 1): red 0.2 -> 0.4.
-        if (v.settings.table) CHECK(actual.image.at(21, 6).r == Approx(0.4f).margin(1e-5));
+        if (v.settings.table) CHECK(frames.changed.image.at(21, 6).r == Approx(0.4f).margin(1e-5));
     }
 }

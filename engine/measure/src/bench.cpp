@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
-#include <optional>
 #include <tuple>
 
 #include "weave/vk/barriers.hpp"

@@ -81,17 +81,24 @@ struct TriangleSetup {
     vec4 planes[9]; // [3 k + g]: coefficient k of group g
 };
 
+// Texel `row` of triangle `triangle` in the setup table (mask_interop.h).
+ivec2 setupTexel(uint triangle, uint row) {
+    uint width = pc.tile.z;
+    return ivec2(int(triangle % width), int((triangle / width) * kMaskSetupTexels + row));
+}
+
 TriangleSetup setupTriangle(uint triangle) {
     TriangleSetup t;
     t.triangle = triangle;
-    uint width = pc.tile.z;
-    ivec2 base = ivec2(int(triangle % width), int((triangle / width) * kMaskSetupTexels));
+    ivec2 base = setupTexel(triangle, 0u);
     // Group 0 always; the colour and normal planes where a material reads them (kColour,
     // kNormal: else their values are never used, so the image is the same).
     for (int k = 0; k < 3; ++k) {
         t.planes[3 * k] = texelFetch(setupTable, base + ivec2(0, 3 * k), 0);
-        t.planes[3 * k + 1] = kColour ? texelFetch(setupTable, base + ivec2(0, 3 * k + 1), 0) : vec4(0.0);
-        t.planes[3 * k + 2] = kNormal ? texelFetch(setupTable, base + ivec2(0, 3 * k + 2), 0) : vec4(0.0);
+        t.planes[3 * k + 1] =
+            kColour ? texelFetch(setupTable, base + ivec2(0, 3 * k + 1), 0) : vec4(0.0);
+        t.planes[3 * k + 2] =
+            kNormal ? texelFetch(setupTable, base + ivec2(0, 3 * k + 2), 0) : vec4(0.0);
     }
     t.material = uint(t.planes[0].w + 0.5);
     return t;
@@ -100,13 +107,13 @@ TriangleSetup setupTriangle(uint triangle) {
 // The corners' attributes at barycentrics b, for the degenerate case below (where the
 // planes' normaliser vanishes): from the corner texels of the setup table.
 SurfacePoint cornerPoint(uint triangle, vec3 b) {
-    uint width = pc.tile.z;
-    ivec2 base = ivec2(int(triangle % width), int((triangle / width) * kMaskSetupTexels + kMaskSetupCornerTexel));
+    ivec2 base = setupTexel(triangle, kMaskSetupCornerTexel);
     vec4 g0[3], g1[3], g2[3];
     for (int i = 0; i < 3; ++i) {
         g0[i] = texelFetch(setupTable, base + ivec2(0, i), 0);
         g1[i] = kColour ? texelFetch(setupTable, base + ivec2(0, 3 + i), 0) : vec4(1.0);
-        g2[i] = kNormal ? texelFetch(setupTable, base + ivec2(0, 6 + i), 0) : vec4(0.0, 0.0, 1.0, 0.0);
+        g2[i] = kNormal ? texelFetch(setupTable, base + ivec2(0, 6 + i), 0)
+                        : vec4(0.0, 0.0, 1.0, 0.0);
     }
     SurfacePoint p;
     p.uv = b.x * g0[0].yz + b.y * g0[1].yz + b.z * g0[2].yz;

@@ -1,4 +1,4 @@
-// What resolve/gather.comp and weave::render::GpuResolve share: bindings, push constants,
+// What resolve/gather_main.glsl and weave::render::GpuResolve share: bindings, push constants,
 // the workgroup size, the counters. The gather table's layout is resolve/gather_table.hpp's.
 #ifndef WEAVE_SHADERS_RESOLVE_RESOLVE_INTEROP_H
 #define WEAVE_SHADERS_RESOLVE_RESOLVE_INTEROP_H
@@ -13,15 +13,18 @@ WEAVE_CONSTANT(uint, kResolveOffsetsBinding, 2u)  // uint offsets[cells + 1], ce
 WEAVE_CONSTANT(uint, kResolveEntriesBinding, 3u)  // uvec4 entries[]
 WEAVE_CONSTANT(uint, kResolveCountersBinding, 4u) // ResolveCountersGpu
 // Workgroups of kResolveGroupInvocations texels of one tile cell, a row as wide as the grid
-// allows (GpuResolve picks the shape; see gather.comp), through these specialization ids.
+// allows (GpuResolve picks the shape; see gather_main.glsl), through these specialization ids.
 WEAVE_CONSTANT(uint, kResolveGroupInvocations, 64u)
 WEAVE_CONSTANT(uint, kResolveGroupWidthSpecId, 0u)
 WEAVE_CONSTANT(uint, kResolveGroupHeightSpecId, 1u)
 // True when every gather list is its own pixel's samples with positive weights
-// (resolve::GatherTable::ownPixelOnly: the box filter): the lean loop of gather.comp.
+// (resolve::GatherTable::ownPixelOnly: the box filter): the lean loop of gather_main.glsl.
 WEAVE_CONSTANT(uint, kResolveOwnPixelSpecId, 2u)
 // The filter's HDR-robust weights (a specialization constant, so the loop has no branch on it).
 WEAVE_CONSTANT(uint, kResolveHdrRobustSpecId, 3u)
+// resolve/gather_uniform.comp's uniform buffer of entries: 4096 uvec4, 64 KiB. Tables with
+// more entries (or devices whose maxUniformBufferRange is smaller) take resolve/gather.comp.
+WEAVE_CONSTANT(uint, kResolveUniformEntries, 4096u)
 
 // The CPU resolve's constants (cpu_resolve.hpp, gather_table.hpp).
 WEAVE_CONSTANT(float, kResolveMaxMagnitude, 1e36f)

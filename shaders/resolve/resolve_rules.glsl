@@ -1,5 +1,5 @@
 // The resolve rules of resolve::resolveWithGatherTable (engine/resolve/include/weave/resolve/
-// cpu_resolve.hpp) in fp32, shared by resolve/gather.comp, resolve/gather_random.comp and the
+// cpu_resolve.hpp) in fp32, shared by resolve/gather_main.glsl, resolve/gather_random.comp and the
 // mask shade pass where it resolves (mask/shade_body.glsl), so the three cannot drift apart.
 // A pixel's samples are added in its list's order; the result is exactly the CPU's order of
 // operations.

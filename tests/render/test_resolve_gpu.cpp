@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "render_test_util.hpp"
+#include "resolve/resolve_interop.h"
 #include "weave/render/gpu_resolve.hpp"
 #include "weave/render/gpu_scene.hpp"
 #include "weave/resolve/cpu_resolve.hpp"
@@ -181,4 +182,24 @@ TEST_CASE_METHOD(ValidatedContext, "GpuResolve takes the own-pixel loop for box 
     CHECK(shape(il4, 100) == std::pair{32u, 2u});
     CHECK(shape(table3x5(), 7) == std::pair{4u, 16u});
     CHECK(shape(table3x5(), 1) == std::pair{1u, 64u});
+}
+
+TEST_CASE_METHOD(ValidatedContext, "GpuResolve reads small tables from a uniform buffer, large ones from storage",
+                 "[resolve]") {
+    // gather_uniform.comp and gather.comp run the same loop over entries read from a uniform
+    // and from a storage buffer: both must give the CPU's image. The tests above run the
+    // uniform one (every table there fits); here a table too large for it takes the other.
+    const sp::InterleavedTable il16 = sp::loadTable("il-4x4-16");
+    for (const char* name : {"box", "tent", "lanczos3", "lanczos3-hdr"}) {
+        const resolve::Filter filter = resolve::parseFilter(name);
+        const GpuResolve r(ctx, il16, filter, 64, 48);
+        const bool fits = r.gatherTable().entries.size() <= gpu::kResolveUniformEntries;
+        INFO(name << ": " << r.gatherTable().entries.size() << " entries");
+        CHECK(r.uniformEntries() == fits);
+        const resolve::SampleBuffer samples =
+            resolve::shadeSampleBuffer(il16, 64, 48, shade, resolve::Rgba{kNaN, kNaN, kNaN, kNaN});
+        checkAgainstCpu(ctx, il16, filter, samples, std::string("entries_il-4x4-16_64x48_") + name);
+    }
+    CHECK(GpuResolve(ctx, il16, resolve::parseFilter("box"), 64, 48).uniformEntries());
+    CHECK_FALSE(GpuResolve(ctx, il16, resolve::parseFilter("lanczos3"), 64, 48).uniformEntries());
 }

@@ -26,25 +26,37 @@ using Type = vk::DescriptorType;
 static_assert(sizeof(gpu::ResolvePush) == 32, "push constants: 8 x 4 bytes");
 static_assert(sizeof(gpu::ResolveCountersGpu) == 16, "std430: one uvec4");
 
-const std::vector<vulkan::DescriptorBinding>& resolveBindings() {
-    static const std::vector<vulkan::DescriptorBinding> bindings = {
-        {gpu::kResolveSamplesBinding, Type::eStorageImage},
-        {gpu::kResolveOutputBinding, Type::eStorageImage},
-        {gpu::kResolveOffsetsBinding, Type::eStorageBuffer},
-        {gpu::kResolveEntriesBinding, Type::eStorageBuffer},
-        {gpu::kResolveCountersBinding, Type::eStorageBuffer}};
-    return bindings;
+// The entries in a uniform buffer (gather_uniform.comp) or a storage buffer (gather.comp).
+Type entriesType(bool uniformEntries) { return uniformEntries ? Type::eUniformBuffer : Type::eStorageBuffer; }
+
+std::vector<vulkan::DescriptorBinding> resolveBindings(bool uniformEntries) {
+    return {{gpu::kResolveSamplesBinding, Type::eStorageImage},
+            {gpu::kResolveOutputBinding, Type::eStorageImage},
+            {gpu::kResolveOffsetsBinding, Type::eStorageBuffer},
+            {gpu::kResolveEntriesBinding, entriesType(uniformEntries)},
+            {gpu::kResolveCountersBinding, Type::eStorageBuffer}};
 }
 
+constexpr std::size_t kUniformEntriesBytes = gpu::kResolveUniformEntries * sizeof(resolve::GatherEntry);
+
+// Whether the table's entries go to gather_uniform.comp's uniform buffer: they fit its
+// declared array, and the device binds a uniform buffer that large.
+bool fitsUniformEntries(const vulkan::Context& ctx, const resolve::GatherTable& gather) {
+    return gather.entries.size() <= gpu::kResolveUniformEntries &&
+           ctx.info().limits.maxUniformBufferRange >= kUniformEntriesBytes;
+}
+
+// a then b, as one buffer of at least minBytes (the rest zero) with the given descriptor use.
 template <class T>
-vulkan::Buffer uploadVector(const vulkan::Context& ctx, const std::vector<T>& a,
-                            const std::vector<T>& b, const std::string& name) {
-    std::vector<std::byte> bytes((a.size() + b.size()) * sizeof(T));
+vulkan::Buffer uploadVector(const vulkan::Context& ctx, const std::vector<T>& a, const std::vector<T>& b,
+                            Type use, const std::string& name, std::size_t minBytes = 0) {
+    std::vector<std::byte> bytes(std::max((a.size() + b.size()) * sizeof(T), minBytes));
     std::memcpy(bytes.data(), a.data(), a.size() * sizeof(T));
     if (!b.empty()) std::memcpy(bytes.data() + a.size() * sizeof(T), b.data(), b.size() * sizeof(T));
-    vulkan::Buffer buffer = vulkan::createBuffer(
-        ctx, bytes.size(), vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst,
-        vulkan::MemoryUse::DeviceLocal, name);
+    const vk::BufferUsageFlags usage =
+        use == Type::eUniformBuffer ? vk::BufferUsageFlagBits::eUniformBuffer : vk::BufferUsageFlagBits::eStorageBuffer;
+    vulkan::Buffer buffer = vulkan::createBuffer(ctx, bytes.size(), usage | vk::BufferUsageFlagBits::eTransferDst,
+                                                 vulkan::MemoryUse::DeviceLocal, name);
     vulkan::uploadBuffer(ctx, buffer, bytes);
     return buffer;
 }
@@ -61,7 +73,7 @@ std::uint32_t groupWidthFor(std::uint32_t texelsX) {
 }
 
 vulkan::ComputePipeline makeGatherPipeline(const vulkan::Context& ctx, std::uint32_t groupWidth,
-                                           bool ownPixel, bool hdrRobust) {
+                                           bool ownPixel, bool hdrRobust, bool uniformEntries) {
     const std::array<std::uint32_t, 4> values = {groupWidth, gpu::kResolveGroupInvocations / groupWidth,
                                                  ownPixel ? 1u : 0u, hdrRobust ? 1u : 0u};
     constexpr auto size = sizeof(std::uint32_t);
@@ -73,8 +85,9 @@ vulkan::ComputePipeline makeGatherPipeline(const vulkan::Context& ctx, std::uint
     const vk::SpecializationInfo specialization(static_cast<std::uint32_t>(entries.size()), entries.data(),
                                                 sizeof values, values.data());
     return vulkan::makeComputePipeline(ctx,
-                                       {.shader = "resolve/gather.comp",
-                                        .bindings = resolveBindings(),
+                                       {.shader = uniformEntries ? "resolve/gather_uniform.comp"
+                                                                 : "resolve/gather.comp",
+                                        .bindings = resolveBindings(uniformEntries),
                                         .pushConstantSize = sizeof(gpu::ResolvePush),
                                         .specialization = &specialization},
                                        ownPixel ? "resolve gather (own pixel)" : "resolve gather");
@@ -103,16 +116,19 @@ GpuResolve::GpuResolve(const vulkan::Context& ctx, const sp::InterleavedTable& t
       height_(height),
       layers_(static_cast<std::uint32_t>(table.sampleCount())),
       gather_(resolve::buildGatherTable(table, filter)),
-      offsets_(uploadVector(ctx, gather_.offsets, gather_.cellFlags, "resolve gather offsets")),
-      entries_(uploadVector(ctx, gather_.entries, {}, "resolve gather entries")),
+      uniformEntries_(fitsUniformEntries(ctx, gather_)),
+      offsets_(uploadVector(ctx, gather_.offsets, gather_.cellFlags, Type::eStorageBuffer,
+                            "resolve gather offsets")),
+      entries_(uploadVector(ctx, gather_.entries, {}, entriesType(uniformEntries_), "resolve gather entries",
+                            uniformEntries_ ? kUniformEntriesBytes : 0)),
       counters_(vulkan::createBuffer(ctx, sizeof(gpu::ResolveCountersGpu),
                                      vk::BufferUsageFlagBits::eStorageBuffer |
                                          vk::BufferUsageFlagBits::eTransferDst,
                                      vulkan::MemoryUse::Readback, "resolve counters")),
       groupWidth_(groupWidthFor(texelsAcross(width, gather_.tileWidth))),
       ownPixel_(gather_.ownPixelOnly()),
-      pipeline_(makeGatherPipeline(ctx, groupWidth_, ownPixel_, gather_.filter.hdrRobust)),
-      pool_(ctx, resolveBindings(), 1, "resolve descriptors"),
+      pipeline_(makeGatherPipeline(ctx, groupWidth_, ownPixel_, gather_.filter.hdrRobust, uniformEntries_)),
+      pool_(ctx, resolveBindings(uniformEntries_), 1, "resolve descriptors"),
       set_(pool_.allocate(ctx, *pipeline_.setLayout, "resolve set")) {
     if (width < 1 || height < 1)
         throw RenderError("GpuResolve: image size " + std::to_string(width) + "x" +
@@ -138,13 +154,16 @@ void GpuResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image&
         output.extent != vk::Extent2D(static_cast<std::uint32_t>(width_), static_cast<std::uint32_t>(height_)))
         throw RenderError("GpuResolve: the output is not RGBA32F " + std::to_string(width_) + "x" +
                           std::to_string(height_));
-    vulkan::DescriptorWriter(set_)
-        .storageImage(gpu::kResolveSamplesBinding, sampleBuffer)
+    vulkan::DescriptorWriter writer(set_);
+    writer.storageImage(gpu::kResolveSamplesBinding, sampleBuffer)
         .storageImage(gpu::kResolveOutputBinding, output)
         .storageBuffer(gpu::kResolveOffsetsBinding, offsets_)
-        .storageBuffer(gpu::kResolveEntriesBinding, entries_)
-        .storageBuffer(gpu::kResolveCountersBinding, counters_)
-        .update(*ctx_);
+        .storageBuffer(gpu::kResolveCountersBinding, counters_);
+    if (uniformEntries_)
+        writer.uniformBuffer(gpu::kResolveEntriesBinding, entries_);
+    else
+        writer.storageBuffer(gpu::kResolveEntriesBinding, entries_);
+    writer.update(*ctx_);
 
     recordResolveBegin(cmd, counters_, output);
     pipeline_.bind(cmd, set_);
@@ -152,7 +171,7 @@ void GpuResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image&
                                          {gather_.tileWidth, gather_.tileHeight},
                                          {static_cast<int>(texelsX), static_cast<int>(texelsY)},
                                          0u, 0u});
-    // One workgroup layer per tile cell (see gather.comp): a row of texels of one cell each.
+    // One workgroup layer per tile cell (see gather_main.glsl): a row of texels of one cell each.
     cmd.dispatch(vulkan::groupCount(texelsX, groupWidth_),
                  vulkan::groupCount(texelsY, groupHeight()),
                  static_cast<std::uint32_t>(gather_.cellCount()));

@@ -68,7 +68,7 @@ std::string DeviceInfo::describe() const {
         "maxFramebuffer {}x{}\n"
         "  maxComputeWorkGroupSize {}x{}x{}, maxComputeWorkGroupInvocations {}, "
         "maxComputeWorkGroupCount {}x{}x{}\n"
-        "  maxStorageBufferRange {}, maxPushConstantsSize {}, maxGeometryOutputVertices {}, "
+        "  maxStorageBufferRange {}, maxUniformBufferRange {}, maxPushConstantsSize {}, maxGeometryOutputVertices {}, "
         "color sample counts {}\n"
         "  features:{}",
         name, deviceTypeName(type), versionString(apiVersion), driverName, driverInfo,
@@ -77,7 +77,7 @@ std::string DeviceInfo::describe() const {
         l.maxFramebufferHeight, l.maxComputeWorkGroupSize[0], l.maxComputeWorkGroupSize[1],
         l.maxComputeWorkGroupSize[2], l.maxComputeWorkGroupInvocations,
         l.maxComputeWorkGroupCount[0], l.maxComputeWorkGroupCount[1], l.maxComputeWorkGroupCount[2],
-        l.maxStorageBufferRange, l.maxPushConstantsSize, l.maxGeometryOutputVertices,
+        l.maxStorageBufferRange, l.maxUniformBufferRange, l.maxPushConstantsSize, l.maxGeometryOutputVertices,
         vk::to_string(l.framebufferColorSampleCounts), featureList);
 }
 
@@ -97,6 +97,7 @@ DeviceLimits limitsOf(const vk::PhysicalDeviceLimits& l) {
     limits.maxComputeWorkGroupInvocations = l.maxComputeWorkGroupInvocations;
     std::ranges::copy(l.maxComputeWorkGroupCount, limits.maxComputeWorkGroupCount.begin());
     limits.maxStorageBufferRange = l.maxStorageBufferRange;
+    limits.maxUniformBufferRange = l.maxUniformBufferRange;
     limits.maxPushConstantsSize = l.maxPushConstantsSize;
     limits.maxGeometryOutputVertices = l.maxGeometryOutputVertices;
     limits.framebufferColorSampleCounts = l.framebufferColorSampleCounts;

@@ -5,8 +5,10 @@
 // empty pixels 0 and counted, output >= 0). Workgroups of 64 pixels that all lie in one
 // tile cell (a row of 64 tiles where the image is that wide, the same cell of each): one
 // uniform gather list per workgroup, and neighbouring invocations read neighbouring texels
-// of one layer (see gather.comp). A box filter's lists (GatherTable::ownPixelOnly) take a
-// leaner loop that gives the same bits.
+// of one layer (see gather_main.glsl). A box filter's lists (GatherTable::ownPixelOnly) take
+// a leaner loop that gives the same bits. A table of at most gpu::kResolveUniformEntries
+// entries is read from a uniform buffer (gather_uniform.comp), a larger one from a storage
+// buffer (gather.comp): the same loop, the same bits.
 //
 // Lifetime: the object owns the gather table buffers, the pipeline, one descriptor set and
 // the counters; it must outlive the GPU work recorded with it. record() rewrites the
@@ -83,6 +85,8 @@ public:
     std::uint32_t groupWidth() const { return groupWidth_; }
     std::uint32_t groupHeight() const;
     bool ownPixel() const { return ownPixel_; }
+    // Whether the entries are in a uniform buffer (gather_uniform.comp), else a storage buffer.
+    bool uniformEntries() const { return uniformEntries_; }
 
 private:
     const vulkan::Context* ctx_;
@@ -90,6 +94,7 @@ private:
     int height_;
     std::uint32_t layers_;
     resolve::GatherTable gather_;
+    bool uniformEntries_;
     vulkan::Buffer offsets_;
     vulkan::Buffer entries_;
     vulkan::Buffer counters_;

@@ -36,6 +36,38 @@ double meanAbsoluteDifference(const io::Image& a, const io::Image& b) {
 
 } // namespace
 
+TEST_CASE("single-sided glTF materials cull back faces in every backend", "[renderer][texture]") {
+    // Khronos' TextureSettingsTest shows a red cross in its "single-sided" row where a
+    // renderer draws the back face of a single-sided quad, a green tick where it culls it.
+    const std::string path = std::string(WEAVE_SHARED_DATA_DIR) + "/gltf/TextureSettingsTest/TextureSettingsTest.glb";
+    if (!std::filesystem::exists(path)) {
+        WARN("skipped: " << path << " is absent");
+        return;
+    }
+    for (const char* backend : {"mask", "grids", "multipass", "ssaa", "msaa"}) {
+        INFO(backend);
+        RenderRequest r;
+        r.scene = path;
+        r.backendName = backend;
+        r.settings.width = 256;
+        r.settings.height = 256;
+        r.settings.spp = 4;
+        r.warmup = 0;
+        r.context = vulkan::testing::validatedOptions();
+        const RenderReport report = renderScene(r);
+        CHECK(report.validationMessages == 0);
+        // Linear values: sRGB (> 0.5, < 0.25, < 0.25) is the cross's red, the reverse the ticks' green.
+        int red = 0, green = 0;
+        for (std::size_t i = 0; i < report.frame.image.pixelCount(); ++i) {
+            const io::Rgba p = report.frame.image.data()[i];
+            red += p.r > 0.21f && p.g < 0.05f && p.b < 0.05f;
+            green += p.g > 0.21f && p.r < 0.05f && p.b < 0.05f;
+        }
+        CHECK(red == 0); // drawn back faces give 22-23 such pixels
+        CHECK(green > 100);
+    }
+}
+
 TEST_CASE("textured glTF renders alike through mask, grids and ssaa", "[renderer][texture]") {
     for (const char* asset : {"gltf/FlightHelmet_bevy512/FlightHelmet.gltf",
                               "gltf/TextureSettingsTest/TextureSettingsTest.glb"}) {

@@ -119,6 +119,31 @@ TEST_CASE("render geometry generates unit normals where the mesh has none") {
     for (const auto& v : g.vertices) CHECK(v.normal == glm::vec3(0, 0, 1));
 }
 
+TEST_CASE("render geometry: single-sided draws cull, mirrored objects keep counter-clockwise fronts") {
+    Scene scene;
+    scene.materials.push_back(Material{});
+    Material single;
+    single.doubleSided = false;
+    scene.materials.push_back(single);
+    Mesh triangle = makeTriangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+    addObject(scene, triangle, glm::dmat4(1.0));
+    triangle.material = 1;
+    addObject(scene, triangle, scaling({-1, 1, 1})); // mirrored: clockwise unless rewound
+    const RenderGeometry g = buildRenderGeometry(scene, 8, 8);
+    REQUIRE(g.draws.size() == 2);
+    CHECK_FALSE(g.draws[0].cullBackFaces);
+    CHECK(g.draws[1].cullBackFaces);
+    // The signed area of each triangle as rendered (xy of the camera-relative positions):
+    // the plain and the mirrored copy wind the same way.
+    const auto area = [&](std::size_t t) {
+        const glm::vec3 a = g.vertices[g.indices[3 * t]].position, b = g.vertices[g.indices[3 * t + 1]].position,
+                        c = g.vertices[g.indices[3 * t + 2]].position;
+        return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    };
+    CHECK(area(0) > 0.0f);
+    CHECK(area(1) > 0.0f);
+}
+
 TEST_CASE("render geometry rejects framebuffer sizes outside 1..65536") {
     Scene scene = twoQuads(0, 0, {20, 0});
     checkMessage(sceneErrorOf([&] { buildRenderGeometry(scene, 0, 5); }), {"two-quads", "0x5"});

@@ -32,7 +32,7 @@ namespace weave::compare {
 namespace {
 
 constexpr const char* kCacheFormat = "weave-reference-cache";
-constexpr int kCacheVersion = 2; // 2: method and pattern in the header
+constexpr int kCacheVersion = 3; // 2: method and pattern in the header; 3: single-sided glTF culls
 
 io::Image meanOf(const std::vector<const io::Image*>& images) {
     io::Image mean(images.front()->width(), images.front()->height());

@@ -104,7 +104,16 @@ RenderGeometry buildRenderGeometry(const Scene& scene, int width, int height) {
         draw.mesh = static_cast<std::uint32_t>(object.mesh);
         draw.firstVertex = base;
         draw.vertexCount = static_cast<std::uint32_t>(mesh.positions.size());
-        for (std::uint32_t index : mesh.indices) geometry.indices.push_back(base + index);
+        draw.cullBackFaces = !scene.materials[static_cast<std::size_t>(mesh.material)].doubleSided;
+        // A mirroring transform turns the mesh's counter-clockwise fronts clockwise (glTF:
+        // the determinant of the global transform defines the winding): swap two corners.
+        const bool mirrored =
+            glm::determinant(glm::dmat3(objectTransformAt(scene, object, scene.shutter.open))) < 0.0;
+        for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+            geometry.indices.push_back(base + mesh.indices[t]);
+            geometry.indices.push_back(base + mesh.indices[t + (mirrored ? 2 : 1)]);
+            geometry.indices.push_back(base + mesh.indices[t + (mirrored ? 1 : 2)]);
+        }
         geometry.draws.push_back(draw);
     }
     return geometry;

@@ -153,7 +153,9 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
     const vk::PipelineInputAssemblyStateCreateInfo inputAssembly({}, vk::PrimitiveTopology::eTriangleList);
     const vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
     vk::PipelineRasterizationStateCreateInfo rasterization;
-    rasterization.setCullMode(vk::CullModeFlagBits::eNone).setLineWidth(1.0f);
+    // The cull mode is set per draw (single-sided materials cull back faces); counter-
+    // clockwise is the front as in glTF (render_geometry.hpp winds mirrored objects so).
+    rasterization.setFrontFace(vk::FrontFace::eCounterClockwise).setLineWidth(1.0f);
     vk::PipelineMultisampleStateCreateInfo multisample({}, desc_.samples);
     if (desc_.perSampleShading)
         multisample.setSampleShadingEnable(VK_TRUE).setMinSampleShading(1.0f);
@@ -165,7 +167,8 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
     vk::PipelineColorBlendAttachmentState blendAttachment;
     blendAttachment.setColorWriteMask(vk::FlagTraits<vk::ColorComponentFlagBits>::allFlags);
     const vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, blendAttachment);
-    const vk::DynamicState dynamic[] = {vk::DynamicState::eViewport, vk::DynamicState::eScissor};
+    const vk::DynamicState dynamic[] = {vk::DynamicState::eViewport, vk::DynamicState::eScissor,
+                                        vk::DynamicState::eCullMode};
     const vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
     const vk::PipelineRenderingCreateInfo rendering(
         0, desc_.colorFormat, desc_.depth ? kForwardDepthFormat : vk::Format::eUndefined);
@@ -234,6 +237,7 @@ void ForwardPipeline::recordDraws(const vk::raii::CommandBuffer& cmd, std::uint3
             if (draw.indexCount == 0)
                 continue;
             push.draw = d;
+            cmd.setCullMode(cullModeOf(draw));
             push.layerTable =
                 desc_.drawTable.empty() ? 0u : desc_.drawTable[d] * std::uint32_t(desc_.layers.size());
             if (posedBuffer_ && desc_.posedFirst[d] != ForwardPipelineDesc::kNotPosed) {

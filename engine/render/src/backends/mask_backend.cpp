@@ -374,6 +374,7 @@ void MaskBackend::Impl::recordBand(const vk::raii::CommandBuffer& cmd, const Mas
     for (const scene::DrawRecord& draw : scene.drawRecords) {
         if (draw.indexCount == 0) continue;
         push.material = draw.material;
+        cmd.setCullMode(cullModeOf(draw));
         cmd.pushConstants<gpu::MaskVisibilityPush>(
             *visibilityPipeline.layout,
             vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0, push);

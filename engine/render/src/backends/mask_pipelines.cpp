@@ -86,7 +86,8 @@ VisibilityPipeline makeVisibilityPipeline(const vulkan::Context& ctx, const GpuS
         {}, vk::PrimitiveTopology::eTriangleList);
     const vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
     vk::PipelineRasterizationStateCreateInfo rasterization;
-    rasterization.setCullMode(vk::CullModeFlagBits::eNone).setLineWidth(1.0f);
+    // Cull mode per draw, as the forward passes (cullModeOf): the same faces reach the lattice.
+    rasterization.setFrontFace(vk::FrontFace::eCounterClockwise).setLineWidth(1.0f);
     const vk::PipelineMultisampleStateCreateInfo multisample; // one sample per lattice texel
     vk::PipelineDepthStencilStateCreateInfo depthState;
     depthState.setDepthTestEnable(depth).setDepthWriteEnable(depth).setDepthCompareOp(
@@ -95,7 +96,8 @@ VisibilityPipeline makeVisibilityPipeline(const vulkan::Context& ctx, const GpuS
     blendAttachment.setColorWriteMask(vk::ColorComponentFlagBits::eR |
                                       vk::ColorComponentFlagBits::eG);
     const vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, blendAttachment);
-    const vk::DynamicState dynamic[] = {vk::DynamicState::eViewport, vk::DynamicState::eScissor};
+    const vk::DynamicState dynamic[] = {vk::DynamicState::eViewport, vk::DynamicState::eScissor,
+                                        vk::DynamicState::eCullMode};
     const vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
     const vk::PipelineRenderingCreateInfo rendering(0, kVisibilityFormat,
                                                     depth ? kDepthFormat : vk::Format::eUndefined);

@@ -102,6 +102,13 @@ void updateSceneView(const vulkan::Context& ctx, GpuScene& gpuScene, const scene
 std::vector<gpu::MaterialGpu> materialRecords(const scene::Scene& scene,
                                               const std::vector<int>& textureSlots);
 
+// The cull mode of a draw (dynamic state in every pass that draws the scene's faces, so that
+// all backends see the same ones): back faces for single-sided materials, else none. Shadow
+// maps draw both faces.
+inline vk::CullModeFlags cullModeOf(const scene::DrawRecord& draw) {
+    return draw.cullBackFaces ? vk::CullModeFlagBits::eBack : vk::CullModeFlagBits::eNone;
+}
+
 // The set-0 bindings of the scene for shaders of `stages`: vertices, indices, materials,
 // draws, and, when textureCount > 0, the texture array of that size (pass
 // scene.textureCount(); a shader compiled with WEAVE_SCENE_TEXTURES needs it).

@@ -42,6 +42,10 @@ struct DrawRecord {
     std::uint32_t mesh = 0;       // index into Scene::meshes
     std::uint32_t firstVertex = 0; // the object's vertices: [firstVertex, + vertexCount)
     std::uint32_t vertexCount = 0;
+    // The material is single-sided (glTF doubleSided false): back faces are culled. The
+    // indices are wound so that counter-clockwise on screen is the front face even where the
+    // object's transform mirrors (negative determinant, glTF's rule).
+    bool cullBackFaces = false;
 };
 
 struct RenderGeometry {

@@ -8,7 +8,7 @@
 //  - the `pixel` camera makes world units framebuffer pixels: x right, y down, origin at the
 //    framebuffer's upper-left corner, z orders depth with smaller nearer;
 //  - indices are uint32 triangle lists, three per triangle, counter-clockwise = front as in
-//    glTF (weave renders without back-face culling; see Material::doubleSided).
+//    glTF; back faces are culled where the material is single-sided (Material::doubleSided).
 #pragma once
 
 #include "weave/scene/animation.hpp"
@@ -114,7 +114,7 @@ struct Material {
     CheckerParams checker;
     ZonePlateParams zoneplate;
     TextureParams texture;
-    bool doubleSided = true; // recorded from glTF; weave draws every face regardless
+    bool doubleSided = true; // glTF's doubleSided: false culls back faces (shadow maps keep both)
 };
 
 // Object-space geometry, one material. Optional attributes are empty or have one entry per

@@ -13,12 +13,12 @@ using namespace weave::render;
 
 namespace {
 
-RenderReport renderTextured(const std::string& scene, const std::string& backend) {
+RenderReport renderTextured(const std::string& scene, const std::string& backend, int size = 96) {
     RenderRequest r;
     r.scene = scene;
     r.backendName = backend;
-    r.settings.width = 96;
-    r.settings.height = 96;
+    r.settings.width = size;
+    r.settings.height = size;
     r.settings.spp = 4;
     r.warmup = 0;
     r.context = vulkan::testing::validatedOptions();
@@ -46,15 +46,7 @@ TEST_CASE("single-sided glTF materials cull back faces in every backend", "[rend
     }
     for (const char* backend : {"mask", "grids", "multipass", "ssaa", "msaa"}) {
         INFO(backend);
-        RenderRequest r;
-        r.scene = path;
-        r.backendName = backend;
-        r.settings.width = 256;
-        r.settings.height = 256;
-        r.settings.spp = 4;
-        r.warmup = 0;
-        r.context = vulkan::testing::validatedOptions();
-        const RenderReport report = renderScene(r);
+        const RenderReport report = renderTextured(path, backend, 256);
         CHECK(report.validationMessages == 0);
         // Linear values: sRGB (> 0.5, < 0.25, < 0.25) is the cross's red, the reverse the ticks' green.
         int red = 0, green = 0;

@@ -91,26 +91,29 @@ struct DrawGpu {
     uint object;   // the scene object ("instance id")
 };
 
-// Per-draw push constants of the forward passes, 128 bytes (the guaranteed minimum).
-//   viewProj           camera-relative world -> clip (scene::CameraMatrices::viewProjF())
+// Per-draw push constants of the forward passes, 64 bytes.
+//   texelFromNdc       the viewport as a map from NDC to the target's texels: texel
+//                      coordinate = ndc * xy + zw (texel (a, b) has its centre at a + 0.5, b + 0.5)
+//   pixelScale         screen pixels per framebuffer texel in x, in y: grids Tw, Th
+//                      (multiply hardware uv derivatives by 1/pixelScale), ssaa 1/sqrt(S)
+//   cullExtent         layered (forward.geom): the target's extent in texels, whose texel centres
+//                      are the layer's samples - the geometry shader drops a triangle from a layer
+//                      when its box holds none of them; (0, 0): every triangle reaches every layer
 //   draw               index into draws[] (gives material and object)
 //   layerBase/Count    the layers of the sample buffer this draw writes (grids: all N;
 //                      multipass: one)
 //   shadingIterations  0 for cheap shading, kExpensiveShadingIterations for expensive
-//   screen             (W, H, 1/W, 1/H) of the framebuffer being emulated, pixels
-//   pixelScale         (screen pixels per framebuffer texel in x, in y, 0, 0): grids Tw, Th
-//                      (multiply hardware uv derivatives by 1/pixelScale), ssaa 1/sqrt(S)
 //   layerTable         first entry of this draw's layer transforms in the layer table: 0 for
 //                      every static draw; a moving draw (motion blur) has its own N entries,
 //                      layer k's transform at sample k's moment (forward/forward_interop.h)
 struct DrawPush {
-    mat4 viewProj;
+    vec4 texelFromNdc;
+    vec2 pixelScale;
+    vec2 cullExtent;
     uint draw;
     uint layerBase;
     uint layerCount;
     uint shadingIterations;
-    vec4 screen;
-    vec4 pixelScale;
     uint layerTable;
     uint pad0;
     uint pad1;
@@ -122,7 +125,7 @@ WEAVE_GPU_END
 #ifdef __cplusplus
 static_assert(sizeof(weave::gpu::MaterialGpu) == 80, "std430: 5 x 16 bytes");
 static_assert(sizeof(weave::gpu::DrawGpu) == 16, "std430: one uvec4");
-static_assert(sizeof(weave::gpu::DrawPush) == 128, "push constants: 8 x 16 bytes");
+static_assert(sizeof(weave::gpu::DrawPush) == 64, "push constants: 4 x 16 bytes");
 #endif
 
 #endif // WEAVE_SHADERS_COMMON_SCENE_INTEROP_H

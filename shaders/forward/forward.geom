@@ -4,6 +4,7 @@
 // loop (measured fastest on llvmpipe, DESIGN.md section 2), each through its layer's
 // clip-space transform, so that coverage, depth and varyings are evaluated at the sample
 // (a moving draw's own transforms, at each layer's moment, start at push.layerTable).
+// A triangle that can cover none of a layer's samples is not emitted to that layer.
 #include "forward/forward_common.glsl"
 
 layout(triangles) in;
@@ -19,14 +20,44 @@ layout(location = 1) out vec4 outColor;
 layout(location = 2) out vec3 outNormal;
 layout(location = 3) flat out uint outLayer;
 
+// How far the rasteriser may move a vertex from where this shader computes it, in texels:
+// it snaps to subPixelPrecisionBits >= 4 (half a 1/16 texel) and applies the viewport in
+// its own float arithmetic. 1/16 texel bounds both.
+const float kSnapMargin = 1.0 / 16.0;
+
+// Whether the triangle (clip-space corners, this layer's transform applied) can cover no
+// sample of the layer: its box, widened by kSnapMargin, holds no texel centre of the target.
+// Most of a fine mesh's triangles are smaller than a grid texel, and each layer samples only
+// one point per texel, so most (triangle, layer) pairs cover nothing; dropping them here
+// spares the rasteriser their vertices and setup (DESIGN.md section 2). Only triangles wholly
+// in front of the eye are tested: their clipped parts project inside their corners' box.
+bool coversNoSample(vec4 c0, vec4 c1, vec4 c2) {
+    if (push.cullExtent.x == 0.0 || !(c0.w > 0.0 && c1.w > 0.0 && c2.w > 0.0))
+        return false;
+    const vec2 t0 = c0.xy / c0.w * push.texelFromNdc.xy + push.texelFromNdc.zw;
+    const vec2 t1 = c1.xy / c1.w * push.texelFromNdc.xy + push.texelFromNdc.zw;
+    const vec2 t2 = c2.xy / c2.w * push.texelFromNdc.xy + push.texelFromNdc.zw;
+    const vec2 lo = min(min(t0, t1), t2) - kSnapMargin;
+    const vec2 hi = max(max(t0, t1), t2) + kSnapMargin;
+    // Texel a has its centre a + 0.5 in [lo, hi] for a in [ceil(lo - 0.5), floor(hi - 0.5)].
+    const vec2 first = max(ceil(lo - 0.5), vec2(0.0));
+    const vec2 last = min(floor(hi - 0.5), push.cullExtent - 1.0);
+    return any(greaterThan(first, last));
+}
+
 void main() {
     const uint count = min(push.layerCount, kForwardMaxLayersPerDraw);
     for (uint i = 0u; i < count; ++i) {
         const uint layer = push.layerBase + i;
         const mat4 clipFromWorld = forwardLayers[push.layerTable + layer].clipFromWorld;
         const mat3 normalFromWorld = mat3(forwardLayers[push.layerTable + layer].normalFromWorld);
+        const vec4 clip[3] = vec4[3](clipFromWorld * gl_in[0].gl_Position,
+                                     clipFromWorld * gl_in[1].gl_Position,
+                                     clipFromWorld * gl_in[2].gl_Position);
+        if (coversNoSample(clip[0], clip[1], clip[2]))
+            continue;
         for (int v = 0; v < 3; ++v) {
-            gl_Position = clipFromWorld * gl_in[v].gl_Position;
+            gl_Position = clip[v];
             gl_Layer = int(layer); // the pass renders all layers of the sample buffer
             outUv = inUv[v];
             outColor = inColor[v];

@@ -2,6 +2,7 @@
 // test_parity*): a scene rendered by one backend under the validated context.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -26,10 +27,13 @@ struct ForwardRun {
     std::optional<GpuScene> gpu;
     std::unique_ptr<Backend> backend;
 
-    ForwardRun(const vulkan::Context& ctx, scene::Scene sceneIn, RenderSettings settingsIn)
+    // adjustPlan, when given, may change the plan before the backend is made from it.
+    ForwardRun(const vulkan::Context& ctx, scene::Scene sceneIn, RenderSettings settingsIn,
+               const std::function<void(FramePlan&)>& adjustPlan = {})
         : scene(std::move(sceneIn)), settings(std::move(settingsIn)) {
         geometry = scene::buildRenderGeometry(scene, settings.width, settings.height);
         plan = makeFramePlan(scene.features(), settings, PlanLimits::fromDevice(ctx.info()));
+        if (adjustPlan) adjustPlan(plan);
         gpu.emplace(uploadScene(ctx, scene, geometry, plan));
         backend = makeBackend(ctx, plan, *gpu, settings);
     }

@@ -9,6 +9,8 @@
 #include "weave/render/backends/forward_grids.hpp"
 #include "weave/samplepatterns/generator.hpp"
 #include "weave/samplepatterns/standard_tables.hpp"
+#include "weave/samplepatterns/table_io.hpp"
+#include "weave/scene/builtin_scenes.hpp"
 
 using namespace weave;
 using namespace weave::render;
@@ -122,7 +124,62 @@ void interpolationTest(const vulkan::Context& ctx, const sp::InterleavedTable& t
     CHECK(maxError < 2e-3);
 }
 
+// The sample buffer of one grids frame, with the geometry shader's culling of triangles that
+// cover no sample of a layer on or off (FramePlan::cullSampleMisses).
+std::vector<float> gridsSamples(const vulkan::Context& ctx, const scene::Scene& s,
+                                const RenderSettings& settings, bool cull) {
+    ForwardRun run(ctx, s, settings, [cull](FramePlan& plan) {
+        REQUIRE(plan.cullSampleMisses); // grids culls unless told not to
+        plan.cullSampleMisses = cull;
+    });
+    run.render();
+    return dynamic_cast<GridsBackend&>(*run.backend).downloadSampleBuffer();
+}
+
+// Culling drops only what could not have covered a sample: every sample stays bit for bit.
+void cullChangesNothing(const vulkan::Context& ctx, const scene::Scene& s, const std::string& table,
+                        int size) {
+    sp::InterleavedTable t = sp::loadTable(table);
+    const int spp = int(std::lround(t.samplesPerPixel()));
+    const RenderSettings settings =
+        forwardSettings(BackendKind::Grids, size, size, spp, std::move(t));
+    const std::vector<float> culled = gridsSamples(ctx, s, settings, true);
+    const std::vector<float> full = gridsSamples(ctx, s, settings, false);
+    REQUIRE(culled.size() == full.size());
+    std::size_t differ = 0, lit = 0;
+    for (std::size_t i = 0; i < full.size(); i += 4) {
+        if (!std::equal(&culled[i], &culled[i] + 4, &full[i]) && differ++ < 4)
+            UNSCOPED_INFO("texel " << i / 4 << ": " << culled[i] << " culled, " << full[i]
+                                   << " not");
+        lit += full[i] != full[0] || full[i + 1] != full[1] || full[i + 2] != full[2];
+    }
+    INFO(s.name << ", " << table << " at " << size << "^2");
+    CHECK(lit > full.size() / 4 / 20); // the scene is in view: some samples differ from texel 0
+    CHECK(differ == 0);
+}
+
 } // namespace
+
+TEST_CASE_METHOD(ValidatedContext,
+                 "grids: dropping triangles that cover no sample changes no sample",
+                 "[grids][cull]") {
+    SECTION("FlightHelmet: most of its triangles are smaller than a grid texel") {
+        const std::string path =
+            std::string(WEAVE_SHARED_DATA_DIR) + "/gltf/FlightHelmet_bevy512/FlightHelmet.gltf";
+        cullChangesNothing(ctx, scene::loadScene(path, 128, 128), "il-4x4-16", 128);
+    }
+    SECTION("the wheel in motion: each layer has its own moment's transform") {
+        cullChangesNothing(ctx, scene::makeBuiltinScene("wheel", 64, 64), "il-4x4-16-xyt", 64);
+    }
+    SECTION("depth-of-field: each layer has its own lens point") {
+        cullChangesNothing(ctx, scene::makeBuiltinScene("depth-of-field", 64, 64),
+                           "il-4x4-16-xy-lens", 64);
+    }
+    SECTION("checker-horizon: a ground plane from behind the eye to the horizon") {
+        cullChangesNothing(ctx, scene::makeBuiltinScene("checker-horizon", 64, 64), "il-4x4-16",
+                           64);
+    }
+}
 
 TEST_CASE_METHOD(ValidatedContext, "grids: a tiny triangle at a sample lights exactly that sample",
                  "[grids][cts]") {

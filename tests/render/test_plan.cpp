@@ -186,6 +186,12 @@ TEST_CASE("fence with grids has a layered depth attachment, checker-horizon need
     CHECK_FALSE(flat.needsDepth);
     CHECK(flat.attachment("depth") == nullptr);
     CHECK(flat.materials.checker);
+    // grids drops triangles from the layers whose samples they miss; multipass draws all.
+    CHECK(plan.cullSampleMisses);
+    CHECK(toJson(plan)["cull_sample_misses"] == true);
+    const FramePlan multipass = makeFramePlan(fence, settingsFor(BackendKind::Multipass, "il-2x2-4"));
+    CHECK_FALSE(multipass.cullSampleMisses);
+    CHECK_FALSE(toJson(multipass).contains("cull_sample_misses"));
 }
 
 TEST_CASE("mask with an xyt table is a clear error naming the way out", "[plan]") {

@@ -162,6 +162,7 @@ void planGrids(FramePlan& plan, const RenderSettings& s, const PlanLimits& limit
             plan.passes.push_back({"grid " + std::to_string(k), "graphics"});
     } else {
         plan.passes.push_back({"grids", "graphics"});
+        plan.cullSampleMisses = true;
     }
     plan.passes.push_back({"resolve", "compute"});
     plan.pipelines = {rasterPipeline(multipass ? "multipass.raster" : "grids.raster", plan),
@@ -424,6 +425,7 @@ nlohmann::json toJson(const FramePlan& plan) {
                        {"posed_vertices", plan.posedVertices}};
     if (plan.attachment("samples"))
         j["sample_buffer"] = {{"layers", plan.layers}, {"width", plan.gridWidth}, {"height", plan.gridHeight}};
+    if (plan.backend == BackendKind::Grids) j["cull_sample_misses"] = plan.cullSampleMisses;
     if (plan.backend == BackendKind::Mask) {
         j["lattice"] = {{"k", plan.lattice}, {"width", plan.latticeWidth}, {"height", plan.latticeHeight}};
         j["resolve"] = plan.resolveInShade ? "in-shade" : "sample-buffer";

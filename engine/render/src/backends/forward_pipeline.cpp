@@ -66,6 +66,11 @@ std::uint32_t guardBand(std::uint32_t texels, std::uint32_t maxViewportDimension
     return texels >= maxViewportDimension ? 0u : std::min(texels, (maxViewportDimension - texels) / 2);
 }
 
+vk::Viewport forwardViewport(glm::uvec2 texels, glm::uvec2 guard) {
+    return vk::Viewport(-float(guard.x), -float(guard.y), float(texels.x + 2 * guard.x),
+                        float(texels.y + 2 * guard.y), 0.0f, 1.0f);
+}
+
 ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& plan,
                                  const GpuScene& scene, ForwardPipelineDesc desc)
     : ctx_(&ctx), scene_(&scene), desc_(std::move(desc)) {
@@ -77,6 +82,10 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
                                  "--backend multipass");
     if (desc_.perSampleShading && !ctx.has(vulkan::Feature::SampleRateShading))
         throw RenderError(name + ": the device has no sample-rate shading (msaa)");
+    if (desc_.cullSampleMisses &&
+        (!desc_.layered || desc_.targetTexels.x == 0 || desc_.targetTexels.y == 0))
+        throw RenderError(name + ": culling sample misses needs a layered pipeline and its "
+                                 "target's size");
 
     const vk::ShaderStageFlags stages = drawStages(desc_.layered);
     const bool textured = scene.textureCount() > 0;
@@ -181,12 +190,13 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
     pipeline_ = vk::raii::Pipeline(ctx.device(), nullptr, info);
     ctx.name(pipeline_, name + " pipeline");
 
-    pushTemplate_.viewProj = scene.matrices.viewProjF();
     pushTemplate_.shadingIterations =
         plan.shadingCost == ShadingCost::Expensive ? kExpensiveShadingIterations : 0u;
-    pushTemplate_.screen = glm::vec4(float(plan.width), float(plan.height),
-                                     1.0f / float(plan.width), 1.0f / float(plan.height));
-    pushTemplate_.pixelScale = glm::vec4(desc_.pixelScale, 0.0f, 0.0f);
+    pushTemplate_.pixelScale = desc_.pixelScale;
+    // forwardViewport's map from NDC to target texels: x_t = (ndc + 1) (T + 2 g) / 2 - g.
+    const glm::vec2 texels(desc_.targetTexels);
+    pushTemplate_.texelFromNdc = glm::vec4(texels / 2.0f + glm::vec2(desc_.guard), texels / 2.0f);
+    pushTemplate_.cullExtent = desc_.cullSampleMisses ? texels : glm::vec2(0.0f);
 }
 
 void ForwardPipeline::writeLayerTables() const {
@@ -205,13 +215,14 @@ void ForwardPipeline::updateView(ForwardPipelineDesc desc) {
         desc.perSampleShading == d.perSampleShading && desc.layers.size() == d.layers.size() &&
         desc.movingLayers.size() == d.movingLayers.size() && desc.drawTable == d.drawTable &&
         desc.posedVertices.size() == d.posedVertices.size() && desc.posedFirst == d.posedFirst &&
-        desc.pixelScale == d.pixelScale && desc.shadows == d.shadows;
+        desc.pixelScale == d.pixelScale && desc.shadows == d.shadows &&
+        desc.targetTexels == d.targetTexels && desc.guard == d.guard &&
+        desc.cullSampleMisses == d.cullSampleMisses;
     if (!same)
         throw RenderError(d.name + ": a new view may change the layer transforms and posed "
                                    "vertices only, not the pipeline's layout");
     desc_ = std::move(desc);
     writeLayerTables();
-    pushTemplate_.viewProj = scene_->matrices.viewProjF();
 }
 
 void ForwardPipeline::recordDraws(const vk::raii::CommandBuffer& cmd, std::uint32_t layerBase,

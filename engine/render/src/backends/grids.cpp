@@ -202,7 +202,10 @@ ForwardPipelineDesc GridsBackend::pipelineDesc() const {
                              .depth = plan_.needsDepth,
                              .layered = !multipass_,
                              .layers = gridLayers(table_, scene_, plan_, guard_),
-                             .pixelScale = glm::vec2(table_.tileWidth, table_.tileHeight)};
+                             .pixelScale = glm::vec2(table_.tileWidth, table_.tileHeight),
+                             .targetTexels = {gridWidth_, gridHeight_},
+                             .guard = guard_,
+                             .cullSampleMisses = !multipass_ && plan_.cullSampleMisses};
     addMotion(desc, table_, scene_, plan_, guard_);
     return desc;
 }
@@ -235,9 +238,7 @@ void GridsBackend::record(const vk::raii::CommandBuffer& cmd) {
                                                 backgroundClear(scene_));
         vk::RenderingInfo info({}, area, layerCount, 0, color, depth_ ? &depthClear : nullptr);
         cmd.beginRendering(info);
-        cmd.setViewport(0, vk::Viewport(-float(guard_.x), -float(guard_.y),
-                                        float(gridWidth_ + 2 * guard_.x),
-                                        float(gridHeight_ + 2 * guard_.y), 0, 1));
+        cmd.setViewport(0, forwardViewport({gridWidth_, gridHeight_}, guard_));
         cmd.setScissor(0, area);
     };
     if (!multipass_) {

@@ -1,8 +1,8 @@
 // The graphics pipeline every forward backend draws the scene with (shaders/forward/*):
 // RenderVertex vertex input, the scene's set 0, a layer table as set 1 (one clip-space
-// transform per layer of the target, forward/forward_interop.h), DrawPush per draw, no
-// culling, optional D32 depth (LESS_OR_EQUAL), dynamic viewport and scissor, dynamic
-// rendering (no render pass objects).
+// transform per layer of the target, forward/forward_interop.h), DrawPush per draw, the cull
+// mode per draw (single-sided materials cull back faces), optional D32 depth
+// (LESS_OR_EQUAL), dynamic viewport and scissor, dynamic rendering (no render pass objects).
 //
 // Layer transforms (forwardLayer): a target whose texel (i, j) is the point sample at
 // screen position origin + (i Tx, j Ty) - a grid (T = tile, origin = pos_k), the ssaa image
@@ -45,6 +45,9 @@ gpu::ForwardLayerGpu forwardLayer(const scene::CameraMatrices& matrices, int wid
 // maxViewportDimensions: up to one target size per side, 0 where the target alone fills it.
 std::uint32_t guardBand(std::uint32_t texels, std::uint32_t maxViewportDimension);
 
+// The viewport forwardLayer's transforms assume: `guard` texels beyond the target on every side.
+vk::Viewport forwardViewport(glm::uvec2 texels, glm::uvec2 guard);
+
 class ShadowPass;
 
 struct ForwardPipelineDesc {
@@ -68,6 +71,13 @@ struct ForwardPipelineDesc {
     std::vector<std::uint32_t> posedFirst{};
     static constexpr std::uint32_t kNotPosed = ~0u;
     glm::vec2 pixelScale{1.0f};           // screen pixels per target texel (DrawPush)
+    // Layered: the target the layer transforms map onto (forwardLayer's texels and guard; the
+    // caller renders with forwardViewport(targetTexels, guard)), and whether the geometry
+    // shader drops a triangle from a layer when its box holds none of the layer's texel
+    // centres (FramePlan::cullSampleMisses; it needs targetTexels).
+    glm::uvec2 targetTexels{0};
+    glm::uvec2 guard{0};
+    bool cullSampleMisses = false;
     // Soft shadows (scenes with an area light): the shadowed fragment shaders and the pass's
     // set kShadowSet (shadow_pass.hpp); it must outlive the pipeline.
     const ShadowPass* shadows = nullptr;
@@ -85,10 +95,9 @@ public:
 
     // A new view (Backend::updateView): `desc` must be the one the pipeline was made with but
     // for the view-dependent fields - layers, movingLayers and posedVertices (same sizes),
-    // recomputed for the GpuScene's new camera and shutter - and the scene's matrices are read
-    // again for the push template. Rewrites the layer table and posed vertices in their
-    // buffers; pipeline, layouts and descriptor sets stay. Precondition: no recorded draw is
-    // executing. Throws RenderError when anything else differs.
+    // recomputed for the GpuScene's new camera and shutter. Rewrites the layer table and posed
+    // vertices in their buffers; pipeline, layouts and descriptor sets stay. Precondition: no
+    // recorded draw is executing. Throws RenderError when anything else differs.
     void updateView(ForwardPipelineDesc desc);
 
     // Inside a rendering scope whose viewport/scissor the caller set: binds everything and

@@ -26,11 +26,12 @@ layout(location = 3) flat out uint outLayer;
 const float kSnapMargin = 1.0 / 16.0;
 
 // Whether the triangle (clip-space corners, this layer's transform applied) can cover no
-// sample of the layer: its box, widened by kSnapMargin, holds no texel centre of the target.
+// sample of the layer: its box, widened by kSnapMargin, holds no texel centre of the target,
+// or it holds at most 2 x 2 and each lies outside the triangle grown by kSnapMargin.
 // Most of a fine mesh's triangles are smaller than a grid texel, and each layer samples only
 // one point per texel, so most (triangle, layer) pairs cover nothing; dropping them here
 // spares the rasteriser their vertices and setup (DESIGN.md section 2). Only triangles wholly
-// in front of the eye are tested: their clipped parts project inside their corners' box.
+// in front of the eye are tested: their clipped parts project inside their projected corners.
 bool coversNoSample(vec4 c0, vec4 c1, vec4 c2) {
     if (push.cullExtent.x == 0.0 || !(c0.w > 0.0 && c1.w > 0.0 && c2.w > 0.0))
         return false;
@@ -42,7 +43,29 @@ bool coversNoSample(vec4 c0, vec4 c1, vec4 c2) {
     // Texel a has its centre a + 0.5 in [lo, hi] for a in [ceil(lo - 0.5), floor(hi - 0.5)].
     const vec2 first = max(ceil(lo - 0.5), vec2(0.0));
     const vec2 last = min(floor(hi - 0.5), push.cullExtent - 1.0);
-    return any(greaterThan(first, last));
+    if (any(greaterThan(first, last)))
+        return true;
+    if (any(greaterThan(last - first, vec2(1.0))))
+        return false; // more than 2 x 2 candidates: let the rasteriser look
+    // Up to 2 x 2 candidate centres: a centre outside the triangle grown by kSnapMargin is not
+    // covered. An edge's signed distance to a centre is positive on the triangle's side.
+    const float area = (t1.x - t0.x) * (t2.y - t0.y) - (t2.x - t0.x) * (t1.y - t0.y);
+    const vec3 lengths = vec3(length(t1 - t0), length(t2 - t1), length(t0 - t2));
+    // A sliver thinner than the margin may flip its orientation when snapped: keep it.
+    if (abs(area) <= kSnapMargin * max(lengths.x, max(lengths.y, lengths.z)))
+        return false;
+    const float side = sign(area);
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) {
+            const vec2 p = min(first + vec2(i, j), last) + 0.5;
+            const vec3 edges =
+                side * vec3((t1.x - t0.x) * (p.y - t0.y) - (t1.y - t0.y) * (p.x - t0.x),
+                            (t2.x - t1.x) * (p.y - t1.y) - (t2.y - t1.y) * (p.x - t1.x),
+                            (t0.x - t2.x) * (p.y - t2.y) - (t0.y - t2.y) * (p.x - t2.x));
+            if (all(greaterThanEqual(edges, -kSnapMargin * lengths)))
+                return false;
+        }
+    return true;
 }
 
 void main() {

@@ -98,7 +98,7 @@ struct DrawGpu {
 //                      (multiply hardware uv derivatives by 1/pixelScale), ssaa 1/sqrt(S)
 //   cullExtent         layered (forward.geom): the target's extent in texels, whose texel centres
 //                      are the layer's samples - the geometry shader drops a triangle from a layer
-//                      when its box holds none of them; (0, 0): every triangle reaches every layer
+//                      where it can cover none of them; (0, 0): every triangle reaches every layer
 //   draw               index into draws[] (gives material and object)
 //   layerBase/Count    the layers of the sample buffer this draw writes (grids: all N;
 //                      multipass: one)

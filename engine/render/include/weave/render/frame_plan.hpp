@@ -141,9 +141,9 @@ struct FramePlan {
     std::uint32_t layers = 0;
     std::uint32_t gridWidth = 0;
     std::uint32_t gridHeight = 0;
-    // grids: the geometry shader drops a triangle from a layer when the triangle's box holds
-    // none of the layer's texel centres, so that it covers no sample there (true; a test may
-    // turn it off to check that the image does not change).
+    // grids: the geometry shader drops a triangle from a layer where it can cover none of the
+    // layer's texel centres (none in its box, or the few in its box outside its edges; true; a
+    // test may turn it off to check that the image does not change).
     bool cullSampleMisses = false;
     // Mask: the lattice and its bands; whether the shade pass resolves (MaskResolve: then
     // the grids above are the table's, but no sample buffer exists).

@@ -73,8 +73,8 @@ struct ForwardPipelineDesc {
     glm::vec2 pixelScale{1.0f};           // screen pixels per target texel (DrawPush)
     // Layered: the target the layer transforms map onto (forwardLayer's texels and guard; the
     // caller renders with forwardViewport(targetTexels, guard)), and whether the geometry
-    // shader drops a triangle from a layer when its box holds none of the layer's texel
-    // centres (FramePlan::cullSampleMisses; it needs targetTexels).
+    // shader drops a triangle from a layer where it can cover none of the layer's texel
+    // centres (FramePlan::cullSampleMisses, forward.geom's coversNoSample; needs targetTexels).
     glm::uvec2 targetTexels{0};
     glm::uvec2 guard{0};
     bool cullSampleMisses = false;

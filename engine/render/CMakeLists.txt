@@ -7,7 +7,8 @@ file(GLOB render_shader_files CONFIGURE_DEPENDS
     ${CMAKE_SOURCE_DIR}/shaders/forward/*.vert ${CMAKE_SOURCE_DIR}/shaders/forward/*.geom
     ${CMAKE_SOURCE_DIR}/shaders/forward/*.frag ${CMAKE_SOURCE_DIR}/shaders/forward/*.comp
     ${CMAKE_SOURCE_DIR}/shaders/resolve/*.comp
-    ${CMAKE_SOURCE_DIR}/shaders/mask/*.vert ${CMAKE_SOURCE_DIR}/shaders/mask/*.frag
+    ${CMAKE_SOURCE_DIR}/shaders/mask/*.vert ${CMAKE_SOURCE_DIR}/shaders/mask/*.geom
+    ${CMAKE_SOURCE_DIR}/shaders/mask/*.frag
     ${CMAKE_SOURCE_DIR}/shaders/mask/*.comp)
 if(NOT render_sources OR NOT render_shader_files)
     return() # nothing to build yet

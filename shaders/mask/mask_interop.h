@@ -8,14 +8,21 @@
 
 WEAVE_GPU_BEGIN
 
-// shade.comp, set 0 (after the scene's bindings):
-WEAVE_CONSTANT(uint, kMaskVisibilityBinding, 16u)   // usampler2D: the band's visibility
+// The coverage pass (mask/coverage.*) and shade.comp, set 0 (after the scene's bindings):
+// uint64_t coverage[]: one slot per enabled sample of the band, (band pixel index) * slots +
+// (the sample's place in its pixel's mask), slots = the most samples any pixel's mask has.
+// The coverage pass keeps the nearest covering triangle per slot by atomic min of
+// (depth bits << 32) | ~triangle (mask/coverage_body.glsl); the clear value, all ones,
+// is no triangle.
+WEAVE_CONSTANT(uint, kMaskCoverageBinding, 16u)
 WEAVE_CONSTANT(uint, kMaskSampleBufferBinding, 17u) // image2DArray rgba32f: the sample buffer
 WEAVE_CONSTANT(uint, kMaskCellsBinding, 18u)        // uint cellOffsets[cells + 1], then samples
 WEAVE_CONSTANT(uint, kMaskSamplesBinding, 19u)      // MaskSampleGpu samples[N]
-// uint counters[4]: [0] samples shaded; resolving in the shade pass also [1] non-finite
-// samples dropped and [2] empty pixels (the gather resolve's counters).
+// uint counters[6]: [0] samples shaded; resolving in the shade pass also [1] non-finite
+// samples dropped and [2] empty pixels (the gather resolve's counters); [4, 5] the coverage
+// pass's sample tests as one uint64_t (every fragment tests its pixel's whole mask).
 WEAVE_CONSTANT(uint, kMaskCountersBinding, 20u)
+WEAVE_CONSTANT(uint, kMaskCounterWords, 6u)
 WEAVE_CONSTANT(uint, kMaskSetupStoreBinding, 21u)   // image2D rgba32f: setup.comp writes
 WEAVE_CONSTANT(uint, kMaskSetupBinding, 22u)        // sampler2D: the same image, shade reads
 // Resolving in the shade pass (shade_resolve*.comp, WEAVE_MASK_RESOLVE), instead of the
@@ -31,20 +38,23 @@ WEAVE_CONSTANT(uint, kMaskOutputBinding, 23u) // image2D rgba32f: W x H
 // as a float (exact below 2^24) in its q.x coefficient and 0 in the others. Texel (x, y) of
 // triangle t, coefficient k (0: q.x, 1: q.y, 2: constant) of group g: x = t % width,
 // y = (t / width) * 18 + 3 k + g.
-// Then the corners' own attributes, for a triangle whose planes degenerate (P(1) . q = 0:
-// the shade pass interpolates them with the rasteriser's barycentrics instead): texel
-// 9 + i = (1, u, v, 0) of corner i, 12 + i its colour, 15 + i (nx, ny, nz, 0).
+// Then the corners' own attributes, for a triangle whose planes degenerate (P(1) . q = 0, a
+// triangle seen edge-on that covers samples only once snapped: the shade pass interpolates
+// them with screen-space barycentrics of the snapped corners instead): texel 9 + i =
+// (1, u, v, 0) of corner i, 12 + i its colour, 15 + i (nx, ny, nz, 0); texel 18 = the snapped
+// screen positions of corners 0 and 1, texel 19 = corner 2's, then (0, 0).
 // The shade pass fetches groups 1 and 2 (and their corners) only where a material of the
 // scene reads the vertex colour or the normal (kMaskColourSpecId, kMaskNormalSpecId):
 // llvmpipe executes both sides of every branch, so every fetch in the shader costs on every
-// sample, and the fence needs 6 of the 18.
-WEAVE_CONSTANT(uint, kMaskSetupTexels, 18u)
+// sample, and the fence needs 6 of the 20.
+WEAVE_CONSTANT(uint, kMaskSetupTexels, 20u)
+WEAVE_CONSTANT(uint, kMaskSetupScreenTexel, 18u) // the snapped screen corners
 WEAVE_CONSTANT(uint, kMaskSetupCornerTexel, 9u) // the first corner texel
 WEAVE_CONSTANT(uint, kMaskSetupGroupSize, 64u) // triangles per setup.comp workgroup
 
 // Specialization constant ids of shade.comp (below 100: the pass's own).
 WEAVE_CONSTANT(uint, kMaskPerPixelSpecId, 0u)  // bool: ShadingRate::PerPixel
-WEAVE_CONSTANT(uint, kMaskAlphaTestSpecId, 1u) // bool (visibility.frag): evaluate alpha masks
+WEAVE_CONSTANT(uint, kMaskAlphaTestSpecId, 1u) // bool (coverage pass): evaluate alpha masks
 // The random scheme (resolve/random_interop.h): samples from the hash instead of the table,
 // sample s of pixel (x, y) into layer s, texel (x, y) (the push constants' tile is 1x1).
 WEAVE_CONSTANT(uint, kMaskRandomSpecId, 2u)         // bool
@@ -60,8 +70,8 @@ WEAVE_CONSTANT(uint, kMaskNormalSpecId, 9u)         // bool: a material is lit (
 // more re-read the visibility buffer (correct, slower).
 WEAVE_CONSTANT(uint, kMaskCachedSamples, 32u)
 
-// One table sample as the shade pass needs it, 16 bytes:
-//   lattice  (i, j) = round(frac(pos) * K): the candidate inside its pixel, in [0, K)
+// One table sample as the coverage and shade passes need it, 16 bytes:
+//   lattice  (i, j) = round(frac(pos) * K): the sample's lattice point inside its pixel, in [0, K)
 //   layer    the sample index k (= the sample buffer's layer)
 //   weight   resolving in the shade pass: the sample's weight in its pixel's gather list
 //            (which then lists exactly the cell's mask, in mask order); else 0
@@ -72,31 +82,31 @@ struct MaskSampleGpu {
     float weight;
 };
 
-// visibility.vert/.frag push constants, 112 bytes:
-//   viewProj         camera-relative world -> clip, unshifted (scene::CameraMatrices)
-//   latticeScale     (sx, sy, ox, oy): clip.xy' = clip.xy * (sx, sy) + clip.w * (ox, oy) maps
-//                    screen pixels onto the band's lattice texels (texel centre = i/K)
-//   screen           (W, H, snap, K): snap = 2^subPixelPrecisionBits (0: no snapping)
-//   material         index into materials[] of the draw (alpha test)
-//   bandOrigin       screen pixel of the band's first lattice texel (alpha test's position)
-struct MaskVisibilityPush {
+// coverage.vert/.geom/.frag push constants, 112 bytes:
+//   viewProj   camera-relative world -> clip, unshifted (scene::CameraMatrices)
+//   screen     (W, H, snap, K): snap = 2^subPixelPrecisionBits, the fixed-point vertex grid
+//   band       (x0, y0, width, slots): the band's pixels and the coverage slots per pixel
+//   draw       (material, cull, depth, 0): the draw's material (alpha test), its cull mode
+//              (VkCullModeFlags: 1 front, 2 back) and whether depth is tested (else the last
+//              drawn triangle wins, as with no depth attachment)
+struct MaskCoveragePush {
     mat4 viewProj;
-    vec4 latticeScale;
     vec4 screen;
-    uint material;
-    uint pad0;
-    vec2 bandOrigin;
+    uvec4 band;
+    uvec4 draw;
 };
 
-// setup.comp push constants, 80 bytes:
+// setup.comp push constants, 96 bytes:
 //   viewProj         as above
 //   counts           (triangles, draws, table width in triangles, 0)
+//   screen           (W, H, snap, 0), as the coverage pass's
 struct MaskSetupPush {
     mat4 viewProj;
     uvec4 counts;
+    vec4 screen;
 };
 
-// shade.comp push constants, 80 bytes:
+// shade.comp push constants, 96 bytes:
 //   order            (s, 0, 0, 0): workgroup row j shades the band's row of workgroups
 //                    (j * s) mod rows (render::shadeRowStride: a permutation that spreads
 //                    every contiguous run of rows over the band)
@@ -104,7 +114,9 @@ struct MaskSetupPush {
 //   screen           (W, H, K, 1/K)
 //   band             pixels (x0, y0, width, height) of the band
 //   tile             (Tw, Th, setup table width in triangles, shadingIterations)
+//   slots            (coverage slots per pixel, 0, 0, 0)
 struct MaskShadePush {
+    uvec4 slots;
     uvec4 order;
     vec4 background;
     vec4 screen; // (W, H, K, 1/K)
@@ -116,9 +128,9 @@ WEAVE_GPU_END
 
 #ifdef __cplusplus
 static_assert(sizeof(weave::gpu::MaskSampleGpu) == 16, "std430: one uvec4");
-static_assert(sizeof(weave::gpu::MaskVisibilityPush) == 112, "push constants: 7 x 16 bytes");
-static_assert(sizeof(weave::gpu::MaskShadePush) == 80, "push constants: 5 x 16 bytes");
-static_assert(sizeof(weave::gpu::MaskSetupPush) == 80, "push constants: 5 x 16 bytes");
+static_assert(sizeof(weave::gpu::MaskCoveragePush) == 112, "push constants: 7 x 16 bytes");
+static_assert(sizeof(weave::gpu::MaskShadePush) == 96, "push constants: 6 x 16 bytes");
+static_assert(sizeof(weave::gpu::MaskSetupPush) == 96, "push constants: 6 x 16 bytes");
 #endif
 
 #endif // WEAVE_SHADERS_MASK_MASK_INTEROP_H

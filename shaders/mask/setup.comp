@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Triangle setup (mask backend), once per frame before the bands: one invocation per
-// triangle writes its planes (mask_interop.h, "The triangle setup table"), so that the shade
+// triangle writes its planes and snapped corners (mask_interop.h, "The triangle setup table"), so that the shade
 // pass fetches at most 9 texels per pixel and triangle instead of pulling three corners' vertices
 // through the index buffer, transforming them and searching the draw list per pixel.
 #include "mask/mask_scene.glsl"
@@ -61,6 +61,14 @@ void main() {
         imageStore(setupTable, base + ivec2(0, 3 * k + 1), corners1 * rows[k]);
         imageStore(setupTable, base + ivec2(0, 3 * k + 2), corners2 * rows[k]);
     }
+    // The snapped screen corners (coverage.geom's exact set-up), for the degenerate case.
+    vec2 screen[3];
+    vec4 clip[3] = vec4[3](c0, c1, c2);
+    for (int i = 0; i < 3; ++i)
+        screen[i] = round((clip[i].xy / clip[i].w * 0.5 + 0.5) * pc.screen.xy * pc.screen.z) /
+                    pc.screen.z;
+    imageStore(setupTable, base + ivec2(0, int(kMaskSetupScreenTexel)), vec4(screen[0], screen[1]));
+    imageStore(setupTable, base + ivec2(0, int(kMaskSetupScreenTexel) + 1), vec4(screen[2], 0.0, 0.0));
     for (int i = 0; i < 3; ++i) {
         imageStore(setupTable, base + ivec2(0, int(kMaskSetupCornerTexel) + i), corners0[i]);
         imageStore(setupTable, base + ivec2(0, int(kMaskSetupCornerTexel) + 3 + i), corners1[i]);

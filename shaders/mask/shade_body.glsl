@@ -1,7 +1,7 @@
 // Shade pass (included by shade.comp and shade_textured.comp): one invocation per pixel of the
 // band, 8x8 per workgroup, rows of workgroups in a spread order (main). The pixel's sample mask is
-// its cell's list (cells[]: offsets, samples[] in mask order); each enabled sample reads its
-// lattice candidate from the visibility buffer and, when covered, is shaded from its triangle's
+// its cell's list (mask/mask_samples.glsl); each enabled sample reads its triangle from its slot
+// of the coverage buffer (mask/coverage_body.glsl) and, when covered, is shaded from its triangle's
 // planes in the setup table (setup.comp): attributes perspective-correct, uv derivatives per screen
 // pixel analytic, the material evaluated at the sample's exact screen position. Uncovered samples
 // take the background. Every enabled sample is written into the sample buffer (layer k, texel (x
@@ -16,9 +16,10 @@
 // (resolve/random_interop.h), in sample order, sample s written into layer s.
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #include "mask/mask_scene.glsl"
+#include "mask/mask_samples.glsl"
 #include "common/materials.glsl"
-#include "resolve/random_interop.h"
 #ifdef WEAVE_MASK_RESOLVE
 #include "resolve/resolve_rules.glsl"
 #endif
@@ -26,16 +27,13 @@
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
 layout(constant_id = kMaskPerPixelSpecId) const bool kPerPixel = false;
-layout(constant_id = kMaskRandomSpecId) const bool kRandom = false;
-layout(constant_id = kMaskRandomSppSpecId) const uint kRandomSpp = 1u;
-layout(constant_id = kMaskRandomStrataXSpecId) const uint kRandomStrataX = 1u;
-layout(constant_id = kMaskRandomStrataYSpecId) const uint kRandomStrataY = 1u;
-layout(constant_id = kMaskRandomSeedSpecId) const uint kRandomSeed = 1u;
 layout(constant_id = kMaskHdrRobustSpecId) const bool kHdrRobust = false;
 layout(constant_id = kMaskColourSpecId) const bool kColour = true;
 layout(constant_id = kMaskNormalSpecId) const bool kNormal = true;
 
-layout(set = 0, binding = kMaskVisibilityBinding) uniform usampler2D visibility;
+layout(std430, set = 0, binding = kMaskCoverageBinding) readonly buffer MaskCoverage {
+    uint64_t coverage[];
+};
 layout(set = 0, binding = kMaskSetupBinding) uniform sampler2D setupTable;
 #ifdef WEAVE_MASK_RESOLVE
 layout(set = 0, binding = kMaskOutputBinding, rgba32f) uniform writeonly image2D outputImage;
@@ -43,12 +41,6 @@ layout(set = 0, binding = kMaskOutputBinding, rgba32f) uniform writeonly image2D
 layout(set = 0, binding = kMaskSampleBufferBinding, rgba32f) uniform writeonly image2DArray
     sampleBuffer;
 #endif
-layout(std430, set = 0, binding = kMaskCellsBinding) readonly buffer MaskCells {
-    uint cellOffsets[]; // cellCount + 1: cell c owns samples [cellOffsets[c], cellOffsets[c+1])
-};
-layout(std430, set = 0, binding = kMaskSamplesBinding) readonly buffer MaskSamples {
-    MaskSampleGpu maskSamples[];
-};
 layout(std430, set = 0, binding = kMaskCountersBinding) buffer MaskCounters {
     uint maskCounters[];
 };
@@ -56,21 +48,18 @@ layout(std430, set = 0, binding = kMaskCountersBinding) buffer MaskCounters {
 layout(push_constant) uniform MaskShadePushBlock { MaskShadePush pc; };
 
 
-// Sample m of the pixel's mask: entry m of the table's list, or sample m of the random pattern.
-MaskSampleGpu maskSample(uvec2 pixel, uint m) {
-    if (!kRandom)
-        return maskSamples[m];
-    uint K = uint(pc.screen.z);
-    uint h = randomHash(pixel.x, pixel.y, m, kRandomSeed);
-    return MaskSampleGpu(randomLatticeCoord(m % kRandomStrataX, kRandomStrataX, K, h & 0xffffu),
-                         randomLatticeCoord(m / kRandomStrataX, kRandomStrataY, K, h >> 16u), m, 0u);
+// The coverage slots of the band pixel's mask start here (mask_interop.h).
+uint firstSlot(uvec2 bandPixel) { return (bandPixel.y * pc.band.z + bandPixel.x) * pc.slots.x; }
+
+// The triangle covering a slot's sample, plus 1; 0 where none does.
+uint coveringTriangle(uint slot) {
+    uint64_t key = coverage[slot];
+    if (key == ~0UL)
+        return 0u; // the clear value: no triangle (a key's depth bits are at most 1.0's)
+    return ~uint(key & 0xffffffffUL) + 1u; // the key's low word is ~triangle
 }
 
-uvec2 fetchVisibility(uvec2 bandPixel, MaskSampleGpu s) {
-    uint K = uint(pc.screen.z);
-    ivec2 texel = ivec2(bandPixel * K + uvec2(s.latticeX, s.latticeY));
-    return texelFetch(visibility, texel, 0).xy;
-}
+MaskSampleGpu pixelSample(uvec2 pixel, uint m) { return maskSample(pixel, m, uint(pc.screen.z)); }
 
 // What shading a triangle needs that does not depend on the sample: its planes (9 texels) from
 // the setup table (mask_interop.h), fetched once per pixel and triangle and reused by every
@@ -104,9 +93,10 @@ TriangleSetup setupTriangle(uint triangle) {
     return t;
 }
 
-// The corners' attributes at barycentrics b, for the degenerate case below (where the
-// planes' normaliser vanishes): from the corner texels of the setup table.
-SurfacePoint cornerPoint(uint triangle, vec3 b) {
+// The corners' attributes at the sample, for the degenerate case below (where the planes'
+// normaliser vanishes: a triangle seen edge-on that covers samples only once snapped): the
+// snapped corners' screen-space barycentrics, from the corner texels of the setup table.
+SurfacePoint cornerPoint(uint triangle, vec2 screen) {
     ivec2 base = setupTexel(triangle, kMaskSetupCornerTexel);
     vec4 g0[3], g1[3], g2[3];
     for (int i = 0; i < 3; ++i) {
@@ -115,6 +105,16 @@ SurfacePoint cornerPoint(uint triangle, vec3 b) {
         g2[i] = kNormal ? texelFetch(setupTable, base + ivec2(0, 6 + i), 0)
                         : vec4(0.0, 0.0, 1.0, 0.0);
     }
+    ivec2 corners = setupTexel(triangle, kMaskSetupScreenTexel);
+    vec4 v01 = texelFetch(setupTable, corners, 0);
+    vec2 v2 = texelFetch(setupTable, corners + ivec2(0, 1), 0).xy;
+    vec2 v0 = v01.xy, v1 = v01.zw;
+    float area = (v1.x - v0.x) * (v2.y - v0.y) - (v1.y - v0.y) * (v2.x - v0.x);
+    vec3 b = vec3(1.0 / 3.0);
+    if (area != 0.0)
+        b = vec3((v2.x - v1.x) * (screen.y - v1.y) - (v2.y - v1.y) * (screen.x - v1.x),
+                 (v0.x - v2.x) * (screen.y - v2.y) - (v0.y - v2.y) * (screen.x - v2.x),
+                 (v1.x - v0.x) * (screen.y - v0.y) - (v1.y - v0.y) * (screen.x - v0.x)) / area;
     SurfacePoint p;
     p.uv = b.x * g0[0].yz + b.y * g0[1].yz + b.z * g0[2].yz;
     p.duvdx = vec2(0.0);
@@ -124,9 +124,8 @@ SurfacePoint cornerPoint(uint triangle, vec3 b) {
     return p;
 }
 
-// Shades the set-up triangle at screen position `screen` (visibility barycentrics b12 for
-// the degenerate case).
-vec4 shadeTriangle(TriangleSetup t, vec2 b12, vec2 screen) {
+// Shades the set-up triangle at screen position `screen`.
+vec4 shadeTriangle(TriangleSetup t, vec2 screen) {
     // Each group at q: h = P_x qx + P_y qy + P_1; the attribute is h / den with den = h0.x,
     // its screen derivative (P_x - (h / den) P_x.x) / den * dq/dscreen, dq/dscreen = 2 / (W, H).
     vec2 q = screen / pc.screen.xy * 2.0 - 1.0;
@@ -143,7 +142,7 @@ vec4 shadeTriangle(TriangleSetup t, vec2 b12, vec2 screen) {
         p.color = h1 * inv;
         p.normal = h2.xyz * inv;
     } else {
-        p = cornerPoint(t.triangle, vec3(1.0 - b12.x - b12.y, b12.x, b12.y));
+        p = cornerPoint(t.triangle, screen);
     }
     p.normal = dot(p.normal, p.normal) > 0.0 ? normalize(p.normal) : vec3(0.0, 0.0, 1.0);
     p.screen = screen;
@@ -181,58 +180,60 @@ void emitSample(uvec2 pixel, MaskSampleGpu s, vec4 value) {
 // samples as many times as its most covered pixel has.
 uint shadePerSample(uvec2 pixel, uvec2 bandPixel, uint first, uint last) {
     uint shaded = 0u;
+    uint slot0 = firstSlot(bandPixel) - first;
     TriangleSetup setup;
     setup.triangle = 0xffffffffu; // none yet
     uint m = first;
     for (;;) {
         MaskSampleGpu s;
-        uvec2 vis = uvec2(0u);
+        uint covering = 0u;
         for (; m < last; ++m) {
-            s = maskSample(pixel, m);
-            vis = fetchVisibility(bandPixel, s);
-            if (vis.x != 0u)
+            s = pixelSample(pixel, m);
+            covering = coveringTriangle(slot0 + m);
+            if (covering != 0u)
                 break;
             emitSample(pixel, s, pc.background);
         }
         if (m >= last)
             break;
-        if (vis.x - 1u != setup.triangle)
-            setup = setupTriangle(vis.x - 1u);
+        if (covering - 1u != setup.triangle)
+            setup = setupTriangle(covering - 1u);
         vec2 screen = vec2(pixel) + vec2(s.latticeX, s.latticeY) * pc.screen.w;
-        emitSample(pixel, s, shadeTriangle(setup, unpackUnorm2x16(vis.y), screen));
+        emitSample(pixel, s, shadeTriangle(setup, screen));
         ++shaded;
         ++m;
     }
     return shaded;
 }
 
-// Per pixel and primitive: samples grouped by their visibility id.
+// Per pixel and primitive: samples grouped by their covering triangle.
 uint shadePerPixel(uvec2 pixel, uvec2 bandPixel, uint first, uint last) {
+    uint slot0 = firstSlot(bandPixel) - first;
     uint ids[kMaskCachedSamples];
     uint cached = min(last - first, kMaskCachedSamples);
     for (uint m = 0u; m < cached; ++m)
-        ids[m] = fetchVisibility(bandPixel, maskSample(pixel, first + m)).x;
+        ids[m] = coveringTriangle(slot0 + first + m);
     uint shaded = 0u;
     for (uint m = first; m < last; ++m) {
-        uvec2 vis = fetchVisibility(bandPixel, maskSample(pixel, m));
+        uint covering = m - first < cached ? ids[m - first] : coveringTriangle(slot0 + m);
         bool seen = false;
         for (uint j = first; j < m && !seen; ++j) {
-            uint id = j - first < cached ? ids[j - first] : fetchVisibility(bandPixel, maskSample(pixel, j)).x;
-            seen = id == vis.x;
+            uint id = j - first < cached ? ids[j - first] : coveringTriangle(slot0 + j);
+            seen = id == covering;
         }
         if (seen)
             continue; // written with its primitive's first sample
         vec4 value = pc.background;
-        if (vis.x != 0u) {
-            MaskSampleGpu s = maskSample(pixel, m);
+        if (covering != 0u) {
+            MaskSampleGpu s = pixelSample(pixel, m);
             vec2 screen = vec2(pixel) + vec2(s.latticeX, s.latticeY) * pc.screen.w;
-            value = shadeTriangle(setupTriangle(vis.x - 1u), unpackUnorm2x16(vis.y), screen);
+            value = shadeTriangle(setupTriangle(covering - 1u), screen);
             ++shaded;
         }
         for (uint n = m; n < last; ++n) {
-            uint id = n - first < cached ? ids[n - first] : fetchVisibility(bandPixel, maskSample(pixel, n)).x;
-            if (id == vis.x)
-                emitSample(pixel, maskSample(pixel, n), value);
+            uint id = n - first < cached ? ids[n - first] : coveringTriangle(slot0 + n);
+            if (id == covering)
+                emitSample(pixel, pixelSample(pixel, n), value);
         }
     }
     return shaded;
@@ -248,13 +249,8 @@ void main() {
     uint shaded = 0u;
     if (bandPixel.x < pc.band.z && bandPixel.y < pc.band.w) {
         uvec2 pixel = pc.band.xy + bandPixel;
-        uint first = 0u, last = kRandomSpp;
-        if (!kRandom) {
-            uvec2 cell = pixel % pc.tile.xy;
-            uint c = cell.y * pc.tile.x + cell.x;
-            first = cellOffsets[c];
-            last = cellOffsets[c + 1u];
-        }
+        uvec2 range = maskRange(pixel, pc.tile.xy);
+        uint first = range.x, last = range.y;
 #ifdef WEAVE_MASK_RESOLVE
         pixelSum = resolveStart();
         pixelNonFinite = 0u;

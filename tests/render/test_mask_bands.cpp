@@ -1,5 +1,5 @@
-// Bands of the mask backend's candidate lattice (DESIGN.md section 10: lattices beyond the
-// 16384 image limit are split): the split itself, and that a banded frame is the frame.
+// Bands of the mask backend's coverage buffer (DESIGN.md section 10: buffers beyond the band
+// budget are split): the split itself, and that a banded frame is the frame.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -17,25 +17,27 @@ using namespace weave::render::testing;
 
 TEST_CASE("planMaskBands splits rows first and columns only where a row does not fit",
           "[mask][bands]") {
-    // 512x512 at K = 4 with 12-byte texels is 2048^2 x 12 = 48 MiB: one band in 256 MiB.
-    CHECK(planMaskBands(512, 512, 4, 16384, 256u << 20, 12).size() == 1);
-    // 1024x1024 at K = 8: 8192^2 x 12 = 768 MiB: rows of 8192 texels, 2730 lattice rows
-    // (341 pixel rows) per 256 MiB: 4 bands of whole-width rows.
-    const auto rows = planMaskBands(1024, 1024, 8, 16384, 256u << 20, 12);
-    CHECK(rows.size() == 4);
+    // 1024x1024 with 4 slots (32 bytes) per pixel is 32 MiB: one band in 256 MiB.
+    CHECK(planMaskBands(1024, 1024, 16384, 256u << 20, 32).size() == 1);
+    // 64 slots (512 bytes) per pixel: 512 MiB, so rows of 1024 px, 512 px rows per band.
+    const auto rows = planMaskBands(1024, 1024, 16384, 256u << 20, 512);
+    CHECK(rows.size() == 2);
     for (const MaskBand& b : rows) CHECK(b.width == 1024);
-    // 2100 px at K = 8 is 16800 texels > 16384: two columns of 1050 px.
-    const auto columns = planMaskBands(2100, 64, 8, 16384, 256u << 20, 12);
+    // 2100 px wider than a 2048 px limit: two columns of 1050 px.
+    const auto columns = planMaskBands(2100, 64, 2048, 256u << 20, 32);
     REQUIRE(columns.size() == 2);
     CHECK(columns[0].width == 1050);
     CHECK(columns[1].x == 1050);
+    // A row over the budget splits into columns too.
+    CHECK(planMaskBands(100, 1, 16384, 50 * 32, 32).size() == 2);
     // Bands tile the screen exactly: their areas add up.
     long long area = 0;
-    for (const MaskBand& b : planMaskBands(97, 61, 8, 128, 8 * 8 * 12 * 40, 12))
+    for (const MaskBand& b : planMaskBands(97, 61, 16, 32 * 40, 32))
         area += static_cast<long long>(b.width) * b.height;
     CHECK(area == 97 * 61);
-    // One pixel's K x K lattice must fit: a clear error otherwise.
-    CHECK_THROWS_AS(planMaskBands(8, 8, 8, 4, 256u << 20, 12), RenderError);
+    // One pixel must fit: a clear error otherwise.
+    CHECK_THROWS_AS(planMaskBands(8, 8, 16384, 16, 32), RenderError);
+    CHECK_THROWS_AS(planMaskBands(8, 8, 0, 256u << 20, 32), RenderError);
 }
 
 namespace {
@@ -83,14 +85,15 @@ TEST_CASE("shadeRowStride visits every row once and spreads each thread's run ov
 
 TEST_CASE_METHOD(ValidatedContext, "mask: a banded frame equals the unbanded one",
                  "[mask][bands]") {
-    // Bands only change which lattice texels share a render target; every band draws through
-    // the same viewport window (the lattice and a guard band: lavapipe clips xy at the
-    // viewport), so coverage, shading and the image are identical bit for bit.
+    // Bands only change which pixels share the coverage buffer; every band draws through the
+    // same viewport (the screen; the band is the render area), so coverage, shading and the
+    // image are identical bit for bit. msaa4-standard: 4 slots of 8 bytes per pixel; 900
+    // pixels per band and at most 40 px a side give rows and columns.
     const int w = 100, h = 75;
     const RenderSettings settings = maskSettings(w, h, sp::msaa4StandardTable());
     const scene::Scene s = scene::loadScene("triangles", w, h);
     BackendRun whole(ctx, s, settings);
-    BackendRun banded(ctx, s, settings, {.bandBudgetBytes = 8 * 8 * 12 * 900, .maxBandDimension = 256});
+    BackendRun banded(ctx, s, settings, {.bandBudgetBytes = 4 * 8 * 900, .maxBandDimension = 40});
     CHECK(whole.mask().bands().size() == 1);
     CHECK(banded.mask().bands().size() > 6); // rows and columns
     const FrameResult a = whole.render();
@@ -101,22 +104,19 @@ TEST_CASE_METHOD(ValidatedContext, "mask: a banded frame equals the unbanded one
     CHECK(a.cost.samplesShaded == b.cost.samplesShaded);
 }
 
-TEST_CASE_METHOD(ValidatedContext, "mask: a lattice wider than 16384 renders in columns",
+TEST_CASE_METHOD(ValidatedContext, "mask: a wide frame renders in columns that meet exactly",
                  "[mask][bands]") {
-    // 2100x64 at K = 8 is 16800 lattice texels wide: the plan splits it into columns of at
-    // most 16384 texels, and the frame, with msaa4-standard, equals native 4x MSAA (parity,
-    // as in test_mask_parity).
+    // 2100x64 split into columns of at most 1024 px: long triangles cross both column edges,
+    // and the frame, with msaa4-standard, equals native 4x MSAA (parity, as in
+    // test_mask_parity), so no sample is lost or doubled where columns meet.
     const int w = 2100, h = 64;
     const std::vector<FlatTriangle> triangles = {
         {{3.3, 2.1}, {2090.7, 11.9}, {20.2, 58.4}, {}, {1, 0.5f, 0.2f}},
         {{1000.1, 30.5}, {2063.9, 60.2}, {10.6, 63.1}, {}, {0.1f, 0.9f, 0.4f}}};
     const RenderSettings settings = maskSettings(w, h, sp::msaa4StandardTable());
-    const FramePlan plan = makeFramePlan(flatScene(triangles).features(), settings,
-                                         PlanLimits::fromDevice(ctx.info()));
-    REQUIRE(plan.bands.size() >= 2);
-    for (const MaskBand& band : plan.bands) CHECK(band.width * 8 <= 16384);
-    BackendRun banded(ctx, flatScene(triangles), settings);
-    REQUIRE(banded.mask().bands().size() == plan.bands.size());
+    BackendRun banded(ctx, flatScene(triangles), settings, {.maxBandDimension = 1024});
+    REQUIRE(banded.mask().bands().size() == 3);
+    for (const MaskBand& band : banded.mask().bands()) CHECK(band.width <= 1024);
     BackendRun native(ctx, flatScene(triangles), backendSettings(BackendKind::Msaa, w, h, std::nullopt));
     const ImageDifference d =
         compareImages(banded.render().image, native.render().image, 1e-3, 0.0, "mask_columns");

@@ -269,7 +269,7 @@ TEST_CASE("mask random: the plan and the request select it as the contract says"
     REQUIRE(plan.random);
     CHECK(plan.random->seed == 8u);
     CHECK(plan.lattice == 8u);
-    CHECK(plan.latticeWidth == 96u * 8u);
+    CHECK(plan.coverageSlots == 16u); // one slot per sample of the pixel
     CHECK(plan.layers == 16u);
     CHECK(plan.gridWidth == 96u);
     CHECK(plan.gridHeight == 64u);

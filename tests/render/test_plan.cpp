@@ -50,11 +50,13 @@ TEST_CASE("a flat 2D scene with mask has no depth attachment and no texture pipe
     CHECK(plan.attachment("depth") == nullptr);
     CHECK_FALSE(plan.needsTextures);
     CHECK_FALSE(hasTexturePipeline(plan));
-    REQUIRE(plan.attachment("visibility") != nullptr);
-    // il-4x4-4 has 64 samples in a 4x4 tile, K = 4: a 256x192 lattice, one band.
-    CHECK(plan.lattice == 4);
-    CHECK(plan.latticeWidth == 256);
-    CHECK(plan.latticeHeight == 192);
+    // il-4x4-4 has 64 samples in a 4x4 tile, 4 in every cell: 4 coverage slots per pixel of
+    // the 64x48 screen (8 bytes each), one band; no depth attachment, depth is the slots'.
+    const PlanAttachment* coverage = plan.attachment("coverage");
+    REQUIRE(coverage != nullptr);
+    CHECK(plan.coverageSlots == 4);
+    CHECK(coverage->bytes() == 64u * 48u * 4u * 8u);
+    CHECK(plan.lattice == std::uint32_t(sp::loadTable("il-4x4-4").lattice()));
     CHECK(plan.bands.size() == 1);
     CHECK(plan.materials.names() == std::vector<std::string>{"flat"});
     // Box: the shade pass resolves, so no sample buffer exists (the grids are the table's).
@@ -123,13 +125,13 @@ TEST_CASE("mask resolves in its shade pass exactly where each pixel's gather lis
 TEST_CASE("the mask plan sizes the triangle setup table from the triangle count", "[plan]") {
     const vk::Extent2D small = maskSetupExtent(206, 16384);
     CHECK(small.width == 206);
-    CHECK(small.height == 18);
+    CHECK(small.height == 20);
     const vk::Extent2D large = maskSetupExtent(94000, 16384);
     CHECK(large.width == 16384);
-    CHECK(large.height == 18 * 6); // ceil(94000 / 16384) rows of 18 texels
+    CHECK(large.height == 20 * 6); // ceil(94000 / 16384) rows of 20 texels
     CHECK(maskSetupExtent(0, 16384).width == 1);
-    CHECK(maskSetupExtent(std::size_t{16384} * 910, 16384).height == 16380);
-    CHECK_THROWS_AS(maskSetupExtent(std::size_t{16384} * 910 + 1, 16384), RenderError);
+    CHECK(maskSetupExtent(std::size_t{16384} * 819, 16384).height == 16380);
+    CHECK_THROWS_AS(maskSetupExtent(std::size_t{16384} * 819 + 1, 16384), RenderError);
     const FramePlan plan = makeFramePlan(flat2D(), settingsFor(BackendKind::Mask, "il-4x4-4"));
     const PlanAttachment* setup = plan.attachment("triangle setup");
     REQUIRE(setup != nullptr);
@@ -141,12 +143,17 @@ TEST_CASE("the plan follows the scene's own features: triangles and zoneplate", 
     for (const std::string name : {"triangles", "zoneplate"}) {
         const scene::Scene scene = scene::loadScene(name, 64, 48);
         const scene::SceneFeatures f = scene.features();
-        const FramePlan plan = makeFramePlan(f, settingsFor(BackendKind::Mask, "il-4x4-4"));
+        const FramePlan plan = makeFramePlan(f, settingsFor(BackendKind::Grids, "il-4x4-4"));
         INFO(name);
         // The depth attachment exists exactly when the scene needs depth.
         CHECK(plan.needsDepth == f.needsDepth);
         CHECK((plan.attachment("depth") != nullptr) == f.needsDepth);
         CHECK_FALSE(hasTexturePipeline(plan)); // neither scene has a texture
+        // mask tests depth in its coverage keys: the plan says whether, and has no attachment.
+        const FramePlan mask = makeFramePlan(f, settingsFor(BackendKind::Mask, "il-4x4-4"));
+        CHECK(mask.needsDepth == f.needsDepth);
+        CHECK(mask.attachment("depth") == nullptr);
+        CHECK_FALSE(hasTexturePipeline(mask));
     }
     // The zone plate is one quad in one plane: no depth.
     CHECK_FALSE(scene::loadScene("zoneplate", 64, 48).features().needsDepth);
@@ -213,9 +220,10 @@ TEST_CASE("mask with an xyt table is a clear error naming the way out", "[plan]"
     CHECK(resolveSettings(request).backend == BackendKind::Mask);
 }
 
-TEST_CASE("mask lattices beyond 16384 texels are split into bands", "[plan]") {
-    // 2048x4096 at K = 8 (msaa4-standard): a 16384 x 32768 lattice, rows within the limit.
-    RenderSettings s = settingsFor(BackendKind::Mask, "msaa4-standard", 2048, 4096);
+TEST_CASE("mask coverage buffers beyond the band budget are split into bands", "[plan]") {
+    // il-4x4-64 at 2048x4096: 64 slots of 8 bytes per pixel, 4 GiB of coverage slots: bands of
+    // whole rows within the 256 MiB budget.
+    RenderSettings s = settingsFor(BackendKind::Mask, "il-4x4-64", 2048, 4096);
     const auto checkTiling = [](const FramePlan& plan, int width, int height) {
         REQUIRE(!plan.bands.empty());
         std::uint64_t area = 0;
@@ -224,22 +232,24 @@ TEST_CASE("mask lattices beyond 16384 texels are split into bands", "[plan]") {
             CHECK(band.y >= 0);
             CHECK(band.x + band.width <= width);
             CHECK(band.y + band.height <= height);
-            CHECK(band.width * 8 <= 16384); // the lattice extent within the image limit
-            CHECK(band.height * 8 <= 16384);
+            CHECK(band.width <= 16384); // within the viewport limit
+            CHECK(band.height <= 16384);
+            CHECK(std::uint64_t(band.width) * band.height * plan.coverageSlots * 8 <=
+                  PlanLimits{}.bandMemoryBudget);
             area += std::uint64_t(band.width) * std::uint64_t(band.height);
         }
         CHECK(area == std::uint64_t(width) * std::uint64_t(height)); // with the bounds: a tiling
     };
     FramePlan plan = makeFramePlan(flat2D(), s);
-    CHECK(plan.latticeHeight == 32768);
-    CHECK(plan.bands.size() >= 2);
+    CHECK(plan.coverageSlots == 64);
+    CHECK(plan.bands.size() >= 16);
     for (const MaskBand& band : plan.bands) CHECK(band.width == 2048); // rows only
     checkTiling(plan, 2048, 4096);
-    CHECK(plan.passes[1].name == "visibility band 0"); // after the triangle setup
-    // Twice as wide: a lattice row passes 16384 texels, so the rows split into columns too.
+    CHECK(plan.passes[1].name == "coverage band 0"); // after the triangle setup
+    // Twice as wide: twice the bands, still whole rows.
     s.width = 4096;
     plan = makeFramePlan(flat2D(), s);
-    CHECK(plan.bands.size() >= 4);
+    CHECK(plan.bands.size() >= 32);
     checkTiling(plan, 4096, 4096);
     const nlohmann::json j = toJson(plan);
     REQUIRE(j["bands"].size() == plan.bands.size());

@@ -17,7 +17,7 @@ namespace {
 
 constexpr vk::Format kSampleFormat = vk::Format::eR32G32B32A32Sfloat;
 constexpr vk::Format kDepthFormat = vk::Format::eD32Sfloat;
-constexpr vk::Format kVisibilityFormat = vk::Format::eR32G32Uint;
+constexpr vk::Format kCoverageFormat = vk::Format::eR64Uint; // a buffer of uint64 slots
 
 [[noreturn]] void fail(const std::string& message) { throw RenderError(message); }
 
@@ -40,24 +40,20 @@ void addSampleBuffer(FramePlan& plan, const sp::InterleavedTable& table) {
         {"samples", kSampleFormat, plan.gridWidth, plan.gridHeight, plan.layers, 1});
 }
 
-// The mask lattice and its bands (planMaskBands under the plan's limits); the visibility
-// (and depth) attachment is one band's, the largest.
-void planBands(FramePlan& plan, const PlanLimits& limits, int lattice) {
-    plan.bands = planMaskBands(plan.width, plan.height, lattice, limits.maxImageDimension2D,
-                               limits.bandMemoryBudget, maskLatticeTexelBytes(plan.needsDepth));
-    const auto k = static_cast<std::uint32_t>(lattice);
-    plan.lattice = k;
-    plan.latticeWidth = k * static_cast<std::uint32_t>(plan.width);
-    plan.latticeHeight = k * static_cast<std::uint32_t>(plan.height);
+// The mask's coverage buffer and its bands (planMaskBands under the plan's limits): one
+// uint64 slot per sample of the largest mask for each pixel of the band, the largest band's.
+void planBands(FramePlan& plan, const PlanLimits& limits, int lattice, std::uint32_t slots) {
+    plan.bands = planMaskBands(plan.width, plan.height, limits.maxImageDimension2D,
+                               limits.bandMemoryBudget, maskCoverageBytesPerPixel(slots));
+    plan.lattice = static_cast<std::uint32_t>(lattice);
+    plan.coverageSlots = slots;
     std::uint32_t bandWidth = 0;
     std::uint32_t bandHeight = 0;
     for (const MaskBand& b : plan.bands) {
-        bandWidth = std::max(bandWidth, k * static_cast<std::uint32_t>(b.width));
-        bandHeight = std::max(bandHeight, k * static_cast<std::uint32_t>(b.height));
+        bandWidth = std::max(bandWidth, static_cast<std::uint32_t>(b.width));
+        bandHeight = std::max(bandHeight, static_cast<std::uint32_t>(b.height));
     }
-    plan.attachments.push_back({"visibility", kVisibilityFormat, bandWidth, bandHeight, 1, 1});
-    if (plan.needsDepth)
-        plan.attachments.push_back({"depth", kDepthFormat, bandWidth, bandHeight, 1, 1});
+    plan.attachments.push_back({"coverage", kCoverageFormat, bandWidth, bandHeight, slots, 1});
 }
 
 const sp::InterleavedTable& requireTable(const RenderSettings& settings) {
@@ -103,15 +99,15 @@ void planTriangleSetup(FramePlan& plan, std::size_t triangles, const PlanLimits&
 }
 
 void planMaskRandom(FramePlan& plan, std::size_t triangles, const PlanLimits& limits) {
-    planBands(plan, limits, plan.random->lattice());
+    planBands(plan, limits, plan.random->lattice(), static_cast<std::uint32_t>(plan.random->spp));
     addRandomSampleBuffer(plan, limits);
     planTriangleSetup(plan, triangles, limits);
     for (std::size_t i = 0; i < plan.bands.size(); ++i) {
-        plan.passes.push_back({"visibility band " + std::to_string(i), "graphics"});
+        plan.passes.push_back({"coverage band " + std::to_string(i), "graphics"});
         plan.passes.push_back({"shade band " + std::to_string(i), "compute"});
     }
     plan.passes.push_back({"resolve", "compute"});
-    plan.pipelines = {"mask.visibility", "mask.setup", rasterPipeline("mask.shade (random)", plan),
+    plan.pipelines = {"mask.coverage", "mask.setup", rasterPipeline("mask.shade (random)", plan),
                       "resolve.random"};
 }
 
@@ -122,25 +118,25 @@ void planMask(FramePlan& plan, const RenderSettings& s, std::size_t triangles,
     if (!table.dims.onlyXY())
         fail("backend mask serves xy tables only; table " + table.name + " has dims " +
              table.dims.shortName() + ": use --backend grids");
-    planBands(plan, limits, table.lattice());
+    planBands(plan, limits, table.lattice(), maskSlots(table));
     plan.resolveInShade =
         s.maskResolve == MaskResolve::Auto && masksResolveInShade(table, s.filter);
     addSampleBuffer(plan, table);
     if (plan.resolveInShade) plan.attachments.pop_back(); // the grids' sizes, no buffer
     planTriangleSetup(plan, triangles, limits);
     for (std::size_t i = 0; i < plan.bands.size(); ++i) {
-        plan.passes.push_back({"visibility band " + std::to_string(i), "graphics"});
+        plan.passes.push_back({"coverage band " + std::to_string(i), "graphics"});
         plan.passes.push_back(
             {(plan.resolveInShade ? "shade+resolve band " : "shade band ") + std::to_string(i),
              "compute"});
     }
     if (plan.resolveInShade) {
-        plan.pipelines = {"mask.visibility", "mask.setup",
+        plan.pipelines = {"mask.coverage", "mask.setup",
                           rasterPipeline("mask.shade+resolve", plan)};
         return;
     }
     plan.passes.push_back({"resolve", "compute"});
-    plan.pipelines = {"mask.visibility", "mask.setup", rasterPipeline("mask.shade", plan),
+    plan.pipelines = {"mask.coverage", "mask.setup", rasterPipeline("mask.shade", plan),
                       "resolve.gather"};
 }
 
@@ -247,6 +243,8 @@ PlanLimits PlanLimits::fromDevice(const vulkan::DeviceInfo& info) {
     limits.maxImageDimension2D = info.limits.maxImageDimension2D;
     limits.maxFramebufferLayers = info.limits.maxFramebufferLayers;
     limits.maxImageArrayLayers = info.limits.maxImageArrayLayers;
+    limits.bandMemoryBudget =
+        std::min<std::uint64_t>(limits.bandMemoryBudget, info.limits.maxStorageBufferRange);
     return limits;
 }
 
@@ -427,7 +425,8 @@ nlohmann::json toJson(const FramePlan& plan) {
         j["sample_buffer"] = {{"layers", plan.layers}, {"width", plan.gridWidth}, {"height", plan.gridHeight}};
     if (plan.backend == BackendKind::Grids) j["cull_sample_misses"] = plan.cullSampleMisses;
     if (plan.backend == BackendKind::Mask) {
-        j["lattice"] = {{"k", plan.lattice}, {"width", plan.latticeWidth}, {"height", plan.latticeHeight}};
+        j["lattice"] = {{"k", plan.lattice}};
+        j["coverage"] = {{"slots_per_pixel", plan.coverageSlots}};
         j["resolve"] = plan.resolveInShade ? "in-shade" : "sample-buffer";
         j["bands"] = nlohmann::json::array();
         for (const auto& b : plan.bands)

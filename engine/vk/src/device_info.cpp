@@ -27,6 +27,10 @@ std::string_view featureName(Feature feature) {
         return "timestamps";
     case Feature::ComputeSubgroupArithmetic:
         return "computeSubgroupArithmetic";
+    case Feature::FragmentSubgroupArithmetic:
+        return "fragmentSubgroupArithmetic";
+    case Feature::BufferInt64Atomics:
+        return "shaderBufferInt64Atomics";
     }
     return "unknown feature";
 }
@@ -49,6 +53,10 @@ bool DeviceFeatures::has(Feature feature) const {
         return timestamps;
     case Feature::ComputeSubgroupArithmetic:
         return computeSubgroupArithmetic;
+    case Feature::FragmentSubgroupArithmetic:
+        return fragmentSubgroupArithmetic;
+    case Feature::BufferInt64Atomics:
+        return bufferInt64Atomics;
     }
     return false;
 }
@@ -59,7 +67,8 @@ std::string DeviceInfo::describe() const {
     for (Feature f :
          {Feature::GeometryShader, Feature::SampleRateShading, Feature::FragmentStoresAndAtomics,
           Feature::ShaderInt64, Feature::StorageImageExtendedFormats, Feature::HostQueryReset,
-          Feature::Timestamps, Feature::ComputeSubgroupArithmetic})
+          Feature::Timestamps, Feature::ComputeSubgroupArithmetic,
+          Feature::FragmentSubgroupArithmetic, Feature::BufferInt64Atomics})
         featureList += fmt::format(" {}{}", features.has(f) ? "+" : "-", featureName(f));
     return fmt::format(
         "{} ({}, Vulkan {}), driver {} {}\n"
@@ -173,10 +182,13 @@ DeviceProbe probeDevice(const vk::raii::Instance& instance,
     features.hostQueryReset = f12.hostQueryReset;
     features.timestamps = info.timestampValidBits > 0;
     const auto& subgroup = properties.get<vk::PhysicalDeviceSubgroupProperties>();
+    const bool arithmetic = (subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eBasic) &&
+                            (subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eArithmetic);
     features.computeSubgroupArithmetic =
-        (subgroup.supportedStages & vk::ShaderStageFlagBits::eCompute) &&
-        (subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eBasic) &&
-        (subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eArithmetic);
+        arithmetic && (subgroup.supportedStages & vk::ShaderStageFlagBits::eCompute);
+    features.fragmentSubgroupArithmetic =
+        arithmetic && (subgroup.supportedStages & vk::ShaderStageFlagBits::eFragment);
+    features.bufferInt64Atomics = f12.shaderBufferInt64Atomics;
 
     if (!f13.synchronization2 || !f13.dynamicRendering) {
         probe.problem = "lacks synchronization2 or dynamicRendering";
@@ -209,7 +221,9 @@ FeatureChain featuresToEnable(const DeviceFeatures& features) {
     f10.fragmentStoresAndAtomics = features.fragmentStoresAndAtomics;
     f10.shaderInt64 = features.shaderInt64;
     f10.shaderStorageImageExtendedFormats = features.storageImageExtendedFormats;
-    chain.get<vk::PhysicalDeviceVulkan12Features>().hostQueryReset = features.hostQueryReset;
+    chain.get<vk::PhysicalDeviceVulkan12Features>()
+        .setHostQueryReset(features.hostQueryReset)
+        .setShaderBufferInt64Atomics(features.bufferInt64Atomics);
     chain.get<vk::PhysicalDeviceVulkan13Features>().setSynchronization2(true).setDynamicRendering(
         true);
     return chain;

@@ -1,5 +1,5 @@
-// The mask backend: the triangle setup, then visibility over the candidate lattice and the
-// shade pass, band by band, into the sample buffer and the gather resolve, or resolving in
+// The mask backend: the triangle setup, then the coverage pass and the shade pass, band by
+// band, into the sample buffer and the gather resolve, or resolving in
 // the shade pass (see mask_backend.hpp).
 #include "weave/render/backends/mask_backend.hpp"
 
@@ -27,14 +27,18 @@ using Layout = vk::ImageLayout;
 
 namespace {
 
-// The table, or nothing for the random scheme. The shade pass counts its samples with a
-// subgroup sum, so the device must offer subgroup arithmetic in compute shaders (every
-// Vulkan 1.1+ desktop GPU and lavapipe do).
+// The table, or nothing for the random scheme. The coverage pass needs a geometry stage,
+// 64-bit integers and 64-bit buffer atomics in fragment shaders, and both passes count with
+// subgroup sums (every Vulkan 1.2+ desktop GPU and lavapipe offer all of it).
 std::optional<sp::InterleavedTable> requireTable(const vulkan::Context& ctx,
                                                  const RenderSettings& settings) {
-    if (!ctx.has(vulkan::Feature::ComputeSubgroupArithmetic))
-        throw RenderError("backend mask needs subgroup arithmetic in compute shaders, which " +
-                          ctx.info().name + " lacks: use --backend grids");
+    for (const vulkan::Feature needed :
+         {vulkan::Feature::GeometryShader, vulkan::Feature::ShaderInt64,
+          vulkan::Feature::BufferInt64Atomics, vulkan::Feature::FragmentStoresAndAtomics,
+          vulkan::Feature::ComputeSubgroupArithmetic, vulkan::Feature::FragmentSubgroupArithmetic})
+        if (!ctx.has(needed))
+            throw RenderError("backend mask needs " + std::string(vulkan::featureName(needed)) +
+                              ", which " + ctx.info().name + " lacks: use --backend grids");
     if (settings.random) return std::nullopt;
     if (!settings.table)
         throw RenderError("backend mask needs an interleaved table (--pattern) or the random pattern");
@@ -45,7 +49,7 @@ std::optional<sp::InterleavedTable> requireTable(const vulkan::Context& ctx,
     return settings.table;
 }
 
-// Cell offsets and the samples in mask order, with their lattice candidate in the pixel.
+// Cell offsets and the samples in mask order, with their lattice point in the pixel.
 struct MaskTables {
     std::vector<std::uint32_t> offsets;
     std::vector<gpu::MaskSampleGpu> samples;
@@ -89,15 +93,15 @@ MaskTables buildMaskTables(const sp::InterleavedTable& table,
 }
 
 std::vector<MaskBand> chooseBands(const vulkan::Context& ctx, const FramePlan& plan,
-                                  const RenderSettings& settings, int lattice,
+                                  const RenderSettings& settings, std::uint32_t slots,
                                   const MaskBackend::Options& options) {
     if (options.bandBudgetBytes == 0 && options.maxBandDimension == 0 && !plan.bands.empty())
         return plan.bands;
     return planMaskBands(
-        settings.width, settings.height, lattice,
+        settings.width, settings.height,
         options.maxBandDimension ? options.maxBandDimension : ctx.info().limits.maxImageDimension2D,
         options.bandBudgetBytes ? options.bandBudgetBytes : PlanLimits{}.bandMemoryBudget,
-        maskLatticeTexelBytes(plan.needsDepth));
+        maskCoverageBytesPerPixel(slots));
 }
 
 // The shade pass's row order of each band (8 pixel rows per row of workgroups).
@@ -117,31 +121,30 @@ struct MaskBackend::Impl {
     RenderSettings settings;
     std::optional<sp::InterleavedTable> table; // or settings.random
     bool resolveInShade; // the plan's: no sample buffer, no gather resolve
+    bool needsDepth;     // the plan's: else the last drawn triangle wins
     int lattice;
+    std::uint32_t slots; // coverage slots per pixel: the largest mask
     std::uint32_t tileWidth;  // 1x1 for random: sample s of pixel p in layer s, texel p
     std::uint32_t tileHeight;
     std::vector<MaskBand> bands;
     std::vector<std::uint32_t> rowStrides; // each band's shadeRowStride (shade pass order)
-    vk::Extent2D bandExtent; // the largest band, in lattice texels
     float snap;              // 2^subPixelPrecisionBits
-    std::array<std::uint32_t, 2> maxViewport; // maxViewportDimensions
 
     vulkan::Image setupTable; // setup.comp's planes (maskSetupExtent)
     std::uint32_t setupWidth; // triangles per row
-    vulkan::Image visibility;
-    std::optional<vulkan::Image> depth;
+    vulkan::Buffer coverage;  // the largest band's slots (mask_interop.h)
     std::optional<vulkan::Image> sampleBuffer; // unless resolveInShade
     vulkan::Image output;
     std::optional<OutputReadback> readback;
     vulkan::Buffer cells;
     vulkan::Buffer samples;
     vulkan::Buffer counters;
-    vk::raii::Sampler visibilitySampler = nullptr;
-    mask::VisibilityPipeline visibilityPipeline;
+    vk::raii::Sampler setupSampler = nullptr;
+    mask::CoveragePipeline coveragePipeline;
     vulkan::ComputePipeline setupPipeline;
     vulkan::ComputePipeline shadePipeline;
     vulkan::DescriptorPool pool;
-    vk::DescriptorSet visibilitySet;
+    vk::DescriptorSet coverageSet;
     vk::DescriptorSet shadeSet;
     std::optional<GpuResolve> gatherResolve; // tables
     std::optional<RandomResolve> randomResolve;
@@ -160,19 +163,18 @@ struct MaskBackend::Impl {
 MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const GpuScene& s,
                         const RenderSettings& rs, const Options& options)
     : ctx(c), scene(s), settings(rs), table(requireTable(c, rs)),
-      resolveInShade(plan.resolveInShade && table),
+      resolveInShade(plan.resolveInShade && table), needsDepth(plan.needsDepth),
       lattice(table ? table->lattice() : rs.random->lattice()),
+      slots(table ? maskSlots(*table) : static_cast<std::uint32_t>(rs.random->spp)),
       tileWidth(table ? static_cast<std::uint32_t>(table->tileWidth) : 1u),
       tileHeight(table ? static_cast<std::uint32_t>(table->tileHeight) : 1u),
-      bands(chooseBands(c, plan, rs, lattice, options)),
+      bands(chooseBands(c, plan, rs, slots, options)),
       rowStrides(shadeRowStrides(bands)),
       snap(std::ldexp(1.0f, static_cast<int>(
                                 c.physicalDevice().getProperties().limits.subPixelPrecisionBits))),
-      maxViewport{c.physicalDevice().getProperties().limits.maxViewportDimensions[0],
-                  c.physicalDevice().getProperties().limits.maxViewportDimensions[1]},
       setupWidth(maskSetupExtent(s.triangleCount, c.info().limits.maxImageDimension2D).width),
-      visibilityPipeline(mask::makeVisibilityPipeline(
-          c, s, plan.materials.alphaMask, plan.needsDepth)),
+      coveragePipeline(mask::makeCoveragePipeline(c, s, plan.materials.alphaMask,
+                                                  rs.random ? &*rs.random : nullptr)),
       setupPipeline(mask::makeSetupPipeline(c, s, resolveInShade)),
       shadePipeline(mask::makeShadePipeline(
           c, s,
@@ -185,26 +187,23 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
         randomResolve.emplace(c, *rs.random, rs.filter, rs.width, rs.height);
     else if (!resolveInShade)
         gatherResolve.emplace(c, *table, rs.filter, rs.width, rs.height);
-    std::uint32_t maxW = 0, maxH = 0;
-    for (const MaskBand& band : bands) {
-        maxW = std::max(maxW, static_cast<std::uint32_t>(band.width * lattice));
-        maxH = std::max(maxH, static_cast<std::uint32_t>(band.height * lattice));
-    }
-    bandExtent = vk::Extent2D(maxW, maxH);
+    if (float(lattice) > snap)
+        throw RenderError("backend mask: the table's 1/" + std::to_string(lattice) +
+                          " px lattice is finer than " + ctx.info().name + "'s 1/" +
+                          std::to_string(int(snap)) + " px vertex grid (subPixelPrecisionBits)");
+    std::uint64_t bandPixels = 0;
+    for (const MaskBand& band : bands)
+        bandPixels = std::max<std::uint64_t>(bandPixels, std::uint64_t(band.width) * band.height);
+    coverage = vulkan::createBuffer(ctx, bandPixels * maskCoverageBytesPerPixel(slots),
+                                    vk::BufferUsageFlagBits::eStorageBuffer |
+                                        vk::BufferUsageFlagBits::eTransferDst,
+                                    vulkan::MemoryUse::DeviceLocal, "mask.coverage");
     using Usage = vk::ImageUsageFlagBits;
     setupTable = vulkan::createImage(
         ctx, {.format = vk::Format::eR32G32B32A32Sfloat,
               .extent = maskSetupExtent(s.triangleCount, ctx.info().limits.maxImageDimension2D),
               .usage = Usage::eStorage | Usage::eSampled},
         "mask.setup table");
-    visibility = vulkan::createImage(
-        ctx, {.format = mask::kVisibilityFormat, .extent = bandExtent,
-              .usage = Usage::eColorAttachment | Usage::eSampled},
-        "mask.visibility");
-    if (plan.needsDepth)
-        depth = vulkan::createImage(ctx, {.format = mask::kDepthFormat, .extent = bandExtent,
-                                          .usage = Usage::eDepthStencilAttachment},
-                                    "mask.depth");
     const auto gridW = (static_cast<std::uint32_t>(rs.width) + tileWidth - 1) / tileWidth;
     const auto gridH = (static_cast<std::uint32_t>(rs.height) + tileHeight - 1) / tileHeight;
     if (!resolveInShade)
@@ -219,13 +218,13 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
               .usage = Usage::eStorage | Usage::eTransferSrc},
         "mask.output");
     readback.emplace(ctx, output, "mask.output");
-    visibilitySampler = vk::raii::Sampler(
+    setupSampler = vk::raii::Sampler(
         ctx.device(), vk::SamplerCreateInfo({}, vk::Filter::eNearest, vk::Filter::eNearest,
                                             vk::SamplerMipmapMode::eNearest,
                                             vk::SamplerAddressMode::eClampToEdge,
                                             vk::SamplerAddressMode::eClampToEdge,
                                             vk::SamplerAddressMode::eClampToEdge));
-    ctx.name(visibilitySampler, "mask.visibility sampler");
+    ctx.name(setupSampler, "mask.setup sampler");
     upload(table ? buildMaskTables(*table, resolveInShade ? std::optional(rs.filter) : std::nullopt)
                  : randomMaskTables(*rs.random));
     writeSets();
@@ -244,14 +243,20 @@ void MaskBackend::Impl::upload(const MaskTables& tables) {
                                    Usage::eStorageBuffer | Usage::eTransferDst,
                                    vulkan::MemoryUse::DeviceLocal, "mask.samples table");
     vulkan::uploadBuffer(ctx, samples, sampleBytes);
-    counters = vulkan::createBuffer(ctx, 4 * sizeof(std::uint32_t),
+    counters = vulkan::createBuffer(ctx, gpu::kMaskCounterWords * sizeof(std::uint32_t),
                                     Usage::eStorageBuffer | Usage::eTransferDst,
                                     vulkan::MemoryUse::Readback, "mask.counters");
 }
 
 void MaskBackend::Impl::writeSets() {
-    visibilitySet = pool.allocate(ctx, *visibilityPipeline.setLayout, "mask.visibility set");
-    writeSceneDescriptors(ctx, visibilitySet, scene);
+    coverageSet = pool.allocate(ctx, *coveragePipeline.setLayout, "mask.coverage set");
+    writeSceneDescriptors(ctx, coverageSet, scene);
+    vulkan::DescriptorWriter(coverageSet)
+        .storageBuffer(gpu::kMaskCoverageBinding, coverage)
+        .storageBuffer(gpu::kMaskCellsBinding, cells)
+        .storageBuffer(gpu::kMaskSamplesBinding, samples)
+        .storageBuffer(gpu::kMaskCountersBinding, counters)
+        .update(ctx);
 
     shadeSet = pool.allocate(ctx, *shadePipeline.setLayout, "mask.shade set");
     writeSceneDescriptors(ctx, shadeSet, scene);
@@ -260,12 +265,12 @@ void MaskBackend::Impl::writeSets() {
         writer.storageImage(gpu::kMaskSampleBufferBinding, *sampleBuffer);
     else
         writer.storageImage(gpu::kMaskOutputBinding, output);
-    writer.sampledImage(gpu::kMaskVisibilityBinding, visibility, *visibilitySampler)
+    writer.storageBuffer(gpu::kMaskCoverageBinding, coverage)
         .storageBuffer(gpu::kMaskCellsBinding, cells)
         .storageBuffer(gpu::kMaskSamplesBinding, samples)
         .storageBuffer(gpu::kMaskCountersBinding, counters)
         .storageImage(gpu::kMaskSetupStoreBinding, setupTable)
-        .sampledImage(gpu::kMaskSetupBinding, setupTable, *visibilitySampler, Layout::eGeneral)
+        .sampledImage(gpu::kMaskSetupBinding, setupTable, *setupSampler, Layout::eGeneral)
         .update(ctx);
 }
 
@@ -284,7 +289,8 @@ void MaskBackend::Impl::recordSetup(const vk::raii::CommandBuffer& cmd) {
                                     scene.matrices.viewProjF(),
                                     {scene.triangleCount,
                                      static_cast<std::uint32_t>(scene.drawRecords.size()),
-                                     setupWidth, 0u}});
+                                     setupWidth, 0u},
+                                    {float(settings.width), float(settings.height), snap, 0.0f}});
         cmd.dispatch(vulkan::groupCount(scene.triangleCount, gpu::kMaskSetupGroupSize), 1, 1);
     }
     vulkan::imageBarrier(cmd, setupTable,
@@ -298,106 +304,66 @@ void MaskBackend::Impl::recordSetup(const vk::raii::CommandBuffer& cmd) {
 
 void MaskBackend::Impl::recordBand(const vk::raii::CommandBuffer& cmd, const MaskBand& band,
                                    std::uint32_t rowStride) {
-    const vk::Extent2D extent(static_cast<std::uint32_t>(band.width * lattice),
-                              static_cast<std::uint32_t>(band.height * lattice));
-    // The previous band's (or frame's) shade pass read the target: wait for it, discard.
-    vulkan::imageBarrier(cmd, visibility,
-                         {.srcStage = Stage::eComputeShader, .srcAccess = {},
-                          .oldLayout = Layout::eUndefined,
-                          .dstStage = Stage::eColorAttachmentOutput,
-                          .dstAccess = Access::eColorAttachmentWrite,
-                          .newLayout = Layout::eColorAttachmentOptimal});
-    if (depth)
-        vulkan::imageBarrier(cmd, *depth,
-                             {.srcStage = Stage::eLateFragmentTests,
-                              .srcAccess = Access::eDepthStencilAttachmentWrite,
-                              .oldLayout = Layout::eUndefined,
-                              .dstStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
-                              .dstAccess = Access::eDepthStencilAttachmentRead |
-                                           Access::eDepthStencilAttachmentWrite,
-                              .newLayout = Layout::eDepthAttachmentOptimal});
+    // The previous band's (or frame's) shade pass read the slots: wait for it, then clear
+    // them to "no triangle" (all ones).
+    vulkan::bufferBarrier(cmd, coverage,
+                          {.srcStage = Stage::eComputeShader,
+                           .srcAccess = Access::eShaderStorageRead,
+                           .dstStage = Stage::eTransfer,
+                           .dstAccess = Access::eTransferWrite});
+    cmd.fillBuffer(*coverage.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
+    vulkan::bufferBarrier(cmd, coverage,
+                          {.srcStage = Stage::eTransfer,
+                           .srcAccess = Access::eTransferWrite,
+                           .dstStage = Stage::eFragmentShader,
+                           .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
     if (timer) timer->write(cmd, Stage::eAllCommands);
 
-    const vk::RenderingAttachmentInfo color(
-        *visibility.view, Layout::eColorAttachmentOptimal, {}, {}, {},
-        vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore,
-        vk::ClearColorValue(std::array<std::uint32_t, 4>{0, 0, 0, 0}));
-    std::optional<vk::RenderingAttachmentInfo> depthAttachment;
-    if (depth)
-        depthAttachment.emplace(*depth->view, Layout::eDepthAttachmentOptimal, vk::ResolveModeFlagBits::eNone,
-                                nullptr, Layout::eUndefined, vk::AttachmentLoadOp::eClear,
-                                vk::AttachmentStoreOp::eDontCare,
-                                vk::ClearDepthStencilValue(1.0f, 0));
-    const vk::Rect2D area({0, 0}, extent);
-    cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, color,
-                                         depthAttachment ? &*depthAttachment : nullptr));
-    // The viewport is not the band: lavapipe clips xy at the viewport (no guard band), and the
-    // vertices clipping creates are float interpolations that move the edges they lie on by
-    // rounding. One viewport window for every band - the whole lattice and a guard band where
-    // maxViewportDimensions allow - makes clip space, clipping and the fixed-point vertices
-    // the same for every band, so that a banded frame is the unbanded one bit for bit; the
-    // band is the render area inside it. Window and band origins are whole lattice texels, so
-    // the band's shift of window coordinates is exact.
-    const auto window = [&](int size, int bandStart, std::uint32_t bandTexels, std::uint32_t maxDim) {
-        const auto latticeSize = static_cast<std::uint32_t>(size * lattice);
-        const auto start = static_cast<long long>(bandStart) * lattice;
-        if (latticeSize <= maxDim) {
-            const long long guard = std::min<long long>(latticeSize, (maxDim - latticeSize) / 2);
-            return std::pair<long long, long long>{-guard, latticeSize + 2 * guard};
-        }
-        // Wider than one viewport: the largest window centred on the band (bands differ here).
-        return std::pair<long long, long long>{start - (maxDim - bandTexels) / 2, maxDim};
-    };
-    const auto [windowX, windowW] = window(settings.width, band.x, extent.width, maxViewport[0]);
-    const auto [windowY, windowH] = window(settings.height, band.y, extent.height, maxViewport[1]);
-    cmd.setViewport(0, vk::Viewport(float(windowX - static_cast<long long>(band.x) * lattice),
-                                    float(windowY - static_cast<long long>(band.y) * lattice),
-                                    float(windowW), float(windowH), 0, 1));
+    // No attachments: the fragments only test samples and write the coverage slots. The
+    // viewport is the screen for every band (the band is the render area and scissor), so
+    // every band sees the same snapped triangles.
+    const vk::Rect2D area({band.x, band.y},
+                          {static_cast<std::uint32_t>(band.width), static_cast<std::uint32_t>(band.height)});
+    cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, {}, nullptr));
+    cmd.setViewport(0, vk::Viewport(0, 0, float(settings.width), float(settings.height), 0, 1));
     cmd.setScissor(0, area);
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *visibilityPipeline.pipeline);
-    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *visibilityPipeline.layout, 0,
-                           visibilitySet, {});
-    // ndc' = ndc * W K / VW + (W K + 1 - 2 x0) / VW - 1 (window of VW lattice texels from
-    // lattice texel x0) puts lattice texel centres on i / K.
-    const double k = lattice;
-    const auto axis = [&](int size, long long origin, long long windowSize, float& scale,
-                          float& offset) {
-        scale = static_cast<float>(size * k / double(windowSize));
-        offset = static_cast<float>((size * k + 1.0 - 2.0 * double(origin)) / double(windowSize) - 1.0);
-    };
-    gpu::MaskVisibilityPush push{};
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *coveragePipeline.pipeline);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *coveragePipeline.layout, 0,
+                           coverageSet, {});
+    gpu::MaskCoveragePush push{};
     push.viewProj = scene.matrices.viewProjF();
-    axis(settings.width, windowX, windowW, push.latticeScale.x, push.latticeScale.z);
-    axis(settings.height, windowY, windowH, push.latticeScale.y, push.latticeScale.w);
     push.screen = {float(settings.width), float(settings.height), snap, float(lattice)};
-    push.bandOrigin = {float(band.x), float(band.y)};
+    push.band = {static_cast<std::uint32_t>(band.x), static_cast<std::uint32_t>(band.y),
+                 static_cast<std::uint32_t>(band.width), slots};
     for (const scene::DrawRecord& draw : scene.drawRecords) {
         if (draw.indexCount == 0) continue;
-        push.material = draw.material;
-        cmd.setCullMode(cullModeOf(draw));
-        cmd.pushConstants<gpu::MaskVisibilityPush>(
-            *visibilityPipeline.layout,
-            vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0, push);
-        cmd.draw(draw.indexCount, 1, draw.firstIndex, 0); // vertex pulling: see visibility.vert
+        push.draw = {draw.material, static_cast<std::uint32_t>(cullModeOf(draw)),
+                     needsDepth ? 1u : 0u, tileWidth | (tileHeight << 16u)};
+        cmd.pushConstants<gpu::MaskCoveragePush>(
+            *coveragePipeline.layout,
+            vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eGeometry |
+                vk::ShaderStageFlagBits::eFragment,
+            0, push);
+        cmd.draw(draw.indexCount, 1, draw.firstIndex, 0); // vertex pulling: see coverage_vert.glsl
     }
     cmd.endRendering();
     if (timer) timer->write(cmd, Stage::eAllCommands);
 
-    vulkan::imageBarrier(cmd, visibility,
-                         {.srcStage = Stage::eColorAttachmentOutput,
-                          .srcAccess = Access::eColorAttachmentWrite,
-                          .oldLayout = Layout::eColorAttachmentOptimal,
-                          .dstStage = Stage::eComputeShader,
-                          .dstAccess = Access::eShaderSampledRead,
-                          .newLayout = Layout::eShaderReadOnlyOptimal});
+    vulkan::bufferBarrier(cmd, coverage,
+                          {.srcStage = Stage::eFragmentShader,
+                           .srcAccess = Access::eShaderStorageWrite,
+                           .dstStage = Stage::eComputeShader,
+                           .dstAccess = Access::eShaderStorageRead});
     shadePipeline.bind(cmd, shadeSet);
     const std::uint32_t groupsX = vulkan::groupCount(static_cast<std::uint32_t>(band.width), 8);
     const std::uint32_t groupsY = vulkan::groupCount(static_cast<std::uint32_t>(band.height), 8);
     gpu::MaskShadePush shade{};
+    shade.slots = {slots, 0u, 0u, 0u};
     shade.order = {rowStride, 0u, 0u, 0u};
     shade.background = glm::vec4(scene.background, 1.0f);
-    shade.screen = {float(settings.width), float(settings.height), float(lattice), float(1.0 / k)};
-    shade.band = {band.x, band.y, band.width, band.height};
+    shade.screen = {float(settings.width), float(settings.height), float(lattice), float(1.0 / lattice)};
+    shade.band = {static_cast<std::uint32_t>(band.x), static_cast<std::uint32_t>(band.y),
+                  static_cast<std::uint32_t>(band.width), static_cast<std::uint32_t>(band.height)};
     shade.tile = {tileWidth, tileHeight, setupWidth,
                   settings.shadingCost == ShadingCost::Expensive ? kExpensiveShadingIterations : 0u};
     shadePipeline.push(cmd, shade);
@@ -413,7 +379,7 @@ void MaskBackend::Impl::recordFrame(const vk::raii::CommandBuffer& cmd) {
     vulkan::bufferBarrier(cmd, counters,
                           {.srcStage = Stage::eTransfer,
                            .srcAccess = Access::eTransferWrite,
-                           .dstStage = Stage::eComputeShader,
+                           .dstStage = Stage::eFragmentShader | Stage::eComputeShader,
                            .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
     // The last frame's resolve read the sample buffer (or its readback the output, which the
     // shade passes write when they resolve): wait for it, then discard it.
@@ -443,7 +409,7 @@ void MaskBackend::Impl::recordFrame(const vk::raii::CommandBuffer& cmd) {
                               .dstAccess = Access::eShaderStorageRead,
                               .newLayout = Layout::eGeneral});
     vulkan::bufferBarrier(cmd, counters,
-                          {.srcStage = Stage::eComputeShader,
+                          {.srcStage = Stage::eFragmentShader | Stage::eComputeShader,
                            .srcAccess = Access::eShaderStorageWrite,
                            .dstStage = Stage::eHost,
                            .dstAccess = Access::eHostRead});
@@ -478,11 +444,10 @@ FrameResult MaskBackend::renderFrame() {
         result.timings.totalMs = ms.back();
         result.timings.resolveMs = result.timings.totalMs - result.timings.rasterMs;
     }
-    const auto k = static_cast<std::uint64_t>(m.lattice);
     result.cost.primitives = m.scene.triangleCount;
-    result.cost.candidatesTested = k * k * static_cast<std::uint64_t>(m.settings.width) *
-                                   static_cast<std::uint64_t>(m.settings.height);
     const std::vector<std::uint32_t> maskCounters = vulkan::fromBytes<std::uint32_t>(m.counters.bytes());
+    // Every coverage fragment tests its pixel's whole mask (words 4 and 5: one uint64).
+    result.cost.candidatesTested = std::uint64_t(maskCounters[4]) | (std::uint64_t(maskCounters[5]) << 32);
     result.cost.samplesShaded = maskCounters[0];
     if (m.resolveInShade) {
         // The samples stay in the shade pass; it reads the masks with their weights and

@@ -1,4 +1,4 @@
-// Splitting the mask backend's K W x K H candidate lattice into pixel-aligned bands
+// Splitting the mask backend's coverage buffer into pixel-aligned bands
 // (frame_plan.hpp: the plan's bands, and the backend's when a test forces other limits), and
 // the order its shade pass visits a band's rows in (mask_backend.hpp).
 #include <algorithm>
@@ -10,11 +10,20 @@
 
 #include "weave/render/backends/mask_backend.hpp"
 #include "weave/render/frame_plan.hpp"
+#include "weave/samplepatterns/table.hpp"
 
 namespace weave::render {
 
-std::uint64_t maskLatticeTexelBytes(bool depth) {
-    return 8u + (depth ? 4u : 0u); // R32G32_UINT (+ D32_SFLOAT)
+std::uint32_t maskSlots(const sp::InterleavedTable& table) {
+    const sp::CellMasks masks = sp::buildCellMasks(table);
+    std::uint32_t slots = 1; // an empty table still gets a (never read) slot
+    for (std::size_t c = 0; c + 1 < masks.offsets.size(); ++c)
+        slots = std::max(slots, masks.offsets[c + 1] - masks.offsets[c]);
+    return slots;
+}
+
+std::uint64_t maskCoverageBytesPerPixel(std::uint32_t slots) {
+    return std::uint64_t{sizeof(std::uint64_t)} * slots;
 }
 
 namespace {
@@ -35,19 +44,17 @@ int ceilDiv(std::uint64_t a, std::uint64_t b) { return static_cast<int>((a + b -
 
 } // namespace
 
-std::vector<MaskBand> planMaskBands(int width, int height, int lattice, std::uint32_t maxDimension,
-                                    std::uint64_t budgetBytes, std::uint64_t texelBytes) {
-    if (width < 1 || height < 1 || lattice < 1)
-        throw RenderError("mask: bands need a size of at least 1x1 and a lattice K >= 1");
-    const std::uint64_t k = static_cast<std::uint64_t>(lattice);
-    const std::uint64_t pixelBytes = k * k * texelBytes; // one pixel's K x K candidates
-    const std::uint64_t maxPixelsPerAxis = maxDimension / k;
+std::vector<MaskBand> planMaskBands(int width, int height, std::uint32_t maxDimension,
+                                    std::uint64_t budgetBytes, std::uint64_t pixelBytes) {
+    if (width < 1 || height < 1 || pixelBytes < 1)
+        throw RenderError("mask: bands need a size of at least 1x1 and pixels of at least a byte");
+    const std::uint64_t maxPixelsPerAxis = maxDimension;
     if (maxPixelsPerAxis < 1 || pixelBytes > budgetBytes)
-        throw RenderError("mask: one pixel's " + std::to_string(lattice) + "x" +
-                          std::to_string(lattice) + " lattice does not fit the band limits (" +
-                          std::to_string(maxDimension) + " texels, " +
-                          std::to_string(budgetBytes) + " bytes)");
-    // Columns only where one lattice row is too wide for the image limit or the budget.
+        throw RenderError("mask: one pixel's " + std::to_string(pixelBytes) +
+                          " coverage bytes do not fit the band limits (" +
+                          std::to_string(maxDimension) + " px, " + std::to_string(budgetBytes) +
+                          " bytes)");
+    // Columns only where one row is too wide for the viewport limit or the budget.
     const std::uint64_t maxColumnsWidth =
         std::min<std::uint64_t>(maxPixelsPerAxis, budgetBytes / pixelBytes);
     const int columns = ceilDiv(static_cast<std::uint64_t>(width), maxColumnsWidth);

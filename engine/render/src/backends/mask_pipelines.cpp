@@ -59,55 +59,57 @@ bool readsNormal(const GpuScene& scene) {
 
 } // namespace
 
-VisibilityPipeline makeVisibilityPipeline(const vulkan::Context& ctx, const GpuScene& scene,
-                                          bool alphaTest, bool depth) {
-    VisibilityPipeline result;
-    result.bindings = sceneBindings(vk::ShaderStageFlagBits::eVertex |
-                                        vk::ShaderStageFlagBits::eFragment,
-                                    scene.textureCount());
-    result.setLayout = vulkan::makeDescriptorSetLayout(ctx, result.bindings, "mask.visibility set");
-    const vk::PushConstantRange push(
-        vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0,
-        sizeof(gpu::MaskVisibilityPush));
+CoveragePipeline makeCoveragePipeline(const vulkan::Context& ctx, const GpuScene& scene,
+                                      bool alphaTest, const resolve::RandomPattern* random) {
+    using Stage = vk::ShaderStageFlagBits;
+    using Type = vk::DescriptorType;
+    CoveragePipeline result;
+    result.bindings =
+        sceneBindings(Stage::eVertex | Stage::eGeometry | Stage::eFragment, scene.textureCount());
+    for (const std::uint32_t binding :
+         {gpu::kMaskCoverageBinding, gpu::kMaskCellsBinding, gpu::kMaskSamplesBinding,
+          gpu::kMaskCountersBinding})
+        result.bindings.push_back({binding, Type::eStorageBuffer, Stage::eFragment});
+    result.setLayout = vulkan::makeDescriptorSetLayout(ctx, result.bindings, "mask.coverage set");
+    const vk::PushConstantRange push(Stage::eVertex | Stage::eGeometry | Stage::eFragment, 0,
+                                     sizeof(gpu::MaskCoveragePush));
     const vk::DescriptorSetLayout setLayouts[] = {*result.setLayout};
-    result.layout = vulkan::makePipelineLayout(ctx, setLayouts, {&push, 1}, "mask.visibility layout");
+    result.layout = vulkan::makePipelineLayout(ctx, setLayouts, {&push, 1}, "mask.coverage layout");
 
-    const vk::raii::ShaderModule vert = vulkan::makeShaderModule(ctx, "mask/visibility.vert");
-    const char* fragName = !alphaTest                  ? "mask/visibility.frag"
-                           : scene.textureCount() > 0 ? "mask/visibility_alpha_textured.frag"
-                                                      : "mask/visibility_alpha.frag";
+    const vk::raii::ShaderModule vert = vulkan::makeShaderModule(
+        ctx, alphaTest ? "mask/coverage_alpha.vert" : "mask/coverage.vert");
+    const vk::raii::ShaderModule geom = vulkan::makeShaderModule(
+        ctx, alphaTest ? "mask/coverage_alpha.geom" : "mask/coverage.geom");
+    const char* fragName = !alphaTest                  ? "mask/coverage.frag"
+                           : scene.textureCount() > 0 ? "mask/coverage_alpha_textured.frag"
+                                                      : "mask/coverage_alpha.frag";
     const vk::raii::ShaderModule frag = vulkan::makeShaderModule(ctx, fragName);
-    const Specialization specialization(scene, gpu::kMaskAlphaTestSpecId, alphaTest);
+    const Specialization specialization(scene, gpu::kMaskAlphaTestSpecId, alphaTest, random);
     const vk::PipelineShaderStageCreateInfo stages[] = {
-        {{}, vk::ShaderStageFlagBits::eVertex, *vert, "main"},
-        {{}, vk::ShaderStageFlagBits::eFragment, *frag, "main", &specialization.info}};
+        {{}, Stage::eVertex, *vert, "main"},
+        {{}, Stage::eGeometry, *geom, "main"},
+        {{}, Stage::eFragment, *frag, "main", &specialization.info}};
     const vk::PipelineVertexInputStateCreateInfo vertexInput; // vertex pulling
     const vk::PipelineInputAssemblyStateCreateInfo inputAssembly(
         {}, vk::PrimitiveTopology::eTriangleList);
     const vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
+    // The geometry stage culls (the draw's mode in the push constants) and emits
+    // conservative polygons of either winding: the rasteriser culls nothing.
     vk::PipelineRasterizationStateCreateInfo rasterization;
-    // Cull mode per draw, as the forward passes (cullModeOf): the same faces reach the lattice.
-    rasterization.setFrontFace(vk::FrontFace::eCounterClockwise).setLineWidth(1.0f);
-    const vk::PipelineMultisampleStateCreateInfo multisample; // one sample per lattice texel
-    vk::PipelineDepthStencilStateCreateInfo depthState;
-    depthState.setDepthTestEnable(depth).setDepthWriteEnable(depth).setDepthCompareOp(
-        vk::CompareOp::eLessOrEqual);
-    vk::PipelineColorBlendAttachmentState blendAttachment;
-    blendAttachment.setColorWriteMask(vk::ColorComponentFlagBits::eR |
-                                      vk::ColorComponentFlagBits::eG);
-    const vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, blendAttachment);
-    const vk::DynamicState dynamic[] = {vk::DynamicState::eViewport, vk::DynamicState::eScissor,
-                                        vk::DynamicState::eCullMode};
+    rasterization.setCullMode(vk::CullModeFlagBits::eNone).setLineWidth(1.0f);
+    const vk::PipelineMultisampleStateCreateInfo multisample; // one fragment per pixel
+    const vk::PipelineDepthStencilStateCreateInfo depthState; // depth is the atomic min's
+    const vk::PipelineColorBlendStateCreateInfo blend;        // no attachments
+    const vk::DynamicState dynamic[] = {vk::DynamicState::eViewport, vk::DynamicState::eScissor};
     const vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
-    const vk::PipelineRenderingCreateInfo rendering(0, kVisibilityFormat,
-                                                    depth ? kDepthFormat : vk::Format::eUndefined);
+    const vk::PipelineRenderingCreateInfo rendering;
 
     vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &inputAssembly, nullptr,
                                         &viewport, &rasterization, &multisample, &depthState,
                                         &blend, &dynamicState, *result.layout);
     info.setPNext(&rendering);
     result.pipeline = vk::raii::Pipeline(ctx.device(), nullptr, info);
-    ctx.name(result.pipeline, alphaTest ? "mask.visibility (alpha test)" : "mask.visibility");
+    ctx.name(result.pipeline, alphaTest ? "mask.coverage (alpha test)" : "mask.coverage");
     return result;
 }
 
@@ -115,7 +117,7 @@ std::vector<vulkan::DescriptorBinding> shadeBindings(const GpuScene& scene, bool
     using Type = vk::DescriptorType;
     std::vector<vulkan::DescriptorBinding> bindings =
         sceneBindings(vk::ShaderStageFlagBits::eCompute, scene.textureCount());
-    bindings.push_back({gpu::kMaskVisibilityBinding, Type::eCombinedImageSampler});
+    bindings.push_back({gpu::kMaskCoverageBinding, Type::eStorageBuffer});
     bindings.push_back(
         {resolve ? gpu::kMaskOutputBinding : gpu::kMaskSampleBufferBinding, Type::eStorageImage});
     bindings.push_back({gpu::kMaskCellsBinding, Type::eStorageBuffer});

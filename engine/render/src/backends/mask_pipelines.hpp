@@ -1,5 +1,6 @@
-// The mask backend's pipelines: the visibility pass (graphics, dynamic rendering, vertex
-// pulling), the triangle setup and shade passes (compute), with their set-0 bindings.
+// The mask backend's pipelines: the coverage pass (graphics, dynamic rendering without
+// attachments, vertex pulling, a geometry stage), the triangle setup and shade passes
+// (compute), with their set-0 bindings.
 // Private to mask_*.cpp.
 #pragma once
 
@@ -18,10 +19,7 @@ class Context;
 
 namespace weave::render::mask {
 
-inline constexpr vk::Format kVisibilityFormat = vk::Format::eR32G32Uint;
-inline constexpr vk::Format kDepthFormat = vk::Format::eD32Sfloat;
-
-struct VisibilityPipeline {
+struct CoveragePipeline {
     vk::raii::DescriptorSetLayout setLayout = nullptr;
     vk::raii::PipelineLayout layout = nullptr;
     vk::raii::Pipeline pipeline = nullptr;
@@ -29,9 +27,9 @@ struct VisibilityPipeline {
 };
 
 // alphaTest: the fragment stage evaluates alpha masks (with the scene texture array when the
-// scene has one). depth: a D32 attachment, LESS_OR_EQUAL.
-VisibilityPipeline makeVisibilityPipeline(const vulkan::Context& ctx, const GpuScene& scene,
-                                          bool alphaTest, bool depth);
+// scene has one). random: the random scheme's pattern (else the table's cell lists).
+CoveragePipeline makeCoveragePipeline(const vulkan::Context& ctx, const GpuScene& scene,
+                                      bool alphaTest, const resolve::RandomPattern* random);
 
 // The shade pass's set-0 bindings: the scene's, then the mask's (mask_interop.h): the sample
 // buffer, or with `resolve` the output image.

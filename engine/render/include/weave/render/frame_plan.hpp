@@ -3,14 +3,16 @@
 // build exactly the passes, attachments and pipelines the plan lists; `weave plan` prints it.
 //
 // Per backend (W x H screen, table of N samples in a Tw x Th tile, K = table.lattice()):
-//   mask       visibility pass over the K W x K H candidate lattice (split into bands of
-//              pixel rows, and columns where a row is too wide, see PlanLimits and
-//              planMaskBands), a compute pass shading the enabled
-//              samples into the sample buffer, the gather resolve. Attachments: visibility
-//              (R32G32_UINT, one band), depth (D32, one band; only with needsDepth), samples
-//              (the sample buffer), output. The random scheme (settings.random): K is the
-//              pattern's, the sample buffer spp layers of W x H (within
-//              randomSampleBufferBudget), pipelines mask.shade (random) and resolve.random.
+//   mask       the triangle setup, then per band of pixel rows (and columns where a row is
+//              too wide, see PlanLimits and planMaskBands) a coverage pass at pixel rate
+//              that tests each pixel's mask samples exactly into a coverage buffer, and a
+//              compute pass shading the enabled samples into the sample buffer; the gather
+//              resolve. Attachments: coverage (a storage buffer: one uint64 slot per sample
+//              of the largest mask per pixel of the band, listed as R64_UINT with the slots
+//              as layers), samples (the sample buffer), output. Nothing depends on K. The
+//              random scheme (settings.random): spp slots, the sample buffer spp layers of
+//              W x H (within randomSampleBufferBudget), pipelines mask.shade (random) and
+//              resolve.random.
 //   grids      one layered render pass (N layers of ceil(W/Tw) x ceil(H/Th)), the resolve.
 //   multipass  the same grids, one pass per grid, the resolve.
 //              With an area light (grids, multipass): first the N shadow maps, one per light
@@ -44,7 +46,8 @@ struct PlanLimits {
     std::uint32_t maxImageDimension2D = 16384;
     std::uint32_t maxFramebufferLayers = 2048;
     std::uint32_t maxImageArrayLayers = 2048;
-    // Mask: the most bytes one band of visibility (+ depth) may take.
+    // Mask: the most bytes one band's coverage buffer may take (and at most
+    // maxStorageBufferRange).
     std::uint64_t bandMemoryBudget = std::uint64_t{256} << 20;
     // Mask with the random scheme: the most bytes its sample buffer (W x H x spp RGBA32F) may
     // take; more samples are rendered as several seeds' passes.
@@ -70,8 +73,8 @@ struct PlanAttachment {
 };
 
 // Mask: a pixel-aligned rectangle of the screen, rasterised and shaded as one unit: pixels
-// [x, x + width) x [y, y + height), its K width x K height lattice texels one visibility
-// image. A plan's bands tile the screen, row by row, left to right.
+// [x, x + width) x [y, y + height), their coverage slots one buffer. A plan's bands tile the
+// screen, row by row, left to right.
 struct MaskBand {
     int x = 0;
     int y = 0;
@@ -79,21 +82,24 @@ struct MaskBand {
     int height = 0;
 };
 
-// Bytes per lattice texel: visibility (8) + depth (4) when depth is needed.
-std::uint64_t maskLatticeTexelBytes(bool depth);
+// The coverage buffer's slots per pixel for a table: its largest mask (a cell's sample count).
+std::uint32_t maskSlots(const sp::InterleavedTable& table);
+// Bytes of one pixel's coverage slots: 8 (a uint64 key) per slot.
+std::uint64_t maskCoverageBytesPerPixel(std::uint32_t slots);
 
 // The mask backend's triangle setup table (RGBA32F, mask_interop.h's layout) for `triangles`:
-// min(triangles, maxDimension) (at least 1) triangles per row, 18 texels each, rows stacked.
-// Throws RenderError when its height passes maxDimension (about 14.9 million triangles at
+// min(triangles, maxDimension) (at least 1) triangles per row, 20 texels each, rows stacked.
+// Throws RenderError when its height passes maxDimension (about 13.4 million triangles at
 // 16384).
 vk::Extent2D maskSetupExtent(std::size_t triangles, std::uint32_t maxDimension);
 
-// The bands for a width x height screen at lattice K: the fewest equal-ish pixel-aligned
-// rectangles (rows, split into columns only where one row does not fit) whose lattice extent
-// is <= maxDimension on each axis and whose lattice texels x texelBytes is <= budgetBytes.
-// Throws RenderError when even one pixel's K x K lattice does not fit.
-std::vector<MaskBand> planMaskBands(int width, int height, int lattice, std::uint32_t maxDimension,
-                                    std::uint64_t budgetBytes, std::uint64_t texelBytes);
+// The bands for a width x height screen of pixelBytes per pixel (the mask backend's coverage
+// slots, maskCoverageBytesPerPixel): the fewest equal-ish pixel-aligned rectangles (rows,
+// split into columns only where one row does not fit) that are <= maxDimension px on each
+// axis and whose pixels x pixelBytes is <= budgetBytes. Throws RenderError when even one
+// pixel does not fit.
+std::vector<MaskBand> planMaskBands(int width, int height, std::uint32_t maxDimension,
+                                    std::uint64_t budgetBytes, std::uint64_t pixelBytes);
 
 // Which material evaluations the shaders compile in (the scene's used kinds).
 struct PlanMaterials {
@@ -145,12 +151,12 @@ struct FramePlan {
     // layer's texel centres (none in its box, or the few in its box outside its edges; true; a
     // test may turn it off to check that the image does not change).
     bool cullSampleMisses = false;
-    // Mask: the lattice and its bands; whether the shade pass resolves (MaskResolve: then
-    // the grids above are the table's, but no sample buffer exists).
+    // Mask: the lattice the samples lie on, the coverage slots per pixel and the bands;
+    // whether the shade pass resolves (MaskResolve: then the grids above are the table's, but
+    // no sample buffer exists).
     bool resolveInShade = false;
-    std::uint32_t lattice = 0; // K
-    std::uint32_t latticeWidth = 0;
-    std::uint32_t latticeHeight = 0;
+    std::uint32_t lattice = 0;       // K = 2^subPixelBits
+    std::uint32_t coverageSlots = 0; // the largest mask (random: spp)
     std::vector<MaskBand> bands;
     // ssaa: the image is ssaaScaleX W x ssaaScaleY H, sx sy = S: sx = sy = sqrt(S) for
     // squares, else sx = 2 sy (as the forward backends' header says).

@@ -22,6 +22,8 @@ enum class Feature {
     HostQueryReset,              // vkResetQueryPool from the host
     Timestamps,                  // the queue writes timestamps (timestampValidBits > 0)
     ComputeSubgroupArithmetic,   // mask shade pass: subgroup basic + arithmetic in compute
+    FragmentSubgroupArithmetic,  // mask coverage pass: the same in fragment shaders
+    BufferInt64Atomics,          // mask coverage pass: 64-bit atomic min on storage buffers
 };
 std::string_view featureName(Feature feature); // "geometryShader", ...
 
@@ -34,6 +36,8 @@ struct DeviceFeatures {
     bool hostQueryReset = false;
     bool timestamps = false;
     bool computeSubgroupArithmetic = false;
+    bool fragmentSubgroupArithmetic = false;
+    bool bufferInt64Atomics = false;
 
     bool has(Feature feature) const;
 };

@@ -1,41 +1,43 @@
 // The `mask` backend: the modelled hardware (DESIGN.md section 2, first row).
 //
 // A triangle setup pass (setup.comp: each triangle's attribute planes, once per frame), one
-// rasterisation of the scene over the K x K candidate lattice of every pixel
-// (K = table.lattice()) into a visibility buffer, then one compute pass that visits each
-// pixel's sample mask (the table's samples of cell (x mod Tw, y mod Th)), shades exactly the
-// enabled samples from the visibility buffer and writes them into the GPU sample buffer
-// (frame.hpp), which core's GpuResolve filters into the image. Where each pixel's gather
-// list is its own mask (FramePlan::resolveInShade: the box filter, MaskResolve::Auto), the
-// shade pass applies the gather rules itself and writes the image: no sample buffer.
+// coverage pass over the scene at pixel rate that tests each pixel's sample mask (the
+// table's samples of cell (x mod Tw, y mod Th)) exactly and keeps each sample's nearest
+// triangle in a coverage buffer, then one compute pass that shades exactly the enabled
+// samples and writes them into the GPU sample buffer (frame.hpp), which core's GpuResolve
+// filters into the image. Where each pixel's gather list is its own mask
+// (FramePlan::resolveInShade: the box filter, MaskResolve::Auto), the shade pass applies the
+// gather rules itself and writes the image: no sample buffer.
 //
-// Visibility buffer: R32G32_UINT, K*W x K*H lattice texels (split into pixel-aligned bands
-// when that passes maxImageDimension2D or the band memory budget; each band is rasterised
-// and shaded before the next one overwrites the band-sized target):
-//   .x  global triangle index + 1 (firstIndex/3 + primitive; 0 = background)
-//   .y  perspective-correct barycentrics (b1, b2) as 2 x unorm16 (packUnorm2x16), b0 = 1-b1-b2
-//       (1.5e-5 steps). The shade pass evaluates the triangle's planes in fp32 at the sample's
-//       exact position instead (it needs them for the derivatives anyway): unorm16 steps
-//       times uv ~1e4 on the fence's plane flipped checker squares. The stored ones are used
-//       only where the planes' normaliser vanishes (degenerate triangles).
-// plus D32_SFLOAT depth (LESS_OR_EQUAL: equal depths, the later draw wins) when the plan
-// needs depth. Lattice texel (i, j) is the screen point (i/K, j/K): the clip-space transform
-// moves texel centres onto the lattice (half a lattice texel) and snaps vertices to the
-// device's sub-pixel grid in SCREEN pixels, as the native rasteriser does, so that
-// msaa4-standard (K = 8) reproduces the driver's coverage. Barycentrics come from vertex
-// pulling: a non-indexed draw whose gl_VertexIndex reads the index buffer, so that the
-// corner is gl_VertexIndex % 3 (gl_BaryCoordEXT is not on lavapipe 22.3).
+// Coverage (shaders/mask/coverage*): the geometry stage snaps each triangle's corners to the
+// device's sub-pixel grid in screen pixels (subPixelPrecisionBits, as the native rasteriser
+// does), culls its face and emits a conservative polygon (the triangle's box cut by its
+// edges pushed out by half a pixel's extent), so that every pixel that may own a covered
+// sample gets one fragment. The fragment stage evaluates the edge functions in 64-bit
+// integers at each mask sample's lattice position, with Vulkan's top-left rule, so coverage
+// is the driver's own at any table precision (msaa4-standard reproduces native 4x MSAA), and
+// the cost per pixel is its mask, N tests, whatever the sub-pixel bits. Triangles with a
+// corner behind the eye (or past 2^21 px) are tested by homogeneous rasterisation in floats
+// instead. Depth is the atomic min's (coverage_body.glsl): LESS_OR_EQUAL, the later draw wins
+// at equal depth; without a depth test the last drawn triangle wins.
+//
+// Coverage buffer: a storage buffer of uint64 keys, (depth bits << 32) | ~triangle (all ones:
+// no triangle), one slot per sample of the table's largest mask for each pixel of the band
+// (split into pixel-aligned bands when one passes the band memory budget; each band is
+// covered and shaded before the next overwrites the buffer).
 //
 // Shading (shade.comp, 8x8 pixels per workgroup, rows of workgroups in shadeRowStride's
 // order): attributes and their analytic uv derivatives per screen pixel come from the
-// triangle's planes in the setup table (up to 9 RGBA32F texels per triangle of its 18: the
+// triangle's planes in the setup table (up to 9 RGBA32F texels per triangle of its 20: the
 // groups the scene's materials read, fetched once per pixel and triangle); SurfacePoint.screen is
-// the sample's exact position. ShadingRate::PerPixel shades once per pixel and primitive, at
-// the first covered sample of that primitive in mask order, and gives that colour to all its
-// samples.
+// the sample's exact position. Where the planes' normaliser vanishes (a triangle seen
+// edge-on that covers samples only once snapped) the snapped corners' screen-space
+// barycentrics interpolate the corner attributes instead. ShadingRate::PerPixel shades once
+// per pixel and primitive, at the first covered sample of that primitive in mask order, and
+// gives that colour to all its samples.
 //
 // The random scheme (settings.random instead of a table, resolve/random_pattern.hpp): the
-// pixel's mask is its spp samples from the hash (same lattice, same visibility pass), sample s
+// pixel's mask is its spp samples from the hash (the same coverage pass), sample s
 // of pixel (x, y) written into layer s, texel (x, y) of a W x H x spp sample buffer, resolved
 // by RandomResolve (mask_random_resolve.hpp) instead of the gather table.
 #pragma once

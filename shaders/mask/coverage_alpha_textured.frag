@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Visibility pass fragment stage with the alpha test, textured plans.
+// Coverage pass fragment stage with the alpha test, textured plans.
 #define WEAVE_SCENE_TEXTURES 1
 #define WEAVE_MASK_ALPHA_TEST 1
-#include "mask/visibility_body.glsl"
+#include "mask/coverage_body.glsl"

@@ -1,0 +1,5 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Coverage pass fragment stage with the alpha test, plans without texture images.
+#define WEAVE_MASK_ALPHA_TEST 1
+#include "mask/coverage_body.glsl"

@@ -1,0 +1,154 @@
+// Coverage pass, fragment stage (included by coverage.frag and the alpha-test variants): one
+// invocation per pixel that coverage.geom's conservative polygon reaches. It tests each
+// sample of the pixel's mask (mask/mask_samples.glsl) against the triangle set up there,
+// exactly, and keeps the nearest covering triangle per sample in the coverage buffer by a
+// 64-bit atomic min of (depth bits << 32) | ~triangle: the smallest depth wins, and at equal
+// depth the later triangle (LESS_OR_EQUAL, draws in index order); without a depth test
+// every key's depth is 0, so the last drawn wins, as with no depth attachment. The work per
+// pixel is its mask, whatever the table's sub-pixel precision.
+// With WEAVE_MASK_ALPHA_TEST the material's alpha mask is evaluated at each covered sample
+// (uv perspective-correct, its derivatives over one pixel), and masked-out samples stay
+// uncovered.
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#extension GL_EXT_shader_atomic_int64 : require
+#extension GL_KHR_shader_subgroup_basic : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_ballot : require
+#include "mask/mask_samples.glsl"
+#ifdef WEAVE_MASK_ALPHA_TEST
+#include "common/materials.glsl"
+#endif
+
+layout(push_constant) uniform MaskCoveragePushBlock { MaskCoveragePush pc; };
+
+layout(std430, set = 0, binding = kMaskCoverageBinding) buffer MaskCoverage {
+    uint64_t coverage[];
+};
+layout(std430, set = 0, binding = kMaskCountersBinding) buffer MaskCoverageCounters {
+    uint shadeCounters[4];
+    uint64_t sampleTests;
+};
+
+layout(location = 0) flat in ivec4 inCorner01;
+layout(location = 1) flat in ivec2 inCorner2;
+layout(location = 2) flat in uvec2 inTriangle; // (triangle, mode | biases << 4)
+layout(location = 3) flat in vec3 inDepth;
+layout(location = 4) flat in vec4 inInvW;
+layout(location = 5) flat in vec3 inRow0;
+layout(location = 6) flat in vec3 inRow1;
+layout(location = 7) flat in vec3 inRow2;
+#ifdef WEAVE_MASK_ALPHA_TEST
+layout(location = 8) flat in vec4 inUv01;
+layout(location = 9) flat in vec2 inUv2;
+layout(location = 10) flat in vec4 inColor0;
+layout(location = 11) flat in vec4 inColor1;
+layout(location = 12) flat in vec4 inColor2;
+#endif
+
+// Edge function of edge (a -> b) at p, in (1 / snap px)^2: positive inside (coverage.geom
+// orients the triangle so). |coordinates| < 2^30 keeps the products below 2^61.
+int64_t edge(ivec2 a, ivec2 b, i64vec2 p) {
+    return int64_t(b.x - a.x) * (p.y - int64_t(a.y)) - int64_t(b.y - a.y) * (p.x - int64_t(a.x));
+}
+
+#ifdef WEAVE_MASK_ALPHA_TEST
+// The surface point at screen-linear (exact) or homogeneous barycentric weights w (each
+// corner's share before the perspective divide's normalisation) and its neighbours one
+// pixel to the right and below, for the uv derivatives.
+vec2 uvAt(vec3 w) {
+    vec3 b = w / (w.x + w.y + w.z);
+    return b.x * inUv01.xy + b.y * inUv01.zw + b.z * inUv2;
+}
+
+bool alphaRejects(vec3 w, vec3 wx, vec3 wy, vec2 screen) {
+    SurfacePoint p;
+    vec3 b = w / (w.x + w.y + w.z);
+    p.uv = uvAt(w);
+    p.duvdx = uvAt(wx) - p.uv;
+    p.duvdy = uvAt(wy) - p.uv;
+    p.color = b.x * inColor0 + b.y * inColor1 + b.z * inColor2;
+    p.normal = vec3(0.0, 0.0, 1.0);
+    p.screen = screen;
+    return alphaMasked(pc.draw.x, p);
+}
+#endif
+
+void main() {
+    uvec2 pixel = uvec2(gl_FragCoord.xy);
+    uvec2 tile = uvec2(pc.draw.w & 0xffffu, pc.draw.w >> 16u);
+    uvec2 range = maskRange(pixel, tile);
+    uint K = uint(pc.screen.w);
+    int step = int(pc.screen.z) / int(K); // snap units per lattice step (K <= snap)
+    uint mode = inTriangle.y & 0xfu;
+    uint biases = inTriangle.y >> 4u;
+    uint slot0 = ((pixel.y - pc.band.y) * pc.band.z + (pixel.x - pc.band.x)) * pc.band.w;
+    uint64_t noTriangle = uint64_t(~inTriangle.x) & 0xffffffffUL;
+
+    ivec2 c0 = inCorner01.xy, c1 = inCorner01.zw, c2 = inCorner2;
+    // Exact: twice the area, for the depth's screen-linear weights.
+    float area = float(edge(c0, c1, i64vec2(c2)));
+    for (uint m = range.x; m < range.y; ++m) {
+        MaskSampleGpu s = maskSample(pixel, m, K);
+        vec3 w;     // the corners' screen-linear (exact) or homogeneous weights
+        float depth;
+        bool inside;
+        if (mode == 0u) {
+            i64vec2 p = i64vec2(ivec2(pixel) * int(pc.screen.z) +
+                                ivec2(s.latticeX, s.latticeY) * step);
+            // A sample exactly on an edge is covered when the edge is top-left (bias 1).
+            int64_t e0 = edge(c0, c1, p) + int64_t(biases & 1u);
+            int64_t e1 = edge(c1, c2, p) + int64_t((biases >> 1u) & 1u);
+            int64_t e2 = edge(c2, c0, p) + int64_t((biases >> 2u) & 1u);
+            inside = e0 > 0 && e1 > 0 && e2 > 0;
+            // Corner i's weight is the edge opposite it over the area (biases removed).
+            w = vec3(float(e1 - int64_t((biases >> 1u) & 1u)),
+                     float(e2 - int64_t((biases >> 2u) & 1u)),
+                     float(e0 - int64_t(biases & 1u))) / area;
+            depth = dot(w, inDepth);
+        } else {
+            vec2 q = (vec2(pixel) + vec2(s.latticeX, s.latticeY) / float(K)) / pc.screen.xy * 2.0 - 1.0;
+            w = vec3(dot(inRow0, vec3(q, 1.0)), dot(inRow1, vec3(q, 1.0)), dot(inRow2, vec3(q, 1.0)));
+            inside = w.x > 0.0 && w.y > 0.0 && w.z > 0.0;
+            depth = dot(w, inDepth) / inInvW.w;
+        }
+        // The clip volume's depth range (z in [0, w]), as the native path clips.
+        inside = inside && depth >= 0.0 && depth <= 1.0;
+#ifdef WEAVE_MASK_ALPHA_TEST
+        if (inside) {
+            vec2 screen = vec2(pixel) + vec2(s.latticeX, s.latticeY) / float(K);
+            vec3 wx, wy;
+            if (mode == 0u) {
+                // One pixel along x and y moves edge (a -> b) by (-(b - a).y, (b - a).x) snap.
+                float snap = pc.screen.z;
+                vec3 dx = vec3(-(c2.y - c1.y), -(c0.y - c2.y), -(c1.y - c0.y)) * snap / area;
+                vec3 dy = vec3(c2.x - c1.x, c0.x - c2.x, c1.x - c0.x) * snap / area;
+                w *= inInvW.xyz;
+                wx = w + dx * inInvW.xyz;
+                wy = w + dy * inInvW.xyz;
+            } else {
+                vec2 dq = 2.0 / pc.screen.xy;
+                wx = w + dq.x * vec3(inRow0.x, inRow1.x, inRow2.x);
+                wy = w + dq.y * vec3(inRow0.y, inRow1.y, inRow2.y);
+            }
+            inside = !alphaRejects(w, wx, wy, screen);
+        }
+#endif
+        if (inside) {
+            uint64_t key = (uint64_t(floatBitsToUint(max(depth, 0.0)) & 0x7fffffffu) << 32) | noTriangle;
+            if (pc.draw.z == 0u)
+                key = noTriangle;
+            uint slot = slot0 + (m - range.x);
+            if (key < coverage[slot])
+                atomicMin(coverage[slot], key);
+        }
+    }
+
+    // The emulator's own count of sample tests: one atomic per subgroup, from a lane that is
+    // not a helper (helpers write no memory).
+    uint tested = gl_HelperInvocation ? 0u : range.y - range.x;
+    uint subgroupTested = subgroupAdd(tested);
+    uvec4 live = subgroupBallot(!gl_HelperInvocation);
+    if (!gl_HelperInvocation && gl_SubgroupInvocationID == subgroupBallotFindLSB(live) &&
+        subgroupTested > 0u)
+        atomicAdd(sampleTests, uint64_t(subgroupTested));
+}

@@ -1,5 +1,0 @@
-#version 460
-#extension GL_GOOGLE_include_directive : require
-// Visibility pass fragment stage with the alpha test, plans without texture images.
-#define WEAVE_MASK_ALPHA_TEST 1
-#include "mask/visibility_body.glsl"

@@ -138,7 +138,7 @@ void main() {
             if (pc.draw.z == 0u)
                 key = noTriangle;
             uint slot = slot0 + (m - range.x);
-            if (key < coverage[slot])
+            if (key < coverage[slot]) // most occluded samples need no atomic
                 atomicMin(coverage[slot], key);
         }
     }

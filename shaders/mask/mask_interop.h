@@ -13,11 +13,11 @@ WEAVE_GPU_BEGIN
 // (the sample's place in its pixel's mask), slots = the most samples any pixel's mask has.
 // The coverage pass keeps the nearest covering triangle per slot by atomic min of
 // (depth bits << 32) | ~triangle (mask/coverage_body.glsl); the clear value, all ones,
-// is no triangle.
+// is no triangle. The shade pass reads the same buffer as a uniform texel buffer (R32G32_UINT).
 WEAVE_CONSTANT(uint, kMaskCoverageBinding, 16u)
 WEAVE_CONSTANT(uint, kMaskSampleBufferBinding, 17u) // image2DArray rgba32f: the sample buffer
-WEAVE_CONSTANT(uint, kMaskCellsBinding, 18u)        // uint cellOffsets[cells + 1], then samples
-WEAVE_CONSTANT(uint, kMaskSamplesBinding, 19u)      // MaskSampleGpu samples[N]
+WEAVE_CONSTANT(uint, kMaskCellsBinding, 18u)   // texel buffer R32_UINT: cellOffsets[cells + 1]
+WEAVE_CONSTANT(uint, kMaskSamplesBinding, 19u) // texel buffer R32G32B32A32_UINT: samples[N]
 // uint counters[6]: [0] samples shaded; resolving in the shade pass also [1] non-finite
 // samples dropped and [2] empty pixels (the gather resolve's counters); [4, 5] the coverage
 // pass's sample tests as one uint64_t (every fragment tests its pixel's whole mask).

@@ -14,12 +14,12 @@ layout(constant_id = kMaskRandomStrataXSpecId) const uint kRandomStrataX = 1u;
 layout(constant_id = kMaskRandomStrataYSpecId) const uint kRandomStrataY = 1u;
 layout(constant_id = kMaskRandomSeedSpecId) const uint kRandomSeed = 1u;
 
-layout(std430, set = 0, binding = kMaskCellsBinding) readonly buffer MaskCells {
-    uint cellOffsets[]; // cellCount + 1: cell c owns samples [cellOffsets[c], cellOffsets[c+1])
-};
-layout(std430, set = 0, binding = kMaskSamplesBinding) readonly buffer MaskSamples {
-    MaskSampleGpu maskSamples[];
-};
+// Both as uniform texel buffers, which llvmpipe gathers (a storage buffer it loads lane by
+// lane, even where every lane reads the same entry).
+// R32_UINT, cellCount + 1: cell c owns samples [cellOffsets[c], cellOffsets[c+1]).
+layout(set = 0, binding = kMaskCellsBinding) uniform usamplerBuffer cellOffsets;
+// R32G32B32A32_UINT: MaskSampleGpu, the weight's bits in .w.
+layout(set = 0, binding = kMaskSamplesBinding) uniform usamplerBuffer maskSamples;
 
 // The pixel's mask as [first, last): entries of maskSamples[], or the random samples 0..spp.
 uvec2 maskRange(uvec2 pixel, uvec2 tile) {
@@ -27,13 +27,15 @@ uvec2 maskRange(uvec2 pixel, uvec2 tile) {
         return uvec2(0u, kRandomSpp);
     uvec2 cell = pixel % tile;
     uint c = cell.y * tile.x + cell.x;
-    return uvec2(cellOffsets[c], cellOffsets[c + 1u]);
+    return uvec2(texelFetch(cellOffsets, int(c)).x, texelFetch(cellOffsets, int(c + 1u)).x);
 }
 
 // Sample m of the pixel's mask (m in maskRange) on the K x K lattice of its pixel.
 MaskSampleGpu maskSample(uvec2 pixel, uint m, uint K) {
-    if (!kRandom)
-        return maskSamples[m];
+    if (!kRandom) {
+        uvec4 s = texelFetch(maskSamples, int(m));
+        return MaskSampleGpu(s.x, s.y, s.z, uintBitsToFloat(s.w));
+    }
     uint h = randomHash(pixel.x, pixel.y, m, kRandomSeed);
     return MaskSampleGpu(randomLatticeCoord(m % kRandomStrataX, kRandomStrataX, K, h & 0xffffu),
                          randomLatticeCoord(m / kRandomStrataX, kRandomStrataY, K, h >> 16u), m, 0u);

@@ -16,7 +16,6 @@
 // (resolve/random_interop.h), in sample order, sample s written into layer s.
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
-#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #include "mask/mask_scene.glsl"
 #include "mask/mask_samples.glsl"
 #include "common/materials.glsl"
@@ -31,9 +30,9 @@ layout(constant_id = kMaskHdrRobustSpecId) const bool kHdrRobust = false;
 layout(constant_id = kMaskColourSpecId) const bool kColour = true;
 layout(constant_id = kMaskNormalSpecId) const bool kNormal = true;
 
-layout(std430, set = 0, binding = kMaskCoverageBinding) readonly buffer MaskCoverage {
-    uint64_t coverage[];
-};
+// The coverage slots as (low, high) words: a texel buffer view of the coverage pass's
+// storage buffer (llvmpipe gathers texel fetches, but loads a storage buffer lane by lane).
+layout(set = 0, binding = kMaskCoverageBinding) uniform usamplerBuffer coverage;
 layout(set = 0, binding = kMaskSetupBinding) uniform sampler2D setupTable;
 #ifdef WEAVE_MASK_RESOLVE
 layout(set = 0, binding = kMaskOutputBinding, rgba32f) uniform writeonly image2D outputImage;
@@ -53,10 +52,10 @@ uint firstSlot(uvec2 bandPixel) { return (bandPixel.y * pc.band.z + bandPixel.x)
 
 // The triangle covering a slot's sample, plus 1; 0 where none does.
 uint coveringTriangle(uint slot) {
-    uint64_t key = coverage[slot];
-    if (key == ~0UL)
-        return 0u; // the clear value: no triangle (a key's depth bits are at most 1.0's)
-    return ~uint(key & 0xffffffffUL) + 1u; // the key's low word is ~triangle
+    uvec2 key = texelFetch(coverage, int(slot)).xy;
+    if (key.y == 0xffffffffu)
+        return 0u; // the clear value, all ones: no triangle (a key's depth is at most 1.0)
+    return ~key.x + 1u; // the key's low word is ~triangle
 }
 
 MaskSampleGpu pixelSample(uvec2 pixel, uint m) { return maskSample(pixel, m, uint(pc.screen.z)); }

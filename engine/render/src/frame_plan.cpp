@@ -244,7 +244,7 @@ PlanLimits PlanLimits::fromDevice(const vulkan::DeviceInfo& info) {
     limits.maxFramebufferLayers = info.limits.maxFramebufferLayers;
     limits.maxImageArrayLayers = info.limits.maxImageArrayLayers;
     limits.bandMemoryBudget =
-        std::min<std::uint64_t>(limits.bandMemoryBudget, info.limits.maxStorageBufferRange);
+        std::min<std::uint64_t>(std::uint64_t{256} << 20, info.limits.maxStorageBufferRange);
     return limits;
 }
 

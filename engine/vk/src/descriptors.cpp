@@ -62,6 +62,13 @@ DescriptorWriter& DescriptorWriter::uniformBuffer(uint32_t binding, const Buffer
     return buffer(binding, vk::DescriptorType::eUniformBuffer, b);
 }
 
+DescriptorWriter& DescriptorWriter::uniformTexelBuffer(uint32_t binding, vk::BufferView view) {
+    texelViews_.push_back(view);
+    writes_.emplace_back(set_, binding, 0, 1, vk::DescriptorType::eUniformTexelBuffer, nullptr,
+                         nullptr, &texelViews_.back());
+    return *this;
+}
+
 DescriptorWriter& DescriptorWriter::storageImage(uint32_t binding, const Image& i,
                                                  vk::ImageLayout layout) {
     return image(binding, vk::DescriptorType::eStorageImage, {{}, *i.view, layout});

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "mask/mask_interop.h"
 #include "mask_pipelines.hpp"
@@ -104,6 +105,24 @@ std::vector<MaskBand> chooseBands(const vulkan::Context& ctx, const FramePlan& p
         maskCoverageBytesPerPixel(slots));
 }
 
+// The whole of `buffer` as a texel buffer of `format` (the shaders' usamplerBuffer).
+vk::raii::BufferView texelView(const vulkan::Context& ctx, const vulkan::Buffer& buffer,
+                               vk::Format format, std::string_view name) {
+    vk::raii::BufferView view(ctx.device(),
+                              vk::BufferViewCreateInfo({}, *buffer.buffer, format, 0, VK_WHOLE_SIZE));
+    ctx.name(view, name);
+    return view;
+}
+
+// Enough descriptors for both sets, the coverage pass's and the shade pass's (a pool sized
+// per set: both, twice).
+std::vector<vulkan::DescriptorBinding> poolBindings(const mask::CoveragePipeline& coverage,
+                                                    const GpuScene& scene, bool resolve) {
+    std::vector<vulkan::DescriptorBinding> bindings = mask::shadeBindings(scene, resolve);
+    bindings.insert(bindings.end(), coverage.bindings.begin(), coverage.bindings.end());
+    return bindings;
+}
+
 // The shade pass's row order of each band (8 pixel rows per row of workgroups).
 std::vector<std::uint32_t> shadeRowStrides(const std::vector<MaskBand>& bands) {
     std::vector<std::uint32_t> strides;
@@ -133,11 +152,14 @@ struct MaskBackend::Impl {
     vulkan::Image setupTable; // setup.comp's planes (maskSetupExtent)
     std::uint32_t setupWidth; // triangles per row
     vulkan::Buffer coverage;  // the largest band's slots (mask_interop.h)
+    vk::raii::BufferView coverageView = nullptr; // the shade pass's R32G32_UINT view of it
     std::optional<vulkan::Image> sampleBuffer; // unless resolveInShade
     vulkan::Image output;
     std::optional<OutputReadback> readback;
     vulkan::Buffer cells;
     vulkan::Buffer samples;
+    vk::raii::BufferView cellsView = nullptr;   // R32_UINT
+    vk::raii::BufferView samplesView = nullptr; // R32G32B32A32_UINT
     vulkan::Buffer counters;
     vk::raii::Sampler setupSampler = nullptr;
     mask::CoveragePipeline coveragePipeline;
@@ -182,7 +204,7 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
            .random = rs.random ? &*rs.random : nullptr,
            .resolve = resolveInShade,
            .hdrRobust = rs.filter.hdrRobust})),
-      pool(c, mask::shadeBindings(s, resolveInShade), 2, "mask sets") {
+      pool(c, poolBindings(coveragePipeline, s, resolveInShade), 2, "mask sets") {
     if (!table)
         randomResolve.emplace(c, *rs.random, rs.filter, rs.width, rs.height);
     else if (!resolveInShade)
@@ -196,8 +218,10 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
         bandPixels = std::max<std::uint64_t>(bandPixels, std::uint64_t(band.width) * band.height);
     coverage = vulkan::createBuffer(ctx, bandPixels * maskCoverageBytesPerPixel(slots),
                                     vk::BufferUsageFlagBits::eStorageBuffer |
+                                        vk::BufferUsageFlagBits::eUniformTexelBuffer |
                                         vk::BufferUsageFlagBits::eTransferDst,
                                     vulkan::MemoryUse::DeviceLocal, "mask.coverage");
+    coverageView = texelView(ctx, coverage, vk::Format::eR32G32Uint, "mask.coverage view");
     using Usage = vk::ImageUsageFlagBits;
     setupTable = vulkan::createImage(
         ctx, {.format = vk::Format::eR32G32B32A32Sfloat,
@@ -235,14 +259,17 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
 void MaskBackend::Impl::upload(const MaskTables& tables) {
     using Usage = vk::BufferUsageFlagBits;
     const auto offsetBytes = std::as_bytes(std::span(tables.offsets));
-    cells = vulkan::createBuffer(ctx, offsetBytes.size(), Usage::eStorageBuffer | Usage::eTransferDst,
+    cells = vulkan::createBuffer(ctx, offsetBytes.size(),
+                                 Usage::eUniformTexelBuffer | Usage::eTransferDst,
                                  vulkan::MemoryUse::DeviceLocal, "mask.cells");
     vulkan::uploadBuffer(ctx, cells, offsetBytes);
+    cellsView = texelView(ctx, cells, vk::Format::eR32Uint, "mask.cells view");
     const auto sampleBytes = std::as_bytes(std::span(tables.samples));
     samples = vulkan::createBuffer(ctx, sampleBytes.size(),
-                                   Usage::eStorageBuffer | Usage::eTransferDst,
+                                   Usage::eUniformTexelBuffer | Usage::eTransferDst,
                                    vulkan::MemoryUse::DeviceLocal, "mask.samples table");
     vulkan::uploadBuffer(ctx, samples, sampleBytes);
+    samplesView = texelView(ctx, samples, vk::Format::eR32G32B32A32Uint, "mask.samples view");
     counters = vulkan::createBuffer(ctx, gpu::kMaskCounterWords * sizeof(std::uint32_t),
                                     Usage::eStorageBuffer | Usage::eTransferDst,
                                     vulkan::MemoryUse::Readback, "mask.counters");
@@ -253,8 +280,8 @@ void MaskBackend::Impl::writeSets() {
     writeSceneDescriptors(ctx, coverageSet, scene);
     vulkan::DescriptorWriter(coverageSet)
         .storageBuffer(gpu::kMaskCoverageBinding, coverage)
-        .storageBuffer(gpu::kMaskCellsBinding, cells)
-        .storageBuffer(gpu::kMaskSamplesBinding, samples)
+        .uniformTexelBuffer(gpu::kMaskCellsBinding, *cellsView)
+        .uniformTexelBuffer(gpu::kMaskSamplesBinding, *samplesView)
         .storageBuffer(gpu::kMaskCountersBinding, counters)
         .update(ctx);
 
@@ -265,9 +292,9 @@ void MaskBackend::Impl::writeSets() {
         writer.storageImage(gpu::kMaskSampleBufferBinding, *sampleBuffer);
     else
         writer.storageImage(gpu::kMaskOutputBinding, output);
-    writer.storageBuffer(gpu::kMaskCoverageBinding, coverage)
-        .storageBuffer(gpu::kMaskCellsBinding, cells)
-        .storageBuffer(gpu::kMaskSamplesBinding, samples)
+    writer.uniformTexelBuffer(gpu::kMaskCoverageBinding, *coverageView)
+        .uniformTexelBuffer(gpu::kMaskCellsBinding, *cellsView)
+        .uniformTexelBuffer(gpu::kMaskSamplesBinding, *samplesView)
         .storageBuffer(gpu::kMaskCountersBinding, counters)
         .storageImage(gpu::kMaskSetupStoreBinding, setupTable)
         .sampledImage(gpu::kMaskSetupBinding, setupTable, *setupSampler, Layout::eGeneral)

@@ -66,10 +66,10 @@ CoveragePipeline makeCoveragePipeline(const vulkan::Context& ctx, const GpuScene
     CoveragePipeline result;
     result.bindings =
         sceneBindings(Stage::eVertex | Stage::eGeometry | Stage::eFragment, scene.textureCount());
-    for (const std::uint32_t binding :
-         {gpu::kMaskCoverageBinding, gpu::kMaskCellsBinding, gpu::kMaskSamplesBinding,
-          gpu::kMaskCountersBinding})
-        result.bindings.push_back({binding, Type::eStorageBuffer, Stage::eFragment});
+    result.bindings.push_back({gpu::kMaskCoverageBinding, Type::eStorageBuffer, Stage::eFragment});
+    result.bindings.push_back({gpu::kMaskCellsBinding, Type::eUniformTexelBuffer, Stage::eFragment});
+    result.bindings.push_back({gpu::kMaskSamplesBinding, Type::eUniformTexelBuffer, Stage::eFragment});
+    result.bindings.push_back({gpu::kMaskCountersBinding, Type::eStorageBuffer, Stage::eFragment});
     result.setLayout = vulkan::makeDescriptorSetLayout(ctx, result.bindings, "mask.coverage set");
     const vk::PushConstantRange push(Stage::eVertex | Stage::eGeometry | Stage::eFragment, 0,
                                      sizeof(gpu::MaskCoveragePush));
@@ -117,11 +117,11 @@ std::vector<vulkan::DescriptorBinding> shadeBindings(const GpuScene& scene, bool
     using Type = vk::DescriptorType;
     std::vector<vulkan::DescriptorBinding> bindings =
         sceneBindings(vk::ShaderStageFlagBits::eCompute, scene.textureCount());
-    bindings.push_back({gpu::kMaskCoverageBinding, Type::eStorageBuffer});
+    bindings.push_back({gpu::kMaskCoverageBinding, Type::eUniformTexelBuffer});
     bindings.push_back(
         {resolve ? gpu::kMaskOutputBinding : gpu::kMaskSampleBufferBinding, Type::eStorageImage});
-    bindings.push_back({gpu::kMaskCellsBinding, Type::eStorageBuffer});
-    bindings.push_back({gpu::kMaskSamplesBinding, Type::eStorageBuffer});
+    bindings.push_back({gpu::kMaskCellsBinding, Type::eUniformTexelBuffer});
+    bindings.push_back({gpu::kMaskSamplesBinding, Type::eUniformTexelBuffer});
     bindings.push_back({gpu::kMaskCountersBinding, Type::eStorageBuffer});
     bindings.push_back({gpu::kMaskSetupStoreBinding, Type::eStorageImage});
     bindings.push_back({gpu::kMaskSetupBinding, Type::eCombinedImageSampler});

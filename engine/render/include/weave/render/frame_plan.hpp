@@ -46,9 +46,9 @@ struct PlanLimits {
     std::uint32_t maxImageDimension2D = 16384;
     std::uint32_t maxFramebufferLayers = 2048;
     std::uint32_t maxImageArrayLayers = 2048;
-    // Mask: the most bytes one band's coverage buffer may take (and at most
-    // maxStorageBufferRange).
-    std::uint64_t bandMemoryBudget = std::uint64_t{256} << 20;
+    // Mask: the most bytes one band's coverage buffer may take: maxStorageBufferRange
+    // (lavapipe's 128 MiB) and at most 256 MiB.
+    std::uint64_t bandMemoryBudget = std::uint64_t{128} << 20;
     // Mask with the random scheme: the most bytes its sample buffer (W x H x spp RGBA32F) may
     // take; more samples are rendered as several seeds' passes.
     std::uint64_t randomSampleBufferBudget = std::uint64_t{1} << 30;

@@ -60,6 +60,8 @@ public:
 
     DescriptorWriter& storageBuffer(uint32_t binding, const Buffer& buffer);
     DescriptorWriter& uniformBuffer(uint32_t binding, const Buffer& buffer);
+    // A uniform texel buffer (GLSL samplerBuffer / usamplerBuffer) through `view`.
+    DescriptorWriter& uniformTexelBuffer(uint32_t binding, vk::BufferView view);
     // The image's whole view, in `layout` when the shader runs (General for storage).
     DescriptorWriter& storageImage(uint32_t binding, const Image& image,
                                    vk::ImageLayout layout = vk::ImageLayout::eGeneral);
@@ -77,6 +79,7 @@ private:
     vk::DescriptorSet set_;
     std::deque<vk::DescriptorBufferInfo> buffers_; // deque: stable addresses for writes_
     std::deque<vk::DescriptorImageInfo> images_;
+    std::deque<vk::BufferView> texelViews_;
     std::vector<vk::WriteDescriptorSet> writes_;
 };
 

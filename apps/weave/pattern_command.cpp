@@ -24,7 +24,7 @@ struct GenerateOptions {
     std::string dims = "xy";
     std::uint64_t seed = 1;
     bool stratified = false;
-    int subPixelBits = -1; // -1: the default lattice for spp
+    int subPixelBits = -1; // -1: the default, 4 bits (finer above 64 spp)
     std::string name;
     std::string output;
 };
@@ -116,7 +116,8 @@ void addPatternCommand(CLI::App& app, Actions& actions) {
     gen->add_option("--seed", generate->seed, "Random seed")->capture_default_str();
     gen->add_flag("--stratified", generate->stratified, "Exactly spp samples in every pixel");
     gen->add_option("--subpixel-bits", generate->subPixelBits,
-                    "Lattice 1/2^B pixel (default: coarsest with 2^B >= 2 sqrt(spp))");
+                    "Lattice 1/2^B pixel (default: 4, the hardware's 1/16 px; above 64 spp "
+                    "the coarsest with 2^B >= 2 sqrt(spp))");
     gen->add_option("--name", generate->name, "Table name to record (default: derived)");
     gen->add_option("-o,--output", generate->output, "Output TABLE.json")->required();
     actions.emplace_back(gen, [generate] { runGenerate(*generate); });

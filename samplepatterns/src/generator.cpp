@@ -31,7 +31,8 @@ constexpr std::size_t kFlattenMaxSamples = 1024;
 constexpr int kFlattenRounds = 20;
 // The spacing the flattening may trade for flatter spectra, in hexagonal spacings: the
 // Poisson-disk level, or diagonal lattice neighbours (0.66) on lattices of fewer than 16
-// points per sample (every default lattice), which cannot hold the Poisson-disk level.
+// points per sample (1/4 px at 4 spp, 1/16 px at 32 and 64 spp), which cannot hold the
+// Poisson-disk level.
 constexpr double kFineSpacingFloor = 0.78;
 constexpr double kCoarseSpacingFloor = 0.6;
 constexpr double kCoarseCandidatesPerSample = 16.0;

@@ -64,7 +64,7 @@ int InterleavedTable::cellOf(std::size_t k) const {
 
 int defaultSubPixelBits(double spp) {
     const double needed = 2.0 * std::sqrt(std::max(spp, 1.0));
-    int bits = 0;
+    int bits = kHardwareSubPixelBits;
     while ((1 << bits) < needed && bits < InterleavedTable::kMaxSubPixelBits) ++bits;
     return bits;
 }

@@ -1,6 +1,7 @@
 // `weave pattern ...` through the real binary, as DESIGN.md section 7 specifies it.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -18,12 +19,14 @@ TEST_CASE("pattern generate writes a valid table that info and spectrum read") {
     const auto parsed = weave::sp::readTableFile(table);
     CHECK(parsed.samples.size() == 32); // 4 spp x 4x2 pixels
     CHECK(parsed.tileWidth == 4);
+    CHECK(parsed.subPixelBits == 4); // the default: the hardware's 1/16 px
 
     r = runWeave("pattern info " + table);
     REQUIRE(r.status == 0);
     const auto info = nlohmann::json::parse(r.out);
     CHECK(info["samples"] == 32);
     CHECK(info["tile"] == nlohmann::json::array({4, 2}));
+    CHECK(info["subPixelBits"] == 4);
     for (const char* key : {"dims", "per_cell", "delta", "mean_nn_distance", "low_frequency_energy"})
         CHECK(info.contains(key));
 
@@ -34,6 +37,24 @@ TEST_CASE("pattern generate writes a valid table that info and spectrum read") {
     std::string header;
     std::getline(csv, header);
     CHECK(header == "frequency,power,anisotropy_db");
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("--subpixel-bits gives coarser and finer tables than the default 1/16 px") {
+    const std::string dir = freshTempDir("pattern-bits");
+    for (int bits : {2, 3, 5, 8}) {
+        INFO(bits << " bits");
+        const std::string table = dir + "/t" + std::to_string(bits) + ".json";
+        const auto r = runWeave("pattern generate --tile 4x4 --spp 4 --stratified --subpixel-bits " +
+                                std::to_string(bits) + " -o " + table);
+        REQUIRE(r.status == 0);
+        const auto parsed = weave::sp::readTableFile(table);
+        CHECK(parsed.subPixelBits == bits);
+        CHECK(parsed.generator.parameters.at("subPixelBits") == bits);
+        // Every position on the 1/2^bits lattice (readTableFile validates it too).
+        for (const auto& s : parsed.samples)
+            for (double v : s.pos) CHECK(std::ldexp(v, bits) == std::floor(std::ldexp(v, bits)));
+    }
     std::filesystem::remove_all(dir);
 }
 

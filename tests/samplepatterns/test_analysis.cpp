@@ -167,10 +167,12 @@ TEST_CASE("radial averages: annulus centres, counts, and the -100 dB floor") {
 }
 
 TEST_CASE("Figure 1 as a number: a 2x2 tile lowers the peak of the tiled periodogram") {
-    // 4 spp over the same 16x16-pixel region, below the default 1/4 lattice's own
-    // frequency (4 cycles per pixel, where every lattice pattern sums to N). The 1x1
-    // pattern repeats every pixel and piles its power on the integer frequencies.
-    for (std::optional<int> bits : {std::optional<int>{}, std::optional<int>{8}})
+    // 4 spp over the same 16x16-pixel region, below the coarsest lattice's own frequency
+    // (1/4 px: 4 cycles per pixel, where every lattice pattern sums to N), on it, on the
+    // default 1/16 lattice and on a fine one. The 1x1 pattern repeats every pixel and piles
+    // its power on the integer frequencies.
+    for (std::optional<int> bits :
+         {std::optional<int>{2}, std::optional<int>{}, std::optional<int>{8}})
         for (std::uint64_t seed : {1, 2, 3}) {
             GeneratorOptions o;
             o.spp = 4;
@@ -191,7 +193,8 @@ TEST_CASE("small bluenoise tiles do not crystallise into strong harmonics") {
     // Relaxed alone, 64 and 256 samples on a torus form near-lattices whose strongest
     // harmonic holds 15-50 (white noise: about 5); the flattening pass keeps it low.
     for (int tile : {4, 8})
-        for (std::optional<int> bits : {std::optional<int>{}, std::optional<int>{8}}) {
+        for (std::optional<int> bits :
+             {std::optional<int>{2}, std::optional<int>{}, std::optional<int>{8}}) {
             const InterleavedTable t = generated(Method::BlueNoise, tile, 4, bits);
             // Up to twice the sample rate, short of the lattice's own frequency K * T.
             const int radius = std::min(4 * tile, t.lattice() * tile - 1);

@@ -82,16 +82,33 @@ TEST_CASE("bluenoise on a fine lattice is Poisson-disk spaced with little low-fr
     }
 }
 
-TEST_CASE("bluenoise on the default coarse lattice keeps samples off 4-neighbouring points") {
+TEST_CASE("bluenoise on a coarse lattice keeps samples off 4-neighbouring points") {
     for (auto [tile, spp] : kTileAndSpp) {
-        const InterleavedTable table = generateTable(options(Method::BlueNoise, tile, spp));
-        CHECK(table.subPixelBits == defaultSubPixelBits(spp));
+        // The coarsest lattice with K >= 2 sqrt(spp) (2 bits at 4 spp, 3 at 16): a quarter of
+        // the lattice is used, so diagonal neighbours (delta 0.658) are the closest possible
+        // without a regular grid; a 4-neighbour pair would be 0.465.
+        const int coarse = spp == 4 ? 2 : 3;
+        const InterleavedTable table = generateTable(options(Method::BlueNoise, tile, spp, coarse));
         const PatternStats s = analysePattern(table);
         INFO(table.name << " N=" << s.samples << " delta=" << s.delta
                         << " lfe=" << s.lowFrequencyEnergy);
-        // A quarter of the lattice is used: diagonal neighbours (delta 0.658) are the closest
-        // possible without a regular grid; a 4-neighbour pair would be 0.465.
         CHECK(s.delta >= 0.6);
+        CHECK(s.lowFrequencyEnergy < 0.2);
+    }
+}
+
+TEST_CASE("bluenoise on the default 1/16 lattice is well spaced with little low-frequency power") {
+    for (auto [tile, spp] : kTileAndSpp) {
+        const InterleavedTable table = generateTable(options(Method::BlueNoise, tile, spp));
+        CHECK(table.subPixelBits == 4);
+        const PatternStats s = analysePattern(table);
+        INFO(table.name << " N=" << s.samples << " delta=" << s.delta
+                        << " lfe=" << s.lowFrequencyEnergy);
+        // Measured (seed 1): delta 0.780 at 4 spp, the flattening's floor, where 64 lattice
+        // points per sample leave room for the Poisson-disk level; 0.658 for the 16x16 tile
+        // at 16 spp (16 points per sample, too many samples to flatten), never a 4-neighbour
+        // pair (0.465 at 4 spp, 0.233 at 16).
+        CHECK(s.delta >= (spp == 4 ? 0.75 : 0.6));
         CHECK(s.lowFrequencyEnergy < 0.2);
     }
 }
@@ -108,7 +125,7 @@ TEST_CASE("random is white noise: close pairs and flat low frequencies") {
 TEST_CASE("regular puts the same stratum centres in every pixel") {
     const InterleavedTable table = generateTable(options(Method::Regular, 3, 4));
     const CellMasks masks = buildCellMasks(table);
-    // 2x2 centres of the unit pixel, all on the default 1/4 lattice.
+    // 2x2 centres of the unit pixel, all on the default 1/16 lattice.
     const std::vector<std::array<double, 2>> centres{
         {0.25, 0.25}, {0.75, 0.25}, {0.25, 0.75}, {0.75, 0.75}};
     for (int c = 0; c < masks.cellCount(); ++c) {
@@ -253,8 +270,8 @@ TEST_CASE("the record names method, seed and parameters, and regenerates the sam
     const nlohmann::json& p = table.generator.parameters;
     CHECK(p.at("tile") == nlohmann::json({2, 2}));
     CHECK(p.at("spp") == 4);
-    CHECK(p.at("subPixelBits") == 2);
-    CHECK(p.at("relaxation") == "lattice"); // 4 lattice points per sample: the discrete path
+    CHECK(p.at("subPixelBits") == 4);       // the default, the hardware's 1/16 px
+    CHECK(p.at("relaxation") == "lattice"); // 64 lattice points per sample: the discrete path
     CHECK(p.at("dims") == nlohmann::json({"x", "y", "t"}));
 
     const InterleavedTable again = generateTable(regenerationOptions(table));

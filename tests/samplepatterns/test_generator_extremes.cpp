@@ -147,7 +147,8 @@ TEST_CASE("a lattice with exactly one point per sample is filled completely") {
 }
 
 TEST_CASE("65536 bluenoise samples (64x64 tile at 16 spp) on the default lattice") {
-    // The largest case the issue names; about 5 s in RelWithDebInfo on 2 cores.
+    // The largest case the issue names; about 6 s of CPU in RelWithDebInfo (16 lattice points
+    // per sample on the default 1/16 lattice; about 5 s with 4 on the 1/8 lattice before).
     GeneratorOptions o;
     o.tileWidth = o.tileHeight = 64;
     o.spp = 16;

@@ -93,11 +93,14 @@ TEST_CASE("a 1x1 image still has one texel per grid") {
     CHECK_THROWS_AS(gridFor(t, 0, 0, 4), TableError);
 }
 
-TEST_CASE("the default lattice is the coarsest with K >= 2 sqrt(spp)") {
-    CHECK(defaultSubPixelBits(1) == 1);   // K = 2
-    CHECK(defaultSubPixelBits(2) == 2);   // 2 sqrt 2 = 2.83 -> K = 4
-    CHECK(defaultSubPixelBits(4) == 2);   // K = 4: 16 candidates, 4 chosen
-    CHECK(defaultSubPixelBits(16) == 3);  // K = 8
+TEST_CASE("the default lattice is the hardware's 1/16 px, finer only beyond 64 spp") {
+    CHECK(kHardwareSubPixelBits == 4);     // sampleLocationSubPixelBits of every Vulkan driver
+    CHECK(defaultSubPixelBits(1) == 4);    // K = 16 however few samples
+    CHECK(defaultSubPixelBits(4) == 4);    // 256 candidates, 4 chosen
+    CHECK(defaultSubPixelBits(16) == 4);   // 256 candidates, 16 chosen
+    CHECK(defaultSubPixelBits(64) == 4);   // 2 sqrt 64 = 16: still a quarter of the candidates
+    CHECK(defaultSubPixelBits(65) == 5);   // 2 sqrt 65 > 16 -> K = 32
+    CHECK(defaultSubPixelBits(256) == 5);  // 2 sqrt 256 = 32
     CHECK(defaultSubPixelBits(1024) == 6); // K = 64
 }
 

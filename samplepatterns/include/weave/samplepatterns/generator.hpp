@@ -33,7 +33,7 @@ struct GeneratorOptions {
     // Exactly spp samples in every pixel cell. Jitter and regular are always stratified;
     // random, halton and bluenoise let per-cell counts vary unless this is set.
     bool stratified = false;
-    std::optional<int> subPixelBits; // [0, 16]; default defaultSubPixelBits(spp)
+    std::optional<int> subPixelBits; // [0, 16]; default defaultSubPixelBits(spp): 4 up to 64 spp
     // The table name to record; empty: "<method>-<Tw>x<Th>-<spp>", plus
     // "-<dims.shortName()>" when there are extra dims ("bluenoise-2x2-4-xyt").
     std::string name;
@@ -50,13 +50,13 @@ inline constexpr std::size_t kMaxSamples = std::size_t(1) << 20;
 //
 // Bluenoise relaxes the samples on the tile torus (soft-disk repulsion), then chooses lattice
 // points directly by a discrete relaxation when the lattice is coarse (at most
-// kDiscreteCandidatesPerSample lattice points per sample, which includes every default
-// lattice) or snaps them to the nearest free lattice point otherwise. Tiles of at most 1024
-// samples, which tend to crystallise into strong harmonics, then have the peaks of their
-// periodogram flattened, trading spacing down to delta 0.78 (0.6 on lattices of fewer than
-// 16 points per sample) for a flatter tiled spectrum. Expect delta >= 0.78 and
-// lowFrequencyEnergy < 0.1 on fine lattices, delta >= 0.6 (no 4-neighbouring samples) on
-// the default ones.
+// kDiscreteCandidatesPerSample lattice points per sample: on the default 1/16 lattice, 4 spp
+// and more) or snaps them to the nearest free lattice point otherwise (1 and 2 spp). Tiles
+// of at most 1024 samples, which tend to crystallise into strong harmonics, then have the
+// peaks of their periodogram flattened, trading spacing down to delta 0.78 (0.6 on lattices
+// of fewer than 16 points per sample: 32 and 64 spp at 1/16 px) for a flatter tiled
+// spectrum. Expect delta >= 0.78 and lowFrequencyEnergy < 0.1 on fine lattices, delta >= 0.6
+// (no 4-neighbouring samples) on coarse ones and on larger tiles.
 //
 // Throws TableError naming the option: tile outside [1, kMaxTileSize], spp < 1, more than
 // kMaxSamples samples, subPixelBits outside [0, 16], spp larger than the K^2 lattice points

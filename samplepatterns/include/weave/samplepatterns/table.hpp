@@ -78,8 +78,14 @@ struct InterleavedTable {
     int cellOf(std::size_t k) const;
 };
 
-// The default lattice for a table of `spp` samples per pixel: the coarsest K = 2^b with
-// K >= 2 sqrt(spp), so that at most a quarter of the lattice candidates are enabled.
+// The sub-pixel precision of the modelled hardware: every Vulkan driver reports
+// sampleLocationSubPixelBits = 4 (a 1/16-pixel lattice), and so would the proposed hardware.
+inline constexpr int kHardwareSubPixelBits = 4;
+
+// The default lattice for a table of `spp` samples per pixel: the hardware's 4 bits (K = 16),
+// or where that leaves fewer than 4 lattice points per sample (spp > 64), the coarsest
+// K = 2^b with K >= 2 sqrt(spp): at most a quarter of the candidates enabled, so that blue
+// noise has room and stratification a choice (1024 spp: 6 bits, K = 64).
 int defaultSubPixelBits(double spp);
 
 // Checks every invariant of a table; throws TableError whose message starts with `where`

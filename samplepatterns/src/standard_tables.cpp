@@ -9,7 +9,7 @@ InterleavedTable msaa4StandardTable() {
     table.name = "msaa4-standard";
     table.tileWidth = 1;
     table.tileHeight = 1;
-    table.subPixelBits = 3;
+    table.subPixelBits = kHardwareSubPixelBits; // the driver's 1/16 px; eighths lie on it
     for (const auto& pos : {std::array{0.375, 0.125}, std::array{0.875, 0.375},
                             std::array{0.125, 0.625}, std::array{0.625, 0.875}})
         table.samples.push_back(Sample{pos});

@@ -51,10 +51,10 @@ TEST_CASE("a flat 2D scene with mask has no depth attachment and no texture pipe
     CHECK_FALSE(plan.needsTextures);
     CHECK_FALSE(hasTexturePipeline(plan));
     REQUIRE(plan.attachment("visibility") != nullptr);
-    // il-4x4-4 has 64 samples in a 4x4 tile, K = 4: a 256x192 lattice, one band.
-    CHECK(plan.lattice == 4);
-    CHECK(plan.latticeWidth == 256);
-    CHECK(plan.latticeHeight == 192);
+    // il-4x4-4 has 64 samples in a 4x4 tile at 1/16 px, K = 16: a 1024x768 lattice, one band.
+    CHECK(plan.lattice == 16);
+    CHECK(plan.latticeWidth == 1024);
+    CHECK(plan.latticeHeight == 768);
     CHECK(plan.bands.size() == 1);
     CHECK(plan.materials.names() == std::vector<std::string>{"flat"});
     // Box: the shade pass resolves, so no sample buffer exists (the grids are the table's).
@@ -214,8 +214,9 @@ TEST_CASE("mask with an xyt table is a clear error naming the way out", "[plan]"
 }
 
 TEST_CASE("mask lattices beyond 16384 texels are split into bands", "[plan]") {
-    // 2048x4096 at K = 8 (msaa4-standard): a 16384 x 32768 lattice, rows within the limit.
-    RenderSettings s = settingsFor(BackendKind::Mask, "msaa4-standard", 2048, 4096);
+    // 1024x2048 at K = 16 (msaa4-standard, 1/16 px): a 16384 x 32768 lattice, rows within
+    // the limit.
+    RenderSettings s = settingsFor(BackendKind::Mask, "msaa4-standard", 1024, 2048);
     const auto checkTiling = [](const FramePlan& plan, int width, int height) {
         REQUIRE(!plan.bands.empty());
         std::uint64_t area = 0;
@@ -224,23 +225,24 @@ TEST_CASE("mask lattices beyond 16384 texels are split into bands", "[plan]") {
             CHECK(band.y >= 0);
             CHECK(band.x + band.width <= width);
             CHECK(band.y + band.height <= height);
-            CHECK(band.width * 8 <= 16384); // the lattice extent within the image limit
-            CHECK(band.height * 8 <= 16384);
+            CHECK(band.width * 16 <= 16384); // the lattice extent within the image limit
+            CHECK(band.height * 16 <= 16384);
             area += std::uint64_t(band.width) * std::uint64_t(band.height);
         }
         CHECK(area == std::uint64_t(width) * std::uint64_t(height)); // with the bounds: a tiling
     };
     FramePlan plan = makeFramePlan(flat2D(), s);
+    CHECK(plan.lattice == 16);
     CHECK(plan.latticeHeight == 32768);
     CHECK(plan.bands.size() >= 2);
-    for (const MaskBand& band : plan.bands) CHECK(band.width == 2048); // rows only
-    checkTiling(plan, 2048, 4096);
+    for (const MaskBand& band : plan.bands) CHECK(band.width == 1024); // rows only
+    checkTiling(plan, 1024, 2048);
     CHECK(plan.passes[1].name == "visibility band 0"); // after the triangle setup
     // Twice as wide: a lattice row passes 16384 texels, so the rows split into columns too.
-    s.width = 4096;
+    s.width = 2048;
     plan = makeFramePlan(flat2D(), s);
     CHECK(plan.bands.size() >= 4);
-    checkTiling(plan, 4096, 4096);
+    checkTiling(plan, 2048, 2048);
     const nlohmann::json j = toJson(plan);
     REQUIRE(j["bands"].size() == plan.bands.size());
     CHECK(j["bands"][1]["x"] == plan.bands[1].x);
@@ -250,13 +252,14 @@ TEST_CASE("mask lattices beyond 16384 texels are split into bands", "[plan]") {
 TEST_CASE("a small band memory budget splits the lattice too", "[plan]") {
     const RenderSettings s = settingsFor(BackendKind::Mask, "il-4x4-4", 256, 256);
     PlanLimits limits;
-    // 1024 lattice columns x 8 bytes = 8 KiB per lattice row; 256 KiB = 32 rows = 8 pixel rows.
-    limits.bandMemoryBudget = 256 << 10;
+    // K = 16: 4096 lattice columns x 8 bytes = 32 KiB per lattice row; 4 MiB = 128 rows = 8
+    // pixel rows.
+    limits.bandMemoryBudget = 4 << 20;
     const FramePlan plan = makeFramePlan(flat2D(), s, limits);
     CHECK(plan.bands.size() == 32); // 256 pixel rows / 8
     CHECK(plan.bands.front().height == 8);
     CHECK(plan.bands.front().width == 256);
-    limits.bandMemoryBudget = 64; // not even one pixel's 4x4 lattice (128 bytes)
+    limits.bandMemoryBudget = 64; // not even one pixel's 16x16 lattice (2 KiB)
     CHECK_THROWS_AS(makeFramePlan(flat2D(), s, limits), RenderError);
 }
 

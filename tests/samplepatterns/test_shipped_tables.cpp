@@ -32,13 +32,15 @@ TEST_CASE("the tables the issues name are shipped") {
     }
 }
 
-TEST_CASE("every shipped table is valid, named after its tile, spp and dims, and regenerates "
-          "to the same bytes") {
+TEST_CASE("every shipped table is valid, at 4 sub-pixel bits, named after its tile, spp and "
+          "dims, and regenerates to the same bytes") {
     const std::regex pattern(R"((accum|il)-(\d+)x(\d+)-(\d+)(-(xyt|xys|xyl|xy-lens))?)");
     for (const std::string& name : shippedTableNames()) {
         INFO(name);
         const InterleavedTable table = loadTable(name);
         CHECK(table.name == name);
+        // The modelled hardware's precision (1/16 px), what every Vulkan driver reports.
+        CHECK(table.subPixelBits == kHardwareSubPixelBits);
         std::smatch m;
         if (std::regex_match(name, m, pattern)) {
             CHECK(table.tileWidth == std::stoi(m[2]));
@@ -62,12 +64,15 @@ TEST_CASE("msaa4-standard holds Vulkan's standard 4x locations in sample order")
     const std::array<std::array<double, 2>, 4> standard{
         {{0.375, 0.125}, {0.875, 0.375}, {0.125, 0.625}, {0.625, 0.875}}};
     for (int k = 0; k < 4; ++k) CHECK(table.samples[k].pos == standard[k]);
-    CHECK(table.subPixelBits == 3); // eighths: the coarsest lattice holding 0.125 steps
+    // The hardware's 1/16 px like every shipped table; eighths (K >= 8) lie on it exactly.
+    CHECK(table.subPixelBits == 4);
 }
 
 TEST_CASE("Figure 1 as a number: interleaving lowers the tiled periodogram's peak") {
     // Both have 4 samples per pixel over the same 64x64-pixel region; the 1x1 pattern
-    // repeats every pixel, so its energy piles up on the integer frequencies.
+    // repeats every pixel, so its energy piles up on the integer frequencies. Measured on the
+    // 1/16 lattice (up to 4 cycles per pixel): 6740 / 14000 = 0.48, il-8x8-4 454; on the old
+    // 1/4 lattice, whose view stopped at 2 cycles per pixel, 2960 / 8190 = 0.36, 193.
     const Periodogram accum = screenPeriodogram(loadTable("accum-1x1-4"), {});
     const Periodogram interleaved = screenPeriodogram(loadTable("il-2x2-4"), {});
     REQUIRE(accum.regionPixels == interleaved.regionPixels);

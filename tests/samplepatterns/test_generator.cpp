@@ -107,7 +107,7 @@ TEST_CASE("bluenoise on the default 1/16 lattice is well spaced with little low-
         // Measured (seed 1): delta 0.780 at 4 spp, the flattening's floor, where 64 lattice
         // points per sample leave room for the Poisson-disk level; 0.658 for the 16x16 tile
         // at 16 spp (16 points per sample, too many samples to flatten), never a 4-neighbour
-        // pair (0.465 at 4 spp, 0.233 at 16).
+        // pair (0.116 at 4 spp, 0.233 at 16).
         CHECK(s.delta >= (spp == 4 ? 0.75 : 0.6));
         CHECK(s.lowFrequencyEnergy < 0.2);
     }

@@ -40,7 +40,8 @@ TEST_CASE("pattern generate writes a valid table that info and spectrum read") {
     std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("--subpixel-bits gives coarser and finer tables than the default 1/16 px") {
+TEST_CASE("pattern generate --subpixel-bits gives coarser and finer tables than the 1/16 px "
+          "default") {
     const std::string dir = freshTempDir("pattern-bits");
     for (int bits : {2, 3, 5, 8}) {
         INFO(bits << " bits");

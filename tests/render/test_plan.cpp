@@ -214,9 +214,8 @@ TEST_CASE("mask with an xyt table is a clear error naming the way out", "[plan]"
 }
 
 TEST_CASE("mask lattices beyond 16384 texels are split into bands", "[plan]") {
-    // 1024x2048 at K = 16 (msaa4-standard, 1/16 px): a 16384 x 32768 lattice, rows within
-    // the limit.
-    RenderSettings s = settingsFor(BackendKind::Mask, "msaa4-standard", 1024, 2048);
+    // 2048x4096 at K = 8 (msaa4-standard): a 16384 x 32768 lattice, rows within the limit.
+    RenderSettings s = settingsFor(BackendKind::Mask, "msaa4-standard", 2048, 4096);
     const auto checkTiling = [](const FramePlan& plan, int width, int height) {
         REQUIRE(!plan.bands.empty());
         std::uint64_t area = 0;
@@ -225,24 +224,23 @@ TEST_CASE("mask lattices beyond 16384 texels are split into bands", "[plan]") {
             CHECK(band.y >= 0);
             CHECK(band.x + band.width <= width);
             CHECK(band.y + band.height <= height);
-            CHECK(band.width * 16 <= 16384); // the lattice extent within the image limit
-            CHECK(band.height * 16 <= 16384);
+            CHECK(band.width * 8 <= 16384); // the lattice extent within the image limit
+            CHECK(band.height * 8 <= 16384);
             area += std::uint64_t(band.width) * std::uint64_t(band.height);
         }
         CHECK(area == std::uint64_t(width) * std::uint64_t(height)); // with the bounds: a tiling
     };
     FramePlan plan = makeFramePlan(flat2D(), s);
-    CHECK(plan.lattice == 16);
     CHECK(plan.latticeHeight == 32768);
     CHECK(plan.bands.size() >= 2);
-    for (const MaskBand& band : plan.bands) CHECK(band.width == 1024); // rows only
-    checkTiling(plan, 1024, 2048);
+    for (const MaskBand& band : plan.bands) CHECK(band.width == 2048); // rows only
+    checkTiling(plan, 2048, 4096);
     CHECK(plan.passes[1].name == "visibility band 0"); // after the triangle setup
     // Twice as wide: a lattice row passes 16384 texels, so the rows split into columns too.
-    s.width = 2048;
+    s.width = 4096;
     plan = makeFramePlan(flat2D(), s);
     CHECK(plan.bands.size() >= 4);
-    checkTiling(plan, 2048, 2048);
+    checkTiling(plan, 4096, 4096);
     const nlohmann::json j = toJson(plan);
     REQUIRE(j["bands"].size() == plan.bands.size());
     CHECK(j["bands"][1]["x"] == plan.bands[1].x);

@@ -32,15 +32,16 @@ TEST_CASE("the tables the issues name are shipped") {
     }
 }
 
-TEST_CASE("every shipped table is valid, at 4 sub-pixel bits, named after its tile, spp and "
-          "dims, and regenerates to the same bytes") {
+TEST_CASE("every shipped table is valid, at 4 sub-pixel bits (the standard's at 3), named after "
+          "its tile, spp and dims, and regenerates to the same bytes") {
     const std::regex pattern(R"((accum|il)-(\d+)x(\d+)-(\d+)(-(xyt|xys|xyl|xy-lens))?)");
     for (const std::string& name : shippedTableNames()) {
         INFO(name);
         const InterleavedTable table = loadTable(name);
         CHECK(table.name == name);
-        // The modelled hardware's precision (1/16 px), what every Vulkan driver reports.
-        CHECK(table.subPixelBits == kHardwareSubPixelBits);
+        // The modelled hardware's precision (1/16 px), what every Vulkan driver reports; only
+        // the standard's fixed table keeps the 1/8 px that holds its positions.
+        CHECK(table.subPixelBits == (name == "msaa4-standard" ? 3 : kHardwareSubPixelBits));
         std::smatch m;
         if (std::regex_match(name, m, pattern)) {
             CHECK(table.tileWidth == std::stoi(m[2]));
@@ -64,8 +65,7 @@ TEST_CASE("msaa4-standard holds Vulkan's standard 4x locations in sample order")
     const std::array<std::array<double, 2>, 4> standard{
         {{0.375, 0.125}, {0.875, 0.375}, {0.125, 0.625}, {0.625, 0.875}}};
     for (int k = 0; k < 4; ++k) CHECK(table.samples[k].pos == standard[k]);
-    // The hardware's 1/16 px like every shipped table; eighths (K >= 8) lie on it exactly.
-    CHECK(table.subPixelBits == 4);
+    CHECK(table.subPixelBits == 3); // eighths: the coarsest lattice holding 0.125 steps
 }
 
 TEST_CASE("Figure 1 as a number: interleaving lowers the tiled periodogram's peak") {

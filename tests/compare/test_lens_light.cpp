@@ -16,12 +16,13 @@ using namespace weave::compare::testing;
 
 namespace {
 
-// 64 spp passes as the CLI takes them; 2048 spp (128 x the largest spp of the sweep, as
-// `weave compare` chooses it) in 32 passes.
-SweepRequest lensLightRequest(const std::string& scene, int width, int height) {
+// 64 spp passes as the CLI takes them; by default 2048 spp (128 x the largest spp of the
+// sweep, as `weave compare` chooses it) in 32 passes.
+SweepRequest lensLightRequest(const std::string& scene, int width, int height,
+                              int referenceSpp = 2048) {
     SweepRequest r = smallRequest(scene, width);
     r.height = height;
-    r.reference.spp = 2048;
+    r.reference.spp = referenceSpp;
     return r;
 }
 
@@ -37,7 +38,8 @@ const SweepRow& row(const SweepResult& result, const std::string& scheme, const 
 // What every lens and light sweep must show: the tables with the scene's dimension, random
 // skipped with the reason, errors falling with spp, grids and multipass the same image, the
 // reference converged and no validation message.
-void checkSweep(const SweepResult& result, const std::string& dims, const std::string& skipWord) {
+void checkSweep(const SweepResult& result, const std::string& dims, const std::string& skipWord,
+                int passes = 32) {
     CHECK(result.validationMessages == 0);
     REQUIRE(result.rows.size() == 8); // accum, interleaved x grids, multipass x 4, 16 spp
     CHECK(row(result, "accum", "grids", 4).pattern == "accum-1x1-4-" + dims);
@@ -70,7 +72,7 @@ void checkSweep(const SweepResult& result, const std::string& dims, const std::s
         }
     REQUIRE(result.references.size() == 1);
     CHECK(result.references[0].method == "jittered-tables");
-    CHECK(result.references[0].passes == 32);
+    CHECK(result.references[0].passes == passes);
     REQUIRE(result.referenceChecks.size() == 1);
     INFO("reference estimate " << result.referenceChecks[0].estimate << " vs smallest RMSE "
                                << result.referenceChecks[0].smallestRmse << "; low-pass "
@@ -87,25 +89,32 @@ TEST_CASE("compare on depth-of-field: xy-lens tables through grids and multipass
     CHECK(result.kind == SceneKind::Lens);
     checkSweep(result, "xy-lens", "lens point");
     // Interleaving spreads the few lens points of accum (ghost copies of the blurred ground)
-    // into fine noise: less structured error and a lower spectral peak at 16 spp (measured at
-    // 96^2: low-pass 0.0059 vs 0.0092, peak 41 vs 100). At 4 spp the in-focus fence's
-    // aliasing dominates both and the two are within 10 % (0.0168 vs 0.0182): not asserted.
+    // into fine noise: less structured error and a lower spectral peak (measured at 96^2 with
+    // the 1/16 px tables: low-pass 0.0049 vs 0.0106 at 16 spp, peak 54 vs 283; 0.0117 vs
+    // 0.0199 at 4 spp, peak 62 vs 91). On the old 1/4 and 1/8 px tables 16 spp gave 0.0059 vs
+    // 0.0092, peak 41 vs 100, and at 4 spp the in-focus fence's aliasing dominated both
+    // (0.0168 vs 0.0182); at 1/16 px interleaving wins there too.
     const SweepRow& accum = row(result, "accum", "grids", 16);
     const SweepRow& interleaved = row(result, "interleaved", "grids", 16);
     CHECK(interleaved.metrics.lowpassRmse < 0.8 * accum.metrics.lowpassRmse);
     CHECK(interleaved.metrics.spectrumPeakRatio < 0.7 * accum.metrics.spectrumPeakRatio);
+    CHECK(row(result, "interleaved", "grids", 4).metrics.lowpassRmse <
+          0.8 * row(result, "accum", "grids", 4).metrics.lowpassRmse);
     CHECK(std::filesystem::exists(dir / "images" / "depth-of-field_reference_box.exr"));
     std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("compare on soft-shadows: xyl tables through grids and multipass", "[light]") {
     const std::filesystem::path dir = freshOutDir("shadows");
-    const SweepResult result = runSweep(lensLightRequest("soft-shadows", 96, 72), dir);
+    // 4096 spp in 64 passes: il-4x4-16's low-pass error on the 1/16 px table, 0.00165, is
+    // small enough that 2048 spp (estimate 0.000167) is not a tenth of it.
+    const SweepResult result = runSweep(lensLightRequest("soft-shadows", 96, 72, 4096), dir);
     CHECK(result.kind == SceneKind::Lit);
-    checkSweep(result, "xyl", "light point");
+    checkSweep(result, "xyl", "light point", 64);
     // One light point per grid: accum's 4 or 16 shadow maps stack into 4 or 16 hard-edged
     // copies of every shadow, interleaving spreads 64 or 256 over each 4x4 tile (measured at
-    // 96x72: low-pass 0.0057 vs 0.0113 at 4 spp, 0.0020 vs 0.0031 at 16).
+    // 96x72 with the 1/16 px tables: low-pass 0.0045 vs 0.0098 at 4 spp, 0.0016 vs 0.0032 at
+    // 16; the old 1/4 and 1/8 px tables gave 0.0057 vs 0.0113 and 0.0020 vs 0.0031).
     for (int spp : {4, 16}) {
         INFO(spp << " spp");
         CHECK(row(result, "interleaved", "grids", spp).metrics.lowpassRmse <

@@ -56,7 +56,7 @@ TEST_CASE("a flat 2D scene with mask has no depth attachment and no texture pipe
     REQUIRE(coverage != nullptr);
     CHECK(plan.coverageSlots == 4);
     CHECK(coverage->bytes() == 64u * 48u * 4u * 8u);
-    CHECK(plan.lattice == std::uint32_t(sp::loadTable("il-4x4-4").lattice()));
+    CHECK(plan.lattice == 16); // 1/16 px, which no buffer's size depends on
     CHECK(plan.bands.size() == 1);
     CHECK(plan.materials.names() == std::vector<std::string>{"flat"});
     // Box: the shade pass resolves, so no sample buffer exists (the grids are the table's).
@@ -260,13 +260,14 @@ TEST_CASE("mask coverage buffers beyond the band budget are split into bands", "
 TEST_CASE("a small band memory budget splits the lattice too", "[plan]") {
     const RenderSettings s = settingsFor(BackendKind::Mask, "il-4x4-4", 256, 256);
     PlanLimits limits;
-    // 1024 lattice columns x 8 bytes = 8 KiB per lattice row; 256 KiB = 32 rows = 8 pixel rows.
-    limits.bandMemoryBudget = 256 << 10;
+    // K = 16: 4096 lattice columns x 8 bytes = 32 KiB per lattice row; 4 MiB = 128 rows = 8
+    // pixel rows.
+    limits.bandMemoryBudget = 4 << 20;
     const FramePlan plan = makeFramePlan(flat2D(), s, limits);
     CHECK(plan.bands.size() == 32); // 256 pixel rows / 8
     CHECK(plan.bands.front().height == 8);
     CHECK(plan.bands.front().width == 256);
-    limits.bandMemoryBudget = 64; // not even one pixel's 4x4 lattice (128 bytes)
+    limits.bandMemoryBudget = 64; // not even one pixel's 16x16 lattice (2 KiB)
     CHECK_THROWS_AS(makeFramePlan(flat2D(), s, limits), RenderError);
 }
 

@@ -1,7 +1,7 @@
 // Parity with the driver (DESIGN.md section 9): the mask backend with msaa4-standard (Vulkan's
-// standard 4x locations, K = 8) and the box filter must give the msaa backend's image: the
-// lattice puts candidates exactly on the standard locations, vertices are snapped to the
-// same sub-pixel grid and the top-left rule is the driver's own.
+// standard 4x locations, on the 1/16 px lattice) and the box filter must give the msaa
+// backend's image: the coverage pass tests exactly the standard locations, vertices are
+// snapped to the same sub-pixel grid and the top-left rule is the driver's own.
 #include <string>
 #include <vector>
 

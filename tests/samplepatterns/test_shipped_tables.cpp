@@ -41,7 +41,7 @@ TEST_CASE("every shipped table is valid, at 4 sub-pixel bits (the standard's at 
         CHECK(table.name == name);
         // The modelled hardware's precision (1/16 px), what every Vulkan driver reports; only
         // the standard's fixed table keeps the 1/8 px that holds its positions.
-        CHECK(table.subPixelBits == (name == "msaa4-standard" ? 3 : kHardwareSubPixelBits));
+        CHECK(table.subPixelBits == kHardwareSubPixelBits);
         std::smatch m;
         if (std::regex_match(name, m, pattern)) {
             CHECK(table.tileWidth == std::stoi(m[2]));
@@ -65,7 +65,7 @@ TEST_CASE("msaa4-standard holds Vulkan's standard 4x locations in sample order")
     const std::array<std::array<double, 2>, 4> standard{
         {{0.375, 0.125}, {0.875, 0.375}, {0.125, 0.625}, {0.625, 0.875}}};
     for (int k = 0; k < 4; ++k) CHECK(table.samples[k].pos == standard[k]);
-    CHECK(table.subPixelBits == 3); // eighths: the coarsest lattice holding 0.125 steps
+    CHECK(table.subPixelBits == 4); // the hardware's 1/16 px, which holds the eighths
 }
 
 TEST_CASE("Figure 1 as a number: interleaving lowers the tiled periodogram's peak") {

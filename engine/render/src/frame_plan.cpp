@@ -352,6 +352,15 @@ FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettin
     case BackendKind::Ssaa: planSsaa(plan, settings, limits); break;
     case BackendKind::Msaa: planMsaa(plan, settings); break;
     }
+    const bool tableBackend = settings.backend == BackendKind::Mask ||
+                              settings.backend == BackendKind::Grids ||
+                              settings.backend == BackendKind::Multipass;
+    plan.hardwareCost = modelHardwareCost(
+        {.width = settings.width,
+         .height = settings.height,
+         .table = tableBackend && settings.table ? &*settings.table : nullptr,
+         .samplesPerPixel = settings.spp,
+         .primitives = features.hasVolume ? std::uint64_t(plan.planes) : features.triangleCount});
     if (features.hasMotion) { // grids / multipass (planSceneDims refuses the others)
         plan.motionTransforms =
             std::uint32_t(features.movingObjects - features.posedObjects) * plan.layers;
@@ -434,6 +443,7 @@ nlohmann::json toJson(const FramePlan& plan) {
             j["bands"].push_back({{"x", b.x}, {"y", b.y}, {"width", b.width}, {"height", b.height}});
     }
     if (plan.backend == BackendKind::Ssaa) j["ssaa_scale"] = {plan.ssaaScaleX, plan.ssaaScaleY};
+    j["hardware_cost"] = plan.hardwareCost.toJson();
     return j;
 }
 

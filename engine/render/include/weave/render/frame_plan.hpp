@@ -29,6 +29,7 @@
 #include <nlohmann/json.hpp>
 
 #include "weave/render/frame.hpp"
+#include "weave/render/hardware_cost.hpp"
 #include "weave/scene/scene.hpp"
 #include "weave/vk/vulkan.hpp"
 
@@ -164,6 +165,10 @@ struct FramePlan {
     // grid's light point, rendered before the grids (backends/shadow_pass.hpp).
     bool hasAreaLight = false;
     std::uint32_t shadowMapSize = 0;
+    // What the proposed hardware would spend on the frame, as far as it is known before the
+    // frame (hardware_cost.hpp; samplesShaded unset): the frame's triangles (a volume's
+    // planes), the masks' coverage tests, the resolve's bytes, the table's bits.
+    HardwareCost hardwareCost;
 
     bool usesGatherResolve() const; // mask, grids, multipass
     const PlanAttachment* attachment(const std::string& name) const; // or null
@@ -189,7 +194,7 @@ bool masksResolveInShade(const sp::InterleavedTable& table, const resolve::Filte
 
 // At least: backend, pattern, spp, width, height, dims, filter, passes [{name, kind}],
 // attachments [{name, format, width, height, layers, samples}], pipelines, needs_depth,
-// needs_textures, materials, and for mask lattice / bands; with motion, motion
+// needs_textures, materials, hardware_cost, and for mask lattice / bands; with motion, motion
 // {moving_objects, layer_transforms, posed_objects, posed_vertices}.
 nlohmann::json toJson(const FramePlan& plan);
 

@@ -49,7 +49,7 @@ bool parseWxH(const std::string& text, int& width, int& height) {
 std::vector<PaneSpec> defaultPanes() {
     std::vector<PaneSpec> panes = {{"accum-1x1-4", ""}, {"il-4x4-4", ""}};
     render::RenderRequest probe;
-    probe.tableName = "random";
+    probe.table = render::TableRequest::random();
     try {
         (void)render::resolveSettings(probe);
         panes.push_back({"random", ""});
@@ -77,6 +77,13 @@ PaneSpec parsePaneSpec(const std::string& text) {
             throw UsageError("--panes: '" + text + "': " + e.what());
         }
     }
+    // A table name or file that cannot be rendered fails here, before any window opens (the
+    // pane's session reads it again through the same place, paneRequest).
+    try {
+        (void)render::requestTable(spec.table);
+    } catch (const sp::TableError& e) {
+        throw UsageError(std::string("--panes: ") + e.what());
+    }
     return spec;
 }
 
@@ -89,7 +96,7 @@ render::RenderRequest paneRequest(const DemoOptions& options, const PaneSpec& sp
     request.settings.shading = options.shading;
     request.settings.shadingCost = options.shadingCost;
     request.settings.spp = 4; // ssaa / msaa panes; tables bring their own
-    request.tableName = spec.table;
+    request.table = render::requestTable(spec.table); // a shipped name or a file, or random
     request.backendName = spec.backend;
     return request;
 }
@@ -104,7 +111,8 @@ bool parseDemoOptions(int argc, char** argv, DemoOptions& options) {
                    "triangles) or a .json / .gltf / .glb file")
         ->capture_default_str();
     app.add_option("--panes", panes,
-                   "2 to 4 panes, comma-separated: TABLE, TABLE@BACKEND or "
+                   "2 to 4 panes, comma-separated: TABLE (a shipped name or a table "
+                   "file), TABLE@BACKEND or "
                    "@ssaa / @msaa (default: accum-1x1-4,il-4x4-4[,random])")
         ->delimiter(',');
     app.add_option("--filter", options.filter,

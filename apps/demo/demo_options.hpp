@@ -62,10 +62,12 @@ std::vector<PaneSpec> defaultPanes();
 // offsets (accum-1x1-1-xys | il-4x4-1-xys, Figure 3); otherwise defaultPanes().
 std::vector<PaneSpec> defaultPanesFor(const scene::SceneFeatures& features);
 
-// "il-4x4-4", "il-4x4-4@grids", "@msaa"; throws UsageError naming --panes.
+// "il-4x4-4", "il-4x4-4@grids", "t.json", "@msaa"; throws UsageError naming --panes for a
+// bad backend or a table that requestTable refuses.
 PaneSpec parsePaneSpec(const std::string& text);
 
-// The request pane `spec` starts from, with the shared options applied.
+// The request pane `spec` starts from, with the shared options applied; its table through
+// render::requestTable (a shipped name, a file, random).
 render::RenderRequest paneRequest(const DemoOptions& options, const PaneSpec& spec);
 
 // Parses argv. Returns false when --help was printed (exit 0). Throws UsageError for bad

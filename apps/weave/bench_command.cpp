@@ -16,6 +16,7 @@ struct BenchFlags {
     std::string scenes = "fence";
     std::string backends = "mask,grids,ssaa";
     std::string spp = "4,16";
+    std::string patterns; // "": the default table per spp
     std::string shadingCosts = "cheap,expensive";
     std::string maskResolves = "auto";
     std::string size = "1024x1024";
@@ -61,6 +62,15 @@ void runBenchCommand(const BenchFlags& f) {
             throw UsageError("--spp: '" + item + "' must be a whole number between 1 and 1024");
         request.spp.push_back(value);
     }
+    if (!f.patterns.empty()) {
+        for (const auto& item : splitList("--patterns", f.patterns)) {
+            render::TableRequest table = render::requestTable(item); // names or files
+            if (!table.hasTable())
+                throw UsageError("--patterns: '" + item + "' is not a table (random is a scheme of "
+                                 "`weave render` and `weave compare`)");
+            request.patterns.push_back(std::move(table));
+        }
+    }
     request.shadingCosts.clear();
     for (const auto& name : splitList("--shading-cost", f.shadingCosts)) {
         if (name == "cheap") request.shadingCosts.push_back(render::ShadingCost::Cheap);
@@ -91,7 +101,7 @@ void runBenchCommand(const BenchFlags& f) {
 
     const auto rows = measure::runBench(request, [](const measure::BenchRow& row) {
         std::cerr << "weave bench: " << row.scene << " " << row.width << "x" << row.height << " "
-                  << row.backend << " " << row.spp
+                  << row.backend << " " << row.pattern << " " << row.spp
                   << " spp " << row.shadingCost << ": " << row.totalMs << " ms\n";
     });
     measure::writeBenchTable(rows, std::cout);
@@ -112,6 +122,10 @@ void addBenchCommand(CLI::App& app, Actions& actions) {
     cmd->add_option("--scenes", flags->scenes, "Comma-separated scenes (names or files)")->capture_default_str();
     cmd->add_option("--backends", flags->backends, "Comma-separated backends")->capture_default_str();
     cmd->add_option("--spp", flags->spp, "Comma-separated samples per pixel")->capture_default_str();
+    cmd->add_option("--patterns", flags->patterns,
+                    "Comma-separated tables (shipped names or files) for mask, grids and "
+                    "multipass, each at its own spp (default: the shipped table per --spp, "
+                    "which then applies to ssaa and msaa only)");
     cmd->add_option("--shading-cost", flags->shadingCosts, "cheap,expensive")->capture_default_str();
     cmd->add_option("--mask-resolve", flags->maskResolves,
                     "mask: auto (in the shade pass where the filter allows), sample-buffer, or both")

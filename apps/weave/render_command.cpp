@@ -11,7 +11,7 @@
 #include "commands.hpp"
 #include "weave/io/image_io.hpp"
 #include "weave/render/renderer.hpp"
-#include "weave/samplepatterns/table_io.hpp"
+#include "weave/render/table_request.hpp"
 
 namespace weave::cli {
 
@@ -97,19 +97,15 @@ render::RenderRequest toRequest(const RenderFlags& f) {
     if (f.seed < 0 || f.seed > 0xffffffffLL)
         throw UsageError("--seed: " + std::to_string(f.seed) + " must be between 0 and 4294967295");
     request.seed = static_cast<std::uint32_t>(f.seed);
-    if (f.pattern == "random") { // per-pixel patterns from a hash, not a table
-        request.tableName = "random";
-        s.spp = f.spp == 0 ? 4 : f.spp;
-    } else if (!f.pattern.empty()) {
-        sp::InterleavedTable table = sp::loadTable(f.pattern);
-        const double tableSpp = table.samplesPerPixel();
+    // The one place a --pattern becomes a table: the loaded table travels in the request.
+    request.table = render::requestTable(f.pattern);
+    if (request.table.hasTable()) {
+        const double tableSpp = request.table.table->samplesPerPixel();
         if (f.spp != 0 && std::abs(tableSpp - f.spp) > 1e-9)
             throw UsageError("--spp " + std::to_string(f.spp) + " disagrees with --pattern " +
                              f.pattern + ", which has " + std::to_string(tableSpp) +
                              " samples per pixel");
         s.spp = static_cast<int>(std::lround(tableSpp));
-        request.tableName = table.name;
-        s.table = std::move(table);
     } else {
         s.spp = f.spp == 0 ? 4 : f.spp;
     }

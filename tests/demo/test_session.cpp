@@ -18,7 +18,7 @@ render::RenderRequest fenceRequest() {
     request.scene = "fence";
     request.settings.width = 64;
     request.settings.height = 48;
-    request.tableName = "il-4x4-4";
+    request.table = render::requestTable("il-4x4-4");
     return request;
 }
 

@@ -35,7 +35,7 @@ render::RenderRequest request(const std::string& table, const std::string& backe
     render::RenderRequest r;
     r.settings.width = kWidth;
     r.settings.height = kHeight;
-    r.tableName = table;
+    r.table = render::requestTable(table);
     r.backendName = backend;
     return r;
 }

@@ -285,7 +285,7 @@ TEST_CASE("mask random: the plan and the request select it as the contract says"
                       Catch::Contains("pattern random") && Catch::Contains("budget"));
 
     RenderRequest request;
-    request.tableName = "random";
+    request.table = render::requestTable("random");
     request.settings.spp = 32;
     request.seed = 12;
     const RenderSettings resolved = resolveSettings(request);

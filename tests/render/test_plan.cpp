@@ -207,9 +207,9 @@ TEST_CASE("mask with an xyt table is a clear error naming the way out", "[plan]"
     // The default backend for that table is grids (DESIGN.md section 2).
     RenderRequest request;
     request.scene = "triangles";
-    request.tableName = "il-4x4-4-xyt";
+    request.table = render::requestTable("il-4x4-4-xyt");
     CHECK(resolveSettings(request).backend == BackendKind::Grids);
-    request.tableName = "il-4x4-4";
+    request.table = render::requestTable("il-4x4-4");
     CHECK(resolveSettings(request).backend == BackendKind::Mask);
 }
 

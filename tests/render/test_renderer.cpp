@@ -16,7 +16,7 @@ RenderRequest request(const std::string& scene, const std::string& backend, cons
     RenderRequest r;
     r.scene = scene;
     r.backendName = backend;
-    r.tableName = table;
+    r.table = render::requestTable(table);
     r.settings.width = w;
     r.settings.height = h;
     r.context = vulkan::testing::validatedOptions();
@@ -63,7 +63,7 @@ TEST_CASE("renderScene renders every backend end to end with zero validation mes
         RenderRequest r = request("triangles", backend, "");
         if (std::string(backend) == "mask" || std::string(backend) == "grids" ||
             std::string(backend) == "multipass")
-            r.tableName = "il-2x2-4";
+            r.table = render::requestTable("il-2x2-4");
         r.repeat = 3;
         const RenderReport report = renderScene(r);
         INFO(backend);

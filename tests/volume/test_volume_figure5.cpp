@@ -41,7 +41,7 @@ TEST_CASE("figure 5: error and time of classic and interleaved slicing", "[.figu
                 for (const std::string table : {"accum-1x1-1-xys", "il-4x4-1-xys"}) {
                     RenderRequest r;
                     r.scene = sceneName;
-                    r.tableName = table;
+                    r.table = render::requestTable(table);
                     r.settings.width = size;
                     r.settings.height = size;
                     r.settings.planes = planes;

@@ -33,7 +33,7 @@ RenderRequest request(const std::string& scene, const std::string& table, int pl
                       FramebufferFormat format = FramebufferFormat::Rgba32f) {
     RenderRequest r;
     r.scene = scene;
-    r.tableName = table;
+    r.table = render::requestTable(table);
     r.settings.width = kSize;
     r.settings.height = kSize;
     r.settings.planes = planes;
@@ -213,9 +213,9 @@ TEST_CASE("the plan has the volume pass only with a volume", "[volume][plan]") {
         CHECK(std::find(p.dims.begin(), p.dims.end(), "slice") == p.dims.end());
     }
     // A volume needs an xys table and one rasterisation per grid.
-    r.tableName = "il-4x4-4";
+    r.table = render::requestTable("il-4x4-4");
     CHECK_THROWS_WITH(planScene(r), Catch::Contains("slice"));
-    r.tableName = "il-4x4-1-xys";
+    r.table = render::requestTable("il-4x4-1-xys");
     r.backendName = "mask";
     CHECK_THROWS_WITH(planScene(r), Catch::Contains("volume"));
     std::filesystem::remove_all(dir);

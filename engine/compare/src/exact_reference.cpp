@@ -6,7 +6,6 @@
 #include "weave/render/backends/volume_pass.hpp"
 #include "weave/resolve/cpu_resolve.hpp"
 #include "weave/resolve/gather_table.hpp"
-#include "weave/samplepatterns/table_io.hpp"
 #include "weave/scene/builtin_scenes.hpp"
 #include "weave/scene/scene_loader.hpp"
 #include "weave/scene/wheel.hpp"
@@ -245,18 +244,17 @@ Reference makeWheelReference(const std::string& sceneName, int width, int height
 }
 
 Reference makeVolumeReference(const std::string& sceneName, int width, int height,
-                              const resolve::Filter& filter, const std::string& tableName,
+                              const resolve::Filter& filter, const sp::InterleavedTable& table,
                               const ReferenceOptions& options, const ReferenceLog& log) {
     const scene::Scene scene = scene::loadScene(sceneName, width, height);
     if (!scene.volume) throw CompareError("scene '" + sceneName + "' has no volume");
-    const sp::InterleavedTable table = sp::loadTable(tableName);
     const volume::Volume& vol = *scene.volume;
 
     Fnv1a hash = keyBase("volume-rays", sceneName, width, height, filter);
     // The voxels themselves: a built-in or a scene file may read a raw file elsewhere.
     hash.add(vol.grid.values.data(), vol.grid.values.size() * sizeof(float));
     hash.addString(std::to_string(options.volumeStepsPerVoxel));
-    hash.addString(tableName);
+    hash.addString(table.name);
     for (const sp::Sample& s : table.samples) {
         hash.add(s.pos.data(), sizeof s.pos);
         hash.add(&s.slice, sizeof s.slice);
@@ -298,7 +296,7 @@ Reference makeVolumeReference(const std::string& sceneName, int width, int heigh
         const io::Image fineImage = toImage(fineSamples), coarseImage = toImage(coarseSamples);
         Reference r;
         r.method = "volume-rays";
-        r.pattern = tableName;
+        r.pattern = table.name;
         r.filter = filter.name();
         r.spp = 1;
         r.passes = 1;

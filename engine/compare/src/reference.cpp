@@ -16,13 +16,11 @@
 #include "hash.hpp"
 #include "weave/compare/metrics.hpp"
 #include "weave/compare/sweep.hpp"
-#include "weave/render/backend.hpp"
-#include "weave/render/gpu_scene.hpp"
 #include "weave/render/renderer.hpp"
+#include "weave/render/session.hpp"
 #include "weave/resolve/random_pattern.hpp"
 #include "weave/samplepatterns/generator.hpp"
 #include "weave/scene/builtin_scenes.hpp"
-#include "weave/scene/render_geometry.hpp"
 #include "weave/scene/scene_loader.hpp"
 #include "weave/shaders/registry.hpp"
 #include "weave/vk/context.hpp"
@@ -271,7 +269,7 @@ Reference makeReference(const std::string& scene, int width, int height,
         request.settings.spp = options.passSpp;
         request.settings.filter = filter;
         request.backendName = "mask";
-        request.tableName = "random";
+        request.table = render::TableRequest::random();
         request.seed = options.firstSeed + std::uint32_t(pass);
         request.repeat = 1;
         request.warmup = 0;
@@ -297,12 +295,10 @@ Reference makeTableReference(const std::string& sceneName, int width, int height
     Reference reference =
         passReferenceHeader("jittered-tables", sceneName, width, height, filter, options);
 
-    // One context for every pass; the scene is uploaded once (the passes differ only in the
-    // values of their samples, not in what the frame needs).
+    // One context for every pass; each pass is a session of its own (render::RenderSession,
+    // the setup path of every render) with its own table, over the same loaded scene.
     std::shared_ptr<const vulkan::ValidationLog> validation;
     std::optional<vulkan::Context> ctx;
-    std::optional<render::GpuScene> gpuScene;
-    const scene::RenderGeometry geometry = scene::buildRenderGeometry(scene, width, height);
     reference = passReference(std::move(reference), width, height, options, log, [&](int pass) {
         if (!ctx) {
             ctx.emplace(vulkan::withEnvironment(context));
@@ -315,21 +311,15 @@ Reference makeTableReference(const std::string& sceneName, int width, int height
         generator.dims.light = features.hasAreaLight;
         generator.seed = options.firstSeed + std::uint32_t(pass);
         generator.subPixelBits = 12;
-        render::RenderSettings settings;
-        settings.width = width;
-        settings.height = height;
-        settings.filter = filter;
-        settings.spp = options.passSpp;
-        settings.backend = render::BackendKind::Multipass;
-        settings.table = sp::generateTable(generator);
-        const render::FramePlan plan = render::makeFramePlan(
-            features, settings, render::PlanLimits::fromDevice(ctx->info()));
-        if (!gpuScene) gpuScene.emplace(render::uploadScene(*ctx, scene, geometry, plan));
-        const std::unique_ptr<render::Backend> backend =
-            render::makeBackend(*ctx, plan, *gpuScene, settings);
-        return std::move(backend->renderFrame().image);
+        render::RenderRequest request;
+        request.settings.width = width;
+        request.settings.height = height;
+        request.settings.filter = filter;
+        request.backendName = "multipass";
+        request.table = render::TableRequest::of(sp::generateTable(generator));
+        render::RenderSession session(*ctx, request, scene);
+        return std::move(session.renderFrame().image);
     });
-    gpuScene.reset();
     ctx.reset(); // its last messages (object destruction) are in the log now
     if (validation) {
         reference.validationMessages = validation->count();

@@ -112,8 +112,10 @@ const std::vector<std::string>& timingColumns() {
 void writeResultsCsv(const SweepResult& result, std::ostream& out) {
     out << "scene,scheme,pattern,backend,filter,spp,width,height,raster_ms,resolve_ms,total_ms,"
            "wall_ms,rmse,psnr,ssim,lowpass_rmse,spectrum_peak_ratio,rmse_std,lowpass_rmse_std,"
-           "seeds,modelled_samples_shaded,nan_samples,image,planes,framebuffer\n";
+           "seeds,modelled_samples_shaded,nan_samples,image,planes,framebuffer,hw_primitives,"
+           "hw_coverage_tests,hw_samples_shaded,hw_resolve_bytes,hw_table_bits\n";
     for (const SweepRow& r : result.rows) {
+        const render::HardwareCost& hw = r.hardwareCost; // hw_samples_shaded empty: not counted
         out << csvField(r.scene) << "," << r.scheme << "," << csvField(r.pattern) << ","
             << r.backend << "," << r.filter << "," << r.spp << "," << r.width << "," << r.height
             << "," << timing(r.rasterMs) << "," << timing(r.resolveMs) << "," << timing(r.totalMs)
@@ -122,7 +124,9 @@ void writeResultsCsv(const SweepResult& result, std::ostream& out) {
             << number(r.metrics.lowpassRmse) << "," << number(r.metrics.spectrumPeakRatio) << ","
             << number(r.rmseStd) << "," << number(r.lowpassRmseStd) << "," << r.seeds << ","
             << r.modelledSamplesShaded << "," << r.nanSamples << "," << csvField(r.image) << ","
-            << r.planes << "," << r.framebuffer << "\n";
+            << r.planes << "," << r.framebuffer << "," << hw.primitives << "," << hw.coverageTests
+            << "," << (hw.samplesShaded ? std::to_string(*hw.samplesShaded) : "") << ","
+            << hw.resolveBytes() << "," << hw.tableBits << "\n";
     }
 }
 
@@ -151,6 +155,11 @@ nlohmann::json resultsJson(const SweepResult& result, const SweepRequest& given)
                     {"scene_kind", toString(result.kind)},
                     {"planes", request.planes},
                     {"framebuffers", framebuffers}};
+    if (!request.tables.empty()) {
+        nlohmann::json tables = nlohmann::json::array();
+        for (const render::TableRequest& t : request.tables) tables.push_back(t.source);
+        j["options"]["tables"] = tables;
+    }
     j["metrics"] = {{"psnr_peak", kPsnrPeak},
                     {"ssim", "mean SSIM of Rec. 709 luminance, Gaussian window sigma 1.5 "
                              "(radius 5), C1 = 0.01^2, C2 = 0.03^2"},
@@ -180,6 +189,7 @@ nlohmann::json resultsJson(const SweepResult& result, const SweepRequest& given)
                         {"lowpass_rmse_std", r.lowpassRmseStd},
                         {"seeds", r.seeds},
                         {"modelled_samples_shaded", r.modelledSamplesShaded},
+                        {"hardware_cost", r.hardwareCost.toJson()},
                         {"nan_samples", r.nanSamples},
                         {"image", r.image},
                         {"planes", r.planes},

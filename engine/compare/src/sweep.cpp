@@ -52,11 +52,15 @@ struct Configuration {
     BackendKind backend;
     int spp;
     resolve::Filter filter;
-    std::string tableName; // "", a shipped table, or "random"
+    // None (ssaa, msaa), a table (resolved once, render::requestTable), or random.
+    render::TableRequest table;
     int seeds;             // renders: 1, or SweepRequest::seeds for random
     int planes = 0;        // volumes only
     std::optional<render::FramebufferFormat> framebuffer;
     std::string skipReason; // not rendered at all: why (random on moving and volume scenes)
+
+    // "" for none, "random", else the table's name (Reference::pattern of a volume's).
+    std::string tableName() const { return table.hasTable() ? table.table->name : table.source; }
 };
 
 const char* kRandomVolumeReason =
@@ -85,8 +89,8 @@ const char* randomSkipReason(SceneKind kind) {
 // rerun; returns its path, and its name in `name`.
 constexpr int kRandomMotionTile = 8;
 
-std::string randomMotionTable(int spp, int seed, const std::filesystem::path& outDir,
-                              std::string& name) {
+sp::InterleavedTable randomMotionTable(int spp, int seed, const std::filesystem::path& outDir,
+                                      std::string& name) {
     sp::GeneratorOptions options;
     options.tileWidth = options.tileHeight = kRandomMotionTile;
     options.spp = spp;
@@ -98,37 +102,50 @@ std::string randomMotionTable(int spp, int seed, const std::filesystem::path& ou
     options.name = name + "-seed" + std::to_string(seed);
     std::filesystem::create_directories(outDir / "tables");
     const std::filesystem::path file = outDir / "tables" / (options.name + ".json");
-    sp::writeTableFile(sp::generateTable(options), file.string());
-    return file.string();
+    sp::InterleavedTable table = sp::generateTable(options);
+    sp::writeTableFile(table, file.string());
+    return table;
 }
 
 std::vector<Configuration> configurations(const SweepRequest& request, SceneKind kind,
                                           const resolve::Filter& filter) {
     std::vector<Configuration> out;
+    // The given tables at their own spp, once per volume axis point.
+    const auto addTables = [&](int planes, std::optional<render::FramebufferFormat> format) {
+        for (const render::TableRequest& table : request.tables)
+            for (BackendKind backend : request.backends)
+                if (takesTable(backend))
+                    out.push_back({"table", backend,
+                                   int(std::lround(table.table->samplesPerPixel())), filter,
+                                   table, 1, planes, format, {}});
+    };
     const auto addFor = [&](int spp, int planes, std::optional<render::FramebufferFormat> format) {
         for (Scheme scheme : request.schemes)
             for (BackendKind backend : request.backends) {
                 if (!takesTable(backend)) continue;
                 const bool random = scheme == Scheme::Random;
                 Configuration c{toString(scheme), backend, spp, filter,
-                                tableForScheme(scheme, spp, kind), random ? request.seeds : 1,
-                                planes, format, {}};
+                                render::requestTable(tableForScheme(scheme, spp, kind)),
+                                random ? request.seeds : 1, planes, format, {}};
                 if (random) c.skipReason = randomSkipReason(kind);
                 out.push_back(std::move(c));
             }
         for (BackendKind backend : request.backends) {
             if (backend == BackendKind::Ssaa)
-                out.push_back({"regular", backend, spp, filter, "", 1, planes, format, {}});
+                out.push_back({"regular", backend, spp, filter, {}, 1, planes, format, {}});
             if (backend == BackendKind::Msaa)
-                out.push_back({"standard", backend, spp, filter, "", 1, planes, format, {}});
+                out.push_back({"standard", backend, spp, filter, {}, 1, planes, format, {}});
         }
     };
     if (kind == SceneKind::Volume) {
         for (render::FramebufferFormat format : request.framebuffers)
-            for (int planes : request.planes)
+            for (int planes : request.planes) {
                 for (int spp : request.spp) addFor(spp, planes, format);
+                addTables(planes, format);
+            }
     } else {
         for (int spp : request.spp) addFor(spp, 0, std::nullopt);
+        addTables(0, std::nullopt);
     }
     return out;
 }
@@ -143,7 +160,7 @@ render::RenderRequest renderRequest(const SweepRequest& request, const Configura
     if (c.planes > 0) r.settings.planes = c.planes;
     if (c.framebuffer) r.settings.framebuffer = *c.framebuffer;
     r.backendName = render::toString(c.backend);
-    r.tableName = c.tableName;
+    r.table = c.table;
     r.repeat = request.repeat;
     r.warmup = request.warmup;
     r.context = request.context;
@@ -165,13 +182,13 @@ bool isShipped(const std::string& name) {
 
 // The reference of one filter (and, for volumes, one table).
 Reference referenceFor(const SweepRequest& request, SceneKind kind, const resolve::Filter& filter,
-                       const std::string& pattern, const ReferenceLog& log) {
+                       const render::TableRequest& pattern, const ReferenceLog& log) {
     switch (kind) {
     case SceneKind::Moving:
         return makeWheelReference(request.scene, request.width, request.height, filter,
                                   request.reference, log);
     case SceneKind::Volume:
-        return makeVolumeReference(request.scene, request.width, request.height, filter, pattern,
+        return makeVolumeReference(request.scene, request.width, request.height, filter, *pattern.table,
                                    request.reference, log);
     case SceneKind::Lens:
     case SceneKind::Lit:
@@ -356,6 +373,10 @@ void validate(const SweepRequest& given) {
     if (given.scene.empty()) throw CompareError("--scene: a scene name or file is required");
     if (given.schemes.empty()) throw CompareError("--schemes: at least one scheme is required");
     if (given.filters.empty()) throw CompareError("--filters: at least one filter is required");
+    for (const render::TableRequest& table : given.tables)
+        if (!table.hasTable())
+            throw CompareError("tables: '" + table.source + "' is not a table (random and the "
+                               "default are schemes)");
     if (given.width < 1 || given.height < 1)
         throw CompareError("--size: both sides must be at least 1");
     if (given.seeds < 1 || given.seeds > 64)
@@ -412,11 +433,11 @@ void validate(const SweepRequest& given) {
     if (kind == SceneKind::Flat) {
         probe.settings.spp = request.reference.passSpp;
         probe.backendName = "mask";
-        probe.tableName = "random";
+        probe.table = render::TableRequest::random();
     } else {
         probe.settings.spp = request.spp.front();
         probe.backendName = "grids";
-        probe.tableName = tableForScheme(Scheme::Accum, request.spp.front(), kind);
+        probe.table = render::requestTable(tableForScheme(Scheme::Accum, request.spp.front(), kind));
         if (kind == SceneKind::Volume) probe.settings.planes = request.planes.front();
     }
     (void)render::planScene(probe);
@@ -435,7 +456,9 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
     struct FilterWork {
         resolve::Filter filter;
         std::vector<Configuration> configurations;
-        std::vector<std::string> patterns; // {""}, or the xys tables of a volume scene
+        // One default request (one reference for every row), or the xys tables of a volume
+        // scene (a reference each).
+        std::vector<render::TableRequest> patterns;
     };
     std::vector<FilterWork> work;
     int total = 0, done = 0;
@@ -443,12 +466,15 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
     const int referenceSteps = passReference ? request.reference.spp / request.reference.passSpp : 1;
     for (const resolve::Filter& filter : request.filters) {
         FilterWork w{filter, configurations(request, kind, filter), {}};
-        if (kind != SceneKind::Volume) w.patterns = {""};
+        if (kind != SceneKind::Volume) w.patterns = {render::TableRequest{}};
         for (const Configuration& c : w.configurations) {
             if (c.skipReason.empty()) total += c.seeds;
-            if (kind == SceneKind::Volume && !c.tableName.empty() && c.skipReason.empty() &&
-                std::find(w.patterns.begin(), w.patterns.end(), c.tableName) == w.patterns.end())
-                w.patterns.push_back(c.tableName);
+            const auto same = [&](const render::TableRequest& p) {
+                return p.table->name == c.tableName();
+            };
+            if (kind == SceneKind::Volume && c.table.hasTable() && c.skipReason.empty() &&
+                std::none_of(w.patterns.begin(), w.patterns.end(), same))
+                w.patterns.push_back(c.table);
         }
         total += referenceSteps * int(w.patterns.size());
         work.push_back(std::move(w));
@@ -461,12 +487,13 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
     for (const FilterWork& w : work) {
         const resolve::Filter& filter = w.filter;
         const std::size_t firstReference = result.references.size();
-        for (const std::string& pattern : w.patterns) {
-            const std::string what = "reference " + filter.name() + (pattern.empty() ? "" : " " + pattern);
+        for (const render::TableRequest& pattern : w.patterns) {
+            const std::string name = pattern.hasTable() ? pattern.table->name : "";
+            const std::string what = "reference " + filter.name() + (name.empty() ? "" : " " + name);
             if (progress) progress(done, total, what);
             Reference reference = referenceFor(request, kind, filter, pattern, log);
             result.validationMessages += reference.validationMessages;
-            writeExrImage(reference.image, outDir, referenceImageName(request.scene, filter.name(), pattern));
+            writeExrImage(reference.image, outDir, referenceImageName(request.scene, filter.name(), name));
             step(referenceSteps, what + (reference.fromCache ? " (from the cache)" : ""));
             result.references.push_back(std::move(reference));
         }
@@ -485,7 +512,7 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
                 continue;
             }
             if (progress) progress(done, total, describe(request, c));
-            const Reference& reference = referenceOf(c.tableName);
+            const Reference& reference = referenceOf(c.tableName());
             SweepRow row;
             row.scene = sceneLabel(request.scene);
             row.scheme = c.scheme;
@@ -508,9 +535,10 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
                 for (int seed = 1; seed <= c.seeds; ++seed) {
                     render::RenderRequest r = renderRequest(request, c);
                     std::string randomTable;
-                    if (c.tableName == "random" && kind == SceneKind::Moving)
-                        r.tableName = randomMotionTable(c.spp, seed, outDir, randomTable);
-                    else if (c.tableName == "random")
+                    if (c.table.isRandom() && kind == SceneKind::Moving)
+                        r.table = render::TableRequest::of(
+                            randomMotionTable(c.spp, seed, outDir, randomTable));
+                    else if (c.table.isRandom())
                         r.seed = std::uint32_t(seed);
                     const render::RenderReport report = render::renderScene(r);
                     if (result.device.empty()) result.device = report.device;
@@ -525,11 +553,12 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
                     lowpass.push_back(m.lowpassRmse);
                     peaks.push_back(m.spectrumPeakRatio);
                     row.modelledSamplesShaded = report.frame.cost.samplesShaded;
+                    row.hardwareCost = report.hardwareCost();
                     row.nanSamples += report.frame.nanSamples;
                     if (seed == 1) {
                         const nlohmann::json j = report.toJson();
                         row.pattern = !randomTable.empty()      ? randomTable
-                                      : c.tableName == "random" ? "random"
+                                      : c.table.isRandom() ? "random"
                                                                 : j.value("pattern", std::string{});
                         row.rendered = report.frame.image;
                     }

@@ -1,6 +1,7 @@
 #include "weave/measure/bench.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <tuple>
@@ -79,76 +80,105 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
     std::stable_partition(order.begin(), order.end(),
                           [](render::BackendKind k) { return k == render::BackendKind::Ssaa; });
 
-    // scene, w, h, spp, cost, backend, mask resolve
-    using Key = std::tuple<std::string, int, int, int, int, int, int>;
+    // What one configuration renders beyond scene, size and cost: a backend at an spp with
+    // a table (or the default for the spp), and for mask a resolve.
+    struct Run {
+        render::BackendKind backend;
+        int spp;
+        render::TableRequest table;
+        render::MaskResolve maskResolve;
+    };
+    std::vector<Run> runs;
+    for (render::BackendKind backend : order) {
+        const bool takesTable = backend == render::BackendKind::Mask ||
+                                backend == render::BackendKind::Grids ||
+                                backend == render::BackendKind::Multipass;
+        std::vector<std::pair<int, render::TableRequest>> patterns;
+        if (takesTable && !request.patterns.empty()) {
+            for (const render::TableRequest& table : request.patterns)
+                patterns.emplace_back(int(std::lround(table.table->samplesPerPixel())), table);
+        } else {
+            for (int spp : request.spp) patterns.emplace_back(spp, render::TableRequest{});
+        }
+        for (const auto& [spp, table] : patterns)
+            for (render::MaskResolve maskResolve : request.maskResolves) {
+                if (backend == render::BackendKind::Msaa && spp != 4) continue;
+                if (backend != render::BackendKind::Mask && maskResolve != request.maskResolves.front())
+                    continue;
+                runs.push_back({backend, spp, table, maskResolve});
+            }
+    }
+    // The matrix goes by spp, then cost, then the runs at that spp (ssaa first): the spp
+    // list, then the tables' spp where they differ from it.
+    std::vector<int> sppOrder = request.spp;
+    for (const Run& run : runs)
+        if (std::find(sppOrder.begin(), sppOrder.end(), run.spp) == sppOrder.end())
+            sppOrder.push_back(run.spp);
+
+    // scene, w, h, spp, cost, backend, mask resolve, table (its source; "" = the default)
+    using Key = std::tuple<std::string, int, int, int, int, int, int, std::string>;
     std::map<Key, Samples> samples;
     std::vector<Key> keys;
     for (int round = 0; round < request.rounds; ++round) {
         for (const std::string& scene : request.scenes)
             for (const auto& [width, height] : request.sizes)
-                for (int spp : request.spp)
+                for (int spp : sppOrder)
                     for (render::ShadingCost cost : request.shadingCosts)
-                        for (render::BackendKind backend : order)
-                        for (render::MaskResolve maskResolve : request.maskResolves) {
-                            if (backend == render::BackendKind::Msaa && spp != 4) continue;
-                            if (backend != render::BackendKind::Mask &&
-                                maskResolve != request.maskResolves.front())
-                                continue;
-                            render::RenderRequest r;
-                            r.scene = scene;
-                            r.settings.width = width;
-                            r.settings.height = height;
-                            r.settings.spp = spp;
-                            r.settings.shadingCost = cost;
-                            r.settings.maskResolve = maskResolve;
-                            r.backendName = render::toString(backend);
-                            r.repeat = request.repeat;
-                            r.warmup = request.warmup;
-                            r.context = request.context;
-                            const render::RenderReport report = render::renderScene(r);
-                            const Key key{scene, width, height, spp, int(cost), int(backend),
-                                          backend == render::BackendKind::Mask ? int(maskResolve) : 0};
-                            auto [it, fresh] = samples.try_emplace(key);
-                            Samples& s = it->second;
-                            if (fresh) keys.push_back(key);
-                            const render::PassTimings& t = report.frame.timings;
-                            s.raster.push_back(t.rasterMs);
-                            s.resolve.push_back(t.resolveMs);
-                            s.total.push_back(t.totalMs);
-                            s.wall.push_back(report.wallMs);
-                            s.totalMin = std::min(s.totalMin, report.minTimings.totalMs);
-                            s.totalMax = std::max(s.totalMax, report.maxTimings.totalMs);
-                            const render::ModelledCost& c = report.frame.cost;
-                            s.resolveBytes = c.resolveBytesRead + c.resolveBytesWritten;
-                            if (resolveIsGatherOnly(backend)) {
-                                const vulkan::Context copyContext(
-                                    vulkan::withEnvironment(request.context));
-                                s.copyGBps.push_back(measureCopyBandwidth(
-                                    copyContext, s.resolveBytes, request.repeat));
-                            }
-                            const nlohmann::json j = report.toJson();
-                            s.row = BenchRow{};
-                            s.row.scene = scene;
-                            s.row.backend = render::toString(backend);
-                            const auto pattern = j.find("pattern");
-                            s.row.pattern =
-                                pattern != j.end() && pattern->is_string() ? pattern->get<std::string>() : "";
-                            s.row.spp = spp;
-                            s.row.shadingCost = costName(cost);
-                            if (backend == render::BackendKind::Mask)
-                                s.row.maskResolve =
-                                    report.plan.resolveInShade ? "in-shade" : "sample-buffer";
-                            s.row.width = width;
-                            s.row.height = height;
-                            s.row.samplesShaded = c.samplesShaded;
-                            s.row.primitives = c.primitives;
-                            s.row.device = report.device;
-                            if (progress) {
-                                BenchRow latest = s.row;
-                                latest.totalMs = t.totalMs;
-                                progress(latest);
-                            }
+                        for (const Run& run : runs) {
+                        if (run.spp != spp) continue;
+                        const render::BackendKind backend = run.backend;
+                        render::RenderRequest r;
+                        r.scene = scene;
+                        r.settings.width = width;
+                        r.settings.height = height;
+                        r.settings.spp = run.spp;
+                        r.settings.shadingCost = cost;
+                        r.settings.maskResolve = run.maskResolve;
+                        r.backendName = render::toString(backend);
+                        r.table = run.table;
+                        r.repeat = request.repeat;
+                        r.warmup = request.warmup;
+                        r.context = request.context;
+                        const render::RenderReport report = render::renderScene(r);
+                        const Key key{scene, width, height, run.spp, int(cost), int(backend),
+                                      backend == render::BackendKind::Mask ? int(run.maskResolve) : 0,
+                                      run.table.source};
+                        auto [it, fresh] = samples.try_emplace(key);
+                        Samples& s = it->second;
+                        if (fresh) keys.push_back(key);
+                        const render::PassTimings& t = report.frame.timings;
+                        s.raster.push_back(t.rasterMs);
+                        s.resolve.push_back(t.resolveMs);
+                        s.total.push_back(t.totalMs);
+                        s.wall.push_back(report.wallMs);
+                        s.totalMin = std::min(s.totalMin, report.minTimings.totalMs);
+                        s.totalMax = std::max(s.totalMax, report.maxTimings.totalMs);
+                        const render::ModelledCost& c = report.frame.cost;
+                        s.resolveBytes = c.resolveBytesRead + c.resolveBytesWritten;
+                        if (resolveIsGatherOnly(backend)) {
+                            const vulkan::Context copyContext(vulkan::withEnvironment(request.context));
+                            s.copyGBps.push_back(
+                                measureCopyBandwidth(copyContext, s.resolveBytes, request.repeat));
                         }
+                        s.row = BenchRow{};
+                        s.row.scene = scene;
+                        s.row.backend = render::toString(backend);
+                        s.row.pattern = report.plan.pattern;
+                        s.row.spp = run.spp;
+                        s.row.shadingCost = costName(cost);
+                        if (backend == render::BackendKind::Mask)
+                            s.row.maskResolve = report.plan.resolveInShade ? "in-shade" : "sample-buffer";
+                        s.row.width = width;
+                        s.row.height = height;
+                        s.row.samplesShaded = c.samplesShaded;
+                        s.row.primitives = c.primitives;
+                        s.row.device = report.device;
+                        if (progress) {
+                            BenchRow latest = s.row;
+                            latest.totalMs = t.totalMs;
+                            progress(latest);
+                        }
+                    }
     }
     std::vector<BenchRow> rows;
     for (const Key& key : keys) {
@@ -164,6 +194,7 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
         Key ssaa = key;
         std::get<5>(ssaa) = int(render::BackendKind::Ssaa);
         std::get<6>(ssaa) = 0;
+        std::get<7>(ssaa).clear();
         if (const auto it = samples.find(ssaa); it != samples.end()) {
             const double base = median(it->second.total);
             row.ratioToSsaa = base > 0 ? row.totalMs / base : 0;

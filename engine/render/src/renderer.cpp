@@ -8,11 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "weave/render/backend.hpp"
-#include "weave/render/backends/volume_pass.hpp"
-#include "weave/render/gpu_scene.hpp"
+#include "weave/render/session.hpp"
 #include "weave/samplepatterns/table_io.hpp"
-#include "weave/scene/render_geometry.hpp"
 #include "weave/scene/scene_loader.hpp"
 #include "weave/vk/context.hpp"
 
@@ -62,9 +59,10 @@ sp::DimSet tableDimsFor(const scene::SceneFeatures& features) {
 
 RenderSettings resolveSettings(const RenderRequest& request, const scene::SceneFeatures* features) {
     RenderSettings settings = request.settings;
+    const TableRequest& asked = request.table;
     std::optional<BackendKind> backend;
     if (!request.backendName.empty()) backend = parseBackend(request.backendName);
-    if (request.tableName == "random") {
+    if (asked.isRandom()) {
         // Per-pixel patterns from a hash: only the mask backend picks samples per pixel.
         if (backend && *backend != BackendKind::Mask)
             throw RenderError("backend " + toString(*backend) +
@@ -81,40 +79,50 @@ RenderSettings resolveSettings(const RenderRequest& request, const scene::SceneF
     }
     settings.random.reset();
     if (backend && !takesTable(*backend)) {
-        if (!request.tableName.empty())
+        if (!asked.isDefault())
             throw RenderError("backend " + toString(*backend) + " uses its own pattern; --pattern " +
-                              request.tableName + " applies to mask, grids and multipass only");
+                              asked.source + " applies to mask, grids and multipass only");
         settings.backend = *backend;
         settings.table.reset();
         return settings;
     }
-    // A volume interleaves its slice offsets over 4x4 grids of one sample (paper Figure 3).
-    const bool volume = features && features->hasVolume;
-    const std::string tableName =
-        !request.tableName.empty() ? request.tableName
-        : volume                   ? std::string(kDefaultVolumeTable)
+    sp::InterleavedTable table;
+    if (asked.hasTable()) {
+        table = *asked.table;
+    } else {
+        // A volume interleaves its slice offsets over 4x4 grids of one sample (paper Figure 3).
+        const bool volume = features && features->hasVolume;
+        const std::string name =
+            volume ? std::string(kDefaultVolumeTable)
                    : defaultTableFor(settings.spp, features ? tableDimsFor(*features) : sp::DimSet{});
-    sp::InterleavedTable table = sp::loadTable(tableName);
+        table = *requestTable(name).table;
+    }
     settings.backend = backend ? *backend : (table.dims.onlyXY() ? BackendKind::Mask : BackendKind::Grids);
     settings.spp = static_cast<int>(std::lround(table.samplesPerPixel()));
     settings.table = std::move(table);
     return settings;
 }
 
+PlannedFrame planFrame(const RenderRequest& request, const scene::Scene& scene,
+                       const PlanLimits& limits) {
+    const scene::SceneFeatures features = scene.features();
+    PlannedFrame planned;
+    planned.settings = resolveSettings(request, &features);
+    planned.plan = makeFramePlan(features, planned.settings, limits);
+    return planned;
+}
+
 FramePlan planScene(const RenderRequest& request) {
     const scene::Scene scene =
         scene::loadScene(request.scene, request.settings.width, request.settings.height);
-    const scene::SceneFeatures features = scene.features();
-    return makeFramePlan(features, resolveSettings(request, &features), PlanLimits{});
+    return planFrame(request, scene, PlanLimits{}).plan;
 }
 
 RenderReport renderScene(const RenderRequest& request) {
     if (request.repeat < 1 || request.warmup < 0)
         throw RenderError("repeat must be >= 1 and warmup >= 0");
-    const scene::Scene scene =
+    scene::Scene scene =
         scene::loadScene(request.scene, request.settings.width, request.settings.height);
-    const scene::SceneFeatures features = scene.features();
-    const RenderSettings settings = resolveSettings(request, &features);
     // What the loader approximated or ignored (e.g. glTF animation: not evaluated).
     for (const std::string& warning : scene.warnings) std::cerr << "weave: warning: " << warning << "\n";
 
@@ -126,19 +134,14 @@ RenderReport renderScene(const RenderRequest& request) {
         vulkan::Context ctx(vulkan::withEnvironment(request.context));
         log = ctx.sharedValidationLog();
         report.device = ctx.info().name;
-        report.plan = makeFramePlan(scene.features(), settings, PlanLimits::fromDevice(ctx.info()));
-        const scene::RenderGeometry geometry =
-            scene::buildRenderGeometry(scene, settings.width, settings.height);
-        const GpuScene gpuScene = uploadScene(ctx, scene, geometry, report.plan);
-        std::unique_ptr<Backend> backend = report.plan.hasVolume
-                                               ? makeVolumeBackend(ctx, report.plan, scene, settings)
-                                               : makeBackend(ctx, report.plan, gpuScene, settings);
+        RenderSession session(ctx, request, std::move(scene));
+        report.plan = session.plan();
 
-        for (int i = 0; i < request.warmup; ++i) (void)backend->renderFrame();
+        for (int i = 0; i < request.warmup; ++i) (void)session.renderFrame();
         std::vector<double> raster, resolve, total, wall;
         for (int i = 0; i < request.repeat; ++i) {
             const auto start = std::chrono::steady_clock::now();
-            FrameResult frame = backend->renderFrame();
+            FrameResult frame = session.renderFrame();
             const auto end = std::chrono::steady_clock::now();
             wall.push_back(std::chrono::duration<double, std::milli>(end - start).count());
             raster.push_back(frame.timings.rasterMs);
@@ -154,12 +157,20 @@ RenderReport renderScene(const RenderRequest& request) {
                              *std::max_element(resolve.begin(), resolve.end()),
                              *std::max_element(total.begin(), total.end())};
         report.wallMs = median(wall);
-    } // the backend, the scene and the context are gone: their messages are in the log
+    } // the session, the scene and the context are gone: their messages are in the log
     report.validationMessages = log->count();
     if (report.validationMessages > 0)
         std::cerr << "weave: " << report.validationMessages << " validation message(s):\n"
                   << log->summary() << "\n";
     return report;
+}
+
+HardwareCost RenderReport::hardwareCost() const {
+    HardwareCost cost = plan.hardwareCost;
+    // Only the mask backend counts what it shades (a counter in its shade pass); the others
+    // estimate it from their texels, which is the emulator's figure, not the hardware's.
+    if (plan.backend == BackendKind::Mask) cost.samplesShaded = frame.cost.samplesShaded;
+    return cost;
 }
 
 nlohmann::json RenderReport::toJson() const {
@@ -181,6 +192,7 @@ nlohmann::json RenderReport::toJson() const {
     j["max"] = timingsJson(maxTimings);
     j["repeat"] = repeat;
     j["modelled_cost"] = frame.cost.toJson();
+    j["hardware_cost"] = hardwareCost().toJson();
     j["nan_samples"] = frame.nanSamples;
     j["empty_pixels"] = frame.emptyPixels;
     j["shading"] = plan.shading == ShadingRate::PerSample ? "per-sample" : "per-pixel";

@@ -13,11 +13,11 @@ namespace weave::render {
 RenderSession::RenderSession(const vulkan::Context& ctx, const RenderRequest& request,
                              scene::Scene scene)
     : ctx_(ctx), scene_(std::move(scene)) {
-    // With the scene's features, as renderScene does: moving scenes default to xyt tables,
-    // volumes to the slice-offset table.
-    const scene::SceneFeatures features = scene_.features();
-    settings_ = resolveSettings(request, &features);
-    plan_ = makeFramePlan(scene_.features(), settings_, PlanLimits::fromDevice(ctx_.info()));
+    // With the scene's features: moving scenes default to xyt tables, volumes to the
+    // slice-offset table.
+    PlannedFrame planned = planFrame(request, scene_, PlanLimits::fromDevice(ctx_.info()));
+    settings_ = std::move(planned.settings);
+    plan_ = std::move(planned.plan);
     build();
 }
 

@@ -29,6 +29,7 @@
 #include "weave/compare/reference.hpp"
 #include "weave/io/image.hpp"
 #include "weave/resolve/filter.hpp"
+#include "weave/samplepatterns/table.hpp"
 #include "weave/scene/scene.hpp"
 
 #include <cstdint>
@@ -57,11 +58,12 @@ Reference makeWheelReference(const std::string& scene, int width, int height,
                              const resolve::Filter& filter, const ReferenceOptions& options,
                              const ReferenceLog& log = {});
 
-// The volume reference of `scene` for the xys table `tableName` (Reference::pattern), with
-// options.volumeStepsPerVoxel and cacheDir.
+// The volume reference of `scene` for the xys table `table` (its name is Reference::pattern),
+// with options.volumeStepsPerVoxel and cacheDir; the key hashes the table's name and
+// samples.
 // CompareError when the scene has no volume.
 Reference makeVolumeReference(const std::string& scene, int width, int height,
-                              const resolve::Filter& filter, const std::string& tableName,
+                              const resolve::Filter& filter, const sp::InterleavedTable& table,
                               const ReferenceOptions& options, const ReferenceLog& log = {});
 
 } // namespace weave::compare

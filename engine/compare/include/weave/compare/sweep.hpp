@@ -10,6 +10,7 @@
 //   random       an independent stratified pattern per pixel (tableName "random" with a
 //                seed, mask backend only); stochastic, so rendered with `seeds` seeds and
 //                reported as the mean and the spread (standard deviation) over them.
+//   table        each of SweepRequest::tables as it is, at its own spp.
 // The backends ssaa and msaa sample their own fixed patterns (regular sqrt(S) x sqrt(S) and
 // the standard 4x locations), so they are rows of their own, with scheme "regular" and
 // "standard", not multiplied by the schemes; msaa exists at 4 spp only.
@@ -110,6 +111,11 @@ struct SweepRequest {
     std::vector<int> planes;
     std::vector<render::FramebufferFormat> framebuffers;
     std::vector<resolve::Filter> filters{resolve::Filter{}};
+    // Tables compared beside the schemes, each as it is (render::requestTable: a shipped
+    // name or a file, or a table in hand): scheme "table", through every requested backend
+    // that takes a table, at the table's own spp. Library only for now: the command line's
+    // --tables (with generator specs and several scenes) is the study's.
+    std::vector<render::TableRequest> tables;
     int width = 256;
     int height = 256;
     int seeds = 4;   // renders per stochastic configuration, seeds 1..seeds
@@ -130,7 +136,7 @@ void validate(const SweepRequest& request);
 
 struct SweepRow {
     std::string scene;
-    std::string scheme;  // accum, interleaved, random, or regular / standard (ssaa / msaa)
+    std::string scheme;  // accum, interleaved, random, table, or regular / standard (ssaa / msaa)
     std::string pattern; // table name, "random", ssaa "regular-SxxSy", msaa "msaa4-standard"
     std::string backend;
     std::string filter;
@@ -150,6 +156,9 @@ struct SweepRow {
     double lowpassRmseStd = 0;
     int seeds = 1;
     std::uint64_t modelledSamplesShaded = 0;
+    // What the proposed hardware would spend (render/hardware_cost.hpp; the last seed's
+    // frame for random).
+    render::HardwareCost hardwareCost;
     std::uint64_t nanSamples = 0;
     std::string image; // path of the EXR under the output folder, relative ("images/...")
     // Not in the CSV: the image itself (seed 1 for random), kept for the report.

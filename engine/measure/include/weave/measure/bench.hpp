@@ -3,6 +3,12 @@
 // measured in the same run (machines here are shared and noisy: only side-by-side ratios
 // mean much).
 //
+// Tables. Without BenchRequest::patterns the backends that take a table (mask, grids,
+// multipass) render the shipped default for each spp. With patterns (render::requestTable:
+// shipped names or files) they render each given table instead, at the table's own spp (the
+// spp list then applies to ssaa and msaa only, so a table has its ratio to ssaa where ssaa
+// ran at the table's spp); every row names its table in `pattern`.
+//
 // The resolve's effective bandwidth. For backends whose resolve pass is the gather resolve
 // alone (grids, multipass), a row also carries the bytes that pass moves (the modelled
 // resolveBytesRead + resolveBytesWritten: every on-screen sample once, the gather table,
@@ -28,6 +34,8 @@ struct BenchRequest {
     std::vector<render::BackendKind> backends{render::BackendKind::Mask, render::BackendKind::Grids,
                                               render::BackendKind::Ssaa};
     std::vector<int> spp{4, 16};
+    // Empty: the default table per spp. Else each a table (TableRequest::hasTable()).
+    std::vector<render::TableRequest> patterns;
     std::vector<render::ShadingCost> shadingCosts{render::ShadingCost::Cheap,
                                                   render::ShadingCost::Expensive};
     // The mask backend runs once per entry (render::MaskResolve); the others once.

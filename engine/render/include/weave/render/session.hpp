@@ -34,8 +34,9 @@ namespace weave::render {
 
 class RenderSession {
 public:
-    // Resolves request's backend and table (resolveSettings), plans `scene` against ctx's
-    // limits, uploads it and makes the backend. `scene` must have been made (or loaded) for
+    // Resolves request's backend and table and plans `scene` against ctx's limits
+    // (planFrame), uploads it and makes the backend: the one setup path of renderScene, the
+    // demo's panes and compare's table references. `scene` must have been made (or loaded) for
     // request.settings' size, as loadScene does. request.repeat, warmup and context are not
     // used. Throws as renderScene: RenderError, sp::TableError, resolve::ResolveError,
     // scene::SceneError, vulkan::VulkanError.

@@ -1,6 +1,7 @@
 #include "weave/samplepatterns/table.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -117,10 +118,13 @@ void validate(const InterleavedTable& table, const std::string& where) {
             }
             const double scaled = v * k;
             if (std::abs(scaled - std::round(scaled)) > 1e-9 * std::max(1.0, scaled)) {
+                // The shortest text that reads back as v: 0.3 as the file wrote it, not
+                // 0.29999999999999999.
+                std::array<char, 32> text{};
+                const auto end = std::to_chars(text.data(), text.data() + text.size(), v).ptr;
                 std::ostringstream msg;
-                msg.precision(17);
-                msg << what << " = " << v << " is not on the 1/" << table.lattice()
-                    << " lattice of subPixelBits " << table.subPixelBits;
+                msg << what << " = " << std::string(text.data(), end) << " is not on the 1/"
+                    << table.lattice() << " lattice of subPixelBits " << table.subPixelBits;
                 throw TableError(msg.str());
             }
         }

@@ -10,7 +10,8 @@ using namespace weave::render;
 
 namespace {
 
-sp::InterleavedTable tableOf(int tw, int th, int bits, const std::vector<std::array<double, 2>>& positions) {
+sp::InterleavedTable tableOf(int tw, int th, int bits,
+                             const std::vector<std::array<double, 2>>& positions) {
     sp::InterleavedTable table;
     table.name = "hand";
     table.tileWidth = tw;

@@ -90,7 +90,7 @@ const char* randomSkipReason(SceneKind kind) {
 constexpr int kRandomMotionTile = 8;
 
 sp::InterleavedTable randomMotionTable(int spp, int seed, const std::filesystem::path& outDir,
-                                      std::string& name) {
+                                       std::string& name) {
     sp::GeneratorOptions options;
     options.tileWidth = options.tileHeight = kRandomMotionTile;
     options.spp = spp;
@@ -188,8 +188,8 @@ Reference referenceFor(const SweepRequest& request, SceneKind kind, const resolv
         return makeWheelReference(request.scene, request.width, request.height, filter,
                                   request.reference, log);
     case SceneKind::Volume:
-        return makeVolumeReference(request.scene, request.width, request.height, filter, *pattern.table,
-                                   request.reference, log);
+        return makeVolumeReference(request.scene, request.width, request.height, filter,
+                                   *pattern.table, request.reference, log);
     case SceneKind::Lens:
     case SceneKind::Lit:
         return makeTableReference(request.scene, request.width, request.height, filter,
@@ -437,7 +437,8 @@ void validate(const SweepRequest& given) {
     } else {
         probe.settings.spp = request.spp.front();
         probe.backendName = "grids";
-        probe.table = render::requestTable(tableForScheme(Scheme::Accum, request.spp.front(), kind));
+        probe.table =
+            render::requestTable(tableForScheme(Scheme::Accum, request.spp.front(), kind));
         if (kind == SceneKind::Volume) probe.settings.planes = request.planes.front();
     }
     (void)render::planScene(probe);
@@ -489,11 +490,13 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
         const std::size_t firstReference = result.references.size();
         for (const render::TableRequest& pattern : w.patterns) {
             const std::string name = pattern.hasTable() ? pattern.table->name : "";
-            const std::string what = "reference " + filter.name() + (name.empty() ? "" : " " + name);
+            const std::string what =
+                "reference " + filter.name() + (name.empty() ? "" : " " + name);
             if (progress) progress(done, total, what);
             Reference reference = referenceFor(request, kind, filter, pattern, log);
             result.validationMessages += reference.validationMessages;
-            writeExrImage(reference.image, outDir, referenceImageName(request.scene, filter.name(), name));
+            writeExrImage(reference.image, outDir,
+                          referenceImageName(request.scene, filter.name(), name));
             step(referenceSteps, what + (reference.fromCache ? " (from the cache)" : ""));
             result.references.push_back(std::move(reference));
         }

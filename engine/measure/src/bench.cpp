@@ -103,7 +103,8 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
         for (const auto& [spp, table] : patterns)
             for (render::MaskResolve maskResolve : request.maskResolves) {
                 if (backend == render::BackendKind::Msaa && spp != 4) continue;
-                if (backend != render::BackendKind::Mask && maskResolve != request.maskResolves.front())
+                if (backend != render::BackendKind::Mask &&
+                    maskResolve != request.maskResolves.front())
                     continue;
                 runs.push_back({backend, spp, table, maskResolve});
             }
@@ -119,67 +120,69 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
     using Key = std::tuple<std::string, int, int, int, int, int, int, std::string>;
     std::map<Key, Samples> samples;
     std::vector<Key> keys;
-    for (int round = 0; round < request.rounds; ++round) {
+    // One configuration, once: rendered in a context of its own, its samples kept by key.
+    const auto measureRun = [&](const std::string& scene, int width, int height,
+                                render::ShadingCost cost, const Run& run) {
+        const render::BackendKind backend = run.backend;
+        render::RenderRequest r;
+        r.scene = scene;
+        r.settings.width = width;
+        r.settings.height = height;
+        r.settings.spp = run.spp;
+        r.settings.shadingCost = cost;
+        r.settings.maskResolve = run.maskResolve;
+        r.backendName = render::toString(backend);
+        r.table = run.table;
+        r.repeat = request.repeat;
+        r.warmup = request.warmup;
+        r.context = request.context;
+        const render::RenderReport report = render::renderScene(r);
+        const Key key{scene, width, height, run.spp, int(cost), int(backend),
+                      backend == render::BackendKind::Mask ? int(run.maskResolve) : 0,
+                      run.table.source};
+        auto [it, fresh] = samples.try_emplace(key);
+        Samples& s = it->second;
+        if (fresh) keys.push_back(key);
+        const render::PassTimings& t = report.frame.timings;
+        s.raster.push_back(t.rasterMs);
+        s.resolve.push_back(t.resolveMs);
+        s.total.push_back(t.totalMs);
+        s.wall.push_back(report.wallMs);
+        s.totalMin = std::min(s.totalMin, report.minTimings.totalMs);
+        s.totalMax = std::max(s.totalMax, report.maxTimings.totalMs);
+        const render::ModelledCost& c = report.frame.cost;
+        s.resolveBytes = c.resolveBytesRead + c.resolveBytesWritten;
+        if (resolveIsGatherOnly(backend)) {
+            const vulkan::Context copyContext(vulkan::withEnvironment(request.context));
+            s.copyGBps.push_back(
+                measureCopyBandwidth(copyContext, s.resolveBytes, request.repeat));
+        }
+        s.row = BenchRow{};
+        s.row.scene = scene;
+        s.row.backend = render::toString(backend);
+        s.row.pattern = report.plan.pattern;
+        s.row.spp = run.spp;
+        s.row.shadingCost = costName(cost);
+        if (backend == render::BackendKind::Mask)
+            s.row.maskResolve = report.plan.resolveInShade ? "in-shade" : "sample-buffer";
+        s.row.width = width;
+        s.row.height = height;
+        s.row.samplesShaded = c.samplesShaded;
+        s.row.primitives = c.primitives;
+        s.row.device = report.device;
+        if (progress) {
+            BenchRow latest = s.row;
+            latest.totalMs = t.totalMs;
+            progress(latest);
+        }
+    };
+    for (int round = 0; round < request.rounds; ++round)
         for (const std::string& scene : request.scenes)
             for (const auto& [width, height] : request.sizes)
                 for (int spp : sppOrder)
                     for (render::ShadingCost cost : request.shadingCosts)
-                        for (const Run& run : runs) {
-                        if (run.spp != spp) continue;
-                        const render::BackendKind backend = run.backend;
-                        render::RenderRequest r;
-                        r.scene = scene;
-                        r.settings.width = width;
-                        r.settings.height = height;
-                        r.settings.spp = run.spp;
-                        r.settings.shadingCost = cost;
-                        r.settings.maskResolve = run.maskResolve;
-                        r.backendName = render::toString(backend);
-                        r.table = run.table;
-                        r.repeat = request.repeat;
-                        r.warmup = request.warmup;
-                        r.context = request.context;
-                        const render::RenderReport report = render::renderScene(r);
-                        const Key key{scene, width, height, run.spp, int(cost), int(backend),
-                                      backend == render::BackendKind::Mask ? int(run.maskResolve) : 0,
-                                      run.table.source};
-                        auto [it, fresh] = samples.try_emplace(key);
-                        Samples& s = it->second;
-                        if (fresh) keys.push_back(key);
-                        const render::PassTimings& t = report.frame.timings;
-                        s.raster.push_back(t.rasterMs);
-                        s.resolve.push_back(t.resolveMs);
-                        s.total.push_back(t.totalMs);
-                        s.wall.push_back(report.wallMs);
-                        s.totalMin = std::min(s.totalMin, report.minTimings.totalMs);
-                        s.totalMax = std::max(s.totalMax, report.maxTimings.totalMs);
-                        const render::ModelledCost& c = report.frame.cost;
-                        s.resolveBytes = c.resolveBytesRead + c.resolveBytesWritten;
-                        if (resolveIsGatherOnly(backend)) {
-                            const vulkan::Context copyContext(vulkan::withEnvironment(request.context));
-                            s.copyGBps.push_back(
-                                measureCopyBandwidth(copyContext, s.resolveBytes, request.repeat));
-                        }
-                        s.row = BenchRow{};
-                        s.row.scene = scene;
-                        s.row.backend = render::toString(backend);
-                        s.row.pattern = report.plan.pattern;
-                        s.row.spp = run.spp;
-                        s.row.shadingCost = costName(cost);
-                        if (backend == render::BackendKind::Mask)
-                            s.row.maskResolve = report.plan.resolveInShade ? "in-shade" : "sample-buffer";
-                        s.row.width = width;
-                        s.row.height = height;
-                        s.row.samplesShaded = c.samplesShaded;
-                        s.row.primitives = c.primitives;
-                        s.row.device = report.device;
-                        if (progress) {
-                            BenchRow latest = s.row;
-                            latest.totalMs = t.totalMs;
-                            progress(latest);
-                        }
-                    }
-    }
+                        for (const Run& run : runs)
+                            if (run.spp == spp) measureRun(scene, width, height, cost, run);
     std::vector<BenchRow> rows;
     for (const Key& key : keys) {
         Samples& s = samples.at(key);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "demo_run.hpp"
@@ -144,5 +145,42 @@ TEST_CASE("moving scenes advance over frames and space pauses them") {
         same = pausedTwo.data()[i].r == pausedFour.data()[i].r &&
                pausedTwo.data()[i].g == pausedFour.data()[i].g;
     CHECK(same);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a pane takes a table file and renders it as the shipped table it copies") {
+    REQUIRE(haveXvfb()); // CI installs xvfb through tools/setup
+    const auto dir = tempDir("own-table");
+    nlohmann::json table;
+    {
+        std::ifstream in(std::string(WEAVE_SOURCE_DIR) + "/samplepatterns/tables/il-4x4-4.json");
+        in >> table;
+    }
+    table["name"] = "pane-copy";
+    const std::string copy = (dir / "copy.json").string();
+    std::ofstream(copy) << table.dump(2);
+    std::ofstream(dir / "bad.json") << R"({"format": "weave-table", "version": 2})";
+
+    const std::string exrPrefix = (dir / "pane").string();
+    const Run r = runDemo("--validate --frames 2 --size 96x64 --scene fence --panes " + copy +
+                              ",il-4x4-4 --pane-exr " + exrPrefix,
+                          Display::Xvfb);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const weave::io::Image file = weave::io::readExr(exrPrefix + "_0.exr");
+    const weave::io::Image shipped = weave::io::readExr(exrPrefix + "_1.exr");
+    REQUIRE(file.pixelCount() == shipped.pixelCount());
+    CHECK(std::equal(file.data(), file.data() + file.pixelCount(), shipped.data(),
+                     [](const weave::io::Rgba& a, const weave::io::Rgba& b) {
+                         return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a;
+                     }));
+
+    // A file that is not a renderable table: one line naming it, exit 2, no window.
+    const std::string bad = (dir / "bad.json").string();
+    const Run refused = runDemo("--panes " + bad + ",il-4x4-4", Display::AsIs);
+    CHECK(refused.status == 2);
+    CHECK(refused.err.find(bad) != std::string::npos);
+    CHECK(refused.err.find("unsupported version 2") != std::string::npos);
+    CHECK(std::count(refused.err.begin(), refused.err.end(), '\n') == 1);
     std::filesystem::remove_all(dir);
 }

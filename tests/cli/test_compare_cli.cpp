@@ -42,10 +42,16 @@ TEST_CASE("compare writes results.csv, results.json, the plot, index.html and th
     for (const char* column :
          {"scene", "scheme", "pattern", "backend", "filter", "spp", "width", "height", "raster_ms",
           "resolve_ms", "total_ms", "rmse", "psnr", "ssim", "lowpass_rmse",
-          "modelled_samples_shaded", "seeds", "rmse_std", "spectrum_peak_ratio"})
+          "modelled_samples_shaded", "seeds", "rmse_std", "spectrum_peak_ratio", "hw_primitives",
+          "hw_coverage_tests", "hw_samples_shaded", "hw_resolve_bytes", "hw_table_bits"})
         CHECK_THAT(header, Catch::Contains(column));
     const auto j = nlohmann::json::parse(std::ifstream(out + "/results.json"));
     CHECK(j["rows"].size() == 4); // accum, interleaved, random via mask; msaa's own pattern
+    for (const auto& row : j["rows"]) { // 32x32 pixels, 4 samples each, whatever the pattern
+        INFO(row["pattern"]);
+        CHECK(row["hardware_cost"]["coverage_tests"] == 32 * 32 * 4);
+        CHECK(row["hardware_cost"].contains("samples_shaded") == (row["backend"] == "mask"));
+    }
     CHECK(j["validation_messages"] == 0);
     REQUIRE(j["references"].size() == 1);
     CHECK(j["references"][0].contains("rmse_estimate"));

@@ -76,8 +76,9 @@ TEST_CASE("compare scores table files through mask, grids and multipass as their
     std::ostringstream csv;
     writeResultsCsv(result, csv);
     const std::string header = csv.str().substr(0, csv.str().find('\n'));
-    CHECK(header.ends_with(",hw_primitives,hw_coverage_tests,hw_samples_shaded,hw_resolve_bytes,"
-                           "hw_table_bits"));
+    // The hardware's cost beside the emulator's counters.
+    CHECK_THAT(header, Catch::Contains(",modelled_samples_shaded,hw_primitives,hw_coverage_tests,"
+                                       "hw_samples_shaded,hw_resolve_bytes,hw_table_bits,"));
     std::filesystem::remove_all(out);
 }
 

@@ -112,8 +112,8 @@ const std::vector<std::string>& timingColumns() {
 void writeResultsCsv(const SweepResult& result, std::ostream& out) {
     out << "scene,scheme,pattern,backend,filter,spp,width,height,raster_ms,resolve_ms,total_ms,"
            "wall_ms,rmse,psnr,ssim,lowpass_rmse,spectrum_peak_ratio,rmse_std,lowpass_rmse_std,"
-           "seeds,modelled_samples_shaded,nan_samples,image,planes,framebuffer,hw_primitives,"
-           "hw_coverage_tests,hw_samples_shaded,hw_resolve_bytes,hw_table_bits\n";
+           "seeds,modelled_samples_shaded,hw_primitives,hw_coverage_tests,hw_samples_shaded,"
+           "hw_resolve_bytes,hw_table_bits,nan_samples,image,planes,framebuffer\n";
     for (const SweepRow& r : result.rows) {
         const render::HardwareCost& hw = r.hardwareCost; // hw_samples_shaded empty: not counted
         out << csvField(r.scene) << "," << r.scheme << "," << csvField(r.pattern) << ","
@@ -123,10 +123,10 @@ void writeResultsCsv(const SweepResult& result, std::ostream& out) {
             << number(r.metrics.psnr) << "," << number(r.metrics.ssim) << ","
             << number(r.metrics.lowpassRmse) << "," << number(r.metrics.spectrumPeakRatio) << ","
             << number(r.rmseStd) << "," << number(r.lowpassRmseStd) << "," << r.seeds << ","
-            << r.modelledSamplesShaded << "," << r.nanSamples << "," << csvField(r.image) << ","
-            << r.planes << "," << r.framebuffer << "," << hw.primitives << "," << hw.coverageTests
-            << "," << (hw.samplesShaded ? std::to_string(*hw.samplesShaded) : "") << ","
-            << hw.resolveBytes() << "," << hw.tableBits << "\n";
+            << r.modelledSamplesShaded << "," << hw.primitives << "," << hw.coverageTests << ","
+            << (hw.samplesShaded ? std::to_string(*hw.samplesShaded) : "") << ","
+            << hw.resolveBytes() << "," << hw.tableBits << "," << r.nanSamples << ","
+            << csvField(r.image) << "," << r.planes << "," << r.framebuffer << "\n";
     }
 }
 

@@ -104,6 +104,8 @@ TEST_CASE("hardware cost: extra dimensions take the bits their values need", "[h
     CHECK(tableStorageBits(table) == 4 * 2 * 2 + 4 * 2); // t on the 1/4 lattice: 2 bits each
     table.samples[1].t = 0.1; // on no 2^-b lattice up to 24 bits: a float's mantissa
     CHECK(tableStorageBits(table) == 4 * 2 * 2 + 4 * 24);
+    const sp::DimSet xyOnly; // a static scene reads no time: none is stored
+    CHECK(tableStorageBits(table, &xyOnly) == 4 * 2 * 2);
 }
 
 TEST_CASE("hardware cost: the plan knows the cost before the frame", "[hardware-cost]") {

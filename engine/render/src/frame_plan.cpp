@@ -355,12 +355,20 @@ FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettin
     const bool tableBackend = settings.backend == BackendKind::Mask ||
                               settings.backend == BackendKind::Grids ||
                               settings.backend == BackendKind::Multipass;
+    sp::DimSet readDims; // the extra dimensions the frame reads
+    for (const std::string& dim : plan.dims) {
+        readDims.t |= dim == "t";
+        readDims.lens |= dim == "lens";
+        readDims.light |= dim == "light";
+        readDims.slice |= dim == "slice";
+    }
     plan.hardwareCost = modelHardwareCost(
         {.width = settings.width,
          .height = settings.height,
          .table = tableBackend && settings.table ? &*settings.table : nullptr,
          .samplesPerPixel = settings.spp,
-         .primitives = features.hasVolume ? std::uint64_t(plan.planes) : features.triangleCount});
+         .primitives = features.hasVolume ? std::uint64_t(plan.planes) : features.triangleCount,
+         .dims = &readDims});
     if (features.hasMotion) { // grids / multipass (planSceneDims refuses the others)
         plan.motionTransforms =
             std::uint32_t(features.movingObjects - features.posedObjects) * plan.layers;

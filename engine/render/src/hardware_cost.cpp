@@ -28,23 +28,23 @@ int coordinateBits(const std::vector<double>& values) {
     return kMaxExtraDimBits;
 }
 
-std::uint64_t extraDimBits(const sp::InterleavedTable& table) {
+std::uint64_t extraDimBits(const sp::InterleavedTable& table, const sp::DimSet& read) {
     std::vector<std::vector<double>> coordinates;
     const auto add = [&](auto value) {
         std::vector<double> v;
         for (const sp::Sample& s : table.samples) v.push_back(value(s));
         coordinates.push_back(std::move(v));
     };
-    if (table.dims.t) add([](const sp::Sample& s) { return s.t; });
-    if (table.dims.lens) {
+    if (table.dims.t && read.t) add([](const sp::Sample& s) { return s.t; });
+    if (table.dims.lens && read.lens) {
         add([](const sp::Sample& s) { return s.lens[0]; });
         add([](const sp::Sample& s) { return s.lens[1]; });
     }
-    if (table.dims.light) {
+    if (table.dims.light && read.light) {
         add([](const sp::Sample& s) { return s.light[0]; });
         add([](const sp::Sample& s) { return s.light[1]; });
     }
-    if (table.dims.slice) add([](const sp::Sample& s) { return s.slice; });
+    if (table.dims.slice && read.slice) add([](const sp::Sample& s) { return s.slice; });
     std::uint64_t bits = 0;
     for (const std::vector<double>& values : coordinates)
         bits += std::uint64_t(coordinateBits(values)) * table.sampleCount();
@@ -64,7 +64,7 @@ nlohmann::json HardwareCost::toJson() const {
     return j;
 }
 
-std::uint64_t tableStorageBits(const sp::InterleavedTable& table) {
+std::uint64_t tableStorageBits(const sp::InterleavedTable& table, const sp::DimSet* dims) {
     std::uint64_t bits = std::uint64_t(table.sampleCount()) * 2 * std::uint64_t(table.subPixelBits);
     const sp::CellMasks masks = sp::buildCellMasks(table);
     if (masks.minCount() != masks.maxCount()) {
@@ -72,7 +72,7 @@ std::uint64_t tableStorageBits(const sp::InterleavedTable& table) {
         while ((std::uint64_t{1} << countBits) <= masks.maxCount()) ++countBits;
         bits += std::uint64_t(masks.cellCount()) * std::uint64_t(countBits);
     }
-    return bits + extraDimBits(table);
+    return bits + extraDimBits(table, dims ? *dims : table.dims);
 }
 
 HardwareCost modelHardwareCost(const HardwareFrame& frame) {
@@ -90,7 +90,7 @@ HardwareCost modelHardwareCost(const HardwareFrame& frame) {
                 cost.coverageTests += std::uint64_t(masks.count(cy * table.tileWidth + cx)) *
                                       pixelsAt(cx, table.tileWidth, frame.width) *
                                       pixelsAt(cy, table.tileHeight, frame.height);
-        cost.tableBits = tableStorageBits(table);
+        cost.tableBits = tableStorageBits(table, frame.dims);
     } else {
         cost.coverageTests = pixels * std::uint64_t(std::max(frame.samplesPerPixel, 0));
     }

@@ -20,8 +20,9 @@
 //                  subPixelBits (the table is ordered by cell, so the cell is implied: with N
 //                  samples per pixel in every cell this is Tw Th N 2 bits), plus, when cells
 //                  hold different counts, a count per cell of ceil(log2(max count + 1)) bits,
-//                  plus per extra dimension coordinate (t 1, lens 2, light 2, slice 1) b bits
-//                  per sample, b the fewest bits (<= 24) that hold every value of that
+//                  plus per coordinate of the extra dimensions the frame reads (the plan's
+//                  dims: t 1, lens 2, light 2, slice 1; a table's light points are not
+//                  stored for a scene without an area light) b bits per sample, b the fewest bits (<= 24) that hold every value of that
 //                  coordinate exactly as a multiple of 2^-b, 24 (a float's mantissa) when
 //                  none does; 0 without a table (random hashes, ssaa's and msaa's fixed
 //                  positions).
@@ -62,12 +63,15 @@ struct HardwareFrame {
     int samplesPerPixel = 0;
     std::uint64_t primitives = 0;
     std::optional<std::uint64_t> samplesShaded = std::nullopt;
+    // The extra dimensions the frame reads (null: all of the table's).
+    const sp::DimSet* dims = nullptr;
 };
 
 // The model above. Sizes below 1 count no pixels.
 HardwareCost modelHardwareCost(const HardwareFrame& frame);
 
-// The table-bits term of the model on its own.
-std::uint64_t tableStorageBits(const sp::InterleavedTable& table);
+// The table-bits term of the model on its own, counting the extra dimensions in both the
+// table and `dims` (null: all of the table's).
+std::uint64_t tableStorageBits(const sp::InterleavedTable& table, const sp::DimSet* dims = nullptr);
 
 } // namespace weave::render

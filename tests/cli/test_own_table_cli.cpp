@@ -206,6 +206,8 @@ TEST_CASE("bad table files are one line naming the file and the culprit, for ren
         << "{" << good << R"("subPixelBits": 12, "samples": [{"pos": [0.5, 0.5]}]})";
     std::ofstream(dir + "/bits-zero.json")
         << "{" << good << R"("subPixelBits": 0, "samples": [{"pos": [0, 0]}]})";
+    std::ofstream(dir + "/bits-one.json")
+        << "{" << good << R"("subPixelBits": 1, "samples": [{"pos": [0.5, 0.5]}]})";
     std::ofstream(dir + "/offlattice.json")
         << "{" << good << R"("subPixelBits": 2, "samples": [{"pos": [0.3, 0.5]}]})";
     struct Case {
@@ -216,8 +218,9 @@ TEST_CASE("bad table files are one line naming the file and the culprit, for ren
         {"notjson.json", "malformed JSON"},
         {"scene-as-table.json", "camera: unknown key"},
         {"bits-validator.json", "subPixelBits 20 must be between 0 and 16"},
-        {"bits-render.json", "subPixelBits 12 is out of range for rendering (1 to 8"},
+        {"bits-render.json", "subPixelBits 12 is out of range for rendering (2 to 8"},
         {"bits-zero.json", "subPixelBits 0 is out of range for rendering"},
+        {"bits-one.json", "subPixelBits 1 is out of range for rendering (2 to 8"},
         {"offlattice.json", "samples[0].pos[0] = 0.3 is not on the 1/4 lattice"},
         {"missing.json", "cannot open the table file"},
     };

@@ -14,9 +14,9 @@ namespace weave::render {
 
 // The sub-pixel precision a table must have to be rendered from a name or a file (the
 // validator, sp::validate, accepts 0 to InterleavedTable::kMaxSubPixelBits). Vulkan drivers
-// report 4 bits; beyond 8 the mask backend's candidates per pixel are out of reach. The
-// lower bound is 1 while shipped 1-spp tables sit on the 1/2 lattice.
-inline constexpr int kMinRenderSubPixelBits = 1;
+// report 4 bits and lavapipe snaps vertices to 8 (the mask backend tests samples on that
+// vertex grid, so a finer lattice is out of its reach); 2 is the coarsest the study compares.
+inline constexpr int kMinRenderSubPixelBits = 2;
 inline constexpr int kMaxRenderSubPixelBits = 8;
 
 struct TableRequest {

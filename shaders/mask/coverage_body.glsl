@@ -29,21 +29,8 @@ layout(std430, set = 0, binding = kMaskCountersBinding) buffer MaskCoverageCount
     uint64_t sampleTests;
 };
 
-layout(location = 0) flat in ivec4 inCorner01;
-layout(location = 1) flat in ivec2 inCorner2;
-layout(location = 2) flat in uvec2 inTriangle; // (triangle, mode | biases << 4)
-layout(location = 3) flat in vec3 inDepth;
-layout(location = 4) flat in vec4 inInvW;
-layout(location = 5) flat in vec3 inRow0;
-layout(location = 6) flat in vec3 inRow1;
-layout(location = 7) flat in vec3 inRow2;
-#ifdef WEAVE_MASK_ALPHA_TEST
-layout(location = 8) flat in vec4 inUv01;
-layout(location = 9) flat in vec2 inUv2;
-layout(location = 10) flat in vec4 inColor0;
-layout(location = 11) flat in vec4 inColor1;
-layout(location = 12) flat in vec4 inColor2;
-#endif
+#define WEAVE_COVERAGE_VARYING in
+#include "mask/coverage_varyings.glsl"
 
 // Edge function of edge (a -> b) at p, in (1 / snap px)^2: positive inside (coverage.geom
 // orients the triangle so). |coordinates| < 2^30 keeps the products below 2^61.
@@ -57,7 +44,7 @@ int64_t edge(ivec2 a, ivec2 b, i64vec2 p) {
 // pixel to the right and below, for the uv derivatives.
 vec2 uvAt(vec3 w) {
     vec3 b = w / (w.x + w.y + w.z);
-    return b.x * inUv01.xy + b.y * inUv01.zw + b.z * inUv2;
+    return b.x * uv01.xy + b.y * uv01.zw + b.z * uv2;
 }
 
 bool alphaRejects(vec3 w, vec3 wx, vec3 wy, vec2 screen) {
@@ -66,7 +53,7 @@ bool alphaRejects(vec3 w, vec3 wx, vec3 wy, vec2 screen) {
     p.uv = uvAt(w);
     p.duvdx = uvAt(wx) - p.uv;
     p.duvdy = uvAt(wy) - p.uv;
-    p.color = b.x * inColor0 + b.y * inColor1 + b.z * inColor2;
+    p.color = b.x * color0 + b.y * color1 + b.z * color2;
     p.normal = vec3(0.0, 0.0, 1.0);
     p.screen = screen;
     return alphaMasked(pc.draw.x, p);
@@ -79,12 +66,12 @@ void main() {
     uvec2 range = maskRange(pixel, tile);
     uint K = uint(pc.screen.w);
     int step = int(pc.screen.z) / int(K); // snap units per lattice step (K <= snap)
-    uint mode = inTriangle.y & 0xfu;
-    uint biases = inTriangle.y >> 4u;
+    uint mode = triangle.y & 0xfu;
+    uint biases = triangle.y >> 4u;
     uint slot0 = ((pixel.y - pc.band.y) * pc.band.z + (pixel.x - pc.band.x)) * pc.band.w;
-    uint64_t noTriangle = uint64_t(~inTriangle.x) & 0xffffffffUL;
+    uint64_t noTriangle = uint64_t(~triangle.x) & 0xffffffffUL;
 
-    ivec2 c0 = inCorner01.xy, c1 = inCorner01.zw, c2 = inCorner2;
+    ivec2 c0 = corner01.xy, c1 = corner01.zw, c2 = corner2;
     // Exact: twice the area, for the depth's screen-linear weights.
     float area = float(edge(c0, c1, i64vec2(c2)));
     for (uint m = range.x; m < range.y; ++m) {
@@ -104,12 +91,12 @@ void main() {
             w = vec3(float(e1 - int64_t((biases >> 1u) & 1u)),
                      float(e2 - int64_t((biases >> 2u) & 1u)),
                      float(e0 - int64_t(biases & 1u))) / area;
-            depth = dot(w, inDepth);
+            depth = dot(w, cornerDepth);
         } else {
             vec2 q = (vec2(pixel) + vec2(s.latticeX, s.latticeY) / float(K)) / pc.screen.xy * 2.0 - 1.0;
-            w = vec3(dot(inRow0, vec3(q, 1.0)), dot(inRow1, vec3(q, 1.0)), dot(inRow2, vec3(q, 1.0)));
+            w = vec3(dot(row0, vec3(q, 1.0)), dot(row1, vec3(q, 1.0)), dot(row2, vec3(q, 1.0)));
             inside = w.x > 0.0 && w.y > 0.0 && w.z > 0.0;
-            depth = dot(w, inDepth) / inInvW.w;
+            depth = dot(w, cornerDepth) / invW.w;
         }
         // The clip volume's depth range (z in [0, w]), as the native path clips.
         inside = inside && depth >= 0.0 && depth <= 1.0;
@@ -122,13 +109,13 @@ void main() {
                 float snap = pc.screen.z;
                 vec3 dx = vec3(-(c2.y - c1.y), -(c0.y - c2.y), -(c1.y - c0.y)) * snap / area;
                 vec3 dy = vec3(c2.x - c1.x, c0.x - c2.x, c1.x - c0.x) * snap / area;
-                w *= inInvW.xyz;
-                wx = w + dx * inInvW.xyz;
-                wy = w + dy * inInvW.xyz;
+                w *= invW.xyz;
+                wx = w + dx * invW.xyz;
+                wy = w + dy * invW.xyz;
             } else {
                 vec2 dq = 2.0 / pc.screen.xy;
-                wx = w + dq.x * vec3(inRow0.x, inRow1.x, inRow2.x);
-                wy = w + dq.y * vec3(inRow0.y, inRow1.y, inRow2.y);
+                wx = w + dq.x * vec3(row0.x, row1.x, row2.x);
+                wy = w + dq.y * vec3(row0.y, row1.y, row2.y);
             }
             inside = !alphaRejects(w, wx, wy, screen);
         }

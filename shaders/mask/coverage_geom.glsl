@@ -37,26 +37,8 @@ layout(location = 2) in vec4 inColor[];
 const uint kModeExact = 0u;
 const uint kModeHomogeneous = 1u;
 
-// Exact: the snapped corners (1 / screen.z px units) and the edges' top-left biases (bit i:
-// edge i, from corner i to i + 1, includes samples exactly on it).
-layout(location = 0) flat out ivec4 outCorner01;
-layout(location = 1) flat out ivec2 outCorner2;
-// (triangle, mode | biases << 4)
-layout(location = 2) flat out uvec2 outTriangle;
-// Both: the corners' z (exact: z / w; homogeneous: clip z) and (1 / w_i, homogeneous: |det|).
-layout(location = 3) flat out vec3 outDepth;
-layout(location = 4) flat out vec4 outInvW;
-// Homogeneous: the edge functions' rows, signed so that the inside is positive.
-layout(location = 5) flat out vec3 outRow0;
-layout(location = 6) flat out vec3 outRow1;
-layout(location = 7) flat out vec3 outRow2;
-#ifdef WEAVE_MASK_ALPHA_TEST
-layout(location = 8) flat out vec4 outUv01;
-layout(location = 9) flat out vec2 outUv2;
-layout(location = 10) flat out vec4 outColor0;
-layout(location = 11) flat out vec4 outColor1;
-layout(location = 12) flat out vec4 outColor2;
-#endif
+#define WEAVE_COVERAGE_VARYING out
+#include "mask/coverage_varyings.glsl"
 
 // Farther than this from the screen's origin (in pixels) a corner's fixed-point edge
 // products could pass 2^62: such triangles take the homogeneous path.
@@ -121,20 +103,20 @@ void emitPolygon(Setup s) {
         // Zig-zag (0, 1, n-1, 2, n-2, ...): one strip covers the convex polygon.
         int i = (k % 2 == 1) ? (k + 1) / 2 : (polygonSize - k / 2) % polygonSize;
         gl_Position = vec4(polygon[i] / pc.screen.xy * 2.0 - 1.0, 0.5, 1.0);
-        outCorner01 = ivec4(s.corner[0], s.corner[1]);
-        outCorner2 = s.corner[2];
-        outTriangle = uvec2(inTriangle[0], s.flags);
-        outDepth = s.depth;
-        outInvW = s.invW;
-        outRow0 = s.rows[0];
-        outRow1 = s.rows[1];
-        outRow2 = s.rows[2];
+        corner01 = ivec4(s.corner[0], s.corner[1]);
+        corner2 = s.corner[2];
+        triangle = uvec2(inTriangle[0], s.flags);
+        cornerDepth = s.depth;
+        invW = s.invW;
+        row0 = s.rows[0];
+        row1 = s.rows[1];
+        row2 = s.rows[2];
 #ifdef WEAVE_MASK_ALPHA_TEST
-        outUv01 = vec4(inUv[s.order[0]], inUv[s.order[1]]);
-        outUv2 = inUv[s.order[2]];
-        outColor0 = inColor[s.order[0]];
-        outColor1 = inColor[s.order[1]];
-        outColor2 = inColor[s.order[2]];
+        uv01 = vec4(inUv[s.order[0]], inUv[s.order[1]]);
+        uv2 = inUv[s.order[2]];
+        color0 = inColor[s.order[0]];
+        color1 = inColor[s.order[1]];
+        color2 = inColor[s.order[2]];
 #endif
         EmitVertex();
     }

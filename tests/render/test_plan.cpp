@@ -1,4 +1,5 @@
 // The frame plan (DESIGN.md section 4): what a frame needs, on the CPU, no device.
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -171,7 +172,8 @@ TEST_CASE("a textured glTF scene has depth and the texture pipeline", "[plan]") 
     for (BackendKind b : {BackendKind::Mask, BackendKind::Grids}) {
         const FramePlan plan = makeFramePlan(f, settingsFor(b, "il-4x4-4", 64, 64));
         CHECK(plan.needsDepth); // a 3D mesh under a perspective camera
-        CHECK(plan.attachment("depth") != nullptr);
+        // grids tests depth in an attachment, mask in its coverage keys.
+        CHECK((plan.attachment("depth") != nullptr) == (b == BackendKind::Grids));
         CHECK(plan.needsTextures);
         CHECK(hasTexturePipeline(plan));
     }
@@ -257,18 +259,30 @@ TEST_CASE("mask coverage buffers beyond the band budget are split into bands", "
     CHECK(j["bands"][1]["width"] == plan.bands[1].width);
 }
 
-TEST_CASE("a small band memory budget splits the lattice too", "[plan]") {
+TEST_CASE("a small band memory budget splits the coverage buffer too", "[plan]") {
     const RenderSettings s = settingsFor(BackendKind::Mask, "il-4x4-4", 256, 256);
     PlanLimits limits;
-    // K = 16: 4096 lattice columns x 8 bytes = 32 KiB per lattice row; 4 MiB = 128 rows = 8
-    // pixel rows.
-    limits.bandMemoryBudget = 4 << 20;
+    // 4 slots x 8 bytes per pixel: 8 KiB per row of 256 px; 64 KiB = 8 rows.
+    limits.bandMemoryBudget = 64 << 10;
     const FramePlan plan = makeFramePlan(flat2D(), s, limits);
     CHECK(plan.bands.size() == 32); // 256 pixel rows / 8
     CHECK(plan.bands.front().height == 8);
     CHECK(plan.bands.front().width == 256);
-    limits.bandMemoryBudget = 64; // not even one pixel's 16x16 lattice (2 KiB)
+    limits.bandMemoryBudget = 16; // not even one pixel's 4 slots (32 bytes)
     CHECK_THROWS_AS(makeFramePlan(flat2D(), s, limits), RenderError);
+    // The precision changes nothing: the same table at 2 or 8 bits plans the same bands.
+    for (int bits : {2, 8}) {
+        sp::InterleavedTable table = sp::loadTable("il-4x4-4");
+        table.subPixelBits = bits;
+        for (sp::Sample& sample : table.samples)
+            for (double& x : sample.pos) x = std::floor(x * 4) / 4; // on the 1/4 lattice
+        RenderSettings other = s;
+        other.table = table;
+        limits.bandMemoryBudget = 64 << 10;
+        const FramePlan same = makeFramePlan(flat2D(), other, limits);
+        CHECK(same.bands.size() == plan.bands.size());
+        CHECK(same.attachment("coverage")->bytes() == plan.attachment("coverage")->bytes());
+    }
 }
 
 TEST_CASE("impossible requests are clear errors", "[plan]") {

@@ -85,11 +85,12 @@ struct RenderSettings {
     FramebufferFormat framebuffer = FramebufferFormat::Rgba32f;
 };
 
-// What the proposed hardware would spend on the frame (DESIGN.md section 2), as opposed to
-// what the emulator spends on lavapipe.
+// What the emulator spent on the frame, in the units the hardware would count (DESIGN.md
+// section 2): `modelled_cost`. The proposed hardware's own cost is HardwareCost
+// (hardware_cost.hpp).
 struct ModelledCost {
     std::uint64_t primitives = 0;        // triangles processed (x passes/layers replicated to)
-    std::uint64_t candidatesTested = 0;  // coverage tests: lattice candidates or grid texels
+    std::uint64_t candidatesTested = 0;  // coverage tests: mask's sample tests per fragment, grid texels
     std::uint64_t samplesShaded = 0;     // material evaluations
     std::uint64_t resolveBytesRead = 0;  // sample buffer + gather table bytes the resolve reads
     std::uint64_t resolveBytesWritten = 0;
@@ -99,7 +100,7 @@ struct ModelledCost {
 
 // GPU time of one frame from timestamps, in milliseconds.
 struct PassTimings {
-    double rasterMs = 0;  // geometry passes (and, for mask, the visibility pass)
+    double rasterMs = 0;  // geometry passes (and, for mask, the coverage passes)
     double resolveMs = 0; // shading (mask) + resolve / downsample
     double totalMs = 0;   // first to last timestamp of the frame
 };

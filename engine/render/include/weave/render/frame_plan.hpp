@@ -58,12 +58,12 @@ struct PlanLimits {
 };
 
 struct PlanPass {
-    std::string name; // e.g. "visibility band 0", "grids", "grid 3", "resolve"
+    std::string name; // e.g. "coverage band 0", "grids", "grid 3", "resolve"
     std::string kind; // "graphics", "compute" or "transfer"
 };
 
 struct PlanAttachment {
-    std::string name; // "visibility", "depth", "samples", "color", "output" ...
+    std::string name; // "coverage", "depth", "samples", "color", "output" ...
     vk::Format format = vk::Format::eUndefined;
     std::uint32_t width = 0;
     std::uint32_t height = 0;

@@ -10,6 +10,7 @@ add_library(weave_compare STATIC
     src/reference.cpp
     src/exact_reference.cpp
     src/sweep.cpp
+    src/statistics.cpp
     src/insets.cpp
     src/report.cpp
 )

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "statistics.hpp"
 #include "weave/compare/exact_reference.hpp"
 #include "weave/io/image_io.hpp"
 #include "weave/resolve/error.hpp"
@@ -22,27 +23,6 @@ using render::BackendKind;
 
 bool takesTable(BackendKind kind) {
     return kind == BackendKind::Mask || kind == BackendKind::Grids || kind == BackendKind::Multipass;
-}
-
-double median(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    const std::size_t n = values.size();
-    return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-double mean(const std::vector<double>& values) {
-    double sum = 0;
-    for (double v : values) sum += v;
-    return sum / double(values.size());
-}
-
-// Sample standard deviation (n - 1): the spread of one seed's result around the mean.
-double standardDeviation(const std::vector<double>& values) {
-    if (values.size() < 2) return 0;
-    const double m = mean(values);
-    double sum = 0;
-    for (double v : values) sum += (v - m) * (v - m);
-    return std::sqrt(sum / double(values.size() - 1));
 }
 
 // One configuration of the sweep: a scheme (or the fixed pattern of ssaa / msaa) through

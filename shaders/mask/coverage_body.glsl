@@ -1,11 +1,12 @@
 // Coverage pass, fragment stage (included by coverage.frag and the alpha-test variants): one
-// invocation per pixel that coverage.geom's conservative polygon reaches. It tests each
-// sample of the pixel's mask (mask/mask_samples.glsl) against the triangle set up there,
-// exactly, and keeps the nearest covering triangle per sample in the coverage buffer by a
-// 64-bit atomic min of (depth bits << 32) | ~triangle: the smallest depth wins, and at equal
-// depth the later triangle (LESS_OR_EQUAL, draws in index order); without a depth test
-// every key's depth is 0, so the last drawn wins, as with no depth attachment. The work per
-// pixel is its mask, whatever the table's sub-pixel precision.
+// invocation per pixel that the triangle's conservative polygon (coverage.vert) reaches. It
+// fetches the triangle's coverage set-up (mask/coverage_setup.glsl, made by setup.comp),
+// tests each sample of the pixel's mask (mask/mask_samples.glsl) against it, exactly, and
+// keeps the nearest covering triangle per sample in the coverage buffer by a 64-bit atomic
+// min of (depth bits << 32) | ~triangle: the smallest depth wins, and at equal depth the
+// later triangle (LESS_OR_EQUAL, draws in index order); without a depth test every key's
+// depth is 0, so the last drawn wins, as with no depth attachment. The work per pixel is its
+// mask, whatever the table's sub-pixel precision.
 // With WEAVE_MASK_ALPHA_TEST the material's alpha mask is evaluated at each covered sample
 // (uv perspective-correct, its derivatives over one pixel), and masked-out samples stay
 // uncovered.
@@ -28,17 +29,24 @@ layout(std430, set = 0, binding = kMaskCountersBinding) buffer MaskCoverageCount
     uint shadeCounters[4];
     uint64_t sampleTests;
 };
+// R32G32B32A32_UINT: the coverage set-up, kMaskCoverageSetupTexels per triangle.
+layout(set = 0, binding = kMaskCoverageSetupBinding) uniform usamplerBuffer coverageSetup;
 
-#define WEAVE_COVERAGE_VARYING in
-#include "mask/coverage_varyings.glsl"
+layout(location = 0) flat in uint inTriangle;
 
-// Edge function of edge (a -> b) at p, in (1 / snap px)^2: positive inside (coverage.geom
+// Edge function of edge (a -> b) at p, in (1 / snap px)^2: positive inside (the set-up
 // orients the triangle so). |coordinates| < 2^30 keeps the products below 2^61.
-int64_t edge(ivec2 a, ivec2 b, i64vec2 p) {
-    return int64_t(b.x - a.x) * (p.y - int64_t(a.y)) - int64_t(b.y - a.y) * (p.x - int64_t(a.x));
+int64_t edge(ivec2 a, ivec2 b, ivec2 p) {
+    ivec2 d = b - a, r = p - a; // |d|, |r| < 2^30: exact in 32 bits
+    return int64_t(d.x) * int64_t(r.y) - int64_t(d.y) * int64_t(r.x);
 }
 
 #ifdef WEAVE_MASK_ALPHA_TEST
+// The corners' attributes, in the set-up's corner order.
+vec4 uv01;
+vec2 uv2;
+vec4 color0, color1, color2;
+
 // The surface point at screen-linear (exact) or homogeneous barycentric weights w (each
 // corner's share before the perspective divide's normalisation) and its neighbours one
 // pixel to the right and below, for the uv derivatives.
@@ -61,27 +69,46 @@ bool alphaRejects(vec3 w, vec3 wx, vec3 wy, vec2 screen) {
 #endif
 
 void main() {
+    int base = int(inTriangle * kMaskCoverageSetupTexels);
+    uvec4 t0 = texelFetch(coverageSetup, base);
+    uvec4 t1 = texelFetch(coverageSetup, base + 1);
+    uvec4 t2 = texelFetch(coverageSetup, base + 2);
+    vec3 cornerDepth = uintBitsToFloat(texelFetch(coverageSetup, base + 3).xyz);
+    // Homogeneous: the edge functions' rows, signed so that inside is positive, and |det|.
+    vec3 row0 = uintBitsToFloat(t0.xyz);
+    vec3 row1 = uintBitsToFloat(uvec3(t0.w, t1.xy));
+    vec3 row2 = uintBitsToFloat(uvec3(t1.zw, t2.y));
+    float det = uintBitsToFloat(t2.z);
+#ifdef WEAVE_MASK_ALPHA_TEST
+    vec3 invW = uintBitsToFloat(texelFetch(coverageSetup, base + 4).xyz);
+    uv01 = uintBitsToFloat(texelFetch(coverageSetup, base + 5));
+    uv2 = uintBitsToFloat(texelFetch(coverageSetup, base + 6).xy);
+    color0 = uintBitsToFloat(texelFetch(coverageSetup, base + 7));
+    color1 = uintBitsToFloat(texelFetch(coverageSetup, base + 8));
+    color2 = uintBitsToFloat(texelFetch(coverageSetup, base + 9));
+#endif
+
     uvec2 pixel = uvec2(gl_FragCoord.xy);
     uvec2 tile = uvec2(pc.draw.w & 0xffffu, pc.draw.w >> 16u);
     uvec2 range = maskRange(pixel, tile);
     uint K = uint(pc.screen.w);
     int step = int(pc.screen.z) / int(K); // snap units per lattice step (K <= snap)
-    uint mode = triangle.y & 0xfu;
-    uint biases = triangle.y >> 4u;
+    uint mode = t2.x & 0xfu;
+    uint biases = (t2.x >> 4u) & 7u;
     uint slot0 = ((pixel.y - pc.band.y) * pc.band.z + (pixel.x - pc.band.x)) * pc.band.w;
-    uint64_t noTriangle = uint64_t(~triangle.x) & 0xffffffffUL;
+    uint64_t noTriangle = uint64_t(~inTriangle) & 0xffffffffUL;
 
-    ivec2 c0 = corner01.xy, c1 = corner01.zw, c2 = corner2;
+    // Exact: the snapped corners.
+    ivec2 c0 = ivec2(t0.xy), c1 = ivec2(t0.zw), c2 = ivec2(t1.xy);
     // Exact: twice the area, for the depth's screen-linear weights.
-    float area = float(edge(c0, c1, i64vec2(c2)));
+    float area = float(edge(c0, c1, c2));
     for (uint m = range.x; m < range.y; ++m) {
         MaskSampleGpu s = maskSample(pixel, m, K);
         vec3 w;     // the corners' screen-linear (exact) or homogeneous weights
         float depth;
         bool inside;
-        if (mode == 0u) {
-            i64vec2 p = i64vec2(ivec2(pixel) * int(pc.screen.z) +
-                                ivec2(s.latticeX, s.latticeY) * step);
+        if (mode == kCoverageExact) {
+            ivec2 p = ivec2(pixel) * int(pc.screen.z) + ivec2(s.latticeX, s.latticeY) * step;
             // A sample exactly on an edge is covered when the edge is top-left (bias 1).
             int64_t e0 = edge(c0, c1, p) + int64_t(biases & 1u);
             int64_t e1 = edge(c1, c2, p) + int64_t((biases >> 1u) & 1u);
@@ -96,7 +123,7 @@ void main() {
             vec2 q = (vec2(pixel) + vec2(s.latticeX, s.latticeY) / float(K)) / pc.screen.xy * 2.0 - 1.0;
             w = vec3(dot(row0, vec3(q, 1.0)), dot(row1, vec3(q, 1.0)), dot(row2, vec3(q, 1.0)));
             inside = w.x > 0.0 && w.y > 0.0 && w.z > 0.0;
-            depth = dot(w, cornerDepth) / invW.w;
+            depth = dot(w, cornerDepth) / det;
         }
         // The clip volume's depth range (z in [0, w]), as the native path clips.
         inside = inside && depth >= 0.0 && depth <= 1.0;
@@ -104,7 +131,7 @@ void main() {
         if (inside) {
             vec2 screen = vec2(pixel) + vec2(s.latticeX, s.latticeY) / float(K);
             vec3 wx, wy;
-            if (mode == 0u) {
+            if (mode == kCoverageExact) {
                 // One pixel along x and y moves edge (a -> b) by (-(b - a).y, (b - a).x) snap.
                 float snap = pc.screen.z;
                 vec3 dx = vec3(-(c2.y - c1.y), -(c0.y - c2.y), -(c1.y - c0.y)) * snap / area;

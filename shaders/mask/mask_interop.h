@@ -1,4 +1,5 @@
-// What the mask backend's C++ and its shaders (mask/visibility.*, mask/shade.comp) share.
+// What the mask backend's C++ and its shaders (mask/setup.comp, mask/coverage.*,
+// mask/shade.comp) share.
 // The scene set's bindings 0-4 come from common/scene_interop.h; the mask passes add theirs
 // to the same set 0, from binding 16 on.
 #ifndef WEAVE_SHADERS_MASK_MASK_INTEROP_H
@@ -25,6 +26,9 @@ WEAVE_CONSTANT(uint, kMaskCountersBinding, 20u)
 WEAVE_CONSTANT(uint, kMaskCounterWords, 6u)
 WEAVE_CONSTANT(uint, kMaskSetupStoreBinding, 21u)   // image2D rgba32f: setup.comp writes
 WEAVE_CONSTANT(uint, kMaskSetupBinding, 22u)        // sampler2D: the same image, shade reads
+// setup.comp writes each triangle's coverage set-up (below) as a storage buffer of uvec4;
+// the coverage pass reads it as a uniform texel buffer (R32G32B32A32_UINT).
+WEAVE_CONSTANT(uint, kMaskCoverageSetupBinding, 24u)
 // Resolving in the shade pass (shade_resolve*.comp, WEAVE_MASK_RESOLVE), instead of the
 // sample buffer at binding 17: the output image.
 WEAVE_CONSTANT(uint, kMaskOutputBinding, 23u) // image2D rgba32f: W x H
@@ -51,6 +55,32 @@ WEAVE_CONSTANT(uint, kMaskSetupTexels, 20u)
 WEAVE_CONSTANT(uint, kMaskSetupScreenTexel, 18u) // the snapped screen corners
 WEAVE_CONSTANT(uint, kMaskSetupCornerTexel, 9u) // the first corner texel
 WEAVE_CONSTANT(uint, kMaskSetupGroupSize, 64u) // triangles per setup.comp workgroup
+
+// The coverage set-up (mask/coverage_setup.glsl, in setup.comp): what the coverage pass
+// needs of triangle t, texels [t * 14, t * 14 + 14) of uvec4, so that its vertex stage only
+// places a conservative polygon and its fragment stage only tests samples (no geometry
+// stage: llvmpipe runs that on one thread). Two modes (coverage_setup.glsl):
+//   texel 0  exact: snapped corners 0 and 1 (ivec4); homogeneous: rows 0 and 1.x (floats)
+//   texel 1  exact: snapped corner 2 (ivec2, then 0, 0); homogeneous: rows 1.yz and 2.xy
+//   texel 2  (flags, row 2.z, |det|, polygon corners): flags = mode | edge biases << 4 |
+//            kCoverageFront (counter-clockwise in Vulkan's sense) | kCoverageDrawn (not
+//            degenerate, finite)
+//   texel 3  the corners' depth (exact: z / w; homogeneous: clip z), 0
+//   texel 4  the corners' 1 / w (exact), 0: the alpha test's perspective-correct uv
+//   texel 5, 6  the corners' uv (u0, v0, u1, v1), (u2, v2, 0, 0); texels 7-9 their colours
+//   texels 10-13  the conservative polygon in screen pixels, at most 7 corners (x, y) as a
+//            convex fan, two per texel
+// The corners are in the set-up's order: exact triangles are reoriented so that their edge
+// functions are positive inside.
+WEAVE_CONSTANT(uint, kMaskCoverageSetupTexels, 14u)
+WEAVE_CONSTANT(uint, kCoverageExact, 0u)       // flags bits 0-3: the mode
+WEAVE_CONSTANT(uint, kCoverageHomogeneous, 1u)
+WEAVE_CONSTANT(uint, kCoverageFront, 0x100u)   // the triangle faces the viewer
+WEAVE_CONSTANT(uint, kCoverageDrawn, 0x200u)   // it may cover samples: it has a polygon
+WEAVE_CONSTANT(uint, kMaskCoveragePolygonTexel, 10u)
+WEAVE_CONSTANT(uint, kMaskCoveragePolygonCorners, 7u)
+// Vertices per triangle of the coverage draw: the fan of a 7-corner polygon, 5 triangles.
+WEAVE_CONSTANT(uint, kMaskCoverageVertices, 15u)
 
 // Specialization constant ids of shade.comp (below 100: the pass's own).
 WEAVE_CONSTANT(uint, kMaskPerPixelSpecId, 0u)  // bool: ShadingRate::PerPixel
@@ -82,15 +112,16 @@ struct MaskSampleGpu {
     float weight;
 };
 
-// coverage.vert/.geom/.frag push constants, 112 bytes:
-//   viewProj   camera-relative world -> clip, unshifted (scene::CameraMatrices)
+// coverage.vert/.frag push constants, 48 bytes:
 //   screen     (W, H, snap, K): snap = 2^subPixelPrecisionBits, the fixed-point vertex grid
 //   band       (x0, y0, width, slots): the band's pixels and the coverage slots per pixel
-//   draw       (material, cull, depth, 0): the draw's material (alpha test), its cull mode
-//              (VkCullModeFlags: 1 front, 2 back) and whether depth is tested (else the last
-//              drawn triangle wins, as with no depth attachment)
+//   draw       (material, cull, depth, tile): the draw's material (alpha test), its cull mode
+//              (VkCullModeFlags: 1 front, 2 back), whether depth is tested (else the last
+//              drawn triangle wins, as with no depth attachment) and the table's tile
+//              (Tw | Th << 16)
+// The draw of triangles [first, first + n) is vertices [15 first, 15 (first + n)): vertex v
+// is corner v % 3 of fan triangle (v / 3) % 5 of triangle v / 15.
 struct MaskCoveragePush {
-    mat4 viewProj;
     vec4 screen;
     uvec4 band;
     uvec4 draw;
@@ -128,7 +159,7 @@ WEAVE_GPU_END
 
 #ifdef __cplusplus
 static_assert(sizeof(weave::gpu::MaskSampleGpu) == 16, "std430: one uvec4");
-static_assert(sizeof(weave::gpu::MaskCoveragePush) == 112, "push constants: 7 x 16 bytes");
+static_assert(sizeof(weave::gpu::MaskCoveragePush) == 48, "push constants: 3 x 16 bytes");
 static_assert(sizeof(weave::gpu::MaskShadePush) == 96, "push constants: 6 x 16 bytes");
 static_assert(sizeof(weave::gpu::MaskSetupPush) == 96, "push constants: 6 x 16 bytes");
 #endif

@@ -1,10 +1,16 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 // Triangle setup (mask backend), once per frame before the bands: one invocation per
-// triangle writes its planes and snapped corners (mask_interop.h, "The triangle setup table"), so that the shade
-// pass fetches at most 9 texels per pixel and triangle instead of pulling three corners' vertices
-// through the index buffer, transforming them and searching the draw list per pixel.
+// triangle writes
+//   - its planes and snapped corners (mask_interop.h, "The triangle setup table"), so that
+//     the shade pass fetches at most 9 texels per pixel and triangle instead of pulling three
+//     corners' vertices through the index buffer, transforming them and searching the draw
+//     list per pixel;
+//   - its coverage set-up and conservative polygon (mask/coverage_setup.glsl), so that the
+//     coverage pass needs no geometry stage.
 #include "mask/mask_scene.glsl"
+#include "mask/coverage_setup.glsl"
 
 layout(local_size_x = kMaskSetupGroupSize, local_size_y = 1, local_size_z = 1) in;
 
@@ -61,7 +67,7 @@ void main() {
         imageStore(setupTable, base + ivec2(0, 3 * k + 1), corners1 * rows[k]);
         imageStore(setupTable, base + ivec2(0, 3 * k + 2), corners2 * rows[k]);
     }
-    // The snapped screen corners (coverage.geom's exact set-up), for the degenerate case.
+    // The snapped screen corners (as coverage_setup.glsl snaps them), for the degenerate case.
     vec2 screen[3];
     vec4 clip[3] = vec4[3](c0, c1, c2);
     for (int i = 0; i < 3; ++i)
@@ -74,4 +80,10 @@ void main() {
         imageStore(setupTable, base + ivec2(0, int(kMaskSetupCornerTexel) + 3 + i), corners1[i]);
         imageStore(setupTable, base + ivec2(0, int(kMaskSetupCornerTexel) + 6 + i), corners2[i]);
     }
+
+    CoverageCorners corners;
+    corners.clip = clip;
+    corners.uv = vec2[3](uv0, uv1, uv2);
+    corners.color = vec4[3](corners1[0], corners1[1], corners1[2]);
+    coverageSetupOf(t, corners, pc.screen.xyz);
 }

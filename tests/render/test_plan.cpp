@@ -138,6 +138,15 @@ TEST_CASE("the mask plan sizes the triangle setup table from the triangle count"
     REQUIRE(setup != nullptr);
     CHECK(setup->width == std::max<std::uint32_t>(1, std::uint32_t(flat2D().triangleCount)));
     CHECK(plan.passes.front().name == "triangle setup");
+    // The coverage set-up: 14 texels per triangle, one texel buffer.
+    const PlanAttachment* coverage = plan.attachment("coverage setup");
+    REQUIRE(coverage != nullptr);
+    CHECK(coverage->width == 14 * std::max<std::uint32_t>(1, std::uint32_t(flat2D().triangleCount)));
+    CHECK(coverage->format == vk::Format::eR32G32B32A32Uint);
+    PlanLimits tight;
+    tight.maxTexelBufferElements = 14 * std::uint32_t(flat2D().triangleCount) - 1;
+    CHECK_THROWS_WITH(makeFramePlan(flat2D(), settingsFor(BackendKind::Mask, "il-4x4-4"), tight),
+                      Catch::Contains("maxTexelBufferElements"));
 }
 
 TEST_CASE("the plan follows the scene's own features: triangles and zoneplate", "[plan]") {

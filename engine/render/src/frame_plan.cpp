@@ -90,11 +90,21 @@ void addRandomSampleBuffer(FramePlan& plan, const PlanLimits& limits) {
     plan.attachments.push_back(samples);
 }
 
-// The triangle setup pass and its table (setup.comp), before the bands.
+// The triangle setup pass and its tables (setup.comp), before the bands: the shade pass's
+// planes and the coverage pass's set-up, a texel buffer (one row of texels here).
 void planTriangleSetup(FramePlan& plan, std::size_t triangles, const PlanLimits& limits) {
     const vk::Extent2D extent = maskSetupExtent(triangles, limits.maxImageDimension2D);
     plan.attachments.push_back(
         {"triangle setup", vk::Format::eR32G32B32A32Sfloat, extent.width, extent.height, 1, 1});
+    const std::uint64_t texels =
+        std::uint64_t{gpu::kMaskCoverageSetupTexels} * std::max<std::size_t>(triangles, 1);
+    if (texels > limits.maxTexelBufferElements)
+        fail("backend mask: the coverage set-up of " + std::to_string(triangles) +
+             " triangles needs " + std::to_string(texels) +
+             " texels, more than maxTexelBufferElements " +
+             std::to_string(limits.maxTexelBufferElements) + ": use --backend grids");
+    plan.attachments.push_back({"coverage setup", vk::Format::eR32G32B32A32Uint,
+                                static_cast<std::uint32_t>(texels), 1, 1, 1});
     plan.passes.push_back({"triangle setup", "compute"});
 }
 
@@ -245,6 +255,7 @@ PlanLimits PlanLimits::fromDevice(const vulkan::DeviceInfo& info) {
     limits.maxImageArrayLayers = info.limits.maxImageArrayLayers;
     limits.bandMemoryBudget =
         std::min<std::uint64_t>(std::uint64_t{256} << 20, info.limits.maxStorageBufferRange);
+    limits.maxTexelBufferElements = info.limits.maxTexelBufferElements;
     return limits;
 }
 

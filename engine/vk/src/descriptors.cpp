@@ -62,11 +62,19 @@ DescriptorWriter& DescriptorWriter::uniformBuffer(uint32_t binding, const Buffer
     return buffer(binding, vk::DescriptorType::eUniformBuffer, b);
 }
 
-DescriptorWriter& DescriptorWriter::uniformTexelBuffer(uint32_t binding, vk::BufferView view) {
+DescriptorWriter& DescriptorWriter::texelBuffer(uint32_t binding, vk::DescriptorType type,
+                                                vk::BufferView view) {
     texelViews_.push_back(view);
-    writes_.emplace_back(set_, binding, 0, 1, vk::DescriptorType::eUniformTexelBuffer, nullptr,
-                         nullptr, &texelViews_.back());
+    writes_.emplace_back(set_, binding, 0, 1, type, nullptr, nullptr, &texelViews_.back());
     return *this;
+}
+
+DescriptorWriter& DescriptorWriter::uniformTexelBuffer(uint32_t binding, vk::BufferView view) {
+    return texelBuffer(binding, vk::DescriptorType::eUniformTexelBuffer, view);
+}
+
+DescriptorWriter& DescriptorWriter::storageTexelBuffer(uint32_t binding, vk::BufferView view) {
+    return texelBuffer(binding, vk::DescriptorType::eStorageTexelBuffer, view);
 }
 
 DescriptorWriter& DescriptorWriter::storageImage(uint32_t binding, const Image& i,

@@ -77,7 +77,8 @@ std::string DeviceInfo::describe() const {
         "maxFramebuffer {}x{}\n"
         "  maxComputeWorkGroupSize {}x{}x{}, maxComputeWorkGroupInvocations {}, "
         "maxComputeWorkGroupCount {}x{}x{}\n"
-        "  maxStorageBufferRange {}, maxUniformBufferRange {}, maxPushConstantsSize {}, maxGeometryOutputVertices {}, "
+        "  maxStorageBufferRange {}, maxUniformBufferRange {}, maxTexelBufferElements {}, "
+        "maxPushConstantsSize {}, maxGeometryOutputVertices {}, "
         "color sample counts {}\n"
         "  features:{}",
         name, deviceTypeName(type), versionString(apiVersion), driverName, driverInfo,
@@ -86,7 +87,8 @@ std::string DeviceInfo::describe() const {
         l.maxFramebufferHeight, l.maxComputeWorkGroupSize[0], l.maxComputeWorkGroupSize[1],
         l.maxComputeWorkGroupSize[2], l.maxComputeWorkGroupInvocations,
         l.maxComputeWorkGroupCount[0], l.maxComputeWorkGroupCount[1], l.maxComputeWorkGroupCount[2],
-        l.maxStorageBufferRange, l.maxUniformBufferRange, l.maxPushConstantsSize, l.maxGeometryOutputVertices,
+        l.maxStorageBufferRange, l.maxUniformBufferRange, l.maxTexelBufferElements,
+        l.maxPushConstantsSize, l.maxGeometryOutputVertices,
         vk::to_string(l.framebufferColorSampleCounts), featureList);
 }
 
@@ -107,6 +109,7 @@ DeviceLimits limitsOf(const vk::PhysicalDeviceLimits& l) {
     std::ranges::copy(l.maxComputeWorkGroupCount, limits.maxComputeWorkGroupCount.begin());
     limits.maxStorageBufferRange = l.maxStorageBufferRange;
     limits.maxUniformBufferRange = l.maxUniformBufferRange;
+    limits.maxTexelBufferElements = l.maxTexelBufferElements;
     limits.maxPushConstantsSize = l.maxPushConstantsSize;
     limits.maxGeometryOutputVertices = l.maxGeometryOutputVertices;
     limits.framebufferColorSampleCounts = l.framebufferColorSampleCounts;

@@ -28,13 +28,13 @@ using Layout = vk::ImageLayout;
 
 namespace {
 
-// The table, or nothing for the random scheme. The coverage pass needs a geometry stage,
-// 64-bit integers and 64-bit buffer atomics in fragment shaders, and both passes count with
-// subgroup sums (every Vulkan 1.2+ desktop GPU and lavapipe offer all of it).
+// The table, or nothing for the random scheme. The coverage pass needs 64-bit integers and
+// 64-bit buffer atomics in fragment shaders, and both passes count with subgroup sums (every
+// Vulkan 1.2+ desktop GPU and lavapipe offer all of it).
 std::optional<sp::InterleavedTable> requireTable(const vulkan::Context& ctx,
                                                  const RenderSettings& settings) {
     for (const vulkan::Feature needed :
-         {vulkan::Feature::GeometryShader, vulkan::Feature::ShaderInt64,
+         {vulkan::Feature::ShaderInt64,
           vulkan::Feature::BufferInt64Atomics, vulkan::Feature::FragmentStoresAndAtomics,
           vulkan::Feature::ComputeSubgroupArithmetic, vulkan::Feature::FragmentSubgroupArithmetic})
         if (!ctx.has(needed))
@@ -153,6 +153,8 @@ struct MaskBackend::Impl {
     std::uint32_t setupWidth; // triangles per row
     vulkan::Buffer coverage;  // the largest band's slots (mask_interop.h)
     vk::raii::BufferView coverageView = nullptr; // the shade pass's R32G32_UINT view of it
+    vulkan::Buffer coverageSetup; // setup.comp's coverage set-up (mask_interop.h)
+    vk::raii::BufferView coverageSetupView = nullptr; // R32G32B32A32_UINT
     std::optional<vulkan::Image> sampleBuffer; // unless resolveInShade
     vulkan::Image output;
     std::optional<OutputReadback> readback;
@@ -180,6 +182,11 @@ struct MaskBackend::Impl {
     void recordSetup(const vk::raii::CommandBuffer& cmd);
     void recordBand(const vk::raii::CommandBuffer& cmd, const MaskBand& band,
                     std::uint32_t rowStride);
+    // Whether the draw's material has an alpha mask (common/materials.glsl's alphaMasked).
+    bool alphaMasked(const scene::DrawRecord& draw) const {
+        const gpu::MaterialGpu& m = scene.materialRecords.at(draw.material);
+        return m.kind == gpu::kMaterialTexture && m.alphaMode == gpu::kAlphaMask;
+    }
 };
 
 MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const GpuScene& s,
@@ -222,6 +229,14 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
                                         vk::BufferUsageFlagBits::eTransferDst,
                                     vulkan::MemoryUse::DeviceLocal, "mask.coverage");
     coverageView = texelView(ctx, coverage, vk::Format::eR32G32Uint, "mask.coverage view");
+    coverageSetup = vulkan::createBuffer(
+        ctx,
+        std::uint64_t{gpu::kMaskCoverageSetupTexels} * std::max<std::size_t>(s.triangleCount, 1) *
+            4 * sizeof(std::uint32_t),
+        vk::BufferUsageFlagBits::eStorageTexelBuffer | vk::BufferUsageFlagBits::eUniformTexelBuffer,
+        vulkan::MemoryUse::DeviceLocal, "mask.coverage setup");
+    coverageSetupView = texelView(ctx, coverageSetup, vk::Format::eR32G32B32A32Uint,
+                                  "mask.coverage setup view");
     using Usage = vk::ImageUsageFlagBits;
     setupTable = vulkan::createImage(
         ctx, {.format = vk::Format::eR32G32B32A32Sfloat,
@@ -283,6 +298,7 @@ void MaskBackend::Impl::writeSets() {
         .uniformTexelBuffer(gpu::kMaskCellsBinding, *cellsView)
         .uniformTexelBuffer(gpu::kMaskSamplesBinding, *samplesView)
         .storageBuffer(gpu::kMaskCountersBinding, counters)
+        .uniformTexelBuffer(gpu::kMaskCoverageSetupBinding, *coverageSetupView)
         .update(ctx);
 
     shadeSet = pool.allocate(ctx, *shadePipeline.setLayout, "mask.shade set");
@@ -298,12 +314,20 @@ void MaskBackend::Impl::writeSets() {
         .storageBuffer(gpu::kMaskCountersBinding, counters)
         .storageImage(gpu::kMaskSetupStoreBinding, setupTable)
         .sampledImage(gpu::kMaskSetupBinding, setupTable, *setupSampler, Layout::eGeneral)
+        .storageTexelBuffer(gpu::kMaskCoverageSetupBinding, *coverageSetupView)
         .update(ctx);
 }
 
-// Every triangle's planes for this frame's view; the bands' shade passes read them.
+// Every triangle's planes and coverage set-up for this frame's view; the bands' coverage and
+// shade passes read them.
 void MaskBackend::Impl::recordSetup(const vk::raii::CommandBuffer& cmd) {
-    // The last frame's shade passes read the table: wait for them, then discard it.
+    // The last frame's coverage passes read the set-up, its shade passes the table: wait for
+    // them, then discard both.
+    vulkan::bufferBarrier(cmd, coverageSetup,
+                          {.srcStage = Stage::eVertexShader | Stage::eFragmentShader,
+                           .srcAccess = {},
+                           .dstStage = Stage::eComputeShader,
+                           .dstAccess = Access::eShaderStorageWrite});
     vulkan::imageBarrier(cmd, setupTable,
                          {.srcStage = Stage::eComputeShader, .srcAccess = {},
                           .oldLayout = Layout::eUndefined,
@@ -327,6 +351,11 @@ void MaskBackend::Impl::recordSetup(const vk::raii::CommandBuffer& cmd) {
                           .dstStage = Stage::eComputeShader,
                           .dstAccess = Access::eShaderSampledRead,
                           .newLayout = Layout::eGeneral});
+    vulkan::bufferBarrier(cmd, coverageSetup,
+                          {.srcStage = Stage::eComputeShader,
+                           .srcAccess = Access::eShaderStorageWrite,
+                           .dstStage = Stage::eVertexShader | Stage::eFragmentShader,
+                           .dstAccess = Access::eShaderSampledRead});
 }
 
 void MaskBackend::Impl::recordBand(const vk::raii::CommandBuffer& cmd, const MaskBand& band,
@@ -354,24 +383,31 @@ void MaskBackend::Impl::recordBand(const vk::raii::CommandBuffer& cmd, const Mas
     cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, {}, nullptr));
     cmd.setViewport(0, vk::Viewport(0, 0, float(settings.width), float(settings.height), 0, 1));
     cmd.setScissor(0, area);
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *coveragePipeline.pipeline);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *coveragePipeline.layout, 0,
                            coverageSet, {});
     gpu::MaskCoveragePush push{};
-    push.viewProj = scene.matrices.viewProjF();
     push.screen = {float(settings.width), float(settings.height), snap, float(lattice)};
     push.band = {static_cast<std::uint32_t>(band.x), static_cast<std::uint32_t>(band.y),
                  static_cast<std::uint32_t>(band.width), slots};
-    for (const scene::DrawRecord& draw : scene.drawRecords) {
-        if (draw.indexCount == 0) continue;
-        push.draw = {draw.material, static_cast<std::uint32_t>(cullModeOf(draw)),
-                     needsDepth ? 1u : 0u, tileWidth | (tileHeight << 16u)};
-        cmd.pushConstants<gpu::MaskCoveragePush>(
-            *coveragePipeline.layout,
-            vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eGeometry |
-                vk::ShaderStageFlagBits::eFragment,
-            0, push);
-        cmd.draw(draw.indexCount, 1, draw.firstIndex, 0); // vertex pulling: see coverage_vert.glsl
+    // The draws without an alpha mask, then (in their own pipeline, which samples textures)
+    // those with one: the atomic min's keys make the order of draws irrelevant.
+    for (const bool alpha : {false, true}) {
+        if (alpha && !*coveragePipeline.alphaPipeline) break;
+        cmd.bindPipeline(vk::PipelineBindPoint::eGraphics,
+                         alpha ? *coveragePipeline.alphaPipeline : *coveragePipeline.pipeline);
+        for (const scene::DrawRecord& draw : scene.drawRecords) {
+            if (draw.indexCount == 0 ||
+                (*coveragePipeline.alphaPipeline && alphaMasked(draw) != alpha))
+                continue;
+            push.draw = {draw.material, static_cast<std::uint32_t>(cullModeOf(draw)),
+                         needsDepth ? 1u : 0u, tileWidth | (tileHeight << 16u)};
+            cmd.pushConstants<gpu::MaskCoveragePush>(
+                *coveragePipeline.layout,
+                vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0, push);
+            // The draw's triangles' polygons, kMaskCoverageVertices each (coverage.vert).
+            cmd.draw(draw.indexCount / 3 * gpu::kMaskCoverageVertices, 1,
+                     draw.firstIndex / 3 * gpu::kMaskCoverageVertices, 0);
+        }
     }
     cmd.endRendering();
     if (timer) timer->write(cmd, Stage::eAllCommands);

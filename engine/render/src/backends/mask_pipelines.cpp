@@ -1,4 +1,4 @@
-// The mask backend's visibility (graphics) and shade (compute) pipelines.
+// The mask backend's coverage (graphics), setup and shade (compute) pipelines.
 #include "mask_pipelines.hpp"
 
 #include <algorithm>
@@ -57,29 +57,12 @@ bool readsNormal(const GpuScene& scene) {
                        [](const gpu::MaterialGpu& m) { return m.lighting == gpu::kLightingLambert; });
 }
 
-} // namespace
-
-CoveragePipeline makeCoveragePipeline(const vulkan::Context& ctx, const GpuScene& scene,
-                                      bool alphaTest, const resolve::RandomPattern* random) {
+// One coverage pipeline: with `alphaTest` its fragment stage evaluates alpha masks.
+vk::raii::Pipeline makeCoverageVariant(const vulkan::Context& ctx, const GpuScene& scene,
+                                       vk::PipelineLayout layout, bool alphaTest,
+                                       const resolve::RandomPattern* random) {
     using Stage = vk::ShaderStageFlagBits;
-    using Type = vk::DescriptorType;
-    CoveragePipeline result;
-    result.bindings =
-        sceneBindings(Stage::eVertex | Stage::eGeometry | Stage::eFragment, scene.textureCount());
-    result.bindings.push_back({gpu::kMaskCoverageBinding, Type::eStorageBuffer, Stage::eFragment});
-    result.bindings.push_back({gpu::kMaskCellsBinding, Type::eUniformTexelBuffer, Stage::eFragment});
-    result.bindings.push_back({gpu::kMaskSamplesBinding, Type::eUniformTexelBuffer, Stage::eFragment});
-    result.bindings.push_back({gpu::kMaskCountersBinding, Type::eStorageBuffer, Stage::eFragment});
-    result.setLayout = vulkan::makeDescriptorSetLayout(ctx, result.bindings, "mask.coverage set");
-    const vk::PushConstantRange push(Stage::eVertex | Stage::eGeometry | Stage::eFragment, 0,
-                                     sizeof(gpu::MaskCoveragePush));
-    const vk::DescriptorSetLayout setLayouts[] = {*result.setLayout};
-    result.layout = vulkan::makePipelineLayout(ctx, setLayouts, {&push, 1}, "mask.coverage layout");
-
-    const vk::raii::ShaderModule vert = vulkan::makeShaderModule(
-        ctx, alphaTest ? "mask/coverage_alpha.vert" : "mask/coverage.vert");
-    const vk::raii::ShaderModule geom = vulkan::makeShaderModule(
-        ctx, alphaTest ? "mask/coverage_alpha.geom" : "mask/coverage.geom");
+    const vk::raii::ShaderModule vert = vulkan::makeShaderModule(ctx, "mask/coverage.vert");
     const char* fragName = !alphaTest                  ? "mask/coverage.frag"
                            : scene.textureCount() > 0 ? "mask/coverage_alpha_textured.frag"
                                                       : "mask/coverage_alpha.frag";
@@ -87,14 +70,13 @@ CoveragePipeline makeCoveragePipeline(const vulkan::Context& ctx, const GpuScene
     const Specialization specialization(scene, gpu::kMaskAlphaTestSpecId, alphaTest, random);
     const vk::PipelineShaderStageCreateInfo stages[] = {
         {{}, Stage::eVertex, *vert, "main"},
-        {{}, Stage::eGeometry, *geom, "main"},
         {{}, Stage::eFragment, *frag, "main", &specialization.info}};
     const vk::PipelineVertexInputStateCreateInfo vertexInput; // vertex pulling
     const vk::PipelineInputAssemblyStateCreateInfo inputAssembly(
         {}, vk::PrimitiveTopology::eTriangleList);
     const vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
-    // The geometry stage culls (the draw's mode in the push constants) and emits
-    // conservative polygons of either winding: the rasteriser culls nothing.
+    // The vertex stage culls (the draw's mode in the push constants) and places conservative
+    // polygons of either winding: the rasteriser culls nothing.
     vk::PipelineRasterizationStateCreateInfo rasterization;
     rasterization.setCullMode(vk::CullModeFlagBits::eNone).setLineWidth(1.0f);
     const vk::PipelineMultisampleStateCreateInfo multisample; // one fragment per pixel
@@ -106,10 +88,36 @@ CoveragePipeline makeCoveragePipeline(const vulkan::Context& ctx, const GpuScene
 
     vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &inputAssembly, nullptr,
                                         &viewport, &rasterization, &multisample, &depthState,
-                                        &blend, &dynamicState, *result.layout);
+                                        &blend, &dynamicState, layout);
     info.setPNext(&rendering);
-    result.pipeline = vk::raii::Pipeline(ctx.device(), nullptr, info);
-    ctx.name(result.pipeline, alphaTest ? "mask.coverage (alpha test)" : "mask.coverage");
+    vk::raii::Pipeline pipeline(ctx.device(), nullptr, info);
+    ctx.name(pipeline, alphaTest ? "mask.coverage (alpha test)" : "mask.coverage");
+    return pipeline;
+}
+
+} // namespace
+
+CoveragePipeline makeCoveragePipeline(const vulkan::Context& ctx, const GpuScene& scene,
+                                      bool alphaTest, const resolve::RandomPattern* random) {
+    using Stage = vk::ShaderStageFlagBits;
+    using Type = vk::DescriptorType;
+    CoveragePipeline result;
+    result.bindings = sceneBindings(Stage::eVertex | Stage::eFragment, scene.textureCount());
+    result.bindings.push_back({gpu::kMaskCoverageBinding, Type::eStorageBuffer, Stage::eFragment});
+    result.bindings.push_back({gpu::kMaskCellsBinding, Type::eUniformTexelBuffer, Stage::eFragment});
+    result.bindings.push_back({gpu::kMaskSamplesBinding, Type::eUniformTexelBuffer, Stage::eFragment});
+    result.bindings.push_back({gpu::kMaskCountersBinding, Type::eStorageBuffer, Stage::eFragment});
+    result.bindings.push_back({gpu::kMaskCoverageSetupBinding, Type::eUniformTexelBuffer,
+                               Stage::eVertex | Stage::eFragment});
+    result.setLayout = vulkan::makeDescriptorSetLayout(ctx, result.bindings, "mask.coverage set");
+    const vk::PushConstantRange push(Stage::eVertex | Stage::eFragment, 0,
+                                     sizeof(gpu::MaskCoveragePush));
+    const vk::DescriptorSetLayout setLayouts[] = {*result.setLayout};
+    result.layout = vulkan::makePipelineLayout(ctx, setLayouts, {&push, 1}, "mask.coverage layout");
+
+    result.pipeline = makeCoverageVariant(ctx, scene, *result.layout, false, random);
+    if (alphaTest)
+        result.alphaPipeline = makeCoverageVariant(ctx, scene, *result.layout, true, random);
     return result;
 }
 
@@ -125,6 +133,7 @@ std::vector<vulkan::DescriptorBinding> shadeBindings(const GpuScene& scene, bool
     bindings.push_back({gpu::kMaskCountersBinding, Type::eStorageBuffer});
     bindings.push_back({gpu::kMaskSetupStoreBinding, Type::eStorageImage});
     bindings.push_back({gpu::kMaskSetupBinding, Type::eCombinedImageSampler});
+    bindings.push_back({gpu::kMaskCoverageSetupBinding, Type::eStorageTexelBuffer});
     return bindings;
 }
 

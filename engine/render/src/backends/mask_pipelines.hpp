@@ -1,5 +1,5 @@
 // The mask backend's pipelines: the coverage pass (graphics, dynamic rendering without
-// attachments, vertex pulling, a geometry stage), the triangle setup and shade passes
+// attachments, vertex pulling from the coverage set-up), the triangle setup and shade passes
 // (compute), with their set-0 bindings.
 // Private to mask_*.cpp.
 #pragma once
@@ -22,12 +22,15 @@ namespace weave::render::mask {
 struct CoveragePipeline {
     vk::raii::DescriptorSetLayout setLayout = nullptr;
     vk::raii::PipelineLayout layout = nullptr;
-    vk::raii::Pipeline pipeline = nullptr;
+    vk::raii::Pipeline pipeline = nullptr;      // draws without an alpha mask
+    vk::raii::Pipeline alphaPipeline = nullptr; // with alphaTest: draws of alpha-masked materials
     std::vector<vulkan::DescriptorBinding> bindings;
 };
 
-// alphaTest: the fragment stage evaluates alpha masks (with the scene texture array when the
-// scene has one). random: the random scheme's pattern (else the table's cell lists).
+// alphaTest: also a pipeline whose fragment stage evaluates alpha masks (with the scene
+// texture array when the scene has one), for the draws that need it only: llvmpipe runs a
+// fragment shader's texture fetch whether or not a lane's material reads it. random: the
+// random scheme's pattern (else the table's cell lists).
 CoveragePipeline makeCoveragePipeline(const vulkan::Context& ctx, const GpuScene& scene,
                                       bool alphaTest, const resolve::RandomPattern* random);
 

@@ -50,6 +50,8 @@ struct PlanLimits {
     // Mask: the most bytes one band's coverage buffer may take: maxStorageBufferRange
     // (lavapipe's 128 MiB) and at most 256 MiB.
     std::uint64_t bandMemoryBudget = std::uint64_t{128} << 20;
+    // Mask: the coverage set-up is a texel buffer of kMaskCoverageSetupTexels per triangle.
+    std::uint32_t maxTexelBufferElements = 1u << 27; // lavapipe's
     // Mask with the random scheme: the most bytes its sample buffer (W x H x spp RGBA32F) may
     // take; more samples are rendered as several seeds' passes.
     std::uint64_t randomSampleBufferBudget = std::uint64_t{1} << 30;

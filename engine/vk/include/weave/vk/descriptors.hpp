@@ -62,6 +62,8 @@ public:
     DescriptorWriter& uniformBuffer(uint32_t binding, const Buffer& buffer);
     // A uniform texel buffer (GLSL samplerBuffer / usamplerBuffer) through `view`.
     DescriptorWriter& uniformTexelBuffer(uint32_t binding, vk::BufferView view);
+    // A storage texel buffer (GLSL imageBuffer / uimageBuffer) through `view`.
+    DescriptorWriter& storageTexelBuffer(uint32_t binding, vk::BufferView view);
     // The image's whole view, in `layout` when the shader runs (General for storage).
     DescriptorWriter& storageImage(uint32_t binding, const Image& image,
                                    vk::ImageLayout layout = vk::ImageLayout::eGeneral);
@@ -72,6 +74,7 @@ public:
     void update(const Context& ctx) const;
 
 private:
+    DescriptorWriter& texelBuffer(uint32_t binding, vk::DescriptorType type, vk::BufferView view);
     DescriptorWriter& buffer(uint32_t binding, vk::DescriptorType type, const Buffer& buffer);
     DescriptorWriter& image(uint32_t binding, vk::DescriptorType type,
                             vk::DescriptorImageInfo info);

@@ -41,19 +41,15 @@ WEAVE_CONSTANT(uint, kMaskOutputBinding, 23u) // image2D rgba32f: W x H
 // (r, g, b, a), group 2 = (nx, ny, nz, 0), where the material slot holds the material index
 // as a float (exact below 2^24) in its q.x coefficient and 0 in the others. Texel (x, y) of
 // triangle t, coefficient k (0: q.x, 1: q.y, 2: constant) of group g: x = t % width,
-// y = (t / width) * 18 + 3 k + g.
-// Then the corners' own attributes, for a triangle whose planes degenerate (P(1) . q = 0, a
-// triangle seen edge-on that covers samples only once snapped: the shade pass interpolates
-// them with screen-space barycentrics of the snapped corners instead): texel 9 + i =
-// (1, u, v, 0) of corner i, 12 + i its colour, 15 + i (nx, ny, nz, 0); texel 18 = the snapped
-// screen positions of corners 0 and 1, texel 19 = corner 2's, then (0, 0).
+// y = (t / width) * 9 + 3 k + g.
+// A triangle seen edge-on, whose planes degenerate (P(1) = 0, yet it may cover samples once
+// snapped), gets the screen-space barycentrics of its snapped corners as its r_i instead,
+// whose P(1) is 1.
 // The shade pass fetches groups 1 and 2 (and their corners) only where a material of the
 // scene reads the vertex colour or the normal (kMaskColourSpecId, kMaskNormalSpecId):
 // llvmpipe executes both sides of every branch, so every fetch in the shader costs on every
-// sample, and the fence needs 6 of the 20.
-WEAVE_CONSTANT(uint, kMaskSetupTexels, 20u)
-WEAVE_CONSTANT(uint, kMaskSetupScreenTexel, 18u) // the snapped screen corners
-WEAVE_CONSTANT(uint, kMaskSetupCornerTexel, 9u) // the first corner texel
+// sample, and the fence needs 6 of the 9.
+WEAVE_CONSTANT(uint, kMaskSetupTexels, 9u)
 WEAVE_CONSTANT(uint, kMaskSetupGroupSize, 64u) // triangles per setup.comp workgroup
 
 // The coverage set-up (mask/coverage_setup.glsl, in setup.comp): what the coverage pass

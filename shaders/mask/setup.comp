@@ -36,6 +36,29 @@ uint materialOf(uint triangle) {
     return setupDraws[lo].material;
 }
 
+// The rows (as `rows` in main) of the snapped corners' screen-space barycentrics over q:
+// b_i = coefficient 0 . q.x + coefficient 1 . q.y + coefficient 2, which sum to 1 (a third
+// each where the snapped corners are collinear).
+mat3 screenBarycentricRows(vec4 clip[3]) {
+    vec2 v[3];
+    for (int i = 0; i < 3; ++i)
+        v[i] = round((clip[i].xy / clip[i].w * 0.5 + 0.5) * pc.screen.xy * pc.screen.z) / pc.screen.z;
+    float area = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x);
+    mat3 rows = mat3(vec3(0.0), vec3(0.0), vec3(1.0 / 3.0));
+    if (area == 0.0 || isnan(area) || isinf(area))
+        return rows;
+    vec2 halfScreen = pc.screen.xy * 0.5; // screen = (q + 1) * halfScreen
+    for (int i = 0; i < 3; ++i) {
+        // b_i is the edge opposite corner i, from a to b, at the screen point, over the area.
+        vec2 a = v[(i + 1) % 3], d = v[(i + 2) % 3] - a;
+        vec3 screenRow = vec3(-d.y, d.x, d.y * a.x - d.x * a.y) / area;
+        rows[0][i] = screenRow.x * halfScreen.x;
+        rows[1][i] = screenRow.y * halfScreen.y;
+        rows[2][i] = screenRow.x * halfScreen.x + screenRow.y * halfScreen.y + screenRow.z;
+    }
+    return rows;
+}
+
 void main() {
     uint t = gl_GlobalInvocationID.x;
     if (t >= pc.counts.x) return;
@@ -56,6 +79,14 @@ void main() {
     mat3x4 corners1 = mat3x4(maskVertexColor(i0), maskVertexColor(i1), maskVertexColor(i2));
     mat3x4 corners2 = mat3x4(vec4(n0, 0.0), vec4(n1, 0.0), vec4(n2, 0.0));
     mat3 rows = transpose(mat3(r0, r1, r2)); // column k: the three r_i's coefficient k
+    vec4 clip[3] = vec4[3](c0, c1, c2);
+    // A triangle seen edge-on has no perspective planes (their normaliser P(1) vanishes), yet
+    // it may cover samples once snapped: it gets the screen-space barycentrics of its snapped
+    // corners instead, as planes whose normaliser is 1, so that the shade pass has one path.
+    vec3 normaliser = vec3(rows[0].x + rows[0].y + rows[0].z, rows[1].x + rows[1].y + rows[1].z,
+                           rows[2].x + rows[2].y + rows[2].z);
+    if (abs(normaliser.x) + abs(normaliser.y) + abs(normaliser.z) <= 1e-30)
+        rows = screenBarycentricRows(clip);
     float material = float(materialOf(t)); // exact: materials are far fewer than 2^24
 
     uint width = pc.counts.z;
@@ -67,20 +98,6 @@ void main() {
         imageStore(setupTable, base + ivec2(0, 3 * k + 1), corners1 * rows[k]);
         imageStore(setupTable, base + ivec2(0, 3 * k + 2), corners2 * rows[k]);
     }
-    // The snapped screen corners (as coverage_setup.glsl snaps them), for the degenerate case.
-    vec2 screen[3];
-    vec4 clip[3] = vec4[3](c0, c1, c2);
-    for (int i = 0; i < 3; ++i)
-        screen[i] = round((clip[i].xy / clip[i].w * 0.5 + 0.5) * pc.screen.xy * pc.screen.z) /
-                    pc.screen.z;
-    imageStore(setupTable, base + ivec2(0, int(kMaskSetupScreenTexel)), vec4(screen[0], screen[1]));
-    imageStore(setupTable, base + ivec2(0, int(kMaskSetupScreenTexel) + 1), vec4(screen[2], 0.0, 0.0));
-    for (int i = 0; i < 3; ++i) {
-        imageStore(setupTable, base + ivec2(0, int(kMaskSetupCornerTexel) + i), corners0[i]);
-        imageStore(setupTable, base + ivec2(0, int(kMaskSetupCornerTexel) + 3 + i), corners1[i]);
-        imageStore(setupTable, base + ivec2(0, int(kMaskSetupCornerTexel) + 6 + i), corners2[i]);
-    }
-
     CoverageCorners corners;
     corners.clip = clip;
     corners.uv = vec2[3](uv0, uv1, uv2);

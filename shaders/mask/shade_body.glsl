@@ -92,57 +92,23 @@ TriangleSetup setupTriangle(uint triangle) {
     return t;
 }
 
-// The corners' attributes at the sample, for the degenerate case below (where the planes'
-// normaliser vanishes: a triangle seen edge-on that covers samples only once snapped): the
-// snapped corners' screen-space barycentrics, from the corner texels of the setup table.
-SurfacePoint cornerPoint(uint triangle, vec2 screen) {
-    ivec2 base = setupTexel(triangle, kMaskSetupCornerTexel);
-    vec4 g0[3], g1[3], g2[3];
-    for (int i = 0; i < 3; ++i) {
-        g0[i] = texelFetch(setupTable, base + ivec2(0, i), 0);
-        g1[i] = kColour ? texelFetch(setupTable, base + ivec2(0, 3 + i), 0) : vec4(1.0);
-        g2[i] = kNormal ? texelFetch(setupTable, base + ivec2(0, 6 + i), 0)
-                        : vec4(0.0, 0.0, 1.0, 0.0);
-    }
-    ivec2 corners = setupTexel(triangle, kMaskSetupScreenTexel);
-    vec4 v01 = texelFetch(setupTable, corners, 0);
-    vec2 v2 = texelFetch(setupTable, corners + ivec2(0, 1), 0).xy;
-    vec2 v0 = v01.xy, v1 = v01.zw;
-    float area = (v1.x - v0.x) * (v2.y - v0.y) - (v1.y - v0.y) * (v2.x - v0.x);
-    vec3 b = vec3(1.0 / 3.0);
-    if (area != 0.0)
-        b = vec3((v2.x - v1.x) * (screen.y - v1.y) - (v2.y - v1.y) * (screen.x - v1.x),
-                 (v0.x - v2.x) * (screen.y - v2.y) - (v0.y - v2.y) * (screen.x - v2.x),
-                 (v1.x - v0.x) * (screen.y - v0.y) - (v1.y - v0.y) * (screen.x - v0.x)) / area;
-    SurfacePoint p;
-    p.uv = b.x * g0[0].yz + b.y * g0[1].yz + b.z * g0[2].yz;
-    p.duvdx = vec2(0.0);
-    p.duvdy = vec2(0.0);
-    p.color = b.x * g1[0] + b.y * g1[1] + b.z * g1[2];
-    p.normal = b.x * g2[0].xyz + b.y * g2[1].xyz + b.z * g2[2].xyz;
-    return p;
-}
-
 // Shades the set-up triangle at screen position `screen`.
 vec4 shadeTriangle(TriangleSetup t, vec2 screen) {
     // Each group at q: h = P_x qx + P_y qy + P_1; the attribute is h / den with den = h0.x,
     // its screen derivative (P_x - (h / den) P_x.x) / den * dq/dscreen, dq/dscreen = 2 / (W, H).
     vec2 q = screen / pc.screen.xy * 2.0 - 1.0;
     vec4 h0 = t.planes[0] * q.x + t.planes[3] * q.y + t.planes[6];
+    // Nonzero on the triangle: setup.comp gives an edge-on triangle screen-space planes.
     float den = h0.x;
+    float inv = abs(den) > 1e-30 ? 1.0 / den : 0.0;
+    vec4 h1 = t.planes[1] * q.x + t.planes[4] * q.y + t.planes[7];
+    vec4 h2 = t.planes[2] * q.x + t.planes[5] * q.y + t.planes[8];
     SurfacePoint p;
-    if (abs(den) > 1e-30) {
-        vec4 h1 = t.planes[1] * q.x + t.planes[4] * q.y + t.planes[7];
-        vec4 h2 = t.planes[2] * q.x + t.planes[5] * q.y + t.planes[8];
-        float inv = 1.0 / den;
-        p.uv = h0.yz * inv;
-        p.duvdx = (t.planes[0].yz - p.uv * t.planes[0].x) * inv * (2.0 / pc.screen.x);
-        p.duvdy = (t.planes[3].yz - p.uv * t.planes[3].x) * inv * (2.0 / pc.screen.y);
-        p.color = h1 * inv;
-        p.normal = h2.xyz * inv;
-    } else {
-        p = cornerPoint(t.triangle, screen);
-    }
+    p.uv = h0.yz * inv;
+    p.duvdx = (t.planes[0].yz - p.uv * t.planes[0].x) * inv * (2.0 / pc.screen.x);
+    p.duvdy = (t.planes[3].yz - p.uv * t.planes[3].x) * inv * (2.0 / pc.screen.y);
+    p.color = h1 * inv;
+    p.normal = h2.xyz * inv;
     p.normal = dot(p.normal, p.normal) > 0.0 ? normalize(p.normal) : vec3(0.0, 0.0, 1.0);
     p.screen = screen;
     vec4 c = evaluateMaterial(t.material, p);

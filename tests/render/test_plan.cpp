@@ -126,13 +126,13 @@ TEST_CASE("mask resolves in its shade pass exactly where each pixel's gather lis
 TEST_CASE("the mask plan sizes the triangle setup table from the triangle count", "[plan]") {
     const vk::Extent2D small = maskSetupExtent(206, 16384);
     CHECK(small.width == 206);
-    CHECK(small.height == 20);
+    CHECK(small.height == 9);
     const vk::Extent2D large = maskSetupExtent(94000, 16384);
     CHECK(large.width == 16384);
-    CHECK(large.height == 20 * 6); // ceil(94000 / 16384) rows of 20 texels
+    CHECK(large.height == 9 * 6); // ceil(94000 / 16384) rows of 9 texels
     CHECK(maskSetupExtent(0, 16384).width == 1);
-    CHECK(maskSetupExtent(std::size_t{16384} * 819, 16384).height == 16380);
-    CHECK_THROWS_AS(maskSetupExtent(std::size_t{16384} * 819 + 1, 16384), RenderError);
+    CHECK(maskSetupExtent(std::size_t{16384} * 1820, 16384).height == 16380);
+    CHECK_THROWS_AS(maskSetupExtent(std::size_t{16384} * 1820 + 1, 16384), RenderError);
     const FramePlan plan = makeFramePlan(flat2D(), settingsFor(BackendKind::Mask, "il-4x4-4"));
     const PlanAttachment* setup = plan.attachment("triangle setup");
     REQUIRE(setup != nullptr);

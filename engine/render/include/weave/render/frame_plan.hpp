@@ -91,7 +91,7 @@ std::uint32_t maskSlots(const sp::InterleavedTable& table);
 std::uint64_t maskCoverageBytesPerPixel(std::uint32_t slots);
 
 // The mask backend's triangle setup table (RGBA32F, mask_interop.h's layout) for `triangles`:
-// min(triangles, maxDimension) (at least 1) triangles per row, 20 texels each, rows stacked.
+// min(triangles, maxDimension) (at least 1) triangles per row, kMaskSetupTexels (9) each, rows stacked.
 // Throws RenderError when its height passes maxDimension (about 13.4 million triangles at
 // 16384).
 vk::Extent2D maskSetupExtent(std::size_t triangles, std::uint32_t maxDimension);

@@ -15,6 +15,7 @@
 //                 screen       the sample's framebuffer position, pixels (the zone plate is
 //                              evaluated there, DESIGN.md / scene.hpp)
 //   evaluateMaterial(m, p)  linear RGBA; alpha is 1 except for texture materials
+//   evaluateMaterialOf(material, p)  the same, from the loaded MaterialGpu
 //   alphaMasked(m, p)       true where an alpha-mask material does not cover the sample
 //   shadingWork(c, n)       n iterations of dependent ALU work that leave c's value as it is
 //
@@ -73,8 +74,9 @@ vec4 textureMaterialColor(MaterialGpu m, SurfacePoint p) {
     return m.colorA * texel * p.color;
 }
 
-vec4 evaluateMaterial(uint material, SurfacePoint p) {
-    MaterialGpu m = sceneMaterials[material];
+// The material's colour at p, from the material itself (a caller that shades many samples of
+// one triangle loads it once: llvmpipe loads a storage buffer lane by lane).
+vec4 evaluateMaterialOf(MaterialGpu m, SurfacePoint p) {
     vec4 c = vec4(m.colorA.rgb, 1.0);
     if (m.kind == kMaterialVertexColor) {
         c = vec4(m.colorA.rgb * p.color.rgb, 1.0);
@@ -96,6 +98,10 @@ vec4 evaluateMaterial(uint material, SurfacePoint p) {
         c.rgb *= kAmbient + (1.0 - kAmbient) * nl;
     }
     return c;
+}
+
+vec4 evaluateMaterial(uint material, SurfacePoint p) {
+    return evaluateMaterialOf(sceneMaterials[material], p);
 }
 
 bool alphaMasked(uint material, SurfacePoint p) {

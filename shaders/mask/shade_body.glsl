@@ -61,11 +61,11 @@ uint coveringTriangle(uint slot) {
 MaskSampleGpu pixelSample(uvec2 pixel, uint m) { return maskSample(pixel, m, uint(pc.screen.z)); }
 
 // What shading a triangle needs that does not depend on the sample: its planes (9 texels) from
-// the setup table (mask_interop.h), fetched once per pixel and triangle and reused by every
-// sample of the pixel that the triangle covers.
+// the setup table (mask_interop.h) and its material, fetched once per pixel and triangle and
+// reused by every sample of the pixel that the triangle covers.
 struct TriangleSetup {
     uint triangle;
-    uint material;
+    MaterialGpu material;
     vec4 planes[9]; // [3 k + g]: coefficient k of group g
 };
 
@@ -88,7 +88,7 @@ TriangleSetup setupTriangle(uint triangle) {
         t.planes[3 * k + 2] =
             kNormal ? texelFetch(setupTable, base + ivec2(0, 3 * k + 2), 0) : vec4(0.0);
     }
-    t.material = uint(t.planes[0].w + 0.5);
+    t.material = sceneMaterials[uint(t.planes[0].w + 0.5)];
     return t;
 }
 
@@ -111,7 +111,7 @@ vec4 shadeTriangle(TriangleSetup t, vec2 screen) {
     p.normal = h2.xyz * inv;
     p.normal = dot(p.normal, p.normal) > 0.0 ? normalize(p.normal) : vec3(0.0, 0.0, 1.0);
     p.screen = screen;
-    vec4 c = evaluateMaterial(t.material, p);
+    vec4 c = evaluateMaterialOf(t.material, p);
     if (pc.tile.w > 0u)
         c = shadingWork(c, pc.tile.w);
     return vec4(c.rgb, 1.0);

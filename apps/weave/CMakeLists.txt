@@ -7,5 +7,6 @@ add_executable(weave
     render_command.cpp
     bench_command.cpp
     compare_command.cpp
+    devices_command.cpp
 )
 target_link_libraries(weave PRIVATE weave_measure weave_compare weave_engine CLI11::CLI11 weave_compile_options)

@@ -16,5 +16,6 @@ void addPatternCommand(CLI::App& app, Actions& actions);
 void addRenderCommands(CLI::App& app, Actions& actions); // render, plan
 void addBenchCommand(CLI::App& app, Actions& actions);
 void addCompareCommand(CLI::App& app, Actions& actions);
+void addDevicesCommand(CLI::App& app, Actions& actions);
 
 } // namespace weave::cli

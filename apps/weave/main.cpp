@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
     weave::cli::addRenderCommands(app, actions);
     weave::cli::addBenchCommand(app, actions);
     weave::cli::addCompareCommand(app, actions);
+    weave::cli::addDevicesCommand(app, actions);
     allowExtrasForSubcommandCheck(app);
     try {
         app.parse(argc, argv);

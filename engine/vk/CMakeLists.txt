@@ -8,6 +8,7 @@ add_library(weave_vk STATIC
     src/commands.cpp
     src/context.cpp
     src/descriptors.cpp
+    src/device_capabilities.cpp
     src/device_info.cpp
     src/device_selection.cpp
     src/memory.cpp

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstring>
+#include <string>
 
 #include "../vk/vk_test_context.hpp"
 #include "weave/render/renderer.hpp"
@@ -64,4 +65,36 @@ TEST_CASE_METHOD(ValidatedContext,
     pixel.type = weave::scene::CameraType::pixel;
     CHECK_THROWS_AS(session.setCamera(pixel), render::RenderError);
     CHECK(sameImage(before, session.renderFrame().image));
+}
+
+TEST_CASE_METHOD(ValidatedContext,
+                 "session: an output kept on the GPU reaches the recorder, not the host") {
+    // Every backend ends in its OutputReadback, which the session routes: mask (general
+    // layout), msaa (transfer-dst after vkCmdResolveImage), grids.
+    for (const char* backend : {"mask", "msaa", "grids"}) {
+        INFO(backend);
+        render::RenderRequest request = fenceRequest();
+        request.backendName = backend;
+        if (std::string(backend) == "msaa") request.table = {}; // the driver's own 4x pattern
+        render::RenderSession session(ctx, request);
+        const weave::io::Image onHost = session.renderFrame().image;
+        REQUIRE(onHost.width() == 64);
+        CHECK_THROWS_AS(render::RenderSession(ctx, request).downloadOutput(), render::RenderError);
+
+        int recorded = 0;
+        session.setOutput(false, [&](const vk::raii::CommandBuffer&, const weave::vulkan::Image& out,
+                                     vk::ImageLayout layout) {
+            ++recorded;
+            CHECK(out.extent.width == 64);
+            CHECK(layout != vk::ImageLayout::eUndefined);
+        });
+        const render::FrameResult kept = session.renderFrame();
+        CHECK(kept.image.pixelCount() == 0); // nothing came to the host
+        CHECK(recorded == 1);
+        // The same frame, fetched on demand: bit for bit what the host route gave.
+        CHECK(sameImage(session.downloadOutput(), onHost));
+        session.setOutput(true, {});
+        CHECK(sameImage(session.renderFrame().image, onHost));
+        CHECK(recorded == 1);
+    }
 }

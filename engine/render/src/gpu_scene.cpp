@@ -313,18 +313,22 @@ void requireRgba32f(const vulkan::Image& image, const char* what) {
 
 OutputReadback::OutputReadback(const vulkan::Context& ctx, const vulkan::Image& image,
                                const std::string& name)
-    : image_(&image) {
+    : image_(&image), route_(OutputRouteScope::bindCurrent()) {
     requireRgba32f(image, "OutputReadback");
+    route_->image = image_;
     buffer_ = vulkan::createBuffer(
         ctx, vk::DeviceSize(image.extent.width) * image.extent.height * sizeof(io::Rgba),
         vk::BufferUsageFlagBits::eTransferDst, vulkan::MemoryUse::Readback, name + " readback");
 }
 
 void OutputReadback::record(const vk::raii::CommandBuffer& cmd, vk::ImageLayout layout) const {
-    vulkan::recordImageDownload(cmd, *image_, layout, buffer_);
+    route_->layout = layout;
+    if (route_->toHost) vulkan::recordImageDownload(cmd, *image_, layout, buffer_);
+    if (route_->recorder) route_->recorder(cmd, *image_, layout);
 }
 
 io::Image OutputReadback::read() const {
+    if (!route_->toHost) return {};
     io::Image out(static_cast<int>(image_->extent.width), static_cast<int>(image_->extent.height));
     std::memcpy(out.data(), buffer_.mapped, out.pixelCount() * sizeof(io::Rgba));
     return out;

@@ -1,6 +1,7 @@
 #include "weave/render/session.hpp"
 
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include "weave/render/backends/volume_pass.hpp"
@@ -66,8 +67,24 @@ void RenderSession::build() {
     const scene::RenderGeometry geometry =
         scene::buildRenderGeometry(scene_, settings_.width, settings_.height);
     gpuScene_ = std::make_unique<GpuScene>(uploadScene(ctx_, scene_, geometry, plan_));
+    output_ = std::make_shared<OutputRoute>();
+    const OutputRouteScope scope(output_);
     backend_ = plan_.hasVolume ? makeVolumeBackend(ctx_, plan_, scene_, settings_)
                                : makeBackend(ctx_, plan_, *gpuScene_, settings_);
+    if (scope.bound() != 1)
+        throw RenderError("backend " + toString(plan_.backend) + " made " +
+                          std::to_string(scope.bound()) + " output read-backs, not 1");
+}
+
+void RenderSession::setOutput(bool toHost, OutputRecorder recorder) {
+    output_->toHost = toHost;
+    output_->recorder = std::move(recorder);
+}
+
+io::Image RenderSession::downloadOutput() const {
+    if (!output_->image || output_->layout == vk::ImageLayout::eUndefined)
+        throw RenderError(scene_.name + ": downloadOutput before the first frame");
+    return downloadImageIn(ctx_, *output_->image, output_->layout);
 }
 
 void RenderSession::updateView() {

@@ -19,6 +19,7 @@
 #include "common/scene_interop.h"
 #include "weave/io/image.hpp"
 #include "weave/render/frame_plan.hpp"
+#include "weave/render/output_route.hpp"
 #include "weave/scene/render_geometry.hpp"
 #include "weave/scene/scene.hpp"
 #include "weave/vk/descriptors.hpp"
@@ -131,21 +132,25 @@ vk::SpecializationInfo sceneSpecialization(const GpuScene& scene,
 // backend: record() copies the image at the end of the frame's own command buffer, read()
 // makes the io::Image once that submission has finished. What downloadImage does, without
 // its staging allocation (whose fresh pages the host then faults in) and second submission
-// on every frame.
+// on every frame. Where the output goes is its OutputRoute (output_route.hpp): the one of
+// the OutputRouteScope open when it is constructed (a RenderSession's), else to the host.
 class OutputReadback {
 public:
     // For `image` (RGBA32F, level 0, layer 0; RenderError for another format), which must
     // outlive this object.
     OutputReadback(const vulkan::Context& ctx, const vulkan::Image& image, const std::string& name);
     // Copies the image, in `layout` (not Undefined) before and after, into the buffer and
-    // makes the copy visible to the host; after every write of the image in the recording.
+    // makes the copy visible to the host, unless the route says otherwise; then records the
+    // route's recorder, if any. After every write of the image in the recording.
     void record(const vk::raii::CommandBuffer& cmd, vk::ImageLayout layout) const;
-    // The image as the last finished recording copied it.
+    // The image as the last finished recording copied it; empty when the route does not go
+    // to the host.
     io::Image read() const;
 
 private:
     const vulkan::Image* image_;
-    vulkan::Buffer buffer_;
+    std::shared_ptr<OutputRoute> route_;
+    vulkan::Buffer buffer_; // always: the route may turn to the host later
 };
 
 // An RGBA32F image (level 0, layer 0) read back into an io::Image. The image must be in

@@ -23,6 +23,7 @@
 #include "weave/render/frame.hpp"
 #include "weave/render/frame_plan.hpp"
 #include "weave/render/gpu_scene.hpp"
+#include "weave/render/output_route.hpp"
 #include "weave/render/renderer.hpp"
 #include "weave/scene/scene.hpp"
 
@@ -64,6 +65,15 @@ public:
     // leaving the session as it was.
     void setShutter(const scene::Shutter& shutter);
 
+    // Where each frame's image goes (output_route.hpp): with toHost false renderFrame()'s
+    // FrameResult::image is empty and nothing is copied to the host; `recorder`, when set, is
+    // recorded into every frame's command buffer after the last write of the output (the
+    // demo's panes encode and composite it on the GPU). The next frame follows it.
+    void setOutput(bool toHost, OutputRecorder recorder);
+    // The last frame's image, read back now (one submission and wait): for the occasional
+    // EXR when frames do not go to the host. RenderError before the first frame.
+    io::Image downloadOutput() const;
+
     const scene::Scene& scene() const { return scene_; }
     const RenderSettings& settings() const { return settings_; }
     const FramePlan& plan() const { return plan_; }
@@ -85,6 +95,7 @@ private:
     // Heap-held so that its address, which the backend keeps, survives moves of the session.
     std::unique_ptr<GpuScene> gpuScene_;
     std::unique_ptr<Backend> backend_;
+    std::shared_ptr<OutputRoute> output_; // bound to the backend's OutputReadback in build()
 };
 
 } // namespace weave::render

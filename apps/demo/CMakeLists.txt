@@ -18,6 +18,8 @@ add_executable(weave-demo
     demo_app.cpp
     demo_input.cpp
     demo_hud.cpp
+    frame_stats.cpp
+    device_page.cpp
     window_events.cpp
 )
 target_include_directories(weave-demo SYSTEM PRIVATE

@@ -38,11 +38,16 @@ constexpr int kMagnifierSource = 24; // pixels of each pane the magnifier shows,
 // screenshots of moving scenes do not depend on the machine's speed.
 constexpr double kScriptedStep = 1.0 / 30.0;
 
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+// Runs `f` and adds its duration to `total`.
+template <class F>
+auto timed(std::chrono::steady_clock::duration& total, F&& f) {
+    using std::chrono::steady_clock;
+    struct Add {
+        steady_clock::duration& total;
+        steady_clock::time_point start = steady_clock::now();
+        ~Add() { total += steady_clock::now() - start; }
+    } add{total};
+    return f();
 }
 
 // Blit regions of 2D images: the first corner at z = 0, the second at z = 1.
@@ -65,6 +70,7 @@ DemoApp::DemoApp(const DemoOptions& options)
       window_(options.width, options.height, "weave-demo: " + options.scene) {
     ctx_.emplace(vulkan::withEnvironment(contextOptions()));
     log_ = ctx_->sharedValidationLog();
+    deviceCaps_ = vulkan::queryDeviceCapabilities(ctx_->physicalDevice());
     surface_ = window_.createSurface(ctx_->instance());
     swapchain_ = std::make_unique<Swapchain>(*ctx_, surface_, window_.framebufferSize());
     animating_ = options.animate;
@@ -321,7 +327,7 @@ void DemoApp::recordFrame(const vk::raii::CommandBuffer& cmd, uint32_t index, bo
                                                 *swapchain_->framebuffer(index),
                                                 vk::Rect2D({0, 0}, extent)),
                         vk::SubpassContents::eInline);
-    hud_->record(cmd);
+    timed(frameHud_, [&] { hud_->record(cmd); });
     cmd.endRenderPass();
 
     if (screenshot) {
@@ -361,11 +367,18 @@ void DemoApp::recordFrame(const vk::raii::CommandBuffer& cmd, uint32_t index, bo
     cmd.end();
 }
 
+void DemoApp::waitFrameDone(const char* what) {
+    const auto start = Clock::now();
+    if (ctx_->device().waitForFences(*frameDone_, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
+        throw vulkan::VulkanError(what);
+    ctx_->addGpuWait(Clock::now() - start);
+}
+
 bool DemoApp::drawFrame(bool screenshot) {
     const vk::raii::Device& device = ctx_->device();
-    if (device.waitForFences(*frameDone_, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
-        throw vulkan::VulkanError("the previous frame did not finish");
-    const std::optional<uint32_t> index = swapchain_->acquire(*acquired_);
+    waitFrameDone("the previous frame did not finish");
+    const std::optional<uint32_t> index =
+        timed(framePresent_, [&] { return swapchain_->acquire(*acquired_); });
     if (!index) return false; // out of date: recreated at the top of the next iteration
     device.resetFences(*frameDone_);
     if (screenshot && !readback_) {
@@ -381,13 +394,12 @@ bool DemoApp::drawFrame(bool screenshot) {
     const vk::SemaphoreSubmitInfo signal(*rendered_[*index], 0,
                                          vk::PipelineStageFlagBits2::eAllCommands);
     ctx_->queue().submit2(vk::SubmitInfo2({}, wait, command, signal), *frameDone_);
-    swapchain_->present(*index, *rendered_[*index]);
+    timed(framePresent_, [&] { swapchain_->present(*index, *rendered_[*index]); });
     return true;
 }
 
 void DemoApp::writeScreenshot(const std::string& path) {
-    if (ctx_->device().waitForFences(*frameDone_, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
-        throw vulkan::VulkanError("the screenshot frame did not finish");
+    waitFrameDone("the screenshot frame did not finish");
     const vk::Extent2D e = swapchain_->extent();
     const bool bgra = swapchain_->format() == vk::Format::eB8G8R8A8Unorm;
     const auto* src = reinterpret_cast<const std::uint8_t*>(readback_->mapped);
@@ -427,7 +439,7 @@ int DemoApp::run() {
     };
     bool lastMinimised = false;
     auto last = Clock::now();
-    double frameMs = 0;
+    double frameMs = 0, cpuMs = 0; // the previous frame's, shown by the HUD
     while (!window_.shouldClose() && (options_.frames == 0 || frame < options_.frames)) {
         applyEvents(false);
         glfwPollEvents();
@@ -446,6 +458,8 @@ int DemoApp::run() {
         }
         applyEvents(true);
         const auto now = Clock::now();
+        const std::chrono::nanoseconds waitedBefore = ctx_->gpuWaitTime();
+        framePresent_ = frameHud_ = {};
         const double dt = std::chrono::duration<double>(now - last).count();
         last = now;
         if (frame < static_cast<int>(options_.keys.size()) && keyFrame != frame) {
@@ -453,7 +467,7 @@ int DemoApp::run() {
             keyFrame = frame;
         }
         update(dt);
-        drawHud(frameMs);
+        timed(frameHud_, [&] { drawHud(frameMs, cpuMs); });
         const bool lastFrame = options_.frames > 0 && frame + 1 == options_.frames;
         const bool byKey = !pendingScreenshot_.empty();
         const std::string shot = byKey ? pendingScreenshot_ : lastFrame ? options_.screenshot : "";
@@ -467,8 +481,12 @@ int DemoApp::run() {
             if (byKey && lastFrame && !options_.screenshot.empty())
                 continue; // --screenshot: the next
         }
-        frameMs = std::chrono::duration<double, std::milli>(Clock::now() - now).count();
-        frameMs_.push_back(frameMs);
+        stats_.add({.wall = Clock::now() - now,
+                    .gpuWait = ctx_->gpuWaitTime() - waitedBefore,
+                    .present = framePresent_,
+                    .hud = frameHud_});
+        frameMs = stats_.lastWallMs();
+        cpuMs = stats_.lastCpuMs();
         ++frame;
     }
     ctx_->waitIdle();
@@ -481,17 +499,14 @@ int DemoApp::run() {
         j["device"] = ctx_->info().name;
         j["width"] = swapchain_->extent().width;
         j["height"] = swapchain_->extent().height;
-        j["frames"] = frameMs_.size();
-        j["frame_ms_median"] = median(frameMs_);
-        j["frame_ms_min"] =
-            frameMs_.empty() ? 0 : *std::min_element(frameMs_.begin(), frameMs_.end());
-        j["frame_ms_max"] =
-            frameMs_.empty() ? 0 : *std::max_element(frameMs_.begin(), frameMs_.end());
+        j["frames"] = stats_.frames();
+        stats_.writeJson(j);
         j["animating"] = animating_;
         j["scene_moves"] = sceneMoves_;
         j["paused"] = paused_;
         j["scene_time"] = shownTime_; // the shutter open of the last frame
         j["minimised_frames"] = minimisedFrames_;
+        j["device_page"] = showDevice_;
         const Swapchain::Counts& counts = swapchain_->counts();
         j["swapchain"] = {{"recreated", counts.recreated},
                           {"out_of_date", counts.outOfDate},

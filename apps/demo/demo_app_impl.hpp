@@ -10,11 +10,13 @@
 #include <vector>
 
 #include "demo_options.hpp"
+#include "frame_stats.hpp"
 #include "hud.hpp"
 #include "orbit_camera.hpp"
 #include "pane.hpp"
 #include "swapchain.hpp"
 #include "weave/vk/context.hpp"
+#include "weave/vk/device_capabilities.hpp"
 #include "weave/vk/memory.hpp"
 #include "window.hpp"
 #include "window_events.hpp"
@@ -41,7 +43,9 @@ private:
     // Per frame
     bool handleResize();
     void update(double dt);
-    void drawHud(double frameMs);
+    void drawHud(double frameMs, double cpuMs);
+    // Waits for the last submitted frame (counted as a GPU wait); throws VulkanError(what).
+    void waitFrameDone(const char* what);
     bool drawFrame(bool screenshot);
     void recordFrame(const vk::raii::CommandBuffer& cmd, uint32_t index, bool screenshot);
     // The magnifier: a source square of every pane (under the mouse, inside the window)
@@ -107,6 +111,8 @@ private:
     bool cameraDirty_ = false;
     bool showHelp_ = false;
     bool showHud_ = true;
+    bool showDevice_ = false;                 // the device page (d)
+    vulkan::DeviceCapabilities deviceCaps_;   // queried once at start-up
     bool magnifier_ = false;
     int magnifierZoom_ = 6;
     double cursorX_ = 0, cursorY_ = 0;
@@ -116,7 +122,9 @@ private:
     Clock::time_point messageTime_;
     int outputCounter_ = 0;
     std::string pendingScreenshot_; // the p key: written after the next frame
-    std::vector<double> frameMs_;
+    FrameStats stats_;
+    // The current frame's presentation and HUD time (FrameStats), added up as it runs.
+    Clock::duration framePresent_{}, frameHud_{};
     int minimisedFrames_ = 0; // --frames counted while minimised, not rendered
     struct AppliedEvent {
         std::string text; // as written in --events

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "demo_app_impl.hpp"
+#include "device_page.hpp"
 #include "hud.hpp"
 #include "pane.hpp"
 
@@ -31,12 +32,13 @@ const char* const kHelp = "h          this help\n"
                           "z / Z      magnifier zoom in / out\n"
                           "p          screenshot of the window (PNG)\n"
                           "e          each pane as EXR\n"
+                          "d          device page: native MSAA counts, sample locations\n"
                           "tab        HUD on / off\n"
                           "q / esc    quit";
 
 } // namespace
 
-void DemoApp::drawHud(double frameMs) {
+void DemoApp::drawHud(double frameMs, double cpuMs) {
     hud_->beginFrame();
     ImDrawList* fg = ImGui::GetForegroundDrawList();
     const float height = static_cast<float>(swapchain_->extent().height);
@@ -58,8 +60,9 @@ void DemoApp::drawHud(double frameMs) {
                      ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                          ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                          ImGuiWindowFlags_NoNav);
-        ImGui::Text("%s | %ux%u | frame %.1f ms | camera %s | h: help", ctx_->info().name.c_str(),
-                    swapchain_->extent().width, swapchain_->extent().height, frameMs,
+        ImGui::Text("%s | %ux%u | frame %.1f ms (CPU %.2f) | camera %s | h: help",
+                    ctx_->info().name.c_str(), swapchain_->extent().width,
+                    swapchain_->extent().height, frameMs, cpuMs,
                     !orbit_                   ? "fixed (pixel)"
                     : animating_ && !paused_ ? "swinging"
                                              : "still");
@@ -123,6 +126,7 @@ void DemoApp::drawHud(double frameMs) {
         ImGui::TextUnformatted(kHelp);
         ImGui::End();
     }
+    if (showDevice_) drawDevicePage(deviceCaps_, showDevice_);
     if (magnifier_) {
         const Magnifier m = magnifierLayout();
         auto f = [](int v) { return static_cast<float>(v); };

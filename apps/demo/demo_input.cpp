@@ -27,6 +27,9 @@ void DemoApp::onKey(int key, int mods) {
     case GLFW_KEY_TAB:
         showHud_ = !showHud_;
         return;
+    case GLFW_KEY_D:
+        showDevice_ = !showDevice_;
+        return;
     case GLFW_KEY_1:
     case GLFW_KEY_2:
     case GLFW_KEY_3:

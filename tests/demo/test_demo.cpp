@@ -86,6 +86,25 @@ TEST_CASE("the keys change the selected pane only: s more samples, b next backen
     CHECK(stats["panes"][1]["backend"] == "grids"); // mask -> grids
 }
 
+TEST_CASE("--stats splits the frame: CPU time outside GPU waits, the waits, the HUD; d shows the device") {
+    REQUIRE(haveXvfb());
+    const Run r = runDemo("--validate --frames 4 --size 160x120 --scene triangles "
+                          "--panes accum-1x1-4,il-4x4-4 --keys d --stats",
+                          Display::Xvfb);
+    INFO(r.err);
+    REQUIRE(r.status == 0); // 0 validation messages with the device page drawn
+    const auto stats = nlohmann::json::parse(r.out);
+    CHECK(stats["device_page"] == true);
+    const double frame = stats["frame_ms_median"], cpu = stats["cpu_frame_ms_median"];
+    const double wait = stats["gpu_wait_ms_median"], hud = stats["hud_ms_median"];
+    // Per frame cpu = frame - waits - present and hud <= cpu, so the medians keep that order.
+    CHECK(cpu >= 0.0);
+    CHECK(cpu <= frame);
+    CHECK(hud <= cpu);
+    CHECK(wait > 0.0); // every pane waits for its own frame
+    CHECK(wait <= frame);
+}
+
 TEST_CASE("the default panes follow the scene: xyt tables for motion, xys tables for a volume") {
     REQUIRE(haveXvfb());
     const Run wheel = runDemo("--validate --frames 1 --size 96x96 --scene wheel --stats", Display::Xvfb);

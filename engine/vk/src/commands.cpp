@@ -23,8 +23,10 @@ void submitAndWait(const Context& ctx, std::string_view name, const Recorder& re
     ctx.name(fence, std::string(name) + " fence");
     const vk::CommandBufferSubmitInfo commandInfo(*cmd);
     ctx.queue().submit2(vk::SubmitInfo2().setCommandBufferInfos(commandInfo), *fence);
+    const auto waitStart = std::chrono::steady_clock::now();
     const auto result =
         ctx.device().waitForFences(*fence, VK_TRUE, static_cast<uint64_t>(timeout.count()));
+    ctx.addGpuWait(std::chrono::steady_clock::now() - waitStart);
     if (result == vk::Result::eTimeout) {
         // The GPU may still use them: leak rather than destroy what is in flight.
         cmd.release();

@@ -156,6 +156,12 @@ void Context::createDevice(const ContextOptions& options) {
     name(commandPool_, "one-shot command pool");
 }
 
+void Context::waitIdle() const {
+    const auto start = std::chrono::steady_clock::now();
+    device_.waitIdle();
+    addGpuWait(std::chrono::steady_clock::now() - start);
+}
+
 void Context::nameObject(vk::ObjectType type, uint64_t handle, std::string_view text) const {
     if (!debugUtils_ || !*device_) return;
     const std::string name(text);

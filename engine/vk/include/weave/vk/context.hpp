@@ -12,6 +12,8 @@
 // thread (the one-shot pool and the queue are not synchronised).
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -99,7 +101,19 @@ public:
     template <class Handle>
     void name(const Handle& handle, std::string_view text) const;
 
-    void waitIdle() const { device_.waitIdle(); }
+    // Waits for the device to be idle; the wait counts into gpuWaitTime().
+    void waitIdle() const;
+
+    // Host time spent blocked on this device so far: the fence waits of weave's helpers
+    // (submitAndWait), waitIdle(), and whatever callers report through addGpuWait (e.g. a
+    // front end's own frame fence). A front end subtracts its growth over a frame from the
+    // frame's wall time to get the CPU's own share (weave-demo --stats cpu_frame_ms_median).
+    std::chrono::nanoseconds gpuWaitTime() const {
+        return std::chrono::nanoseconds(gpuWaitNs_.load(std::memory_order_relaxed));
+    }
+    void addGpuWait(std::chrono::nanoseconds waited) const {
+        gpuWaitNs_.fetch_add(waited.count(), std::memory_order_relaxed);
+    }
 
 private:
     void createInstance(const ContextOptions& options);
@@ -121,6 +135,7 @@ private:
     vk::raii::Device device_ = nullptr;
     vk::raii::Queue queue_ = nullptr;
     vk::raii::CommandPool commandPool_ = nullptr;
+    mutable std::atomic<std::int64_t> gpuWaitNs_{0};
 };
 
 template <class Handle>

@@ -44,7 +44,7 @@ void drawDevicePage(const vulkan::DeviceCapabilities& d, bool& open) {
     const vulkan::SampleLocationsSupport& s = *d.sampleLocations;
     ImGui::Text("VK_EXT_sample_locations: present");
     ImGui::Text("  sub-pixel bits %u, coordinate range [%g, %g], variable locations %s",
-                s.subPixelBits, s.coordinateRange[0], s.coordinateRange[1],
+                s.subPixelBits, double(s.coordinateRange[0]), double(s.coordinateRange[1]),
                 s.variableLocations ? "yes" : "no");
     if (ImGui::BeginTable("grids", 2, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
         ImGui::TableSetupColumn("spp");

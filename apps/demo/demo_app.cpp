@@ -38,17 +38,6 @@ constexpr int kMagnifierSource = 24; // pixels of each pane the magnifier shows,
 // screenshots of moving scenes do not depend on the machine's speed.
 constexpr double kScriptedStep = 1.0 / 30.0;
 
-// Runs `f` and adds its duration to `total`.
-template <class F>
-auto timed(std::chrono::steady_clock::duration& total, F&& f) {
-    using std::chrono::steady_clock;
-    struct Add {
-        steady_clock::duration& total;
-        steady_clock::time_point start = steady_clock::now();
-        ~Add() { total += steady_clock::now() - start; }
-    } add{total};
-    return f();
-}
 
 // Blit regions of 2D images: the first corner at z = 0, the second at z = 1.
 vk::Offset3D corner0(int x, int y) {
@@ -458,6 +447,7 @@ int DemoApp::run() {
         }
         applyEvents(true);
         const auto now = Clock::now();
+        const Span frameStart = spanNow();
         const std::chrono::nanoseconds waitedBefore = ctx_->gpuWaitTime();
         framePresent_ = frameHud_ = {};
         const double dt = std::chrono::duration<double>(now - last).count();
@@ -481,10 +471,10 @@ int DemoApp::run() {
             if (byKey && lastFrame && !options_.screenshot.empty())
                 continue; // --screenshot: the next
         }
-        stats_.add({.wall = Clock::now() - now,
-                    .gpuWait = ctx_->gpuWaitTime() - waitedBefore,
+        stats_.add({.whole = spanNow() - frameStart,
                     .present = framePresent_,
-                    .hud = frameHud_});
+                    .hud = frameHud_,
+                    .gpuWait = ctx_->gpuWaitTime() - waitedBefore});
         frameMs = stats_.lastWallMs();
         cpuMs = stats_.lastCpuMs();
         ++frame;

@@ -124,7 +124,7 @@ private:
     std::string pendingScreenshot_; // the p key: written after the next frame
     FrameStats stats_;
     // The current frame's presentation and HUD time (FrameStats), added up as it runs.
-    Clock::duration framePresent_{}, frameHud_{};
+    Span framePresent_, frameHud_;
     int minimisedFrames_ = 0; // --frames counted while minimised, not rendered
     struct AppliedEvent {
         std::string text; // as written in --events

@@ -2,15 +2,25 @@
 
 #include <algorithm>
 
+#include <time.h>
+
 namespace weave::demo {
 
 namespace {
 
-double ms(FrameStats::Duration d) {
+double ms(std::chrono::nanoseconds d) {
     return std::chrono::duration<double, std::milli>(d).count();
 }
 
 } // namespace
+
+Span spanNow() {
+    timespec cpu{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu);
+    return {std::chrono::duration_cast<std::chrono::nanoseconds>(
+                std::chrono::steady_clock::now().time_since_epoch()),
+            std::chrono::seconds(cpu.tv_sec) + std::chrono::nanoseconds(cpu.tv_nsec)};
+}
 
 double median(std::vector<double> v) {
     if (v.empty()) return 0;
@@ -19,11 +29,12 @@ double median(std::vector<double> v) {
 }
 
 void FrameStats::add(const Frame& f) {
-    wallMs_.push_back(ms(f.wall));
+    wallMs_.push_back(ms(f.whole.wall));
+    cpuMs_.push_back(std::max(0.0, ms(f.whole.cpu - f.present.cpu)));
     gpuWaitMs_.push_back(ms(f.gpuWait));
-    presentMs_.push_back(ms(f.present));
-    hudMs_.push_back(ms(f.hud));
-    cpuMs_.push_back(std::max(0.0, ms(f.wall - f.gpuWait - f.present)));
+    presentMs_.push_back(ms(f.present.wall));
+    hudMs_.push_back(ms(f.hud.cpu));
+    outsideWaitsMs_.push_back(std::max(0.0, ms(f.whole.wall - f.gpuWait - f.present.wall)));
 }
 
 void FrameStats::writeJson(nlohmann::json& j) const {
@@ -34,6 +45,7 @@ void FrameStats::writeJson(nlohmann::json& j) const {
     j["gpu_wait_ms_median"] = median(gpuWaitMs_);
     j["present_ms_median"] = median(presentMs_);
     j["hud_ms_median"] = median(hudMs_);
+    j["wall_outside_waits_ms_median"] = median(outsideWaitsMs_);
 }
 
 } // namespace weave::demo

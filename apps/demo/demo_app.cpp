@@ -271,7 +271,8 @@ void DemoApp::recordFrame(const vk::raii::CommandBuffer& cmd, uint32_t index, bo
     const vk::Extent2D extent = swapchain_->extent();
     const vk::ImageSubresourceRange range(vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1);
     cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
-    for (auto& pane : panes_) pane->recordUpload(cmd);
+    // The panes' textures are ready: each pane's own frame encoded its image into it, and
+    // that submission's last barrier made it visible to these blits, later on this queue.
 
     // The acquire semaphore is waited at ALL_COMMANDS; this barrier chains after it.
     vulkan::imageBarrier(cmd, target, range,
@@ -407,7 +408,7 @@ void DemoApp::writePaneExrs(const std::string& prefix) {
     for (std::size_t i = 0; i < panes_.size(); ++i) {
         if (!panes_[i]->hasFrame()) continue;
         const std::string path = prefix + "_" + std::to_string(i) + ".exr";
-        io::writeExr(panes_[i]->lastFrame().image, path);
+        io::writeExr(panes_[i]->downloadImage(), path);
         written += (written.empty() ? "" : ", ") + path;
     }
     setMessage("wrote " + written);

@@ -25,25 +25,17 @@ bool takesTable(render::BackendKind kind) {
            kind == render::BackendKind::Multipass;
 }
 
-// Linear -> sRGB bytes through a table fine enough that neighbouring entries differ by at
-// most one byte even near black, where the curve is steepest.
-class SrgbEncoder {
-public:
-    SrgbEncoder() {
-        for (std::size_t i = 0; i < kEntries; ++i)
-            table_[i] = static_cast<std::uint8_t>(
-                std::lround(255.0f * io::linearToSrgb(float(i) / float(kEntries - 1))));
-    }
-    std::uint8_t operator()(float linear) const {
-        if (!(linear > 0.0f)) return 0; // also NaN
-        if (linear >= 1.0f) return 255;
-        return table_[static_cast<std::size_t>(linear * float(kEntries - 1) + 0.5f)];
-    }
-
-private:
-    static constexpr std::size_t kEntries = 1 << 14;
-    std::array<std::uint8_t, kEntries> table_{};
-};
+// Throws RenderError when the device cannot blit or copy a format the
+// pane's encode needs (Vulkan requires all of them; a driver that lacks one says so here).
+void requireFormat(const vulkan::Context& ctx, vk::Format format, vk::FormatFeatureFlags needed,
+                   const char* use) {
+    const vk::FormatFeatureFlags have =
+        ctx.physicalDevice().getFormatProperties(format).optimalTilingFeatures;
+    if ((have & needed) != needed)
+        throw render::RenderError("weave-demo: " + ctx.info().name + " cannot use " +
+                                  vk::to_string(format) + " for " + use + " (has " +
+                                  vk::to_string(have) + ")");
+}
 
 std::uint32_t u32(int v) {
     return static_cast<std::uint32_t>(v);
@@ -78,18 +70,25 @@ Pane::Pane(const vulkan::Context& ctx, const DemoOptions& options, PaneScheme sc
            const scene::Scene& scene, int width, int height, int index)
     : ctx_(ctx), options_(options), width_(width), height_(height), index_(index),
       scheme_(std::move(scheme)), lastTable_(scheme_.table.empty() ? "il-4x4-4" : scheme_.table) {
+    using F = vk::FormatFeatureFlagBits;
+    requireFormat(ctx_, vk::Format::eR32G32B32A32Sfloat, F::eBlitSrc, "the encode's blit source");
+    requireFormat(ctx_, vk::Format::eR8G8B8A8Srgb, F::eBlitDst | F::eTransferSrc,
+                  "the encode's blit destination");
+    requireFormat(ctx_, vk::Format::eR8G8B8A8Unorm, F::eBlitSrc | F::eTransferDst,
+                  "the pane texture");
+    using Usage = vk::ImageUsageFlagBits;
+    const vk::Extent2D extent{u32(width_), u32(height_)};
+    encoded_ = vulkan::createImage(ctx_,
+                                   {.format = vk::Format::eR8G8B8A8Srgb,
+                                    .extent = extent,
+                                    .usage = Usage::eTransferDst | Usage::eTransferSrc},
+                                   "pane " + std::to_string(index_) + " encoded");
+    texture_ = vulkan::createImage(ctx_,
+                                   {.format = vk::Format::eR8G8B8A8Unorm,
+                                    .extent = extent,
+                                    .usage = Usage::eTransferDst | Usage::eTransferSrc},
+                                   "pane " + std::to_string(index_) + " texture");
     session_ = makeSession(scheme_, scene);
-    const render::FramePlan& plan = session_->plan();
-    staging_ =
-        vulkan::createBuffer(ctx_, vk::DeviceSize(plan.width) * vk::DeviceSize(plan.height) * 4,
-                             vk::BufferUsageFlagBits::eTransferSrc, vulkan::MemoryUse::Upload,
-                             "pane " + std::to_string(index_) + " staging");
-    texture_ = vulkan::createImage(
-        ctx_,
-        {.format = vk::Format::eR8G8B8A8Unorm,
-         .extent = {u32(plan.width), u32(plan.height)},
-         .usage = vk::ImageUsageFlagBits::eTransferDst | vk::ImageUsageFlagBits::eTransferSrc},
-        "pane " + std::to_string(index_) + " texture");
 }
 
 std::unique_ptr<render::RenderSession> Pane::makeSession(const PaneScheme& scheme,
@@ -99,46 +98,85 @@ std::unique_ptr<render::RenderSession> Pane::makeSession(const PaneScheme& schem
     request.settings.height = height_;
     request.settings.filter = scheme.filter;
     request.settings.spp = scheme.spp;
-    return std::make_unique<render::RenderSession>(ctx_, request, scene);
+    auto session = std::make_unique<render::RenderSession>(ctx_, request, scene);
+    session->setOutput(false, [this](const vk::raii::CommandBuffer& cmd,
+                                     const vulkan::Image& output, vk::ImageLayout layout) {
+        recordEncode(cmd, output, layout);
+    });
+    return session;
 }
 
 void Pane::render() {
-    static const SrgbEncoder encode;
     const auto start = std::chrono::steady_clock::now();
     frame_ = session_->renderFrame();
-    std::uint8_t* out = reinterpret_cast<std::uint8_t*>(staging_.mapped);
-    const io::Rgba* in = frame_.image.data();
-    for (std::size_t i = 0; i < frame_.image.pixelCount(); ++i) {
-        out[4 * i + 0] = encode(in[i].r);
-        out[4 * i + 1] = encode(in[i].g);
-        out[4 * i + 2] = encode(in[i].b);
-        out[4 * i + 3] = 255;
-    }
     renderMs_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     hasFrame_ = true;
 }
 
-void Pane::recordUpload(const vk::raii::CommandBuffer& cmd) {
-    // The previous frame's blits read the texture: wait for them, then discard and refill.
-    vulkan::imageBarrier(cmd, texture_,
-                         {.srcStage = vk::PipelineStageFlagBits2::eBlit,
+void Pane::recordEncode(const vk::raii::CommandBuffer& cmd, const vulkan::Image& output,
+                        vk::ImageLayout layout) const {
+    using Stage = vk::PipelineStageFlagBits2;
+    using Access = vk::AccessFlagBits2;
+    using Layout = vk::ImageLayout;
+    // The output as recordImageDownload reads it: after every write, back in its layout after.
+    vulkan::imageBarrier(cmd, output,
+                         {.srcStage = Stage::eAllCommands,
+                          .srcAccess = Access::eMemoryWrite,
+                          .oldLayout = layout,
+                          .dstStage = Stage::eBlit,
+                          .dstAccess = Access::eTransferRead,
+                          .newLayout = Layout::eTransferSrcOptimal});
+    // encoded_ was last read by this pane's previous frame's copy: wait for it, then discard.
+    vulkan::imageBarrier(cmd, encoded_,
+                         {.srcStage = Stage::eCopy,
                           .srcAccess = {},
-                          .oldLayout = vk::ImageLayout::eUndefined,
-                          .dstStage = vk::PipelineStageFlagBits2::eCopy,
-                          .dstAccess = vk::AccessFlagBits2::eTransferWrite,
-                          .newLayout = vk::ImageLayout::eTransferDstOptimal});
-    const vk::BufferImageCopy region(0, 0, 0, {vk::ImageAspectFlagBits::eColor, 0, 0, 1}, {0, 0, 0},
-                                     {texture_.extent.width, texture_.extent.height, 1});
-    cmd.copyBufferToImage(*staging_.buffer, *texture_.image, vk::ImageLayout::eTransferDstOptimal,
-                          region);
+                          .oldLayout = Layout::eUndefined,
+                          .dstStage = Stage::eBlit,
+                          .dstAccess = Access::eTransferWrite,
+                          .newLayout = Layout::eTransferDstOptimal});
+    const vk::ImageSubresourceLayers layer(vk::ImageAspectFlagBits::eColor, 0, 0, 1);
+    const vk::Offset3D end{static_cast<int32_t>(output.extent.width),
+                           static_cast<int32_t>(output.extent.height), 1};
+    // Same size, nearest: one texel each, float -> sRGB by the destination's format.
+    const vk::ImageBlit whole(layer, {{{0, 0, 0}, end}}, layer, {{{0, 0, 0}, end}});
+    cmd.blitImage(*output.image, Layout::eTransferSrcOptimal, *encoded_.image,
+                  Layout::eTransferDstOptimal, whole, vk::Filter::eNearest);
+    vulkan::imageBarrier(cmd, output,
+                         {.srcStage = Stage::eBlit,
+                          .srcAccess = {}, // a read: later work need only wait
+                          .oldLayout = Layout::eTransferSrcOptimal,
+                          .dstStage = Stage::eAllCommands,
+                          .dstAccess = Access::eMemoryRead | Access::eMemoryWrite,
+                          .newLayout = layout});
+    vulkan::imageBarrier(cmd, encoded_,
+                         {.srcStage = Stage::eBlit,
+                          .srcAccess = Access::eTransferWrite,
+                          .oldLayout = Layout::eTransferDstOptimal,
+                          .dstStage = Stage::eCopy,
+                          .dstAccess = Access::eTransferRead,
+                          .newLayout = Layout::eTransferSrcOptimal});
+    // The texture was last read by the window's previous frame (its strip and magnifier
+    // blits, earlier on this queue): wait for them, then discard and refill.
     vulkan::imageBarrier(cmd, texture_,
-                         {.srcStage = vk::PipelineStageFlagBits2::eCopy,
-                          .srcAccess = vk::AccessFlagBits2::eTransferWrite,
-                          .oldLayout = vk::ImageLayout::eTransferDstOptimal,
-                          .dstStage = vk::PipelineStageFlagBits2::eBlit,
-                          .dstAccess = vk::AccessFlagBits2::eTransferRead,
-                          .newLayout = vk::ImageLayout::eTransferSrcOptimal});
+                         {.srcStage = Stage::eBlit,
+                          .srcAccess = {},
+                          .oldLayout = Layout::eUndefined,
+                          .dstStage = Stage::eCopy,
+                          .dstAccess = Access::eTransferWrite,
+                          .newLayout = Layout::eTransferDstOptimal});
+    // The sRGB bytes as they are into the UNORM texture (both 32-bit texels: compatible).
+    cmd.copyImage(*encoded_.image, Layout::eTransferSrcOptimal, *texture_.image,
+                  Layout::eTransferDstOptimal,
+                  vk::ImageCopy(layer, {0, 0, 0}, layer, {0, 0, 0},
+                                {encoded_.extent.width, encoded_.extent.height, 1}));
+    vulkan::imageBarrier(cmd, texture_,
+                         {.srcStage = Stage::eCopy,
+                          .srcAccess = Access::eTransferWrite,
+                          .oldLayout = Layout::eTransferDstOptimal,
+                          .dstStage = Stage::eBlit,
+                          .dstAccess = Access::eTransferRead,
+                          .newLayout = Layout::eTransferSrcOptimal});
 }
 
 std::optional<std::string> Pane::trySwitch(PaneScheme next) {

@@ -1,10 +1,9 @@
 // One pane of the demo: a scheme (table, backend, filter, spp) rendered by its own
-// RenderSession into a CPU image, encoded to sRGB bytes and uploaded into the pane's texture,
-// from which the frame blits its strip and its magnifier inset.
-//
-// The upload goes through the CPU because the backends hand back FrameResult images (read
-// back from the GPU): fine on lavapipe, where all memory is host memory. A GPU-resident path
-// would have the session expose the backend's output image and blit from it directly.
+// RenderSession. Its frames stay on the GPU: the session records the pane's encode into the
+// frame's own command buffer (RenderSession::setOutput), a blit of the RGBA32F output into an
+// R8G8B8A8_SRGB image (the sRGB encode done by the format) and a copy of those bytes into the
+// pane's R8G8B8A8_UNORM texture, from which the window's frame blits the pane's strip and its
+// magnifier inset. The host reads a pane only for EXR output (downloadImage).
 #pragma once
 
 #include <memory>
@@ -47,10 +46,10 @@ public:
     Pane(const vulkan::Context& ctx, const DemoOptions& options, PaneScheme scheme,
          const scene::Scene& scene, int width, int height, int index);
 
-    // Renders one frame into the staging buffer (sRGB bytes) and keeps its FrameResult.
+    // Renders one frame into the texture and keeps its FrameResult (timings, costs; no image).
     void render();
-    // Copies the staging buffer into the texture; leaves it in TRANSFER_SRC_OPTIMAL.
-    void recordUpload(const vk::raii::CommandBuffer& cmd);
+    // The last frame's linear RGBA32F image, read back now (EXR output).
+    io::Image downloadImage() const { return session_->downloadOutput(); }
 
     // Tries the scheme with one field changed; on failure keeps the current one and returns
     // the reason (shown in the HUD). dir is +1 or -1.
@@ -66,8 +65,10 @@ public:
     const PaneScheme& scheme() const { return scheme_; }
     const render::RenderSession& session() const { return *session_; }
     const render::FrameResult& lastFrame() const { return frame_; }
-    double lastRenderMs() const { return renderMs_; } // wall time of render() (frame + encode)
+    double lastRenderMs() const { return renderMs_; } // wall time of render()
     bool hasFrame() const { return hasFrame_; }
+    // sRGB bytes in R8G8B8A8_UNORM, in TRANSFER_SRC_OPTIMAL for the window's blits once the
+    // pane has rendered; the next render() waits for those blits before it rewrites it.
     const vulkan::Image& texture() const { return texture_; }
     // "il-4x4-4 mask box" style label.
     std::string label() const;
@@ -77,6 +78,9 @@ private:
     // A session for `scheme` over `scene` (which carries the current camera).
     std::unique_ptr<render::RenderSession> makeSession(const PaneScheme& scheme,
                                                        const scene::Scene& scene) const;
+    // The session's output recorder: `output` (in `layout`) -> encoded_ -> texture_.
+    void recordEncode(const vk::raii::CommandBuffer& cmd, const vulkan::Image& output,
+                      vk::ImageLayout layout) const;
 
     const vulkan::Context& ctx_;
     const DemoOptions& options_;
@@ -88,8 +92,8 @@ private:
     render::FrameResult frame_;
     double renderMs_ = 0;
     bool hasFrame_ = false;
-    vulkan::Buffer staging_;
-    vulkan::Image texture_;
+    vulkan::Image encoded_; // R8G8B8A8_SRGB: the blit's encode
+    vulkan::Image texture_; // R8G8B8A8_UNORM: the same bytes, blitted as they are
 };
 
 // The scheme of a --panes spec with the shared filter.

@@ -3,8 +3,9 @@
 // the image that is presented), plus the render pass the HUD draws with (LOAD, so that it
 // draws over the panes) and one framebuffer per image.
 //
-// Images are written as sRGB-encoded bytes into a UNORM format: the panes are encoded on the
-// CPU and ImGui's colours are sRGB already, so nothing is converted twice.
+// Images are written as sRGB-encoded bytes into a UNORM format: the panes arrive encoded (their
+// own frames blit them into an sRGB format, pane.hpp) and ImGui's colours are sRGB already, so
+// nothing is converted twice.
 #pragma once
 
 #include <cstdint>

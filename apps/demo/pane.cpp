@@ -32,7 +32,7 @@ void requireFormat(const vulkan::Context& ctx, vk::Format format, vk::FormatFeat
     const vk::FormatFeatureFlags have =
         ctx.physicalDevice().getFormatProperties(format).optimalTilingFeatures;
     if ((have & needed) != needed)
-        throw render::RenderError("weave-demo: " + ctx.info().name + " cannot use " +
+        throw render::RenderError(ctx.info().name + " cannot use " +
                                   vk::to_string(format) + " for " + use + " (has " +
                                   vk::to_string(have) + ")");
 }

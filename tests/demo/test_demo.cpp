@@ -86,7 +86,7 @@ TEST_CASE("the keys change the selected pane only: s more samples, b next backen
     CHECK(stats["panes"][1]["backend"] == "grids"); // mask -> grids
 }
 
-TEST_CASE("--stats splits the frame: CPU time outside GPU waits, the waits, the HUD; d shows the device") {
+TEST_CASE("stats split the frame into CPU time, GPU waits and the HUD, with the device page shown") {
     REQUIRE(haveXvfb());
     const Run r = runDemo("--validate --frames 4 --size 160x120 --scene triangles "
                           "--panes accum-1x1-4,il-4x4-4 --keys d --stats",
@@ -164,6 +164,40 @@ TEST_CASE("moving scenes advance over frames and space pauses them") {
         same = pausedTwo.data()[i].r == pausedFour.data()[i].r &&
                pausedTwo.data()[i].g == pausedFour.data()[i].g;
     CHECK(same);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a moving scene's screenshot shows this frame's panes, not the previous frame's") {
+    // The panes reach the window on the GPU (each pane's frame encodes into its texture, the
+    // window's frame blits it): the last frame's screenshot must match the panes' last images
+    // and not those of the frame before, whose wheel stood 1/30 of a turn unit earlier.
+    REQUIRE(haveXvfb());
+    const auto dir = tempDir("fresh");
+    constexpr int W = 320, H = 320;
+    auto run = [&](int frames, bool shot) {
+        const std::string prefix = (dir / ("pane" + std::to_string(frames))).string();
+        const Run r = runDemo("--validate --frames " + std::to_string(frames) + " --size " +
+                                  std::to_string(W) + "x" + std::to_string(H) +
+                                  " --scene wheel --pane-exr " + prefix +
+                                  (shot ? " --screenshot " + (dir / "shot.png").string() : ""),
+                              Display::Xvfb);
+        INFO(r.err);
+        REQUIRE(r.status == 0); // 0 validation messages, synchronization checks included
+        return std::make_pair(weave::io::readExr(prefix + "_0.exr"),
+                              weave::io::readExr(prefix + "_1.exr"));
+    };
+    const auto [previousLeft, previousRight] = run(3, false);
+    const auto [left, right] = run(4, true);
+    const Rgb8 shot = readPng((dir / "shot.png").string());
+    REQUIRE(shot.width == W);
+    const int y0 = 28, y1 = 140; // below the labels, above the HUD
+    CHECK(matchFraction(shot, left, 4, W / 2 - 4, y0, y1) > 0.99);
+    CHECK(matchFraction(shot, right, W / 2 + 4, W - 4, y0, y1) > 0.99);
+    // The frame before differs along the spokes' edges (on lavapipe 22.3 about a third of
+    // these pixels): it must not pass for this frame.
+    const double stale = matchFraction(shot, previousLeft, 4, W / 2 - 4, y0, y1);
+    INFO("previous frame's left pane matches " << stale);
+    CHECK(stale < 0.95);
     std::filesystem::remove_all(dir);
 }
 

@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "weave/render/table_spec.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 
 namespace weave::render {
@@ -34,7 +35,8 @@ void checkRenderable(const sp::InterleavedTable& table, const std::string& where
 TableRequest requestTable(const std::string& nameOrPath) {
     if (nameOrPath.empty()) return {};
     if (nameOrPath == "random") return TableRequest::random();
-    sp::InterleavedTable table = sp::loadTable(nameOrPath);
+    sp::InterleavedTable table = looksLikeTableSpec(nameOrPath) ? generateFromSpec(nameOrPath)
+                                                                : sp::loadTable(nameOrPath);
     checkRenderable(table, nameOrPath);
     return TableRequest::of(std::move(table), nameOrPath);
 }

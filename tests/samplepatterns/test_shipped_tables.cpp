@@ -25,6 +25,7 @@ TEST_CASE("the tables the issues name are shipped") {
     const auto names = shippedTableNames();
     for (const char* required :
          {"msaa4-standard", "accum-1x1-4", "accum-1x1-16", "il-2x2-4", "il-4x4-4", "il-8x8-4",
+          "accum-1x1-8", "il-2x2-2", "il-2x2-8", // today's hardware: 1x1 and 2x2 up to 8 spp
           "il-4x4-1", "il-8x8-1", "il-2x2-16", "il-4x4-16", "il-2x2-16-xyt", "il-4x4-1-xys",
           "accum-1x1-16-xyl", "il-4x4-16-xyl", "accum-1x1-16-xy-lens", "il-4x4-16-xy-lens"}) {
         INFO(required);

@@ -12,6 +12,7 @@ add_library(weave_vk STATIC
     src/device_selection.cpp
     src/memory.cpp
     src/pipelines.cpp
+    src/pipeline_cache.cpp
     src/timestamps.cpp
     src/transfer.cpp
     src/validation.cpp

@@ -32,6 +32,9 @@ std::vector<const char*> pointers(const std::vector<std::string>& names) {
 ContextOptions withEnvironment(ContextOptions options) {
     const char* device = std::getenv("WEAVE_DEVICE");
     if (options.device.empty() && device) options.device = device;
+    const char* pipelineCache = std::getenv("WEAVE_PIPELINE_CACHE");
+    if (options.pipelineCacheDir.empty() && pipelineCache && *pipelineCache)
+        options.pipelineCacheDir = pipelineCache;
     const char* validate = std::getenv("WEAVE_VALIDATE");
     if (validate && std::string_view(validate) == "1") options.validation = true;
     return options;
@@ -57,6 +60,12 @@ Context::Context(ContextOptions options)
     createInstance(options);
     chooseDevice(options);
     createDevice(options);
+    if (!options.pipelineCacheDir.empty())
+        pipelineCache_ = PipelineCacheFile(device_, physicalDevice_, options.pipelineCacheDir);
+}
+
+Context::~Context() {
+    (void)pipelineCache_.save(); // best effort: the next run compiles again without it
 }
 
 void Context::createInstance(const ContextOptions& options) {

@@ -65,7 +65,7 @@ ComputePipeline makeComputePipeline(const Context& ctx, const ComputePipelineDes
     const vk::raii::ShaderModule module = makeShaderModule(ctx, desc.shader);
     const vk::PipelineShaderStageCreateInfo stage({}, vk::ShaderStageFlagBits::eCompute, *module,
                                                   "main", desc.specialization);
-    result.pipeline = vk::raii::Pipeline(ctx.device(), nullptr,
+    result.pipeline = vk::raii::Pipeline(ctx.device(), ctx.pipelineCache(),
                                          vk::ComputePipelineCreateInfo({}, stage, *result.layout));
     ctx.name(result.pipeline, base);
     return result;

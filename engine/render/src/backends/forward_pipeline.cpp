@@ -187,7 +187,7 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
                                         desc_.depth ? &depthStencil : nullptr, &blend,
                                         &dynamicState, *layout_);
     info.setPNext(&rendering);
-    pipeline_ = vk::raii::Pipeline(ctx.device(), nullptr, info);
+    pipeline_ = vk::raii::Pipeline(ctx.device(), ctx.pipelineCache(), info);
     ctx.name(pipeline_, name + " pipeline");
 
     pushTemplate_.shadingIterations =

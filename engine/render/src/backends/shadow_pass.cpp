@@ -232,7 +232,7 @@ ShadowPass::ShadowPass(const vulkan::Context& ctx, const FramePlan& plan, const 
                                         &viewport, &rasterization, &multisample, &depthStencil,
                                         &blend, &dynamicState, *layout_);
     info.setPNext(&rendering);
-    pipeline_ = vk::raii::Pipeline(ctx.device(), nullptr, info);
+    pipeline_ = vk::raii::Pipeline(ctx.device(), ctx.pipelineCache(), info);
     ctx.name(pipeline_, name + " pipeline");
 }
 

@@ -311,7 +311,7 @@ void VolumeBackend::buildPipeline() {
     vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &inputAssembly, nullptr, &viewport,
                                         &rasterization, &multisample, nullptr, &blend, &dynamicState, *layout_);
     info.setPNext(&rendering);
-    pipeline_ = vk::raii::Pipeline(ctx_.device(), nullptr, info);
+    pipeline_ = vk::raii::Pipeline(ctx_.device(), ctx_.pipelineCache(), info);
     ctx_.name(pipeline_, "volume.slices pipeline");
 }
 

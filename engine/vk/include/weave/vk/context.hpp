@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -22,6 +23,7 @@
 
 #include "weave/vk/device_info.hpp"
 #include "weave/vk/device_selection.hpp"
+#include "weave/vk/pipeline_cache.hpp"
 #include "weave/vk/validation.hpp"
 #include "weave/vk/vulkan.hpp"
 
@@ -47,10 +49,14 @@ struct ContextOptions {
     // glfwGetPhysicalDevicePresentationSupport(instance, device, family).
     std::function<bool(vk::Instance, vk::PhysicalDevice, uint32_t queueFamily)> presentSupport;
     std::string applicationName = "weave";
+    // A folder for the on-disk pipeline cache (pipeline_cache.hpp): loaded when the context is
+    // made, saved when it is destroyed. Empty: no file (pipelines are compiled every run).
+    std::filesystem::path pipelineCacheDir;
 };
 
 // `options` with what the environment asks for and the options leave open: WEAVE_DEVICE
-// fills an empty device; WEAVE_VALIDATE=1 turns validation on (never off).
+// fills an empty device; WEAVE_VALIDATE=1 turns validation on (never off);
+// WEAVE_PIPELINE_CACHE fills an empty pipelineCacheDir.
 ContextOptions withEnvironment(ContextOptions options);
 
 // mallopt(M_TRIM_THRESHOLD, INT_MAX) and M_MMAP_THRESHOLD 32 MiB, once per process: glibc
@@ -68,6 +74,8 @@ public:
     explicit Context(ContextOptions options = {});
     Context(const Context&) = delete;
     Context& operator=(const Context&) = delete;
+    // Saves the pipeline cache (when it has a folder); a failure to save is not an error.
+    ~Context();
 
     const vk::raii::Instance& instance() const { return instance_; }
     const vk::raii::PhysicalDevice& physicalDevice() const { return physicalDevice_; }
@@ -101,6 +109,10 @@ public:
 
     void waitIdle() const { device_.waitIdle(); }
 
+    // Every pipeline is created with this cache (a null handle without one is valid too).
+    const vk::raii::PipelineCache& pipelineCache() const { return pipelineCache_.cache(); }
+    const PipelineCacheFile& pipelineCacheFile() const { return pipelineCache_; }
+
 private:
     void createInstance(const ContextOptions& options);
     void chooseDevice(const ContextOptions& options);
@@ -121,6 +133,7 @@ private:
     vk::raii::Device device_ = nullptr;
     vk::raii::Queue queue_ = nullptr;
     vk::raii::CommandPool commandPool_ = nullptr;
+    PipelineCacheFile pipelineCache_; // after the device: destroyed before it
 };
 
 template <class Handle>

@@ -118,7 +118,10 @@ FramePlan planScene(const RenderRequest& request) {
     return planFrame(request, scene, PlanLimits{}).plan;
 }
 
-RenderReport renderScene(const RenderRequest& request) {
+namespace {
+
+// Renders on `ctx`; report.validationMessages is left to the caller (the log's growth).
+RenderReport renderOn(const vulkan::Context& ctx, const RenderRequest& request) {
     if (request.repeat < 1 || request.warmup < 0)
         throw RenderError("repeat must be >= 1 and warmup >= 0");
     scene::Scene scene =
@@ -129,39 +132,59 @@ RenderReport renderScene(const RenderRequest& request) {
     RenderReport report;
     report.scene = request.scene;
     report.repeat = request.repeat;
+    report.device = ctx.info().name;
+    RenderSession session(ctx, request, std::move(scene));
+    report.plan = session.plan();
+
+    for (int i = 0; i < request.warmup; ++i) (void)session.renderFrame();
+    std::vector<double> raster, resolve, total, wall;
+    for (int i = 0; i < request.repeat; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        FrameResult frame = session.renderFrame();
+        const auto end = std::chrono::steady_clock::now();
+        wall.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+        raster.push_back(frame.timings.rasterMs);
+        resolve.push_back(frame.timings.resolveMs);
+        total.push_back(frame.timings.totalMs);
+        report.frame = std::move(frame);
+    }
+    report.frame.timings = {median(raster), median(resolve), median(total)};
+    report.minTimings = {*std::min_element(raster.begin(), raster.end()),
+                         *std::min_element(resolve.begin(), resolve.end()),
+                         *std::min_element(total.begin(), total.end())};
+    report.maxTimings = {*std::max_element(raster.begin(), raster.end()),
+                         *std::max_element(resolve.begin(), resolve.end()),
+                         *std::max_element(total.begin(), total.end())};
+    report.wallMs = median(wall);
+    return report;
+}
+
+void printValidation(const RenderReport& report, const vulkan::ValidationLog& log) {
+    if (report.validationMessages > 0)
+        std::cerr << "weave: " << report.validationMessages << " validation message(s):\n"
+                  << log.summary() << "\n";
+}
+
+} // namespace
+
+RenderReport renderScene(const RenderRequest& request) {
     std::shared_ptr<const vulkan::ValidationLog> log;
+    RenderReport report;
     {
         vulkan::Context ctx(vulkan::withEnvironment(request.context));
         log = ctx.sharedValidationLog();
-        report.device = ctx.info().name;
-        RenderSession session(ctx, request, std::move(scene));
-        report.plan = session.plan();
-
-        for (int i = 0; i < request.warmup; ++i) (void)session.renderFrame();
-        std::vector<double> raster, resolve, total, wall;
-        for (int i = 0; i < request.repeat; ++i) {
-            const auto start = std::chrono::steady_clock::now();
-            FrameResult frame = session.renderFrame();
-            const auto end = std::chrono::steady_clock::now();
-            wall.push_back(std::chrono::duration<double, std::milli>(end - start).count());
-            raster.push_back(frame.timings.rasterMs);
-            resolve.push_back(frame.timings.resolveMs);
-            total.push_back(frame.timings.totalMs);
-            report.frame = std::move(frame);
-        }
-        report.frame.timings = {median(raster), median(resolve), median(total)};
-        report.minTimings = {*std::min_element(raster.begin(), raster.end()),
-                             *std::min_element(resolve.begin(), resolve.end()),
-                             *std::min_element(total.begin(), total.end())};
-        report.maxTimings = {*std::max_element(raster.begin(), raster.end()),
-                             *std::max_element(resolve.begin(), resolve.end()),
-                             *std::max_element(total.begin(), total.end())};
-        report.wallMs = median(wall);
+        report = renderOn(ctx, request);
     } // the session, the scene and the context are gone: their messages are in the log
     report.validationMessages = log->count();
-    if (report.validationMessages > 0)
-        std::cerr << "weave: " << report.validationMessages << " validation message(s):\n"
-                  << log->summary() << "\n";
+    printValidation(report, *log);
+    return report;
+}
+
+RenderReport renderScene(const RenderRequest& request, const vulkan::Context& ctx) {
+    const std::size_t before = ctx.sharedValidationLog()->count();
+    RenderReport report = renderOn(ctx, request); // the session is gone: its messages counted
+    report.validationMessages = ctx.sharedValidationLog()->count() - before;
+    printValidation(report, *ctx.sharedValidationLog());
     return report;
 }
 

@@ -92,5 +92,10 @@ FramePlan planScene(const RenderRequest& request);
 // messages (when on) are printed on stderr and counted in the report. Throws as planScene,
 // RenderError for a backend not built, vulkan::VulkanError.
 RenderReport renderScene(const RenderRequest& request);
+// The same on a context the caller owns and keeps (request.context is not used): a sweep
+// renders every configuration on one context (one device, one pipeline cache). The report's
+// validationMessages are the messages the context logged during this call; what the context
+// logs when it is destroyed is the caller's to count.
+RenderReport renderScene(const RenderRequest& request, const vulkan::Context& ctx);
 
 } // namespace weave::render

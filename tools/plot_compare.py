@@ -5,6 +5,9 @@ scheme / backend / filter through its spp values (labelled at each point). Volum
 (a non-zero `planes` column) are one line per scheme / backend / filter / framebuffer through
 their plane counts instead (labelled "<planes>p"): more planes cost more time.
 
+A study's rows (several scenes in the `scene` column) get one line per scene and
+scheme, and rows of scheme "table" one line per table (the `pattern` column).
+
 Usage: plot_compare.py --csv results.csv --out error_vs_time.png [--title TEXT]
 Needs matplotlib (Debian: python3-matplotlib); weave compare runs it with /usr/bin/python3.
 """
@@ -41,9 +44,15 @@ def main():
     def planes(row):
         return int(row.get("planes") or 0)
 
+    # A study (several scenes) draws one line per scene too, and each table of its own
+    # ("table" rows hold many tables).
+    scenes = sorted({row["scene"] for row in rows})
     lines = {}
     for row in rows:
-        key = (row["scheme"], row["backend"], row["filter"], row.get("framebuffer") or "")
+        scheme = row["scheme"] if row["scheme"] != "table" else row["pattern"]
+        if len(scenes) > 1:
+            scheme = f"{row['scene']}: {scheme}"
+        key = (scheme, row["backend"], row["filter"], row.get("framebuffer") or "")
         lines.setdefault(key, []).append(row)
     filters = sorted({key[2] for key in lines})
     volume = any(planes(r) > 0 for r in rows)

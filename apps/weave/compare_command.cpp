@@ -1,9 +1,14 @@
-// weave compare: one scene under every sampling scheme, backend, spp and filter asked for,
-// scored against a cached reference; results.csv, results.json, error_vs_time.png,
-// index.html and images/ in --out (engine/compare).
+// weave compare: one scene (or a study of several, --scenes) under every sampling scheme,
+// table, backend, spp and filter asked for, scored against a cached reference; results.csv,
+// summary.csv, results.json, error_vs_time.png, error_vs_cost.png, index.html, images/ and
+// renders/ in --out (engine/compare).
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <set>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -13,7 +18,10 @@
 #include "cli_util.hpp"
 #include "commands.hpp"
 #include "weave/compare/report.hpp"
+#include "weave/compare/study.hpp"
+#include "weave/compare/summary.hpp"
 #include "weave/compare/sweep.hpp"
+#include "weave/render/table_request.hpp"
 
 namespace weave::cli {
 
@@ -21,7 +29,9 @@ namespace {
 
 struct CompareFlags {
     std::string scene;
-    std::vector<std::string> schemes{"accum", "interleaved", "random"};
+    std::vector<std::string> scenes; // a study: every scene, each against its own reference
+    std::vector<std::string> tables; // shipped names, files, generator specs
+    std::vector<std::string> schemes{"accum", "interleaved", "random"}; // with --tables: accum
     std::vector<std::string> backends; // empty: the scene's (compare::defaultBackends)
     std::vector<int> spp;              // empty: the scene's (compare::defaultSpp)
     std::vector<int> planes;           // volumes; empty: 20, 40, 128
@@ -33,6 +43,7 @@ struct CompareFlags {
     int repeat = 3;
     int warmup = 1;
     std::string cache;
+    std::string pipelineCache; // empty: CACHE/pipelines
     std::string out;
     bool quick = false;
     bool noPlot = false;
@@ -47,7 +58,8 @@ constexpr int kMaxCompareSide = 4096;
 // (compare::defaultBackends, defaultSpp): the flat scenes' choice has no tables there.
 void applyQuick(CompareFlags& f, const CLI::App& cmd) {
     if (!f.quick) return;
-    if (cmd.count("--scene") == 0) f.scene = "fence";
+    if (cmd.count("--scene") == 0 && f.scenes.empty()) f.scene = "fence";
+    if (f.scene.empty()) f.scene = f.scenes.front();
     const Size2 size = parseSize("--size", cmd.count("--size") == 0 ? "128x128" : f.size, kMaxCompareSide);
     if (compare::loadSceneKind(f.scene, size.width, size.height) == compare::SceneKind::Flat) {
         if (cmd.count("--backends") == 0) f.backends = {"mask", "grids", "ssaa"};
@@ -69,13 +81,45 @@ int autoReferenceSpp(const std::vector<int>& spp, int passSpp) {
     return static_cast<int>(passes * passSpp);
 }
 
-compare::SweepRequest toRequest(const CompareFlags& f) {
-    if (f.scene.empty()) throw UsageError("--scene: a built-in scene name or a scene file is required");
+// --tables: each entry resolved once (render::requestTable: a shipped name, a file or a
+// generator spec); two entries of the same table name are an error (their rows and images
+// would collide).
+std::vector<render::TableRequest> requestTables(const std::vector<std::string>& entries) {
+    std::vector<render::TableRequest> tables;
+    std::set<std::string> names;
+    for (const std::string& entry : entries) {
+        render::TableRequest table;
+        try {
+            table = render::requestTable(entry);
+        } catch (const std::exception& e) {
+            throw UsageError(std::string("--tables: ") + e.what());
+        }
+        if (!table.hasTable())
+            throw UsageError("--tables: '" + entry + "' is not a table (random is a scheme: "
+                             "--schemes random)");
+        if (!names.insert(table.table->name).second)
+            throw UsageError("--tables: '" + entry + "' is the table " + table.table->name +
+                             ", which is already in the list");
+        tables.push_back(std::move(table));
+    }
+    return tables;
+}
+
+compare::SweepRequest toRequest(const CompareFlags& f, const CLI::App& cmd) {
+    if (f.scene.empty() && f.scenes.empty())
+        throw UsageError("--scene or --scenes: a built-in scene name or a scene file is required");
+    if (!f.scene.empty() && !f.scenes.empty())
+        throw UsageError("--scene and --scenes: give one scene with --scene or a list with --scenes");
     if (f.out.empty()) throw UsageError("--out: an output folder is required");
     compare::SweepRequest r;
-    r.scene = f.scene;
+    r.scene = f.scene.empty() ? f.scenes.front() : f.scene;
+    r.tables = requestTables(f.tables);
+    // A study of tables compares them with the Accumulation Buffer unless --schemes says
+    // otherwise, at the tables' own spp unless --spp says otherwise.
+    std::vector<std::string> schemes = f.schemes;
+    if (!r.tables.empty() && cmd.count("--schemes") == 0) schemes = {"accum"};
     r.schemes.clear();
-    for (const std::string& name : f.schemes) {
+    for (const std::string& name : schemes) {
         try {
             r.schemes.push_back(compare::parseScheme(name));
         } catch (const std::exception& e) {
@@ -99,6 +143,16 @@ compare::SweepRequest toRequest(const CompareFlags& f) {
         }
     }
     r.spp = f.spp;
+    if (r.spp.empty() && !r.tables.empty()) {
+        std::set<int> spp;
+        for (const render::TableRequest& t : r.tables)
+            spp.insert(int(std::lround(t.table->samplesPerPixel())));
+        r.spp.assign(spp.begin(), spp.end());
+    }
+    // Tables at other sub-pixel precisions than accum-1x1-S's need a 1x1 baseline at theirs.
+    if (std::find(r.schemes.begin(), r.schemes.end(), compare::Scheme::Accum) != r.schemes.end())
+        for (render::TableRequest& baseline : compare::studyBaselines(r.tables))
+            r.tables.push_back(std::move(baseline));
     for (int planes : f.planes) {
         if (planes < 1 || planes > render::kMaxVolumePlanes)
             throw UsageError("--planes: " + std::to_string(planes) + " must be between 1 and " +
@@ -127,32 +181,69 @@ compare::SweepRequest toRequest(const CompareFlags& f) {
     r.reference.spp = f.referenceSpp > 0 ? f.referenceSpp : autoReferenceSpp(r.spp, r.reference.passSpp);
     r.reference.cacheDir = f.cache.empty() ? std::filesystem::path(f.out) / ".cache"
                                            : std::filesystem::path(f.cache);
+    // Pipelines compiled once per device, driver and shader build, beside the references.
+    r.context.pipelineCacheDir = f.pipelineCache.empty() ? r.reference.cacheDir / "pipelines"
+                                                         : std::filesystem::path(f.pipelineCache);
     r.context.device = f.device;
     r.context.validation = f.validate;
     r.context = vulkan::withEnvironment(r.context);
-    try {
-        compare::validate(r);
-    } catch (const compare::CompareError& e) {
-        throw UsageError(e.what());
-    }
+    if (f.scenes.empty()) {
+        try {
+            compare::validate(r);
+        } catch (const compare::CompareError& e) {
+            throw UsageError(e.what());
+        }
+    } // a study validates every scene before it renders (compare::runStudy)
     return r;
 }
 
-// A progress bar on stderr: redrawn in place on a terminal, one line per step otherwise
-// (logs stay readable).
+// "1h02m", "3m05s", "42s".
+std::string duration(double seconds) {
+    const long s = std::lround(std::max(0.0, seconds));
+    char text[32];
+    if (s >= 3600) std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, s / 60 % 60);
+    else if (s >= 60) std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
+    else std::snprintf(text, sizeof text, "%lds", s);
+    return text;
+}
+
+// A progress bar with the elapsed time and an estimate of the time left on stderr: redrawn in
+// place on a terminal, one line per step otherwise (logs stay readable). The estimate
+// extrapolates the rate since the last step that loaded a result (renders/, the reference
+// cache) instead of rendering it, so that a resumed run's loaded results do not make it
+// optimistic.
 class ProgressBar {
 public:
-    ProgressBar() : terminal_(isatty(STDERR_FILENO) != 0) {}
-    void operator()(int done, int total, const std::string& what) {
+    ProgressBar() : terminal_(isatty(STDERR_FILENO) != 0), start_(Clock::now()) {}
+    void operator()(double fraction, const std::string& what) {
         constexpr int kWidth = 30;
-        const int filled = total > 0 ? done * kWidth / total : kWidth;
+        fraction = std::clamp(fraction, 0.0, 1.0);
+        const int filled = int(fraction * kWidth);
         std::string bar(std::size_t(filled), '#');
         bar.resize(kWidth, '.');
+        const Clock::time_point now = Clock::now();
+        const bool loaded = what.find("(done before)") != std::string::npos ||
+                            what.find("(before)") != std::string::npos ||
+                            what.find("(from the cache)") != std::string::npos;
+        if (loaded || !working_) { // the rate counts from the last step that did no work
+            working_ = !loaded;
+            workStart_ = now;
+            base_ = fraction;
+        }
+        std::string eta = "";
+        const double worked = fraction - base_;
+        if (working_ && worked > 0 && fraction < 1) {
+            const double seconds = std::chrono::duration<double>(now - workStart_).count();
+            eta = ", ETA " + duration(seconds / worked * (1 - fraction));
+        }
+        const std::string elapsed =
+            duration(std::chrono::duration<double>(now - start_).count());
         if (terminal_)
-            std::fprintf(stderr, "\r\033[K[%s] %d/%d %s", bar.c_str(), done, total, what.c_str());
+            std::fprintf(stderr, "\r\033[K[%s] %3d%% %s%s %s", bar.c_str(), int(fraction * 100),
+                         elapsed.c_str(), eta.c_str(), what.c_str());
         else
-            std::fprintf(stderr, "weave compare: [%s] %d/%d %s\n", bar.c_str(), done, total,
-                         what.c_str());
+            std::fprintf(stderr, "weave compare: [%s] %3d%% %s%s %s\n", bar.c_str(),
+                         int(fraction * 100), elapsed.c_str(), eta.c_str(), what.c_str());
         std::fflush(stderr);
     }
     // A line of its own that the next redraw does not overwrite.
@@ -164,41 +255,67 @@ public:
     }
 
 private:
+    using Clock = std::chrono::steady_clock;
     bool terminal_;
+    Clock::time_point start_, workStart_;
+    bool working_ = false;
+    double base_ = 0;
 };
 
-void runCompare(const CompareFlags& flags) {
-    const compare::SweepRequest request = toRequest(flags);
+void runCompare(const CompareFlags& flags, const CLI::App& cmd) {
+    const compare::SweepRequest request = toRequest(flags, cmd);
     if (!flags.noPlot) compare::checkPlotting();
     const std::filesystem::path out(flags.out);
     compare::prepareOutputDir(out);
 
     ProgressBar bar;
-    const compare::SweepResult result =
-        compare::runSweep(request, out, [&](int done, int total, const std::string& what) {
-            bar(done, total, what);
-        },
-        [&](const std::string& message) { bar.message(message); });
-    bar.finish();
-    compare::writeReport(result, request, out, {.plot = !flags.noPlot});
-
-    for (const compare::SkippedCombination& s : result.skipped) {
-        const std::string volume = s.planes > 0 ? ", " + std::to_string(s.planes) + " planes " + s.framebuffer : "";
-        std::fprintf(stderr, "weave compare: skipped %s / %s, %d spp, %s%s: %s\n", s.scheme.c_str(),
-                     s.backend.c_str(), s.spp, s.filter.c_str(), volume.c_str(), s.reason.c_str());
+    const auto log = [&](const std::string& message) { bar.message(message); };
+    std::vector<compare::SweepResult> results;
+    if (flags.scenes.empty()) {
+        results.push_back(compare::runSweep(
+            request, out,
+            [&](int done, int total, const std::string& what) {
+                bar(total > 0 ? double(done) / total : 1.0, what);
+            },
+            log));
+    } else {
+        try {
+            results = compare::runStudy(request, flags.scenes, out, std::ref(bar), log);
+        } catch (const compare::CompareError& e) {
+            throw UsageError(e.what());
+        }
     }
-    for (const compare::SweepResult::ReferenceCheck& c : result.referenceChecks)
-        if (!c.converged)
-            std::fprintf(stderr,
-                         "weave compare: WARNING: the %s reference is NOT converged enough to "
-                         "judge these images: its error estimate (RMSE %.3g, low-pass %.3g) is "
-                         "not below a tenth of the smallest error it judges (RMSE %.3g, "
-                         "low-pass %.3g); raise --reference-spp (recorded in results.json)\n",
-                         c.filter.c_str(), c.estimate, c.lowpassEstimate, c.smallestRmse,
-                         c.smallestLowpassRmse);
-    std::fprintf(stderr, "weave compare: wrote %s (%zu rows, %zu skipped), results.json, %sindex.html, images/\n",
-                 (out / "results.csv").string().c_str(), result.rows.size(), result.skipped.size(),
-                 flags.noPlot ? "" : "error_vs_time.png, ");
+    bar.finish();
+    const compare::ReportOptions options{.plot = !flags.noPlot};
+    if (flags.scenes.empty()) compare::writeReport(results.front(), request, out, options);
+    else compare::writeStudyReport(results, out, options);
+
+    std::size_t rows = 0, skipped = 0;
+    for (const compare::SweepResult& result : results) {
+        rows += result.rows.size();
+        skipped += result.skipped.size();
+        const std::string scene = compare::sceneLabel(result.request.scene);
+        for (const compare::SkippedCombination& s : result.skipped) {
+            const std::string volume = s.planes > 0 ? ", " + std::to_string(s.planes) + " planes " + s.framebuffer : "";
+            std::fprintf(stderr, "weave compare: skipped %s %s / %s, %d spp, %s%s: %s\n",
+                         scene.c_str(), s.scheme.c_str(), s.backend.c_str(), s.spp,
+                         s.filter.c_str(), volume.c_str(), s.reason.c_str());
+        }
+        for (const compare::SweepResult::ReferenceCheck& c : result.referenceChecks)
+            if (!c.converged)
+                std::fprintf(stderr,
+                             "weave compare: WARNING: the %s %s reference is NOT converged enough "
+                             "to judge these images: its error estimate (RMSE %.3g, low-pass "
+                             "%.3g) is not below a tenth of the smallest error it judges (RMSE "
+                             "%.3g, low-pass %.3g); raise --reference-spp (recorded in "
+                             "results.json)\n",
+                             scene.c_str(), c.filter.c_str(), c.estimate, c.lowpassEstimate,
+                             c.smallestRmse, c.smallestLowpassRmse);
+    }
+    std::fprintf(stderr, "weave compare: wrote %s (%zu rows, %zu skipped), summary.csv, "
+                         "results.json, %sindex.html, images/, renders/\n",
+                 (out / "results.csv").string().c_str(), rows, skipped,
+                 flags.noPlot ? "" : "error_vs_time.png, error_vs_cost.png, ");
 }
 
 } // namespace
@@ -211,6 +328,17 @@ void addCompareCommand(CLI::App& app, Actions& actions) {
     cmd->add_option("--scene", f->scene, "Built-in scene (zoneplate, checker-horizon, fence, "
                                           "triangles; wheel: motion blur; marschner-lobb, "
                                           "walnut: volumes) or a scene file (--quick: fence)");
+    cmd->add_option("--scenes", f->scenes,
+                    "A study: several scenes (built-in names, scene JSON or glTF files, "
+                    "comma-separated), each against its own cached reference, with a summary "
+                    "across them (summary.csv); instead of --scene")
+        ->delimiter(',');
+    cmd->add_option("--tables", f->tables,
+                    "Tables compared beside the schemes, each at its own spp (comma-separated): "
+                    "shipped names, table files, or generator specs METHOD:WxH:SPP[:bits=B]"
+                    "[:seed=N][:stratified=0|1][:dims=xy+t] (e.g. bluenoise:4x4:4:bits=4:seed=1); "
+                    "with --tables the schemes default to accum and --spp to the tables' spp")
+        ->delimiter(',');
     cmd->add_option("--schemes", f->schemes, "accum, interleaved, random (comma-separated)")
         ->delimiter(',')
         ->capture_default_str();
@@ -243,7 +371,12 @@ void addCompareCommand(CLI::App& app, Actions& actions) {
     cmd->add_option("--repeat", f->repeat, "Timed frames per render (median)")->capture_default_str();
     cmd->add_option("--warmup", f->warmup, "Untimed frames first")->capture_default_str();
     cmd->add_option("--cache", f->cache, "Reference cache folder (default: OUT/.cache)");
-    cmd->add_option("--out", f->out, "Output folder")->required();
+    cmd->add_option("--pipeline-cache", f->pipelineCache,
+                    "On-disk Vulkan pipeline cache folder (default: the --cache folder's "
+                    "pipelines/)");
+    cmd->add_option("--out", f->out, "Output folder (a rerun of the same command resumes from "
+                                      "its renders/)")
+        ->required();
     cmd->add_flag("--quick", f->quick, "A small sweep: fence (unless --scene), mask, grids and "
                                         "ssaa at 4 and 16 spp, 128x128, 2 seeds, 1 timed frame");
     cmd->add_flag("--no-plot", f->noPlot, "Do not draw error_vs_time.png (no matplotlib needed)");
@@ -251,7 +384,7 @@ void addCompareCommand(CLI::App& app, Actions& actions) {
     cmd->add_flag("--validate", f->validate, "Khronos validation layer on (or WEAVE_VALIDATE=1)");
     actions.emplace_back(cmd, [f, cmd] {
         applyQuick(*f, *cmd);
-        runCompare(*f);
+        runCompare(*f, *cmd);
     });
 }
 

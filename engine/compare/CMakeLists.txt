@@ -10,6 +10,13 @@ add_library(weave_compare STATIC
     src/reference.cpp
     src/exact_reference.cpp
     src/sweep.cpp
+    src/scheme.cpp
+    src/render_cache.cpp
+    src/study.cpp
+    src/summary.cpp
+    src/report_csv.cpp
+    src/report_json.cpp
+    src/report_html.cpp
     src/statistics.cpp
     src/insets.cpp
     src/report.cpp

@@ -257,7 +257,8 @@ std::optional<Reference> readReferenceCache(const std::filesystem::path& file,
 
 Reference makeReference(const std::string& scene, int width, int height,
                         const resolve::Filter& filter, const ReferenceOptions& options,
-                        const vulkan::ContextOptions& context, const ReferenceLog& log) {
+                        const vulkan::ContextOptions& context, const ReferenceLog& log,
+                        const vulkan::Context* shared) {
     validate(options);
     Reference reference = passReferenceHeader("random", scene, width, height, filter, options);
     std::size_t validationMessages = 0;
@@ -274,7 +275,8 @@ Reference makeReference(const std::string& scene, int width, int height,
         request.repeat = 1;
         request.warmup = 0;
         request.context = context;
-        render::RenderReport report = render::renderScene(request);
+        render::RenderReport report =
+            shared ? render::renderScene(request, *shared) : render::renderScene(request);
         validationMessages += report.validationMessages;
         return std::move(report.frame.image);
     });
@@ -284,7 +286,8 @@ Reference makeReference(const std::string& scene, int width, int height,
 
 Reference makeTableReference(const std::string& sceneName, int width, int height,
                              const resolve::Filter& filter, const ReferenceOptions& options,
-                             const vulkan::ContextOptions& context, const ReferenceLog& log) {
+                             const vulkan::ContextOptions& context, const ReferenceLog& log,
+                             const vulkan::Context* shared) {
     validate(options);
     const scene::Scene scene = scene::loadScene(sceneName, width, height);
     const scene::SceneFeatures features = scene.features();
@@ -299,11 +302,13 @@ Reference makeTableReference(const std::string& sceneName, int width, int height
     // the setup path of every render) with its own table, over the same loaded scene.
     std::shared_ptr<const vulkan::ValidationLog> validation;
     std::optional<vulkan::Context> ctx;
+    const std::size_t before = shared ? shared->sharedValidationLog()->count() : 0;
     reference = passReference(std::move(reference), width, height, options, log, [&](int pass) {
-        if (!ctx) {
+        if (!ctx && !shared) {
             ctx.emplace(vulkan::withEnvironment(context));
             validation = ctx->sharedValidationLog();
         }
+        if (shared) validation = shared->sharedValidationLog();
         sp::GeneratorOptions generator;
         generator.method = sp::Method::Jitter;
         generator.spp = options.passSpp;
@@ -317,12 +322,12 @@ Reference makeTableReference(const std::string& sceneName, int width, int height
         request.settings.filter = filter;
         request.backendName = "multipass";
         request.table = render::TableRequest::of(sp::generateTable(generator));
-        render::RenderSession session(*ctx, request, scene);
+        render::RenderSession session(shared ? *shared : *ctx, request, scene);
         return std::move(session.renderFrame().image);
     });
     ctx.reset(); // its last messages (object destruction) are in the log now
     if (validation) {
-        reference.validationMessages = validation->count();
+        reference.validationMessages = validation->count() - before;
         if (reference.validationMessages > 0)
             std::cerr << "weave: " << reference.validationMessages
                       << " validation message(s) in the reference:\n"

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "render_cache.hpp"
 #include "statistics.hpp"
 #include "weave/compare/exact_reference.hpp"
 #include "weave/io/image_io.hpp"
@@ -155,14 +156,9 @@ std::string describe(const SweepRequest& request, const Configuration& c) {
            c.filter.name() + volume + " on " + sceneLabel(request.scene);
 }
 
-bool isShipped(const std::string& name) {
-    const std::vector<std::string> shipped = sp::shippedTableNames();
-    return std::find(shipped.begin(), shipped.end(), name) != shipped.end();
-}
-
-// The reference of one filter (and, for volumes, one table).
 Reference referenceFor(const SweepRequest& request, SceneKind kind, const resolve::Filter& filter,
-                       const render::TableRequest& pattern, const ReferenceLog& log) {
+                       const render::TableRequest& pattern, const ReferenceLog& log,
+                       const vulkan::Context& ctx) {
     switch (kind) {
     case SceneKind::Moving:
         return makeWheelReference(request.scene, request.width, request.height, filter,
@@ -173,141 +169,38 @@ Reference referenceFor(const SweepRequest& request, SceneKind kind, const resolv
     case SceneKind::Lens:
     case SceneKind::Lit:
         return makeTableReference(request.scene, request.width, request.height, filter,
-                                  request.reference, request.context, log);
+                                  request.reference, request.context, log, &ctx);
     case SceneKind::Flat: break;
     }
     return makeReference(request.scene, request.width, request.height, filter, request.reference,
-                         request.context, log);
-}
-
-// Characters outside [A-Za-z0-9._-] become '-', so that any scene file name makes a plain
-// file name.
-std::string fileSafe(std::string name) {
-    for (char& c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-')
-            c = '-';
-    return name;
+                         request.context, log, &ctx);
 }
 
 void writeExrImage(const io::Image& image, const std::filesystem::path& outDir,
                    const std::string& name) {
-    std::filesystem::create_directories(outDir / "images");
-    io::writeExr(image, (outDir / "images" / name).string());
+    writeExrAtomically(image, outDir / "images" / name);
+}
+
+RenderKeyInputs keyInputs(const SweepRequest& request, const Configuration& c,
+                          const Reference& reference) {
+    RenderKeyInputs in;
+    in.scene = request.scene;
+    in.width = request.width;
+    in.height = request.height;
+    in.backend = render::toString(c.backend);
+    in.spp = c.spp;
+    in.filter = c.filter.name();
+    in.table = c.table.hasTable() ? sp::serializeTable(*c.table.table) : c.table.source;
+    in.seeds = c.seeds;
+    in.planes = c.planes;
+    in.framebuffer = c.framebuffer ? render::toString(*c.framebuffer) : "";
+    in.repeat = request.repeat;
+    in.warmup = request.warmup;
+    in.referenceKey = reference.key;
+    return in;
 }
 
 } // namespace
-
-std::string toString(Scheme scheme) {
-    switch (scheme) {
-    case Scheme::Accum: return "accum";
-    case Scheme::Interleaved: return "interleaved";
-    case Scheme::Random: return "random";
-    }
-    return "?";
-}
-
-Scheme parseScheme(const std::string& name) {
-    if (name == "accum") return Scheme::Accum;
-    if (name == "interleaved") return Scheme::Interleaved;
-    if (name == "random") return Scheme::Random;
-    throw CompareError("unknown scheme '" + name + "' (expected accum, interleaved, random)");
-}
-
-std::string toString(SceneKind kind) {
-    switch (kind) {
-    case SceneKind::Flat: return "flat";
-    case SceneKind::Moving: return "moving";
-    case SceneKind::Volume: return "volume";
-    case SceneKind::Lens: return "lens";
-    case SceneKind::Lit: return "lit";
-    }
-    return "?";
-}
-
-SceneKind sceneKindOf(const scene::SceneFeatures& features) {
-    if (features.hasVolume) return SceneKind::Volume;
-    if (features.hasMotion) return SceneKind::Moving;
-    if (features.hasAperture) return SceneKind::Lens;
-    if (features.hasAreaLight) return SceneKind::Lit;
-    return SceneKind::Flat;
-}
-
-SceneKind loadSceneKind(const std::string& scene, int width, int height) {
-    return sceneKindOf(scene::loadScene(scene, width, height).features());
-}
-
-std::string tableForScheme(Scheme scheme, int spp, SceneKind kind) {
-    const std::string s = std::to_string(spp);
-    const std::string name = toString(scheme);
-    if (kind == SceneKind::Volume && spp != 1)
-        throw CompareError("--spp: " + s + " for a volume scene; volumes are sliced at 1 sample "
-                           "per pixel (xys tables), so --spp must be 1");
-    if (scheme == Scheme::Random) return "random";
-    if (kind == SceneKind::Volume) {
-        return scheme == Scheme::Accum ? "accum-1x1-1-xys" : "il-4x4-1-xys";
-    }
-    if (kind == SceneKind::Moving || kind == SceneKind::Lens || kind == SceneKind::Lit) {
-        const char* dims = kind == SceneKind::Moving ? "xyt" : kind == SceneKind::Lens ? "xy-lens" : "xyl";
-        const char* what = kind == SceneKind::Moving ? "a time dimension on this moving scene"
-                           : kind == SceneKind::Lens ? "a lens dimension on this scene with an aperture"
-                                                     : "a light dimension on this scene with an area light";
-        const std::string suffix = s + "-" + dims;
-        std::vector<std::string> candidates;
-        if (scheme == Scheme::Accum) candidates = {"accum-1x1-" + suffix};
-        else if (kind == SceneKind::Moving && spp == 16) candidates = {"il-2x2-16-xyt"};
-        else candidates = {"il-4x4-" + suffix, "il-2x2-" + suffix};
-        for (const std::string& table : candidates)
-            if (isShipped(table)) return table;
-        const std::string family = scheme == Scheme::Accum ? "accum-" : "il-";
-        std::string shipped;
-        for (const std::string& table : sp::shippedTableNames())
-            if (table.starts_with(family) && table.ends_with(std::string("-") + dims))
-                shipped += (shipped.empty() ? "" : ", ") + table;
-        throw CompareError("--spp: scheme " + name + " has no table with " + what + " for " + s +
-                           " spp (" + candidates.front() + " is not shipped; " + name +
-                           " has " + shipped + ")");
-    }
-    if (scheme == Scheme::Interleaved) {
-        try {
-            return render::defaultTableFor(spp);
-        } catch (const render::RenderError&) {
-            throw CompareError("scheme interleaved has no shipped table for " + s + " spp (il-4x4-" +
-                               s + " or il-2x2-" + s + ")");
-        }
-    }
-    const std::string table = "accum-1x1-" + s;
-    if (!isShipped(table))
-        throw CompareError("scheme accum has no shipped table for " + s + " spp (" + table + ")");
-    return table;
-}
-
-std::vector<int> defaultSpp(SceneKind kind) {
-    switch (kind) {
-    case SceneKind::Moving: return {16};
-    case SceneKind::Volume: return {1};
-    case SceneKind::Lens:
-    case SceneKind::Lit: return {4, 16};
-    case SceneKind::Flat: break;
-    }
-    return {1, 4, 16};
-}
-
-std::vector<render::BackendKind> defaultBackends(SceneKind kind) {
-    switch (kind) {
-    case SceneKind::Moving:
-    case SceneKind::Lens:
-    case SceneKind::Lit: return {BackendKind::Grids, BackendKind::Multipass};
-    case SceneKind::Volume: return {BackendKind::Grids};
-    case SceneKind::Flat: break;
-    }
-    return {BackendKind::Mask};
-}
-
-std::vector<int> defaultPlanes() { return {20, 40, 128}; }
-
-std::vector<render::FramebufferFormat> defaultFramebuffers() {
-    return {render::FramebufferFormat::Rgba8, render::FramebufferFormat::Rgba16f};
-}
 
 namespace {
 
@@ -329,34 +222,30 @@ SweepRequest withSceneDefaults(const SweepRequest& request) {
     return withDefaultsOf(request, loadSceneKind(request.scene, request.width, request.height));
 }
 
-std::string sceneLabel(const std::string& scene) {
-    if (scene::isBuiltinScene(scene)) return scene;
-    return std::filesystem::path(scene).stem().string();
-}
-
-std::string imageName(const std::string& scene, const std::string& pattern,
-                      const std::string& backend, const std::string& filter, int spp, int planes,
-                      const std::string& framebuffer) {
-    std::string name = sceneLabel(scene) + "_" + pattern + "_" + backend + "_" + filter + "_" +
-                       std::to_string(spp);
-    if (planes > 0) name += "_" + std::to_string(planes) + "p_" + framebuffer;
-    return fileSafe(name) + ".exr";
-}
-
-std::string referenceImageName(const std::string& scene, const std::string& filter,
-                               const std::string& pattern) {
-    return fileSafe(sceneLabel(scene) + "_reference_" + filter + (pattern.empty() ? "" : "_" + pattern)) +
-           ".exr";
-}
-
 void validate(const SweepRequest& given) {
     if (given.scene.empty()) throw CompareError("--scene: a scene name or file is required");
     if (given.schemes.empty()) throw CompareError("--schemes: at least one scheme is required");
     if (given.filters.empty()) throw CompareError("--filters: at least one filter is required");
-    for (const render::TableRequest& table : given.tables)
+    for (const render::TableRequest& table : given.tables) {
         if (!table.hasTable())
             throw CompareError("tables: '" + table.source + "' is not a table (random and the "
                                "default are schemes)");
+        const double spp = table.table->samplesPerPixel();
+        if (spp != std::round(spp))
+            throw CompareError("--tables: '" + table.source + "' has " + std::to_string(spp) +
+                               " samples per pixel on average; a table is compared at a whole "
+                               "spp (give every cell the same count: stratified=1)");
+        if (!given.spp.empty() && !given.schemes.empty() &&
+            std::find(given.spp.begin(), given.spp.end(), int(spp)) == given.spp.end()) {
+            std::string list;
+            for (int s : given.spp) list += (list.empty() ? "" : ",") + std::to_string(s);
+            throw CompareError("--tables: '" + table.source + "' has " +
+                               std::to_string(int(spp)) + " spp, but the schemes it is judged "
+                               "against are at --spp " + list + ": a table is compared with "
+                               "tables of its own spp (add " + std::to_string(int(spp)) +
+                               " to --spp or drop the table)");
+        }
+    }
     if (given.width < 1 || given.height < 1)
         throw CompareError("--size: both sides must be at least 1");
     if (given.seeds < 1 || given.seeds > 64)
@@ -425,8 +314,17 @@ void validate(const SweepRequest& given) {
 }
 
 SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& outDir,
-                     const SweepProgress& progress, const ReferenceLog& log) {
+                     const SweepProgress& progress, const ReferenceLog& log,
+                     const vulkan::Context* context) {
     SweepResult result;
+    // One context for the whole sweep, made when something needs rendering (a rerun that
+    // loads every result touches no device); its messages at destruction are counted below.
+    std::optional<vulkan::Context> own;
+    const auto device = [&]() -> const vulkan::Context& {
+        if (context) return *context;
+        if (!own) own.emplace(vulkan::withEnvironment(given.context));
+        return *own;
+    };
     result.request = withSceneDefaults(given);
     const SweepRequest& request = result.request;
     validate(request);
@@ -473,7 +371,7 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
             const std::string what =
                 "reference " + filter.name() + (name.empty() ? "" : " " + name);
             if (progress) progress(done, total, what);
-            Reference reference = referenceFor(request, kind, filter, pattern, log);
+            Reference reference = referenceFor(request, kind, filter, pattern, log, device());
             result.validationMessages += reference.validationMessages;
             writeExrImage(reference.image, outDir,
                           referenceImageName(request.scene, filter.name(), name));
@@ -494,7 +392,6 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
                                           c.planes, framebufferName, c.skipReason});
                 continue;
             }
-            if (progress) progress(done, total, describe(request, c));
             const Reference& reference = referenceOf(c.tableName());
             SweepRow row;
             row.scene = sceneLabel(request.scene);
@@ -507,11 +404,30 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
             row.planes = c.planes;
             row.framebuffer = framebufferName;
             row.seeds = c.seeds;
+            if (c.table.hasTable()) {
+                row.tileWidth = c.table.table->tileWidth;
+                row.tileHeight = c.table.table->tileHeight;
+                row.subPixelBits = c.table.table->subPixelBits;
+            }
+            const std::string key = renderKey(keyInputs(request, c, reference));
+            if (std::optional<StoredRender> stored = readRenderResult(outDir, key)) {
+                if (stored->row) {
+                    result.rows.push_back(std::move(*stored->row));
+                    step(c.seeds, describe(request, c) + " (done before)");
+                } else {
+                    result.skipped.push_back({c.scheme, row.backend, row.filter, c.spp, c.planes,
+                                              framebufferName, stored->skipReason});
+                    step(c.seeds, "skipped " + describe(request, c) + " (before)");
+                }
+                continue;
+            }
+            if (progress) progress(done, total, describe(request, c));
             std::vector<double> raster, resolveMs, totalMs, wall, rmses, psnrs, ssims, lowpass,
                 peaks;
             const auto skip = [&](const std::string& reason) {
                 result.skipped.push_back({c.scheme, row.backend, row.filter, c.spp, c.planes,
                                           framebufferName, reason});
+                writeRenderResult(outDir, key, {std::nullopt, reason});
                 step(c.seeds, "skipped " + describe(request, c) + ": " + reason);
             };
             try {
@@ -523,7 +439,7 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
                             randomMotionTable(c.spp, seed, outDir, randomTable));
                     else if (c.table.isRandom())
                         r.seed = std::uint32_t(seed);
-                    const render::RenderReport report = render::renderScene(r);
+                    const render::RenderReport report = render::renderScene(r, device());
                     if (result.device.empty()) result.device = report.device;
                     result.validationMessages += report.validationMessages;
                     raster.push_back(report.frame.timings.rasterMs);
@@ -566,7 +482,7 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
             row.lowpassRmseStd = standardDeviation(lowpass);
             row.image = "images/" + imageName(request.scene, row.pattern, row.backend, row.filter,
                                               row.spp, row.planes, row.framebuffer);
-            writeExrImage(row.rendered, outDir, row.image.substr(std::string("images/").size()));
+            writeRenderResult(outDir, key, {row, {}});
             result.rows.push_back(std::move(row));
             step(c.seeds, describe(request, c));
         }
@@ -589,6 +505,11 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
                               check.lowpassEstimate < 0.1 * check.smallestLowpassRmse;
             result.referenceChecks.push_back(check);
         }
+    }
+    if (own) { // every render of this sweep ran on it: its log, destruction included, is the count
+        const std::shared_ptr<const vulkan::ValidationLog> messages = own->sharedValidationLog();
+        own.reset();
+        result.validationMessages = std::max(result.validationMessages, messages->count());
     }
     return result;
 }

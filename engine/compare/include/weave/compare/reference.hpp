@@ -86,9 +86,12 @@ using ReferenceLog = std::function<void(const std::string&)>;
 // it (one renderScene per pass, with `context`) and stores it there. Throws what
 // renderScene throws; a cache folder that cannot be written is reported through `log` and
 // the reference used uncached.
+// `shared`: render on that context (a sweep's one context per process) instead of making one
+// from `context`; the reference's validationMessages are then those logged meanwhile.
 Reference makeReference(const std::string& scene, int width, int height,
                         const resolve::Filter& filter, const ReferenceOptions& options,
-                        const vulkan::ContextOptions& context, const ReferenceLog& log = {});
+                        const vulkan::ContextOptions& context, const ReferenceLog& log = {},
+                        const vulkan::Context* shared = nullptr);
 
 // The reference of a scene whose samples also carry a lens or a light point (compare's lens
 // and lit scenes, sweep.hpp), which the random scheme cannot sample: the mean of
@@ -103,7 +106,8 @@ Reference makeReference(const std::string& scene, int width, int height,
 // an area light (or with both), and what rendering throws.
 Reference makeTableReference(const std::string& scene, int width, int height,
                              const resolve::Filter& filter, const ReferenceOptions& options,
-                             const vulkan::ContextOptions& context, const ReferenceLog& log = {});
+                             const vulkan::ContextOptions& context, const ReferenceLog& log = {},
+                             const vulkan::Context* shared = nullptr);
 
 // The cache file format on its own (for tests): write, and read back with every check;
 // readReferenceCache returns nullopt and sets `whyInvalid` when the file is missing,

@@ -112,9 +112,10 @@ struct SweepRequest {
     std::vector<render::FramebufferFormat> framebuffers;
     std::vector<resolve::Filter> filters{resolve::Filter{}};
     // Tables compared beside the schemes, each as it is (render::requestTable: a shipped
-    // name or a file, or a table in hand): scheme "table", through every requested backend
-    // that takes a table, at the table's own spp. Library only for now: the command line's
-    // --tables (with generator specs and several scenes) is the study's.
+    // name, a file or a generator spec, or a table in hand): scheme "table", through every
+    // requested backend that takes a table, at the table's own spp, which must be a whole
+    // number and one of `spp` when schemes are swept (a table is judged against the schemes
+    // at its own spp: its comparison group).
     std::vector<render::TableRequest> tables;
     int width = 256;
     int height = 256;
@@ -161,6 +162,11 @@ struct SweepRow {
     render::HardwareCost hardwareCost;
     std::uint64_t nanSamples = 0;
     std::string image; // path of the EXR under the output folder, relative ("images/...")
+    // The row's table (0 without one: random, ssaa, msaa): tile and sub-pixel bits, so that
+    // the study's summary finds each table's Accumulation-Buffer baseline (1x1, same bits).
+    int tileWidth = 0;
+    int tileHeight = 0;
+    int subPixelBits = 0;
     // Not in the CSV: the image itself (seed 1 for random), kept for the report.
     io::Image rendered;
 };
@@ -206,11 +212,16 @@ struct SweepResult {
 using SweepProgress = std::function<void(int, int, const std::string&)>;
 
 // Renders the references (or loads them from the cache) and then every combination.
-// Images are written to `outDir`/images as they are made. `log` gets the messages a user
+// Images are written to `outDir`/images as they are made, and every combination's result
+// to `outDir`/renders (render_cache.hpp): a rerun loads the valid ones instead of rendering. `log` gets the messages a user
 // must see (a cache file that is invalid and rendered again). Throws CompareError for a bad
 // request, and what renderScene throws for a failure that is not a skippable combination.
+// Every render (and every pass of a flat, lens or lit reference) runs on one Vulkan context:
+// `context` when given (a study's, kept across scenes), else one made from request.context
+// for this call, whose destruction messages are counted too.
 SweepResult runSweep(const SweepRequest& request, const std::filesystem::path& outDir,
-                     const SweepProgress& progress = {}, const ReferenceLog& log = {});
+                     const SweepProgress& progress = {}, const ReferenceLog& log = {},
+                     const vulkan::Context* context = nullptr);
 
 // The image name of DESIGN.md section 7: "<scene>_<pattern>_<backend>_<filter>_<spp>.exr",
 // for volume rows (planes > 0) "..._<spp>_<planes>p_<framebuffer>.exr"; the scene is reduced

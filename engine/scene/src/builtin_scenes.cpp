@@ -186,11 +186,61 @@ Scene triangles(int width, int height) {
     return scene;
 }
 
+// Thin foliage, as alpha-tested grass cards resolve to: 100 blades of grass, each bent once,
+// 0.3 to 1.2 px wide at the base and tapering to a point, a quarter to two thirds of the image
+// tall, leaning up to 25 degrees either way, over soil, against the sky. Blades overlap in
+// depth (z from 1 to 2, nearer is smaller); positions from a fixed xorshift sequence, so the
+// scene is the same at every size apart from its scale (widths stay in pixels).
+Scene grass(int width, int height) {
+    Scene scene;
+    scene.background = {0.45f, 0.62f, 0.85f};
+    const double w = width, h = height;
+    Mesh soil = makeQuad({0.0, 0.8 * h}, {w, h}, 5.0);
+    soil.material = addMaterial(scene, flat({0.18f, 0.12f, 0.07f}, "soil"));
+    addObject(scene, std::move(soil), glm::dmat4(1.0), "soil");
+    std::uint64_t state = 0x9e3779b97f4a7c15ull;
+    const auto uniform = [&] { // xorshift64*, in [0, 1)
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        return double((state * 0x2545f4914f6cdd1dull) >> 11) * 0x1.0p-53;
+    };
+    const glm::vec3 greens[] = {{0.12f, 0.45f, 0.08f}, {0.25f, 0.6f, 0.12f}, {0.4f, 0.7f, 0.2f},
+                                {0.08f, 0.32f, 0.1f}};
+    Mesh blades[4];
+    constexpr int kBlades = 100;
+    for (int k = 0; k < kBlades; ++k) {
+        const double x = uniform() * w, base = 0.3 + 0.9 * uniform();
+        const double tall = (0.25 + 0.42 * uniform()) * h, lean = radians(50.0 * uniform() - 25.0);
+        const double bend = lean + radians(30.0 * uniform() - 15.0);
+        const double z = 1.0 + double(k) / kBlades;
+        const glm::dvec3 root(x, 0.86 * h + 0.1 * h * uniform(), z);
+        const glm::dvec3 up0(std::sin(lean), -std::cos(lean), 0), up1(std::sin(bend), -std::cos(bend), 0);
+        const glm::dvec3 mid = root + up0 * (0.55 * tall), tip = mid + up1 * (0.45 * tall);
+        const glm::dvec3 across0(-up0.y, up0.x, 0), across1(-up1.y, up1.x, 0);
+        const glm::dvec3 a = root - across0 * (base / 2), b = root + across0 * (base / 2);
+        const glm::dvec3 c = mid + across1 * (base / 4), d = mid - across1 * (base / 4);
+        Mesh& m = blades[k % 4];
+        const auto first = std::uint32_t(m.positions.size());
+        for (const glm::dvec3& p : {a, b, c, d, tip}) {
+            m.positions.push_back(p);
+            m.uvs.push_back({0.0f, 0.0f});
+        }
+        for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u, 3u, 2u, 4u}) m.indices.push_back(first + i);
+    }
+    for (int i = 0; i < 4; ++i) {
+        const std::string name = "grass-" + std::to_string(i);
+        blades[i].material = addMaterial(scene, flat(greens[i], "grass"));
+        addObject(scene, std::move(blades[i]), glm::dmat4(1.0), name);
+    }
+    return scene;
+}
+
 } // namespace
 
 std::vector<std::string> builtinSceneNames() {
-    return {"checker-horizon", "depth-of-field", "fence", "marschner-lobb", "soft-shadows",
-            "triangles",       "walnut",         "wheel", "zoneplate"};
+    return {"checker-horizon", "depth-of-field", "fence", "grass", "marschner-lobb",
+            "soft-shadows", "triangles", "walnut", "wheel", "zoneplate"};
 }
 
 bool isBuiltinScene(const std::string& name) {
@@ -236,6 +286,8 @@ Scene makeBuiltinScene(const std::string& name, int width, int height) {
         scene = depthOfField(width, height);
     else if (name == "triangles")
         scene = triangles(width, height);
+    else if (name == "grass")
+        scene = grass(width, height);
     else if (name == "wheel")
         scene = wheelScene(width, height);
     else if (name == "soft-shadows")

@@ -15,8 +15,8 @@ void writeHeader(std::ostream& out) {
     out << "scene,scheme,pattern,backend,filter,spp,width,height,raster_ms,resolve_ms,total_ms,"
            "wall_ms,rmse,psnr,ssim,lowpass_rmse,spectrum_peak_ratio,rmse_std,lowpass_rmse_std,"
            "seeds,modelled_samples_shaded,hw_primitives,hw_coverage_tests,hw_samples_shaded,"
-           "hw_resolve_bytes,hw_table_bits,nan_samples,image,planes,framebuffer,tile,"
-           "subpixel_bits\n";
+           "hw_resolve_bytes,hw_table_bits,tile,subpixel_bits,nan_samples,image,planes,"
+           "framebuffer\n";
 }
 
 void writeRows(const SweepResult& result, std::ostream& out) {
@@ -31,11 +31,12 @@ void writeRows(const SweepResult& result, std::ostream& out) {
             << number(r.rmseStd) << "," << number(r.lowpassRmseStd) << "," << r.seeds << ","
             << r.modelledSamplesShaded << "," << hw.primitives << "," << hw.coverageTests << ","
             << (hw.samplesShaded ? std::to_string(*hw.samplesShaded) : "") << ","
-            << hw.resolveBytes() << "," << hw.tableBits << "," << r.nanSamples << ","
-            << csvField(r.image) << "," << r.planes << "," << r.framebuffer << ","
+            << hw.resolveBytes() << "," << hw.tableBits << ","
             << (r.tileWidth > 0 ? std::to_string(r.tileWidth) + "x" + std::to_string(r.tileHeight)
                                 : "")
-            << "," << (r.subPixelBits > 0 ? std::to_string(r.subPixelBits) : "") << "\n";
+            << "," << (r.subPixelBits > 0 ? std::to_string(r.subPixelBits) : "") << ","
+            << r.nanSamples << "," << csvField(r.image) << "," << r.planes << ","
+            << r.framebuffer << "\n";
     }
 }
 

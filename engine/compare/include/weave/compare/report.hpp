@@ -24,8 +24,8 @@
 // raster_ms, resolve_ms, total_ms, wall_ms (timings: GPU medians, wall median), rmse, psnr,
 // ssim, lowpass_rmse, spectrum_peak_ratio (metrics.hpp; means over seeds for random),
 // rmse_std, lowpass_rmse_std (over seeds), seeds, modelled_samples_shaded, nan_samples,
-// image, planes, framebuffer (volume scenes; 0 and empty otherwise), tile ("WxH"),
-// subpixel_bits (the row's table; empty without one). Numbers other than the timings are printed with 6 significant digits, so the same
+// image, planes, framebuffer (volume scenes; 0 and empty otherwise); after hw_table_bits,
+// tile ("WxH") and subpixel_bits of the row's table (empty without one). Numbers other than the timings are printed with 6 significant digits, so the same
 // inputs give the same file apart from the timing columns.
 #pragma once
 

@@ -90,7 +90,7 @@ vk::raii::Pipeline makeCoverageVariant(const vulkan::Context& ctx, const GpuScen
                                         &viewport, &rasterization, &multisample, &depthState,
                                         &blend, &dynamicState, layout);
     info.setPNext(&rendering);
-    vk::raii::Pipeline pipeline(ctx.device(), nullptr, info);
+    vk::raii::Pipeline pipeline(ctx.device(), ctx.pipelineCache(), info);
     ctx.name(pipeline, alphaTest ? "mask.coverage (alpha test)" : "mask.coverage");
     return pipeline;
 }

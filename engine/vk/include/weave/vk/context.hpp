@@ -15,6 +15,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -24,6 +25,7 @@
 
 #include "weave/vk/device_info.hpp"
 #include "weave/vk/device_selection.hpp"
+#include "weave/vk/pipeline_cache.hpp"
 #include "weave/vk/validation.hpp"
 #include "weave/vk/vulkan.hpp"
 
@@ -49,10 +51,14 @@ struct ContextOptions {
     // glfwGetPhysicalDevicePresentationSupport(instance, device, family).
     std::function<bool(vk::Instance, vk::PhysicalDevice, uint32_t queueFamily)> presentSupport;
     std::string applicationName = "weave";
+    // A folder for the on-disk pipeline cache (pipeline_cache.hpp): loaded when the context is
+    // made, saved when it is destroyed. Empty: no file (pipelines are compiled every run).
+    std::filesystem::path pipelineCacheDir;
 };
 
 // `options` with what the environment asks for and the options leave open: WEAVE_DEVICE
-// fills an empty device; WEAVE_VALIDATE=1 turns validation on (never off).
+// fills an empty device; WEAVE_VALIDATE=1 turns validation on (never off);
+// WEAVE_PIPELINE_CACHE fills an empty pipelineCacheDir.
 ContextOptions withEnvironment(ContextOptions options);
 
 // mallopt(M_TRIM_THRESHOLD, INT_MAX) and M_MMAP_THRESHOLD 32 MiB, once per process: glibc
@@ -70,6 +76,8 @@ public:
     explicit Context(ContextOptions options = {});
     Context(const Context&) = delete;
     Context& operator=(const Context&) = delete;
+    // Saves the pipeline cache (when it has a folder); a failure to save is not an error.
+    ~Context();
 
     const vk::raii::Instance& instance() const { return instance_; }
     const vk::raii::PhysicalDevice& physicalDevice() const { return physicalDevice_; }
@@ -115,6 +123,10 @@ public:
         gpuWaitNs_.fetch_add(waited.count(), std::memory_order_relaxed);
     }
 
+    // Every pipeline is created with this cache (a null handle without one is valid too).
+    const vk::raii::PipelineCache& pipelineCache() const { return pipelineCache_.cache(); }
+    const PipelineCacheFile& pipelineCacheFile() const { return pipelineCache_; }
+
 private:
     void createInstance(const ContextOptions& options);
     void chooseDevice(const ContextOptions& options);
@@ -136,6 +148,7 @@ private:
     vk::raii::Queue queue_ = nullptr;
     vk::raii::CommandPool commandPool_ = nullptr;
     mutable std::atomic<std::int64_t> gpuWaitNs_{0};
+    PipelineCacheFile pipelineCache_; // after the device: destroyed before it
 };
 
 template <class Handle>

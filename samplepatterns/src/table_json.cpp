@@ -187,16 +187,23 @@ std::string serializeTable(const InterleavedTable& table) {
     return out.str();
 }
 
+InterleavedTable tableFromJsonText(const std::string& text, const std::string& where) {
+    Json document;
+    try {
+        document = Json::parse(text);
+    } catch (const Json::exception& e) { // parse errors, and numbers like 1e400 that overflow
+        throw TableError(where + ": malformed JSON: " + e.what());
+    }
+    return tableFromJson(document, where);
+}
+
 InterleavedTable readTableFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw TableError(path + ": cannot open the table file");
-    Json document;
-    try {
-        document = Json::parse(in);
-    } catch (const Json::exception& e) { // parse errors, and numbers like 1e400 that overflow
-        throw TableError(path + ": malformed JSON: " + e.what());
-    }
-    return tableFromJson(document, path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in && !in.eof()) throw TableError(path + ": cannot read the table file");
+    return tableFromJsonText(text.str(), path);
 }
 
 void writeTableFile(const InterleavedTable& table, const std::string& path) {

@@ -15,6 +15,8 @@ namespace weave::sp {
 
 // Parses and validates; `where` (usually the file name) starts every error message.
 InterleavedTable tableFromJson(const nlohmann::json& document, const std::string& where);
+// The same from JSON text, as read from a file: malformed JSON is a TableError too.
+InterleavedTable tableFromJsonText(const std::string& text, const std::string& where);
 
 // The canonical text of a table: fixed key order, one sample per line, shortest round-trip
 // numbers, trailing newline. Same table, same bytes.

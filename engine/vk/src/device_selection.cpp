@@ -23,9 +23,12 @@ int preference(vk::PhysicalDeviceType type) {
 }
 
 bool containsIgnoringCase(std::string_view text, std::string_view part) {
+    // std::search, not std::ranges::search: clang 14 (the fuzz and sanitizer build) cannot
+    // compile libstdc++ 12's ranges::subrange.
     auto lower = [](char c) { return std::tolower(static_cast<unsigned char>(c)); };
-    auto found = std::ranges::search(text, part, {}, lower, lower);
-    return !found.empty() || part.empty();
+    auto same = [&](char a, char b) { return lower(a) == lower(b); };
+    return part.empty() ||
+           std::search(text.begin(), text.end(), part.begin(), part.end(), same) != text.end();
 }
 
 std::string label(const DeviceCandidate& device) {

@@ -270,6 +270,18 @@ TEST_CASE("malformed glTF files are SceneErrors naming the file") {
         // tinygltf or weave may catch it first; either way the file is named.
         checkMessage(message, {"oob.gltf: "});
     }
+    SECTION("a huge accessor count is checked before anything is allocated") {
+        // Found by fuzz_gltf: count 2^31 over a 36-byte view allocated 48 GB first.
+        GltfBuilder b;
+        const int pos = b.accessor(b.view(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}), 5126,
+                                   std::size_t(1) << 31, "VEC3");
+        b.gltf["meshes"] =
+            Json::array({{{"primitives", Json::array({{{"attributes", {{"POSITION", pos}}}}})}}});
+        b.gltf["nodes"] = Json::array({{{"mesh", 0}}});
+        const auto f = b.write(dir, "huge");
+        checkMessage(sceneErrorOf([&] { loadSceneFile(f, 8, 8); }),
+                     {"huge.gltf: ", "2147483648 elements reach outside bufferViews[0]"});
+    }
     SECTION("index out of range") {
         GltfBuilder b;
         const int pos =

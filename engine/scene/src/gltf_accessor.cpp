@@ -105,18 +105,27 @@ AccessorData readAccessor(const tinygltf::Model& model, int index, std::initiali
     data.components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(acc.type));
     const auto components = std::size_t(data.components);
     const std::size_t elementSize = components * std::size_t(size);
-    data.values.assign(acc.count * components, 0.0); // no bufferView: zeros (spec 3.6.2.3)
-
+    // The elements are checked against the bytes that hold them before anything is allocated
+    // (found by fuzz_gltf: a count of 2^31 asked for 48 GB). Without a bufferView the
+    // elements are zeros (spec 3.6.2.3), which no bytes bound: at most kMaxZeroElements.
+    constexpr std::size_t kMaxZeroElements = std::size_t(1) << 24;
+    const unsigned char* base = nullptr;
+    std::size_t stride = elementSize;
     if (acc.bufferView >= 0) {
         if (std::size_t(acc.bufferView) >= model.bufferViews.size())
             reader.fail("bufferView " + std::to_string(acc.bufferView) + " does not exist");
         const std::size_t viewStride = model.bufferViews[std::size_t(acc.bufferView)].byteStride;
-        const std::size_t stride = viewStride ? viewStride : elementSize;
+        stride = viewStride ? viewStride : elementSize;
         if (stride < elementSize)
             reader.fail("byteStride " + std::to_string(stride) + " is below the element size " +
                         std::to_string(elementSize));
-        const unsigned char* base =
-            reader.span(acc.bufferView, acc.byteOffset, acc.count, elementSize, stride);
+        base = reader.span(acc.bufferView, acc.byteOffset, acc.count, elementSize, stride);
+    } else if (acc.count > kMaxZeroElements) {
+        reader.fail("count " + std::to_string(acc.count) + " without a bufferView is more than " +
+                    std::to_string(kMaxZeroElements) + " zero elements");
+    }
+    data.values.assign(acc.count * components, 0.0);
+    if (base) {
         for (std::size_t i = 0; i < acc.count; ++i)
             for (std::size_t c = 0; c < components; ++c)
                 data.values[i * components + c] = decode(base + i * stride + c * std::size_t(size),

@@ -7,6 +7,7 @@
 #include "weave/volume/marschner_lobb.hpp"
 #include "weave/volume/raw_volume.hpp"
 #include "weave/volume/reference.hpp"
+#include "skip.hpp"
 
 using namespace weave;
 using namespace weave::volume;
@@ -72,15 +73,14 @@ TEST_CASE("raw volumes: x fastest, uint8 / 255, uint16 little endian / the file'
     CHECK_THROWS_WITH(loadRawVolume(dir / "none.raw", {1, 1, 1}, VoxelType::Uint8),
                       Contains("none.raw: no such file"));
     CHECK_THROWS_WITH(loadRawVolume(dir / "a.raw", {0, 2, 2}, VoxelType::Uint8), Contains("dims 0x2x2"));
-    CHECK_THROWS_WITH(parseVoxelType("float"), Contains("uint8, uint16"));
+    CHECK_THROWS_WITH(parseVoxelType("float"), Contains("uint8, int8, uint16, int16, float32"));
     std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("the shared walnut loads as 128x96x114 normalised to its maximum", "[volume]") {
     const auto file = sharedDataDir() / "volume/walnut/walnut_128x96x114_uint16.raw";
     if (!std::filesystem::exists(file)) {
-        WARN("skipped: shared asset " << file.string() << " is absent");
-        return;
+        WEAVE_SKIP("shared asset " << file.string() << " is absent");
     }
     const VoxelGrid walnut = loadRawVolume(file, {128, 96, 114}, VoxelType::Uint16);
     float maximum = 0.0f;

@@ -1,5 +1,7 @@
 #include "volume_json.hpp"
 
+#include <optional>
+
 #include "weave/scene/scene.hpp"
 #include "weave/volume/marschner_lobb.hpp"
 #include "weave/volume/raw_volume.hpp"
@@ -63,7 +65,7 @@ volume::Volume parseVolumeObject(const JsonField& field, const std::filesystem::
             v.boxMax = c + 1.0;
         } else {
             source.requireObject();
-            source.allowOnly({"file", "dims", "type", "spacing"});
+            source.allowOnly({"file", "dims", "type", "spacing", "window"});
             if (const auto resolution = field.find("resolution"))
                 resolution->fail("only for the marschner-lobb source (a file has its dims)");
             const JsonField fileField = source.at("file");
@@ -81,8 +83,14 @@ volume::Volume parseVolumeObject(const JsonField& field, const std::filesystem::
                 spacing = s->vec3();
                 if (!(spacing.x > 0 && spacing.y > 0 && spacing.z > 0)) s->fail("must be > 0");
             }
+            std::optional<volume::VoxelWindow> window;
+            if (const auto w = source.find("window")) {
+                if (w->arraySize() != 2) w->fail("expected 2 numbers [lo, hi]");
+                window = volume::VoxelWindow{(*w)[0].number(), (*w)[1].number()};
+                if (!(window->lo < window->hi)) w->fail("lo must be below hi");
+            }
             try {
-                v.grid = volume::loadRawVolume(path, dims, type);
+                v.grid = volume::loadRawVolume(path, dims, type, window);
             } catch (const volume::VolumeError& e) {
                 fileField.fail(e.what());
             }

@@ -19,6 +19,7 @@ VoxelGrid sampleMarschnerLobb(int n) {
                           std::to_string(kMaxVolumeSide) + "]");
     VoxelGrid grid;
     grid.dims = glm::ivec3(n);
+    checkGridDims(grid.dims, "marschner-lobb: resolution " + std::to_string(n));
     grid.values.resize(grid.voxelCount());
     const auto centre = [n](int i) { return -1.0 + (i + 0.5) * 2.0 / n; };
     std::size_t index = 0;

@@ -5,12 +5,21 @@
 
 namespace weave::volume {
 
-void validateGrid(const VoxelGrid& grid, const std::string& what) {
+void checkGridDims(glm::ivec3 dims, const std::string& what) {
+    const std::string text = what + ": dims " + std::to_string(dims.x) + "x" +
+                             std::to_string(dims.y) + "x" + std::to_string(dims.z);
     for (int axis = 0; axis < 3; ++axis)
-        if (grid.dims[axis] < 1 || grid.dims[axis] > kMaxVolumeSide)
-            throw VolumeError(what + ": dims " + std::to_string(grid.dims.x) + "x" +
-                              std::to_string(grid.dims.y) + "x" + std::to_string(grid.dims.z) +
-                              " must lie in [1, " + std::to_string(kMaxVolumeSide) + "] per side");
+        if (dims[axis] < 1 || dims[axis] > kMaxVolumeSide)
+            throw VolumeError(text + " must lie in [1, " + std::to_string(kMaxVolumeSide) +
+                              "] per side");
+    const std::size_t voxels = std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z);
+    if (voxels > kMaxVolumeVoxels)
+        throw VolumeError(text + " are " + std::to_string(voxels) + " voxels, more than the " +
+                          std::to_string(kMaxVolumeVoxels) + " (1 GiB of floats) weave takes");
+}
+
+void validateGrid(const VoxelGrid& grid, const std::string& what) {
+    checkGridDims(grid.dims, what);
     if (grid.values.size() != grid.voxelCount())
         throw VolumeError(what + ": " + std::to_string(grid.values.size()) + " values for " +
                           std::to_string(grid.voxelCount()) + " voxels");

@@ -26,6 +26,9 @@ public:
 
 // The largest grid side weave accepts (the 3D image limit of lavapipe and most GPUs).
 inline constexpr int kMaxVolumeSide = 2048;
+// The most voxels weave accepts in one grid: 2^28, 1 GiB of float values (and as much again for
+// the R32F 3D texture); 2048^3 would be 32 GiB.
+inline constexpr std::size_t kMaxVolumeVoxels = std::size_t(1) << 28;
 
 struct VoxelGrid {
     glm::ivec3 dims{0};
@@ -40,8 +43,12 @@ struct VoxelGrid {
     }
 };
 
-// Throws VolumeError (prefixed with `what`) unless every side is in [1, kMaxVolumeSide] and
-// values has one finite entry in [0, 1] per voxel.
+// Throws VolumeError "what: dims AxBxC ..." unless every side is in [1, kMaxVolumeSide] and
+// there are at most kMaxVolumeVoxels voxels in all.
+void checkGridDims(glm::ivec3 dims, const std::string& what);
+
+// Throws VolumeError (prefixed with `what`) unless checkGridDims passes and values has one
+// finite entry in [0, 1] per voxel.
 void validateGrid(const VoxelGrid& grid, const std::string& what);
 
 // Trilinear reconstruction at texture coordinates uvw (the box mapped to [0, 1]^3), clamped

@@ -185,3 +185,28 @@ TEST_CASE("loadSceneFile reads JSON files and glTF objects relative to them") {
     CHECK(h.bounds().min.x > 99.0);             // the object transform applies on top of the nodes
     CHECK(h.objects[0].name.rfind("helmet", 0) == 0);
 }
+
+TEST_CASE("a scene without a camera is framed as a glTF file is; without near and far, they "
+          "are fitted") {
+    // fitCamera: a perspective camera aimed at the bounds' centre whose near and far bracket
+    // the bounding sphere; near > 0 (the old rule asked for both in the file).
+    const std::string mesh =
+        R"({"type": "mesh", "positions": [[0,0,0],[2,0,0],[0,2,0]], "material": {"type": "flat", "color": [1,1,1]}})";
+    const Scene framed = parseSceneJson(R"({"objects": [)" + mesh + "]}", "s.json", ".", 64, 48);
+    CHECK(framed.camera.type == CameraType::perspective);
+    CHECK(framed.camera.target.x == Approx(1.0));
+    CHECK(framed.camera.target.y == Approx(1.0));
+    const double distance = glm::length(framed.camera.eye - framed.camera.target);
+    const double radius = std::sqrt(2.0); // half the diagonal of the 2 x 2 x 0 box
+    CHECK(framed.camera.nearPlane > 0.0);
+    CHECK(framed.camera.nearPlane < distance - radius);
+    CHECK(framed.camera.farPlane > distance + radius);
+    // An explicit eye without near and far: near 0.9 x the distance to the nearest point of
+    // the bounds (the eye is 3 above the triangle's plane), far past the farthest corner.
+    const Scene fitted = parseSceneJson(
+        R"({"camera": {"type": "perspective", "eye": [0, 0, 3], "target": [0, 0, 0]}, "objects": [)" +
+            mesh + "]}",
+        "s.json", ".", 64, 48);
+    CHECK(fitted.camera.nearPlane == Approx(2.7));
+    CHECK(fitted.camera.farPlane == Approx(std::sqrt(4.0 + 4.0 + 9.0) * 1.01));
+}

@@ -181,6 +181,15 @@ Bounds Scene::bounds() const {
     return b;
 }
 
+Bounds Scene::framingBounds() const {
+    Bounds b = bounds();
+    if (volume) {
+        b.add(volume->boxMin);
+        b.add(volume->boxMax);
+    }
+    return b;
+}
+
 SceneFeatures Scene::features() const {
     SceneFeatures f;
     f.perspective = camera.type == CameraType::perspective;

@@ -4,6 +4,7 @@
 #include "light_json.hpp"
 #include "scene_json_parts.hpp"
 #include "volume_json.hpp"
+#include "weave/scene/camera.hpp"
 #include "weave/scene/gltf_loader.hpp"
 #include "weave/scene/shapes.hpp"
 #include "weave/scene/wheel.hpp"
@@ -29,15 +30,22 @@ public:
         if (const auto f = root.find("description")) f->string();
         scene_.name = file_;
         // The camera first: its errors come before any (possibly large) glTF is loaded.
+        // Without one the scene is framed as a glTF file is (fitCamera over its bounds).
         bool fit = false;
-        scene_.camera = detail::parseCamera(root.at("camera"), fit);
+        const auto camera = root.find("camera");
+        if (camera) scene_.camera = detail::parseCamera(*camera, fit);
         if (const auto f = root.find("background")) scene_.background = f->colour();
         if (const auto f = root.find("shutter")) scene_.shutter = detail::parseShutter(*f);
 
         const JsonField objects = root.at("objects");
         if (objects.arraySize() == 0) objects.fail("empty (a scene needs at least one object)");
         for (std::size_t i = 0; i < objects.arraySize(); ++i) parseObject(objects[i]);
-        if (fit) detail::fitNearFar(scene_.camera, scene_.bounds());
+        const Bounds framing = scene_.framingBounds();
+        if ((fit || !camera) && framing.empty())
+            (camera ? *camera : root).fail(
+                "nothing to frame (the scene has no geometry): give a camera with near and far");
+        if (!camera) scene_.camera = fitCamera(framing, width_, height_);
+        if (fit) detail::fitNearFar(scene_.camera, framing);
         validateScene(scene_);
         return std::move(scene_);
     }

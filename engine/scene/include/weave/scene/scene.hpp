@@ -244,6 +244,9 @@ struct Scene {
     std::vector<std::string> warnings; // one line each, things loaded approximately or ignored
 
     Bounds bounds() const; // world space, over all objects
+    // bounds() and the volume's box: what a fitted camera (fitCamera, fitted near and far)
+    // must show.
+    Bounds framingBounds() const;
     SceneFeatures features() const;
 };
 

@@ -4,10 +4,12 @@
 //
 // {
 //   "description": "free text",                                        optional
-//   "camera": {"type": "pixel", "depth_range": [near_z, far_z]}        depth_range optional
+//   "camera": {"type": "pixel", "depth_range": [near_z, far_z]}        depth_range optional;
+//                                  no camera: a perspective one framing the scene's bounds, a
+//                                  volume's box included, as for a glTF file (fitCamera)
 //           | {"type": "perspective", "eye": [x,y,z], "target": [x,y,z],
 //              "up": [0,1,0], "fov": 45 (vertical degrees, in (0,180)),
-//              "near": n, "far": f            (default: fitted to the scene's bounds),
+//              "near": n, "far": f            (default: fitted to the scene's bounds, volume included),
 //              "aperture": 0 (lens diameter, world units), "focus_distance": |target - eye|},
 //   "background": [r, g, b],                                            linear, default black
 //   "objects": [ at least one of

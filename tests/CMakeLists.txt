@@ -12,6 +12,7 @@ target_compile_definitions(weave_catch_main PUBLIC
 # Each folder is one test executable over one part of the system. Every folder discovers its
 # tests with EXTRA_ARGS --warn NoTests: a name that ctest cannot pass back to Catch unchanged
 # (a ';' splits it into two list items) then fails instead of running nothing and passing.
+add_subdirectory(skip)
 add_subdirectory(samplepatterns)
 add_subdirectory(cli)
 add_subdirectory(io)

@@ -9,9 +9,9 @@ target_compile_definitions(test_demo PRIVATE WEAVE_DEMO_BINARY="$<TARGET_FILE:we
 add_dependencies(test_demo weave-demo)
 # One X server at a time: concurrent `xvfb-run -a` can pick the same display number.
 catch_discover_tests(test_demo TEST_PREFIX "demo." EXTRA_ARGS --warn NoTests
-                     PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
+                     PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77)
 
 # RenderSession, the engine's persistent renderer that the panes use: no window needed.
 add_executable(test_demo_session test_session.cpp test_session_view.cpp)
 target_link_libraries(test_demo_session PRIVATE weave_render weave_catch_main weave_compile_options)
-catch_discover_tests(test_demo_session TEST_PREFIX "demo." EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300)
+catch_discover_tests(test_demo_session TEST_PREFIX "demo." EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)

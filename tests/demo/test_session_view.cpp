@@ -15,6 +15,7 @@
 #include "weave/render/session.hpp"
 #include "weave/scene/gltf_loader.hpp"
 #include "weave/scene/scene_loader.hpp"
+#include "skip.hpp"
 
 using weave::vulkan::testing::ValidatedContext;
 namespace render = weave::render;
@@ -124,8 +125,7 @@ TEST_CASE_METHOD(ValidatedContext, "session: a textured glTF after setCamera is 
                                    "session's (FlightHelmet)") {
     const std::string file = sharedData("gltf/FlightHelmet_bevy512/FlightHelmet.gltf");
     if (!std::filesystem::exists(file)) {
-        WARN("skipped: " << file << " is absent");
-        return;
+        WEAVE_SKIP(file << " is absent");
     }
     const scene::Scene helmet = scene::loadScene(file, kWidth, kHeight);
     requireFreshFrames(ctx, request("il-4x4-4"), helmet, cameraSteps(helmet));
@@ -136,8 +136,7 @@ TEST_CASE_METHOD(ValidatedContext, "session: the running Fox after setShutter an
                                    "fresh session's (skinned, posed per grid)") {
     const std::string file = sharedData("gltf/Fox/Fox.glb");
     if (!std::filesystem::exists(file)) {
-        WARN("skipped: " << file << " is absent");
-        return;
+        WEAVE_SKIP(file << " is absent");
     }
     scene::Scene fox = scene::loadGltfScene(file, kWidth, kHeight);
     fox.rigs[0].active = 2; // "Run", the fastest

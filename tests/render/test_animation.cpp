@@ -10,6 +10,7 @@
 #include "weave/io/image_io.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 #include "weave/scene/gltf_loader.hpp"
+#include "skip.hpp"
 
 using namespace weave;
 using namespace weave::render;
@@ -53,8 +54,7 @@ void save(const io::Image& image, const std::string& name) {
 TEST_CASE_METHOD(ValidatedContext, "animation: a zero-length shutter is the pose at that moment in "
                                    "every backend", "[animation][motion]") {
     if (!std::filesystem::exists(foxPath())) {
-        WARN("skipped: " << foxPath() << " is absent");
-        return;
+        WEAVE_SKIP(foxPath() << " is absent");
     }
     // At a closed shutter nothing moves within the frame: grids (with an xyt table) and mask
     // both draw the pose at that moment, so they differ only by rasterisation at the same
@@ -84,8 +84,7 @@ TEST_CASE_METHOD(ValidatedContext, "animation: a zero-length shutter is the pose
 TEST_CASE_METHOD(ValidatedContext, "animation: an open shutter blurs the Fox between its poses",
                  "[animation][motion]") {
     if (!std::filesystem::exists(foxPath())) {
-        WARN("skipped: " << foxPath() << " is absent");
-        return;
+        WEAVE_SKIP(foxPath() << " is absent");
     }
     // Shutter [0.3, 0.4] s of "Run": every grid is posed at its own moment (skinned: posed
     // vertex copies per layer). The blurred image is a 16-moment estimate of the time average,
@@ -143,8 +142,7 @@ TEST_CASE_METHOD(ValidatedContext, "animation: a glTF that plays nothing keeps t
                  "[animation][plan]") {
     // Nothing plays: no time dimension, no posing scene on the GPU, whatever the table.
     if (!std::filesystem::exists(foxPath())) {
-        WARN("skipped: " << foxPath() << " is absent");
-        return;
+        WEAVE_SKIP(foxPath() << " is absent");
     }
     scene::Scene fox = runningFox(0.3, 0.4);
     fox.rigs[0].active = -1; // nothing plays

@@ -10,6 +10,7 @@
 
 #include "test_mask_util.hpp"
 #include "weave/render/renderer.hpp"
+#include "skip.hpp"
 
 using namespace weave;
 using namespace weave::render;
@@ -83,8 +84,7 @@ TEST_CASE("mask: a textured glTF resolved in the shade pass is the gather resolv
     const std::string path =
         std::string(WEAVE_SHARED_DATA_DIR) + "/gltf/FlightHelmet_bevy512/FlightHelmet.gltf";
     if (!std::filesystem::exists(path)) {
-        WARN("skipped: " << path << " is absent");
-        return;
+        WEAVE_SKIP(path << " is absent");
     }
     const RenderReport inShade = renderMask(path, MaskResolve::Auto);
     REQUIRE(inShade.plan.needsTextures);

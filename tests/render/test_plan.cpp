@@ -9,6 +9,7 @@
 #include "weave/render/renderer.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 #include "weave/scene/scene_loader.hpp"
+#include "skip.hpp"
 
 using namespace weave;
 using namespace weave::render;
@@ -164,8 +165,7 @@ TEST_CASE("a textured glTF scene has depth and the texture pipeline", "[plan]") 
     const std::filesystem::path file =
         std::filesystem::path(WEAVE_SHARED_DATA_DIR) / "gltf/FlightHelmet_bevy512/FlightHelmet.gltf";
     if (!std::filesystem::exists(file)) {
-        WARN("no " << file << ": skipped");
-        return;
+        WEAVE_SKIP("no " << file);
     }
     const scene::SceneFeatures f = scene::loadScene(file.string(), 64, 64).features();
     REQUIRE(f.hasTextures); // the helmet has base colour images

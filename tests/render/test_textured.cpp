@@ -7,6 +7,7 @@
 
 #include "render_test_util.hpp"
 #include "weave/render/renderer.hpp"
+#include "skip.hpp"
 
 using namespace weave;
 using namespace weave::render;
@@ -41,8 +42,7 @@ TEST_CASE("single-sided glTF materials cull back faces in every backend", "[rend
     // renderer draws the back face of a single-sided quad, a green tick where it culls it.
     const std::string path = std::string(WEAVE_SHARED_DATA_DIR) + "/gltf/TextureSettingsTest/TextureSettingsTest.glb";
     if (!std::filesystem::exists(path)) {
-        WARN("skipped: " << path << " is absent");
-        return;
+        WEAVE_SKIP(path << " is absent");
     }
     for (const char* backend : {"mask", "grids", "multipass", "ssaa", "msaa"}) {
         INFO(backend);
@@ -65,7 +65,7 @@ TEST_CASE("textured glTF renders alike through mask, grids and ssaa", "[renderer
                               "gltf/TextureSettingsTest/TextureSettingsTest.glb"}) {
         const std::string path = std::string(WEAVE_SHARED_DATA_DIR) + "/" + asset;
         if (!std::filesystem::exists(path)) {
-            WARN("skipped: " << path << " is absent");
+            weave::test::markSkipped(path + " is absent");
             continue;
         }
         INFO(asset);

@@ -10,6 +10,7 @@
 #include <initializer_list>
 #include <string>
 #include <unistd.h>
+#include "skip.hpp"
 
 namespace weave::scene::test {
 
@@ -59,11 +60,12 @@ inline void checkMessage(const std::string& message, std::initializer_list<const
     for (const char* fragment : fragments) CHECK(message.find(fragment) != std::string::npos);
 }
 
-// The shared assets folder, or empty (with a WARN) when it is absent.
+// The shared asset, or empty when it is absent: the test case is then marked skipped
+// (skip.hpp) and returns.
 inline std::filesystem::path sharedData(const std::string& relative) {
     const std::filesystem::path path = std::filesystem::path(WEAVE_SHARED_DATA_DIR) / relative;
     if (!std::filesystem::exists(path)) {
-        WARN("skipped: shared asset " << path.string() << " is absent");
+        weave::test::markSkipped("shared asset " + path.string() + " is absent");
         return {};
     }
     return path;

@@ -9,4 +9,5 @@ file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(test_vk ${sources})
 target_link_libraries(test_vk PRIVATE weave_vk weave_test_shaders weave_catch_main
                                       weave_compile_options)
-catch_discover_tests(test_vk TEST_PREFIX "vk." EXTRA_ARGS --warn NoTests)
+catch_discover_tests(test_vk TEST_PREFIX "vk." EXTRA_ARGS --warn NoTests
+                     PROPERTIES SKIP_RETURN_CODE 77)

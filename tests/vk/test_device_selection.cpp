@@ -6,6 +6,7 @@
 
 #include "vk_test_context.hpp"
 #include "weave/vk/device_selection.hpp"
+#include "skip.hpp"
 
 using namespace weave::vulkan;
 using Catch::Matchers::Contains;
@@ -106,8 +107,7 @@ TEST_CASE("On lavapipe, asking for llvmpipe selects it with its features") {
     try {
         lavapipe.emplace(options);
     } catch (const VulkanError& e) {
-        WARN("no lavapipe here: " << e.what());
-        return;
+        WEAVE_SKIP("no lavapipe here: " << e.what());
     }
     INFO(lavapipe->info().describe());
     CHECK_THAT(lavapipe->info().name, Contains("llvmpipe"));

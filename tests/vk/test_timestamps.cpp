@@ -6,6 +6,7 @@
 #include "weave/vk/commands.hpp"
 #include "weave/vk/memory.hpp"
 #include "weave/vk/timestamps.hpp"
+#include "skip.hpp"
 
 using namespace weave::vulkan;
 using Stage = vk::PipelineStageFlagBits2;
@@ -15,8 +16,7 @@ TEST_CASE_METHOD(weave::vulkan::testing::ValidatedContext,
     // Timestamps of one queue never decrease, so every time after the first is >= 0;
     // a 16 MiB fill takes far less than a minute even on llvmpipe.
     if (!ctx.has(Feature::Timestamps)) {
-        WARN(ctx.info().name << " has no timestamps");
-        return;
+        WEAVE_SKIP(ctx.info().name << " has no timestamps");
     }
     Buffer buffer = createBuffer(ctx, 16u << 20, vk::BufferUsageFlagBits::eTransferDst,
                                  MemoryUse::DeviceLocal, "timed fill");

@@ -5,6 +5,7 @@
 #include "vk_test_context.hpp"
 #include "weave/vk/commands.hpp"
 #include "weave/vk/memory.hpp"
+#include "skip.hpp"
 
 using namespace weave::vulkan;
 using Catch::Matchers::Contains;
@@ -61,8 +62,7 @@ TEST_CASE("Synchronization validation reports a missing barrier") {
     // write hazard that only synchronization validation sees.
     Context ctx(quietValidation());
     if (!ctx.synchronizationValidationEnabled()) {
-        WARN("the validation layer offers no VK_EXT_validation_features here");
-        return;
+        WEAVE_SKIP("the validation layer offers no VK_EXT_validation_features here");
     }
     const auto usage =
         vk::BufferUsageFlagBits::eTransferSrc | vk::BufferUsageFlagBits::eTransferDst;

@@ -14,6 +14,7 @@ option(WEAVE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(WEAVE_BUILD_ENGINE "Build the Vulkan engine and the weave render commands" ON)
 option(WEAVE_BUILD_DEMO "Build weave-demo (GLFW window)" ON)
 option(WEAVE_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(WEAVE_FUZZ "Build the libFuzzer targets of tests/fuzz with ASan and UBSan (clang; tools/fuzz)" OFF)
 
 # Every weave target links this: one place for warnings and sanitizers.
 add_library(weave_compile_options INTERFACE)
@@ -24,7 +25,20 @@ target_compile_options(weave_compile_options INTERFACE
 if(WEAVE_WERROR)
     target_compile_options(weave_compile_options INTERFACE -Werror)
 endif()
-if(WEAVE_SANITIZE)
+
+if(WEAVE_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "WEAVE_FUZZ needs clang's libFuzzer: configure with "
+                            "CC=clang-14 CXX=clang++-14 (tools/fuzz does)")
+    endif()
+    # Every weave library gets the fuzzer's coverage instrumentation and the sanitizers (so
+    # WEAVE_SANITIZE adds nothing: one build serves the sanitized tests and the fuzz targets);
+    # only the fuzz targets link libFuzzer itself.
+    target_compile_options(weave_compile_options INTERFACE
+        -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+        -fno-sanitize-recover=undefined)
+    target_link_options(weave_compile_options INTERFACE -fsanitize=address,undefined)
+elseif(WEAVE_SANITIZE)
     target_compile_options(weave_compile_options INTERFACE
         -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(weave_compile_options INTERFACE -fsanitize=address,undefined)
@@ -45,4 +59,7 @@ add_subdirectory(apps)
 if(WEAVE_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+endif()
+if(WEAVE_BUILD_TESTS OR WEAVE_FUZZ)
+    add_subdirectory(tests/fuzz)
 endif()

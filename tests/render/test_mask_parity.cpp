@@ -75,6 +75,25 @@ struct FenceCounts {
     std::size_t maskVsGrids, maskVsMsaa;
 };
 
+// The counts below are what Debian 12's lavapipe (Mesa 22.3.6) gives; they depend on how the driver's rasteriser rounds clipped vertices
+// and interpolated depth. Elsewhere the same few pixels may move: each count must stay
+// within twice its value (ties on the posts' columns and the clipped wire ends, a small
+// share of the frame, never the frame), and mask vs grids without depth stays 0 (both
+// clip at a guard band: the same coverage by construction).
+bool countsMeasuredOn(const vulkan::Context& ctx) {
+    const std::string& driver = ctx.info().driverInfo;
+    return ctx.info().driverName == "llvmpipe" && driver.starts_with("Mesa 22.3.6");
+}
+
+void checkCount(const vulkan::Context& ctx, std::size_t actual, std::size_t measured) {
+    INFO(ctx.info().driverInfo);
+    if (countsMeasuredOn(ctx)) {
+        CHECK(actual == measured);
+    } else {
+        CHECK(actual <= 2 * measured);
+    }
+}
+
 void checkFence(const vulkan::Context& ctx, int w, int h, bool wiresOnly, FenceCounts expected) {
     const scene::Scene s = flatFence(w, h, wiresOnly);
     BackendRun native(ctx, s, backendSettings(BackendKind::Msaa, w, h, std::nullopt));
@@ -85,8 +104,8 @@ void checkFence(const vulkan::Context& ctx, int w, int h, bool wiresOnly, FenceC
     const ImageDifference mg = compareImages(m.image, g.image, 0.0, 0.0, "mask_grids_fence_" + tag);
     const ImageDifference mn = compareImages(m.image, n.image, 1e-3, 0.0, "mask_msaa_fence_" + tag);
     INFO(tag << " mask/grids: " << mg.describe() << "; mask/msaa: " << mn.describe());
-    CHECK(mg.badValues == expected.maskVsGrids);
-    CHECK(mn.badValues == expected.maskVsMsaa);
+    checkCount(ctx, mg.badValues, expected.maskVsGrids);
+    checkCount(ctx, mn.badValues, expected.maskVsMsaa);
     CHECK(m.nanSamples == 0);
     CHECK(m.emptyPixels == 0);
 }
@@ -105,7 +124,7 @@ TEST_CASE_METHOD(ValidatedContext, "mask with msaa4-standard and native 4x MSAA:
     // fp32 depth: mask interpolates the snapped corners' z with its integer edge functions'
     // weights, grids and msaa take the rasteriser's), so ties break differently where wires
     // cross posts (the 15 and 16 pixels of these counts lie on the posts' columns). Counts
-    // from Mesa 22.3.6's lavapipe.
+    // from Mesa 22.3.6's lavapipe (countsMeasuredOn; bounds elsewhere).
     checkFence(ctx, 128, 96, false, {45, 114});
     checkFence(ctx, 256, 256, false, {48, 177});
 }

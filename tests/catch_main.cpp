@@ -25,7 +25,7 @@ struct SkipCounter : Catch::TestEventListenerBase {
 
 CATCH_REGISTER_LISTENER(SkipCounter)
 
-void weave::test::markSkipped(const std::string& reason) {
+void weave::skips::markSkipped(const std::string& reason) {
     std::fprintf(stderr, "SKIPPED: %s\n", reason.c_str());
     if (!currentSkipped) ++casesSkipped;
     currentSkipped = true;
@@ -34,6 +34,6 @@ void weave::test::markSkipped(const std::string& reason) {
 int main(int argc, char* argv[]) {
     const int result = Catch::Session().run(argc, argv);
     if (result == 0 && casesStarted > 0 && casesSkipped == casesStarted)
-        return weave::test::kSkipReturnCode;
+        return weave::skips::kSkipReturnCode;
     return result;
 }

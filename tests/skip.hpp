@@ -8,19 +8,19 @@
 #include <sstream>
 #include <string>
 
-namespace weave::test {
+namespace weave::skips {
 
 inline constexpr int kSkipReturnCode = 77; // the automake convention
 
 // Marks the running test case skipped, with its reason on stderr; call it, then return.
 void markSkipped(const std::string& reason);
 
-} // namespace weave::test
+} // namespace weave::skips
 
 #define WEAVE_SKIP(message)                                                                        \
     do {                                                                                           \
         std::ostringstream weave_skip_reason_;                                                     \
         weave_skip_reason_ << message;                                                             \
-        ::weave::test::markSkipped(weave_skip_reason_.str());                                      \
+        ::weave::skips::markSkipped(weave_skip_reason_.str());                                     \
         return;                                                                                    \
     } while (false)

@@ -75,11 +75,11 @@ struct FenceCounts {
     std::size_t maskVsGrids, maskVsMsaa;
 };
 
-// The counts below are what Debian 12's lavapipe (Mesa 22.3.6) gives; they depend on how the driver's rasteriser rounds clipped vertices
-// and interpolated depth. Elsewhere the same few pixels may move: each count must stay
-// within twice its value (ties on the posts' columns and the clipped wire ends, a small
-// share of the frame, never the frame), and mask vs grids without depth stays 0 (both
-// clip at a guard band: the same coverage by construction).
+// The counts below are what Debian 12's lavapipe (Mesa 22.3.6) gives; they depend on how the
+// driver's rasteriser rounds clipped vertices and interpolated depth. Elsewhere the same few
+// pixels may move: each count must stay within twice its value (ties on the posts' columns
+// and the clipped wire ends, a small share of the frame, never the frame), and mask vs grids
+// without depth stays 0 (both clip at a guard band: the same coverage by construction).
 bool countsMeasuredOn(const vulkan::Context& ctx) {
     const std::string& driver = ctx.info().driverInfo;
     return ctx.info().driverName == "llvmpipe" && driver.starts_with("Mesa 22.3.6");

@@ -65,7 +65,7 @@ TEST_CASE("textured glTF renders alike through mask, grids and ssaa", "[renderer
                               "gltf/TextureSettingsTest/TextureSettingsTest.glb"}) {
         const std::string path = std::string(WEAVE_SHARED_DATA_DIR) + "/" + asset;
         if (!std::filesystem::exists(path)) {
-            weave::test::markSkipped(path + " is absent");
+            weave::skips::markSkipped(path + " is absent");
             continue;
         }
         INFO(asset);

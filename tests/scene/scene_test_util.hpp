@@ -65,7 +65,7 @@ inline void checkMessage(const std::string& message, std::initializer_list<const
 inline std::filesystem::path sharedData(const std::string& relative) {
     const std::filesystem::path path = std::filesystem::path(WEAVE_SHARED_DATA_DIR) / relative;
     if (!std::filesystem::exists(path)) {
-        weave::test::markSkipped("shared asset " + path.string() + " is absent");
+        weave::skips::markSkipped("shared asset " + path.string() + " is absent");
         return {};
     }
     return path;

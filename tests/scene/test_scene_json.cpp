@@ -186,7 +186,7 @@ TEST_CASE("loadSceneFile reads JSON files and glTF objects relative to them") {
     CHECK(h.objects[0].name.rfind("helmet", 0) == 0);
 }
 
-TEST_CASE("a scene without a camera is framed as a glTF file is; without near and far, they "
+TEST_CASE("a scene without a camera is framed as a glTF file is, and without near and far they "
           "are fitted") {
     // fitCamera: a perspective camera aimed at the bounds' centre whose near and far bracket
     // the bounding sphere; near > 0 (the old rule asked for both in the file).

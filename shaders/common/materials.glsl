@@ -40,6 +40,12 @@ layout(std430, set = 0, binding = kSceneMaterialsBinding) readonly buffer SceneM
     MaterialGpu sceneMaterials[];
 };
 
+// The material kinds the scene has (kSceneMaterialKindsSpecId; all unless the pipeline says):
+// llvmpipe executes every branch of evaluateMaterialOf, so the kinds no material has are
+// folded away where a pipeline specialises this.
+layout(constant_id = kSceneMaterialKindsSpecId) const uint kSceneMaterialKinds = 0xffffffffu;
+bool sceneHasKind(uint kind) { return (kSceneMaterialKinds & (1u << kind)) != 0u; }
+
 const vec3 kLightDirection = vec3(0.4, 0.8, 0.45) / length(vec3(0.4, 0.8, 0.45));
 const float kPi = 3.14159265358979;
 
@@ -78,18 +84,18 @@ vec4 textureMaterialColor(MaterialGpu m, SurfacePoint p) {
 // one triangle loads it once: llvmpipe loads a storage buffer lane by lane).
 vec4 evaluateMaterialOf(MaterialGpu m, SurfacePoint p) {
     vec4 c = vec4(m.colorA.rgb, 1.0);
-    if (m.kind == kMaterialVertexColor) {
+    if (sceneHasKind(kMaterialVertexColor) && m.kind == kMaterialVertexColor) {
         c = vec4(m.colorA.rgb * p.color.rgb, 1.0);
-    } else if (m.kind == kMaterialChecker) {
+    } else if (sceneHasKind(kMaterialChecker) && m.kind == kMaterialChecker) {
         ivec2 square = ivec2(floor(p.uv / m.params.x));
         c = ((square.x + square.y) & 1) == 0 ? vec4(m.colorA.rgb, 1.0) : vec4(m.colorB.rgb, 1.0);
-    } else if (m.kind == kMaterialZonePlate) {
+    } else if (sceneHasKind(kMaterialZonePlate) && m.kind == kMaterialZonePlate) {
         vec2 d = p.screen - m.params.xy;
         float phase = dot(d, d) / m.params.z; // in units of pi; reduced mod 2 for precision
         phase -= 2.0 * floor(0.5 * phase);
         float intensity = 0.5 + 0.5 * cos(kPi * phase);
         c = vec4(mix(m.colorA.rgb, m.colorB.rgb, intensity), 1.0);
-    } else if (m.kind == kMaterialTexture) {
+    } else if (sceneHasKind(kMaterialTexture) && m.kind == kMaterialTexture) {
         c = textureMaterialColor(m, p);
     }
     if (m.lighting == kLightingLambert) {

@@ -29,6 +29,9 @@ WEAVE_CONSTANT(uint, kSceneTexturesBinding, 4u)
 WEAVE_CONSTANT(uint, kMaxSceneTextures, 16u)
 // Specialization constant id of the number of texture slots (ids below 100 are the passes' own).
 WEAVE_CONSTANT(uint, kSceneTextureCountSpecId, 100u)
+// Specialization constant (uint): the material kinds the scene has, bit k for kind k
+// (default all), so that a shader folds away the kinds no material has.
+WEAVE_CONSTANT(uint, kSceneMaterialKindsSpecId, 101u)
 // A RenderVertex is 12 floats: position 0-2, normal 3-5, uv 6-7, color 8-11.
 WEAVE_CONSTANT(uint, kVertexFloats, 12u)
 

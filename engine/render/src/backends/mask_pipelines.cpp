@@ -52,6 +52,13 @@ bool readsVertexColour(const GpuScene& scene) {
     });
 }
 
+// The material kinds the scene has, bit k for kind k (kSceneMaterialKindsSpecId).
+std::uint32_t materialKinds(const GpuScene& scene) {
+    std::uint32_t kinds = 0;
+    for (const gpu::MaterialGpu& m : scene.materialRecords) kinds |= 1u << m.kind;
+    return kinds;
+}
+
 bool readsNormal(const GpuScene& scene) {
     return std::any_of(scene.materialRecords.begin(), scene.materialRecords.end(),
                        [](const gpu::MaterialGpu& m) { return m.lighting == gpu::kLightingLambert; });
@@ -144,6 +151,7 @@ vulkan::ComputePipeline makeShadePipeline(const vulkan::Context& ctx, const GpuS
     specialization.add(gpu::kMaskHdrRobustSpecId, variant.hdrRobust ? 1u : 0u);
     specialization.add(gpu::kMaskColourSpecId, readsVertexColour(scene) ? 1u : 0u);
     specialization.add(gpu::kMaskNormalSpecId, readsNormal(scene) ? 1u : 0u);
+    specialization.add(gpu::kSceneMaterialKindsSpecId, materialKinds(scene));
     const bool textured = scene.textureCount() > 0;
     const char* shader = variant.resolve ? (textured ? "mask/shade_resolve_textured.comp"
                                                      : "mask/shade_resolve.comp")

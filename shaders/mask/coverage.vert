@@ -1,5 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_samplerless_texture_functions : require
 // Coverage pass, vertex stage: places each triangle's conservative polygon, which setup.comp
 // made (mask/coverage_setup.glsl), as a fan of 5 triangles, so that every pixel that may own
 // a covered sample gets one fragment (coverage_body.glsl), which then tests its mask's
@@ -13,7 +14,7 @@
 layout(push_constant) uniform MaskCoveragePushBlock { MaskCoveragePush pc; };
 
 // R32G32B32A32_UINT: the coverage set-up, kMaskCoverageSetupTexels per triangle.
-layout(set = 0, binding = kMaskCoverageSetupBinding) uniform usamplerBuffer coverageSetup;
+layout(set = 0, binding = kMaskCoverageSetupBinding) uniform utextureBuffer coverageSetup;
 
 layout(location = 0) flat out uint outTriangle;
 

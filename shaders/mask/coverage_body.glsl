@@ -15,6 +15,7 @@
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_EXT_samplerless_texture_functions : require
 #include "mask/mask_samples.glsl"
 #ifdef WEAVE_MASK_ALPHA_TEST
 #include "common/materials.glsl"
@@ -30,7 +31,7 @@ layout(std430, set = 0, binding = kMaskCountersBinding) buffer MaskCoverageCount
     uint64_t sampleTests;
 };
 // R32G32B32A32_UINT: the coverage set-up, kMaskCoverageSetupTexels per triangle.
-layout(set = 0, binding = kMaskCoverageSetupBinding) uniform usamplerBuffer coverageSetup;
+layout(set = 0, binding = kMaskCoverageSetupBinding) uniform utextureBuffer coverageSetup;
 
 layout(location = 0) flat in uint inTriangle;
 

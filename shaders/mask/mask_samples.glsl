@@ -5,6 +5,7 @@
 #ifndef WEAVE_SHADERS_MASK_MASK_SAMPLES_GLSL
 #define WEAVE_SHADERS_MASK_MASK_SAMPLES_GLSL
 
+#extension GL_EXT_samplerless_texture_functions : require
 #include "mask/mask_interop.h"
 #include "resolve/random_interop.h"
 
@@ -14,12 +15,13 @@ layout(constant_id = kMaskRandomStrataXSpecId) const uint kRandomStrataX = 1u;
 layout(constant_id = kMaskRandomStrataYSpecId) const uint kRandomStrataY = 1u;
 layout(constant_id = kMaskRandomSeedSpecId) const uint kRandomSeed = 1u;
 
-// Both as uniform texel buffers, which llvmpipe gathers (a storage buffer it loads lane by
+// Both as uniform texel buffers (utextureBuffer: a sampled buffer image is deprecated SPIR-V,
+// which Mesa 25 warns of), which llvmpipe gathers (a storage buffer it loads lane by
 // lane, even where every lane reads the same entry).
 // R32_UINT, cellCount + 1: cell c owns samples [cellOffsets[c], cellOffsets[c+1]).
-layout(set = 0, binding = kMaskCellsBinding) uniform usamplerBuffer cellOffsets;
+layout(set = 0, binding = kMaskCellsBinding) uniform utextureBuffer cellOffsets;
 // R32G32B32A32_UINT: MaskSampleGpu, the weight's bits in .w.
-layout(set = 0, binding = kMaskSamplesBinding) uniform usamplerBuffer maskSamples;
+layout(set = 0, binding = kMaskSamplesBinding) uniform utextureBuffer maskSamples;
 
 // The pixel's mask as [first, last): entries of maskSamples[], or the random samples 0..spp.
 uvec2 maskRange(uvec2 pixel, uvec2 tile) {

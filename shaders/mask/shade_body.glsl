@@ -16,6 +16,7 @@
 // (resolve/random_interop.h), in sample order, sample s written into layer s.
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_EXT_samplerless_texture_functions : require
 #include "mask/mask_scene.glsl"
 #include "mask/mask_samples.glsl"
 #include "common/materials.glsl"
@@ -32,7 +33,7 @@ layout(constant_id = kMaskNormalSpecId) const bool kNormal = true;
 
 // The coverage slots as (low, high) words: a texel buffer view of the coverage pass's
 // storage buffer (llvmpipe gathers texel fetches, but loads a storage buffer lane by lane).
-layout(set = 0, binding = kMaskCoverageBinding) uniform usamplerBuffer coverage;
+layout(set = 0, binding = kMaskCoverageBinding) uniform utextureBuffer coverage;
 layout(set = 0, binding = kMaskSetupBinding) uniform sampler2D setupTable;
 #ifdef WEAVE_MASK_RESOLVE
 layout(set = 0, binding = kMaskOutputBinding, rgba32f) uniform writeonly image2D outputImage;

@@ -488,6 +488,7 @@ int DemoApp::run() {
     if (options_.stats) {
         nlohmann::json j;
         j["device"] = ctx_->info().name;
+        j["driver"] = ctx_->info().driverInfo;
         j["width"] = swapchain_->extent().width;
         j["height"] = swapchain_->extent().height;
         j["frames"] = stats_.frames();

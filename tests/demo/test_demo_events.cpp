@@ -105,9 +105,14 @@ TEST_CASE("a resize mid-frame: the stale swapchain is flagged by the surface and
     const auto stats = eventsRun("late", "2:late-resize=400x200", 5, 400, 200, Display::Xvfb);
     CHECK(stats["width"] == 400);
     CHECK(stats["swapchain"]["recreated"].get<int>() >= 1);
-    CHECK(stats["swapchain"]["suboptimal"].get<int>() +
-              stats["swapchain"]["out_of_date"].get<int>() >=
-          1);
+    // Mesa 22.3.6's X11 surface flags the stale swapchain (suboptimal or out of date); Mesa
+    // 25.0.7's flags nothing, and the demo's own size check on the next frame recreates it.
+    const std::string driver = stats.value("driver", "");
+    INFO("driver " << driver);
+    if (driver.find("Mesa 22.3") != std::string::npos)
+        CHECK(stats["swapchain"]["suboptimal"].get<int>() +
+                  stats["swapchain"]["out_of_date"].get<int>() >=
+              1);
     REQUIRE(stats["events"].size() == 1);
     CHECK(stats["events"][0]["event"] == "2:late-resize=400x200");
     CHECK(stats["events"][0]["took_effect"] == true);

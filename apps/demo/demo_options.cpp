@@ -46,18 +46,7 @@ bool parseWxH(const std::string& text, int& width, int& height) {
            parseInt(text.substr(x + 1), height);
 }
 
-std::vector<PaneSpec> defaultPanes() {
-    std::vector<PaneSpec> panes = {{"accum-1x1-4", ""}, {"il-4x4-4", ""}};
-    render::RenderRequest probe;
-    probe.table = render::TableRequest::random();
-    try {
-        (void)render::resolveSettings(probe);
-        panes.push_back({"random", ""});
-    } catch (const std::exception&) {
-        // this engine has no random pattern yet: two panes
-    }
-    return panes;
-}
+std::vector<PaneSpec> defaultPanes() { return {{"accum-1x1-4", ""}, {"il-4x4-4", ""}, {"random", ""}}; }
 
 std::vector<PaneSpec> defaultPanesFor(const scene::SceneFeatures& features) {
     if (features.hasMotion) return {{"accum-1x1-16-xyt", ""}, {"il-2x2-16-xyt", ""}};

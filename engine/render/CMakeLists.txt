@@ -1,6 +1,6 @@
 # weave_render: frame plan, GPU scene, backends, GPU resolve and the renderer facade.
 # Sources and shaders are globbed per folder so that each stage's files can be added
-# without touching this list: src/**.cpp, and shaders/{common,forward,resolve,mask}.
+# without touching this list: src/**.cpp, and shaders/{forward,resolve,mask}.
 file(GLOB_RECURSE render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB render_shader_files CONFIGURE_DEPENDS
     RELATIVE ${CMAKE_SOURCE_DIR}/shaders
@@ -10,9 +10,6 @@ file(GLOB render_shader_files CONFIGURE_DEPENDS
     ${CMAKE_SOURCE_DIR}/shaders/mask/*.vert ${CMAKE_SOURCE_DIR}/shaders/mask/*.geom
     ${CMAKE_SOURCE_DIR}/shaders/mask/*.frag
     ${CMAKE_SOURCE_DIR}/shaders/mask/*.comp)
-if(NOT render_sources OR NOT render_shader_files)
-    return() # nothing to build yet
-endif()
 weave_add_shaders(TARGET weave_render_shaders SOURCES ${render_shader_files})
 
 add_library(weave_render STATIC ${render_sources})

@@ -5,8 +5,10 @@
 
 #include "demo_app.hpp"
 #include "demo_options.hpp"
+#include "weave/vk/context.hpp"
 
 int main(int argc, char** argv) {
+    weave::vulkan::tuneAllocatorForLlvmpipe(); // process-wide, so the program's choice
     weave::demo::DemoOptions options;
     try {
         if (!weave::demo::parseDemoOptions(argc, argv, options)) return 0; // --help

@@ -1,4 +1,5 @@
 // weave bench: timings of backends side by side, with ratios against ssaa.
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -104,6 +105,13 @@ void runBenchCommand(const BenchFlags& f) {
                   << row.backend << " " << row.pattern << " " << row.spp
                   << " spp " << row.shadingCost << ": " << row.totalMs << " ms\n";
     });
+    std::vector<std::string> printed;
+    for (const measure::BenchRow& row : rows)
+        for (const std::string& line : row.diagnostics)
+            if (std::find(printed.begin(), printed.end(), line) == printed.end()) {
+                std::cerr << "weave bench: " << line << "\n";
+                printed.push_back(line);
+            }
     measure::writeBenchTable(rows, std::cout);
     if (!f.csv.empty()) {
         std::ofstream out(f.csv);

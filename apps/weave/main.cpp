@@ -2,5 +2,9 @@
 #include <iostream>
 
 #include "cli_app.hpp"
+#include "weave/vk/context.hpp"
 
-int main(int argc, char** argv) { return weave::cli::runCommandLine(argc, argv, std::cerr); }
+int main(int argc, char** argv) {
+    weave::vulkan::tuneAllocatorForLlvmpipe(); // process-wide, so the program's choice
+    return weave::cli::runCommandLine(argc, argv, std::cerr);
+}

@@ -166,6 +166,11 @@ void runRender(const RenderFlags& f) {
         prepareOutputFile("-o", output);
     }
     const render::RenderReport report = render::renderScene(request);
+    for (const std::string& warning : report.warnings)
+        std::cerr << "weave: warning: " << warning << "\n";
+    if (report.validationMessages > 0)
+        std::cerr << "weave: " << report.validationMessages << " validation message(s):\n"
+                  << report.validationSummary << "\n";
     for (const std::string& output : f.outputs) io::writeImage(report.frame.image, output);
     if (f.json) {
         nlohmann::json j = report.toJson();

@@ -35,6 +35,34 @@ TEST_CASE("render writes the image and prints the DESIGN.md keys with --json") {
     std::filesystem::remove_all(dir);
 }
 
+// The library prints nothing: the loader's warnings travel in the report, and the programs
+// write them, once per render and once per bench run whatever its rounds.
+TEST_CASE("render and bench write the loader's warnings to stderr, once") {
+    const std::string dir = freshTempDir("warnings");
+    std::ofstream(dir + "/colors.json") << R"({"camera": {"type": "pixel"}, "objects": [
+        {"type": "mesh", "positions": [[0,0,0],[30,0,0],[0,30,0]],
+         "colors": [[1,0,0],[0,1,0],[0,0,1]], "material": {"type": "flat", "color": [1,1,1]}}]})";
+    const std::string warning = "colors: ignored by the flat material";
+    const auto count = [&](const std::string& text) {
+        std::size_t n = 0;
+        for (auto at = text.find(warning); at != std::string::npos; at = text.find(warning, at + 1)) ++n;
+        return n;
+    };
+    const auto render = runWeave("render --scene " + dir + "/colors.json --size 32x32 -o " + dir +
+                                 "/c.png");
+    INFO(render.err);
+    REQUIRE(render.status == 0);
+    CHECK(count(render.err) == 1);
+    CHECK(render.err.find("weave: warning: ") != std::string::npos);
+    const auto bench = runWeave("bench --scenes " + dir + "/colors.json --size 32x32 --spp 4 "
+                                "--backends mask --shading-cost cheap --repeat 1 --warmup 0 "
+                                "--rounds 2");
+    INFO(bench.err);
+    REQUIRE(bench.status == 0);
+    CHECK(count(bench.err) == 1);
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("plan prints passes, attachments, dims and pipelines without rendering") {
     const auto r = runWeave("plan --scene triangles --size 64x48 --spp 4");
     INFO(r.err);

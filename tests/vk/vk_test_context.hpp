@@ -13,6 +13,7 @@
 namespace weave::vulkan::testing {
 
 inline ContextOptions validatedOptions() {
+    tuneAllocatorForLlvmpipe(); // as weave and weave-demo do in main (once per process)
     ContextOptions options = withEnvironment({});
     options.validation = true;
     return options;

@@ -5,7 +5,6 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
-#include <iostream>
 #include <iterator>
 #include <memory>
 #include <sstream>
@@ -278,6 +277,9 @@ Reference makeReference(const std::string& scene, int width, int height,
         render::RenderReport report =
             shared ? render::renderScene(request, *shared) : render::renderScene(request);
         validationMessages += report.validationMessages;
+        if (report.validationMessages > 0 && log)
+            log(std::to_string(report.validationMessages) +
+                " validation message(s) in the reference:\n" + report.validationSummary);
         return std::move(report.frame.image);
     });
     reference.validationMessages = validationMessages;
@@ -328,10 +330,9 @@ Reference makeTableReference(const std::string& sceneName, int width, int height
     ctx.reset(); // its last messages (object destruction) are in the log now
     if (validation) {
         reference.validationMessages = validation->count() - before;
-        if (reference.validationMessages > 0)
-            std::cerr << "weave: " << reference.validationMessages
-                      << " validation message(s) in the reference:\n"
-                      << validation->summary() << "\n";
+        if (reference.validationMessages > 0 && log)
+            log(std::to_string(reference.validationMessages) +
+                " validation message(s) in the reference:\n" + validation->summary());
     }
     return reference;
 }

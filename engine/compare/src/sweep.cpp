@@ -328,6 +328,20 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
     result.request = withSceneDefaults(given);
     const SweepRequest& request = result.request;
     validate(request);
+    // What a render reports beside its image goes to `log`: the loader's warnings once each,
+    // and every validation summary (the library prints nothing itself).
+    std::vector<std::string> warned;
+    const auto tell = [&](const render::RenderReport& report) {
+        if (!log) return;
+        for (const std::string& warning : report.warnings)
+            if (std::find(warned.begin(), warned.end(), warning) == warned.end()) {
+                warned.push_back(warning);
+                log("warning: " + warning);
+            }
+        if (report.validationMessages > 0)
+            log(std::to_string(report.validationMessages) + " validation message(s) in " +
+                report.plan.pattern + ":\n" + report.validationSummary);
+    };
     result.kind = loadSceneKind(request.scene, request.width, request.height);
     const SceneKind kind = result.kind;
 
@@ -442,6 +456,7 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
                     const render::RenderReport report = render::renderScene(r, device());
                     if (result.device.empty()) result.device = report.device;
                     result.validationMessages += report.validationMessages;
+                    tell(report);
                     raster.push_back(report.frame.timings.rasterMs);
                     resolveMs.push_back(report.frame.timings.resolveMs);
                     totalMs.push_back(report.frame.timings.totalMs);

@@ -38,7 +38,12 @@ struct Samples {
     double totalMin = 1e300, totalMax = 0;
     std::uint64_t resolveBytes = 0; // modelled: read + written by the resolve pass
     BenchRow row;
+    std::vector<std::string> diagnostics; // each once, in the order they came
 };
+
+void addOnce(std::vector<std::string>& list, const std::string& item) {
+    if (std::find(list.begin(), list.end(), item) == list.end()) list.push_back(item);
+}
 
 } // namespace
 
@@ -170,6 +175,10 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
         s.row.samplesShaded = c.samplesShaded;
         s.row.primitives = c.primitives;
         s.row.device = report.device;
+        for (const std::string& warning : report.warnings) addOnce(s.diagnostics, "warning: " + warning);
+        if (report.validationMessages > 0)
+            addOnce(s.diagnostics, std::to_string(report.validationMessages) +
+                                       " validation message(s):\n" + report.validationSummary);
         if (progress) {
             BenchRow latest = s.row;
             latest.totalMs = t.totalMs;
@@ -187,6 +196,7 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
     for (const Key& key : keys) {
         Samples& s = samples.at(key);
         BenchRow row = s.row;
+        row.diagnostics = s.diagnostics;
         row.rasterMs = median(s.raster);
         row.resolveMs = median(s.resolve);
         row.totalMs = median(s.total);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <iostream>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -126,10 +125,8 @@ RenderReport renderOn(const vulkan::Context& ctx, const RenderRequest& request) 
         throw RenderError("repeat must be >= 1 and warmup >= 0");
     scene::Scene scene =
         scene::loadScene(request.scene, request.settings.width, request.settings.height);
-    // What the loader approximated or ignored (e.g. glTF animation: not evaluated).
-    for (const std::string& warning : scene.warnings) std::cerr << "weave: warning: " << warning << "\n";
-
     RenderReport report;
+    report.warnings = scene.warnings; // what the loader approximated or ignored
     report.scene = request.scene;
     report.repeat = request.repeat;
     report.device = ctx.info().name;
@@ -159,10 +156,8 @@ RenderReport renderOn(const vulkan::Context& ctx, const RenderRequest& request) 
     return report;
 }
 
-void printValidation(const RenderReport& report, const vulkan::ValidationLog& log) {
-    if (report.validationMessages > 0)
-        std::cerr << "weave: " << report.validationMessages << " validation message(s):\n"
-                  << log.summary() << "\n";
+void summariseValidation(RenderReport& report, const vulkan::ValidationLog& log) {
+    if (report.validationMessages > 0) report.validationSummary = log.summary();
 }
 
 } // namespace
@@ -176,7 +171,7 @@ RenderReport renderScene(const RenderRequest& request) {
         report = renderOn(ctx, request);
     } // the session, the scene and the context are gone: their messages are in the log
     report.validationMessages = log->count();
-    printValidation(report, *log);
+    summariseValidation(report, *log);
     return report;
 }
 
@@ -184,7 +179,7 @@ RenderReport renderScene(const RenderRequest& request, const vulkan::Context& ct
     const std::size_t before = ctx.sharedValidationLog()->count();
     RenderReport report = renderOn(ctx, request); // the session is gone: its messages counted
     report.validationMessages = ctx.sharedValidationLog()->count() - before;
-    printValidation(report, *ctx.sharedValidationLog());
+    summariseValidation(report, *ctx.sharedValidationLog());
     return report;
 }
 

@@ -56,7 +56,6 @@ void tuneAllocatorForLlvmpipe() {
 Context::Context(ContextOptions options)
     : validationLog_(std::make_shared<ValidationLog>(options.suppressedMessageIds,
                                                      options.echoValidationMessages)) {
-    tuneAllocatorForLlvmpipe();
     createInstance(options);
     chooseDevice(options);
     createDevice(options);

@@ -74,6 +74,9 @@ struct BenchRow {
     double resolveGBps = 0;
     double copyGBps = 0;
     std::string device;
+    // The loader's warnings and the validation layer's summaries over the row's runs, each
+    // once; the library prints nothing, `weave bench` writes them to stderr.
+    std::vector<std::string> diagnostics;
 };
 
 // GB/s of a device-local vkCmdCopyBuffer of `bytes` (at least 1 MiB is copied), the median

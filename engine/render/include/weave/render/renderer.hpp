@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -40,6 +41,11 @@ struct RenderReport {
     std::string scene;
     int repeat = 1;
     std::size_t validationMessages = 0; // with validation on; tests require 0
+    // What the library does not print itself (it writes nothing to stderr): the loader's
+    // warnings (what it approximated or ignored, e.g. glTF animation not evaluated), and the
+    // layer's summary of the messages counted in validationMessages ("" when none).
+    std::vector<std::string> warnings;
+    std::string validationSummary;
 
     // The keys of DESIGN.md section 7: device, backend, pattern, spp, filter, width, height,
     // raster_ms, resolve_ms, total_ms, wall_ms, modelled_cost, hardware_cost (hardwareCost()),

@@ -65,8 +65,9 @@ ContextOptions withEnvironment(ContextOptions options);
 // otherwise returns freed heap to the system, or serves llvmpipe's per-draw buffers of a few
 // MiB by mmap, and llvmpipe faults its buffers back in every frame (DESIGN.md section 2:
 // halved frame times; the mmap threshold: grids on FlightHelmet 2-5x slower in a process
-// whose heap layout sent those buffers to mmap). Harmless on a GPU. Context calls it; call
-// it earlier if you like.
+// whose heap layout sent those buffers to mmap). Harmless on a GPU. A process-wide setting,
+// so the library never makes it: the programs (weave, weave-demo) and the Vulkan tests call
+// it first thing.
 void tuneAllocatorForLlvmpipe();
 
 class Context {

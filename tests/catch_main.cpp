@@ -1,6 +1,11 @@
 // The Catch2 main of every test executable, which turns a run of skipped test cases into
 // ctest's SKIP_RETURN_CODE (skip.hpp).
 #define CATCH_CONFIG_RUNNER
+// No signal handlers: a test that corrupts the heap aborts inside malloc, and Catch's
+// handler, which allocates to report, then deadlocked on malloc's lock (seen once in CI: the
+// test hung until ctest's TIMEOUT). Without them the process dies at once with glibc's
+// message, and ctest names the test.
+#define CATCH_CONFIG_NO_POSIX_SIGNALS
 #include <catch2/catch.hpp>
 
 #include <cstdio>

@@ -268,8 +268,8 @@ TEST_CASE("mask random: the plan and the request select it as the contract says"
     CHECK(plan.pattern == "random");
     REQUIRE(plan.random);
     CHECK(plan.random->seed == 8u);
-    CHECK(plan.lattice == 8u);
-    CHECK(plan.coverageSlots == 16u); // one slot per sample of the pixel
+    CHECK(plan.mask.value().lattice == 8u);
+    CHECK(plan.mask.value().coverageSlots == 16u); // one slot per sample of the pixel
     CHECK(plan.layers == 16u);
     CHECK(plan.gridWidth == 96u);
     CHECK(plan.gridHeight == 64u);

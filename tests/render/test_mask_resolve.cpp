@@ -51,8 +51,8 @@ float maxDifference(const io::Image& a, const io::Image& b) {
 }
 
 void checkSame(const RenderReport& inShade, const RenderReport& gathered) {
-    REQUIRE(inShade.plan.resolveInShade);
-    REQUIRE_FALSE(gathered.plan.resolveInShade);
+    REQUIRE(inShade.plan.mask.value().resolveInShade);
+    REQUIRE_FALSE(gathered.plan.mask.value().resolveInShade);
     CHECK(inShade.validationMessages == 0);
     CHECK(gathered.validationMessages == 0);
     CHECK(sameBits(inShade.frame.image, gathered.frame.image));
@@ -99,7 +99,7 @@ TEST_CASE("mask: per-pixel shading resolved in the shade pass matches to roundin
         renderMask("fence", MaskResolve::Auto, 16, "box", ShadingRate::PerPixel);
     const RenderReport gathered =
         renderMask("fence", MaskResolve::SampleBuffer, 16, "box", ShadingRate::PerPixel);
-    REQUIRE(inShade.plan.resolveInShade);
+    REQUIRE(inShade.plan.mask.value().resolveInShade);
     CHECK(inShade.validationMessages == 0);
     CHECK(maxDifference(inShade.frame.image, gathered.frame.image) < 1e-6f);
     CHECK(inShade.frame.cost.samplesShaded == gathered.frame.cost.samplesShaded);
@@ -120,8 +120,8 @@ TEST_CASE_METHOD(ValidatedContext,
         INFO(filter);
         BackendRun inShade(ctx, s, maskSettings(w, h, testTable(4, 4), filter));
         BackendRun gathered(ctx, s, maskSampleBufferSettings(w, h, testTable(4, 4), filter));
-        REQUIRE(inShade.plan.resolveInShade);
-        REQUIRE_FALSE(gathered.plan.resolveInShade);
+        REQUIRE(inShade.plan.mask.value().resolveInShade);
+        REQUIRE_FALSE(gathered.plan.mask.value().resolveInShade);
         const FrameResult a = inShade.render();
         const FrameResult b = gathered.render();
         CHECK(a.nanSamples > 0);

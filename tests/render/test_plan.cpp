@@ -56,13 +56,13 @@ TEST_CASE("a flat 2D scene with mask has no depth attachment and no texture pipe
     // the 64x48 screen (8 bytes each), one band; no depth attachment, depth is the slots'.
     const PlanAttachment* coverage = plan.attachment("coverage");
     REQUIRE(coverage != nullptr);
-    CHECK(plan.coverageSlots == 4);
+    CHECK(plan.mask.value().coverageSlots == 4);
     CHECK(coverage->bytes() == 64u * 48u * 4u * 8u);
-    CHECK(plan.lattice == 16); // 1/16 px, which no buffer's size depends on
-    CHECK(plan.bands.size() == 1);
+    CHECK(plan.mask.value().lattice == 16); // 1/16 px, which no buffer's size depends on
+    CHECK(plan.mask.value().bands.size() == 1);
     CHECK(plan.materials.names() == std::vector<std::string>{"flat"});
     // Box: the shade pass resolves, so no sample buffer exists (the grids are the table's).
-    CHECK(plan.resolveInShade);
+    CHECK(plan.mask.value().resolveInShade);
     CHECK(plan.attachment("samples") == nullptr);
     CHECK(plan.layers == 64);
     CHECK(plan.gridWidth == 16);  // ceil(64 / 4)
@@ -91,7 +91,7 @@ TEST_CASE("mask resolves in its shade pass exactly where each pixel's gather lis
     for (const std::string filter : {"box", "box-hdr"}) {
         const FramePlan plan = planFor("il-4x4-4", filter);
         INFO(filter);
-        CHECK(plan.resolveInShade);
+        CHECK(plan.mask.value().resolveInShade);
         CHECK(plan.hasPass("shade+resolve band 0"));
         CHECK_FALSE(plan.hasPass("resolve"));
         CHECK(plan.hasPipeline("mask.shade+resolve"));
@@ -103,7 +103,7 @@ TEST_CASE("mask resolves in its shade pass exactly where each pixel's gather lis
     for (const std::string filter : {"tent", "gaussian", "mitchell", "lanczos3"}) {
         const FramePlan plan = planFor("il-4x4-4", filter);
         INFO(filter);
-        CHECK_FALSE(plan.resolveInShade);
+        CHECK_FALSE(plan.mask.value().resolveInShade);
         CHECK(plan.attachment("samples") != nullptr);
         CHECK(plan.hasPass("shade band 0"));
         CHECK(plan.hasPass("resolve"));
@@ -111,11 +111,11 @@ TEST_CASE("mask resolves in its shade pass exactly where each pixel's gather lis
         CHECK(toJson(plan)["resolve"] == "sample-buffer");
     }
     // Asked for, and the random scheme: always the sample buffer.
-    CHECK_FALSE(planFor("il-4x4-4", "box", MaskResolve::SampleBuffer).resolveInShade);
+    CHECK_FALSE(planFor("il-4x4-4", "box", MaskResolve::SampleBuffer).mask.value().resolveInShade);
     RenderSettings random = settingsFor(BackendKind::Mask, "il-4x4-4");
     random.table.reset();
     random.random = resolve::makeRandomPattern(4, 1);
-    CHECK_FALSE(makeFramePlan(flat2D(), random).resolveInShade);
+    CHECK_FALSE(makeFramePlan(flat2D(), random).mask.value().resolveInShade);
     // A table with pixels that hold no sample: their gather lists reach the neighbours.
     sp::InterleavedTable sparse = sp::loadTable("il-4x4-4");
     sparse.tileWidth = 8; // the same 64 samples over an 8x4 tile: columns 4..7 are empty
@@ -236,36 +236,36 @@ TEST_CASE("mask coverage buffers beyond the band budget are split into bands", "
     // whole rows within the 256 MiB budget.
     RenderSettings s = settingsFor(BackendKind::Mask, "il-4x4-64", 2048, 4096);
     const auto checkTiling = [](const FramePlan& plan, int width, int height) {
-        REQUIRE(!plan.bands.empty());
+        REQUIRE(!plan.mask.value().bands.empty());
         std::uint64_t area = 0;
-        for (const MaskBand& band : plan.bands) {
+        for (const MaskBand& band : plan.mask.value().bands) {
             CHECK(band.x >= 0);
             CHECK(band.y >= 0);
             CHECK(band.x + band.width <= width);
             CHECK(band.y + band.height <= height);
             CHECK(band.width <= 16384); // within the viewport limit
             CHECK(band.height <= 16384);
-            CHECK(std::uint64_t(band.width) * band.height * plan.coverageSlots * 8 <=
+            CHECK(std::uint64_t(band.width) * band.height * plan.mask.value().coverageSlots * 8 <=
                   PlanLimits{}.bandMemoryBudget);
             area += std::uint64_t(band.width) * std::uint64_t(band.height);
         }
         CHECK(area == std::uint64_t(width) * std::uint64_t(height)); // with the bounds: a tiling
     };
     FramePlan plan = makeFramePlan(flat2D(), s);
-    CHECK(plan.coverageSlots == 64);
-    CHECK(plan.bands.size() >= 16);
-    for (const MaskBand& band : plan.bands) CHECK(band.width == 2048); // rows only
+    CHECK(plan.mask.value().coverageSlots == 64);
+    CHECK(plan.mask.value().bands.size() >= 16);
+    for (const MaskBand& band : plan.mask.value().bands) CHECK(band.width == 2048); // rows only
     checkTiling(plan, 2048, 4096);
     CHECK(plan.passes[1].name == "coverage band 0"); // after the triangle setup
     // Twice as wide: twice the bands, still whole rows.
     s.width = 4096;
     plan = makeFramePlan(flat2D(), s);
-    CHECK(plan.bands.size() >= 32);
+    CHECK(plan.mask.value().bands.size() >= 32);
     checkTiling(plan, 4096, 4096);
     const nlohmann::json j = toJson(plan);
-    REQUIRE(j["bands"].size() == plan.bands.size());
-    CHECK(j["bands"][1]["x"] == plan.bands[1].x);
-    CHECK(j["bands"][1]["width"] == plan.bands[1].width);
+    REQUIRE(j["bands"].size() == plan.mask.value().bands.size());
+    CHECK(j["bands"][1]["x"] == plan.mask.value().bands[1].x);
+    CHECK(j["bands"][1]["width"] == plan.mask.value().bands[1].width);
 }
 
 TEST_CASE("a small band memory budget splits the coverage buffer too", "[plan]") {
@@ -274,9 +274,9 @@ TEST_CASE("a small band memory budget splits the coverage buffer too", "[plan]")
     // 4 slots x 8 bytes per pixel: 8 KiB per row of 256 px; 64 KiB = 8 rows.
     limits.bandMemoryBudget = 64 << 10;
     const FramePlan plan = makeFramePlan(flat2D(), s, limits);
-    CHECK(plan.bands.size() == 32); // 256 pixel rows / 8
-    CHECK(plan.bands.front().height == 8);
-    CHECK(plan.bands.front().width == 256);
+    CHECK(plan.mask.value().bands.size() == 32); // 256 pixel rows / 8
+    CHECK(plan.mask.value().bands.front().height == 8);
+    CHECK(plan.mask.value().bands.front().width == 256);
     limits.bandMemoryBudget = 16; // not even one pixel's 4 slots (32 bytes)
     CHECK_THROWS_AS(makeFramePlan(flat2D(), s, limits), RenderError);
     // The precision changes nothing: the same table at 2 or 8 bits plans the same bands.
@@ -289,7 +289,7 @@ TEST_CASE("a small band memory budget splits the coverage buffer too", "[plan]")
         other.table = table;
         limits.bandMemoryBudget = 64 << 10;
         const FramePlan same = makeFramePlan(flat2D(), other, limits);
-        CHECK(same.bands.size() == plan.bands.size());
+        CHECK(same.mask.value().bands.size() == plan.mask.value().bands.size());
         CHECK(same.attachment("coverage")->bytes() == plan.attachment("coverage")->bytes());
     }
 }
@@ -327,4 +327,33 @@ TEST_CASE("plan JSON has the keys weave plan promises", "[plan]") {
     CHECK(j["dims"] == nlohmann::json::array({"x", "y"}));
     CHECK(j["attachments"][0]["format"] == "R32G32B32A32_SFLOAT"); // the sample buffer
     CHECK(j["passes"][0]["kind"] == "graphics");
+}
+
+TEST_CASE("a plan carries only its own backend's part", "[plan]") {
+    struct Case {
+        BackendKind backend;
+        std::string table;
+        int spp;
+    };
+    for (const Case& c : {Case{BackendKind::Mask, "il-4x4-4", 4}, Case{BackendKind::Grids, "il-4x4-4", 4},
+                          Case{BackendKind::Multipass, "il-4x4-4", 4}, Case{BackendKind::Ssaa, "", 4},
+                          Case{BackendKind::Msaa, "", 4}}) {
+        RenderSettings s = settingsFor(c.backend, c.table);
+        s.spp = c.spp;
+        const FramePlan plan = makeFramePlan(flat2D(), s);
+        INFO(toString(c.backend));
+        CHECK(plan.mask.has_value() == (c.backend == BackendKind::Mask));
+        CHECK(plan.ssaa.has_value() == (c.backend == BackendKind::Ssaa));
+        CHECK_FALSE(plan.volume.has_value()); // a flat scene: no volume, no area light
+        CHECK_FALSE(plan.shadows.has_value());
+        const nlohmann::json j = toJson(plan);
+        CHECK(j.contains("bands") == plan.mask.has_value());
+        CHECK(j.contains("ssaa_scale") == plan.ssaa.has_value());
+    }
+    RenderSettings ssaa = settingsFor(BackendKind::Ssaa, "");
+    ssaa.spp = 8; // 2 n^2: sx = 2 sy
+    const FramePlan plan = makeFramePlan(flat2D(), ssaa);
+    CHECK(plan.ssaa.value().scaleX == 4);
+    CHECK(plan.ssaa.value().scaleY == 2);
+    CHECK(plan.pattern == "regular-4x2");
 }

@@ -31,7 +31,7 @@ TEST_CASE("plan: an area light adds N shadow maps, rendered in one layered pass 
     REQUIRE(f.hasAreaLight);
     const FramePlan plan = makeFramePlan(f, settingsFor(BackendKind::Grids, "il-4x4-16-xyl"));
     CHECK(plan.dims == std::vector<std::string>{"x", "y", "light"});
-    CHECK(plan.hasAreaLight);
+    CHECK(plan.shadows.has_value());
     REQUIRE(plan.passes.size() >= 2);
     CHECK(plan.passes[0].name == "shadow maps"); // every grid reads its own map
     CHECK(plan.passes[1].name == "grids");
@@ -70,7 +70,7 @@ TEST_CASE("plan: a scene without an area light has no shadow pass, attachment or
                 makeFramePlan(f, settingsFor(backend, "il-4x4-16-xyl"));
             const FramePlan plain = makeFramePlan(f, settingsFor(backend, "il-4x4-16"));
             INFO(name << " " << toString(backend));
-            CHECK_FALSE(withLightTable.hasAreaLight);
+            CHECK_FALSE(withLightTable.shadows.has_value());
             CHECK(withLightTable.attachment("shadow maps") == nullptr);
             CHECK(toJson(withLightTable).count("shadows") == 0);
             CHECK(withLightTable.dims == std::vector<std::string>{"x", "y"});

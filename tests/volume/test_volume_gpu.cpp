@@ -47,7 +47,7 @@ RenderRequest request(const std::string& scene, const std::string& table, int pl
 RenderReport renderChecked(const RenderRequest& r) {
     RenderReport report = renderScene(r);
     REQUIRE(report.validationMessages == 0);
-    REQUIRE(report.plan.hasVolume);
+    REQUIRE(report.plan.volume.has_value());
     CHECK(report.frame.nanSamples == 0);
     CHECK(volume::test::allFinite(report.frame.image));
     return report;
@@ -190,7 +190,7 @@ TEST_CASE("the plan has the volume pass only with a volume", "[volume][plan]") {
     const std::string scene = writeScene(dir, "ml.json", marschnerLobbJson(kShells));
     RenderRequest r = request(scene, "", 40, FramebufferFormat::Rgba8);
     const FramePlan plan = planScene(r);
-    CHECK(plan.hasVolume);
+    CHECK(plan.volume.has_value());
     CHECK(plan.pattern == kDefaultVolumeTable);
     CHECK(plan.backend == BackendKind::Grids);
     CHECK(plan.hasPipeline("volume.slices"));
@@ -206,7 +206,7 @@ TEST_CASE("the plan has the volume pass only with a volume", "[volume][plan]") {
     for (const std::string table : {"il-4x4-4", "il-4x4-1-xys"}) {
         RenderRequest mesh = request("triangles", table, 40);
         const FramePlan p = planScene(mesh);
-        CHECK_FALSE(p.hasVolume);
+        CHECK_FALSE(p.volume.has_value());
         CHECK(p.attachment("volume") == nullptr);
         CHECK_FALSE(p.hasPipeline("volume.slices"));
         CHECK_FALSE(toJson(p).contains("volume"));

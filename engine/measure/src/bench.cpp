@@ -169,7 +169,7 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
         s.row.spp = run.spp;
         s.row.shadingCost = costName(cost);
         if (backend == render::BackendKind::Mask)
-            s.row.maskResolve = report.plan.resolveInShade ? "in-shade" : "sample-buffer";
+            s.row.maskResolve = report.plan.mask.value().resolveInShade ? "in-shade" : "sample-buffer";
         s.row.width = width;
         s.row.height = height;
         s.row.samplesShaded = c.samplesShaded;

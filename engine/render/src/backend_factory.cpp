@@ -13,7 +13,7 @@ std::unique_ptr<Backend> makeBackend(const vulkan::Context& ctx, const FramePlan
     if (plan.backend != settings.backend)
         throw RenderError("makeBackend: the plan is for backend " + toString(plan.backend) +
                           ", the settings ask for " + toString(settings.backend));
-    if (plan.hasVolume)
+    if (plan.volume)
         throw RenderError("makeBackend: a volume plan is rendered by makeVolumeBackend "
                           "(backends/volume_pass.hpp), which takes the scene's volume");
     switch (plan.backend) {

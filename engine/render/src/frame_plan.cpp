@@ -43,13 +43,14 @@ void addSampleBuffer(FramePlan& plan, const sp::InterleavedTable& table) {
 // The mask's coverage buffer and its bands (planMaskBands under the plan's limits): one
 // uint64 slot per sample of the largest mask for each pixel of the band, the largest band's.
 void planBands(FramePlan& plan, const PlanLimits& limits, int lattice, std::uint32_t slots) {
-    plan.bands = planMaskBands(plan.width, plan.height, limits.maxImageDimension2D,
+    MaskPlan& mask = plan.mask.emplace();
+    mask.bands = planMaskBands(plan.width, plan.height, limits.maxImageDimension2D,
                                limits.bandMemoryBudget, maskCoverageBytesPerPixel(slots));
-    plan.lattice = static_cast<std::uint32_t>(lattice);
-    plan.coverageSlots = slots;
+    mask.lattice = static_cast<std::uint32_t>(lattice);
+    mask.coverageSlots = slots;
     std::uint32_t bandWidth = 0;
     std::uint32_t bandHeight = 0;
-    for (const MaskBand& b : plan.bands) {
+    for (const MaskBand& b : mask.bands) {
         bandWidth = std::max(bandWidth, static_cast<std::uint32_t>(b.width));
         bandHeight = std::max(bandHeight, static_cast<std::uint32_t>(b.height));
     }
@@ -112,7 +113,7 @@ void planMaskRandom(FramePlan& plan, std::size_t triangles, const PlanLimits& li
     planBands(plan, limits, plan.random->lattice(), static_cast<std::uint32_t>(plan.random->spp));
     addRandomSampleBuffer(plan, limits);
     planTriangleSetup(plan, triangles, limits);
-    for (std::size_t i = 0; i < plan.bands.size(); ++i) {
+    for (std::size_t i = 0; i < plan.mask->bands.size(); ++i) {
         plan.passes.push_back({"coverage band " + std::to_string(i), "graphics"});
         plan.passes.push_back({"shade band " + std::to_string(i), "compute"});
     }
@@ -129,18 +130,18 @@ void planMask(FramePlan& plan, const RenderSettings& s, std::size_t triangles,
         fail("backend mask serves xy tables only; table " + table.name + " has dims " +
              table.dims.shortName() + ": use --backend grids");
     planBands(plan, limits, table.lattice(), maskSlots(table));
-    plan.resolveInShade =
+    const bool inShade =
         s.maskResolve == MaskResolve::Auto && masksResolveInShade(table, s.filter);
+    plan.mask->resolveInShade = inShade;
     addSampleBuffer(plan, table);
-    if (plan.resolveInShade) plan.attachments.pop_back(); // the grids' sizes, no buffer
+    if (inShade) plan.attachments.pop_back(); // the grids' sizes, no buffer
     planTriangleSetup(plan, triangles, limits);
-    for (std::size_t i = 0; i < plan.bands.size(); ++i) {
+    for (std::size_t i = 0; i < plan.mask->bands.size(); ++i) {
         plan.passes.push_back({"coverage band " + std::to_string(i), "graphics"});
         plan.passes.push_back(
-            {(plan.resolveInShade ? "shade+resolve band " : "shade band ") + std::to_string(i),
-             "compute"});
+            {(inShade ? "shade+resolve band " : "shade band ") + std::to_string(i), "compute"});
     }
-    if (plan.resolveInShade) {
+    if (inShade) {
         plan.pipelines = {"mask.coverage", "mask.setup",
                           rasterPipeline("mask.shade+resolve", plan)};
         return;
@@ -194,8 +195,7 @@ void planSsaa(FramePlan& plan, const RenderSettings& s, const PlanLimits& limits
     if (std::max(w, h) > limits.maxImageDimension2D)
         fail("backend ssaa: the supersampled image " + sizeText(w, h) + " passes maxImageDimension2D " +
              std::to_string(limits.maxImageDimension2D));
-    plan.ssaaScaleX = static_cast<std::uint32_t>(sx);
-    plan.ssaaScaleY = static_cast<std::uint32_t>(sy);
+    plan.ssaa = SsaaPlan{static_cast<std::uint32_t>(sx), static_cast<std::uint32_t>(sy)};
     const auto W = static_cast<std::uint32_t>(w), H = static_cast<std::uint32_t>(h);
     plan.attachments.push_back({"color", kSampleFormat, W, H, 1, 1});
     if (plan.needsDepth) plan.attachments.push_back({"depth", kDepthFormat, W, H, 1, 1});
@@ -376,7 +376,7 @@ FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettin
          .height = settings.height,
          .table = tableBackend && settings.table ? &*settings.table : nullptr,
          .samplesPerPixel = settings.spp,
-         .primitives = features.hasVolume ? std::uint64_t(plan.planes) : features.triangleCount,
+         .primitives = plan.volume ? std::uint64_t(plan.volume->planes) : features.triangleCount,
          .dims = &readDims});
     if (features.hasMotion) { // grids / multipass (planSceneDims refuses the others)
         plan.motionTransforms =
@@ -389,8 +389,8 @@ FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettin
         // standard 4x locations (the msaa4-standard table).
         plan.pattern = plan.backend == BackendKind::Msaa
                            ? "msaa4-standard"
-                           : "regular-" + std::to_string(plan.ssaaScaleX) + "x" +
-                                 std::to_string(plan.ssaaScaleY);
+                           : "regular-" + std::to_string(plan.ssaa->scaleX) + "x" +
+                                 std::to_string(plan.ssaa->scaleY);
         plan.dims = {"x", "y"};
     }
     plan.attachments.push_back({"output", kSampleFormat, static_cast<std::uint32_t>(plan.width),
@@ -442,8 +442,8 @@ nlohmann::json toJson(const FramePlan& plan) {
     j["needs_depth"] = plan.needsDepth;
     j["needs_textures"] = plan.needsTextures;
     j["materials"] = plan.materials.names();
-    if (plan.hasVolume) j["volume"] = volumePlanJson(plan);
-    if (plan.hasAreaLight) j["shadows"] = shadowPlanJson(plan);
+    if (plan.volume) j["volume"] = volumePlanJson(plan);
+    if (plan.shadows) j["shadows"] = shadowPlanJson(plan);
     if (plan.motionTransforms > 0 || plan.posedObjects > 0)
         j["motion"] = {{"moving_objects", plan.motionTransforms / plan.layers + plan.posedObjects},
                        {"layer_transforms", plan.motionTransforms},
@@ -452,15 +452,15 @@ nlohmann::json toJson(const FramePlan& plan) {
     if (plan.attachment("samples"))
         j["sample_buffer"] = {{"layers", plan.layers}, {"width", plan.gridWidth}, {"height", plan.gridHeight}};
     if (plan.backend == BackendKind::Grids) j["cull_sample_misses"] = plan.cullSampleMisses;
-    if (plan.backend == BackendKind::Mask) {
-        j["lattice"] = {{"k", plan.lattice}};
-        j["coverage"] = {{"slots_per_pixel", plan.coverageSlots}};
-        j["resolve"] = plan.resolveInShade ? "in-shade" : "sample-buffer";
+    if (plan.mask) {
+        j["lattice"] = {{"k", plan.mask->lattice}};
+        j["coverage"] = {{"slots_per_pixel", plan.mask->coverageSlots}};
+        j["resolve"] = plan.mask->resolveInShade ? "in-shade" : "sample-buffer";
         j["bands"] = nlohmann::json::array();
-        for (const auto& b : plan.bands)
+        for (const auto& b : plan.mask->bands)
             j["bands"].push_back({{"x", b.x}, {"y", b.y}, {"width", b.width}, {"height", b.height}});
     }
-    if (plan.backend == BackendKind::Ssaa) j["ssaa_scale"] = {plan.ssaaScaleX, plan.ssaaScaleY};
+    if (plan.ssaa) j["ssaa_scale"] = {plan.ssaa->scaleX, plan.ssaa->scaleY};
     j["hardware_cost"] = plan.hardwareCost.toJson();
     return j;
 }

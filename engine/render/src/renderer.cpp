@@ -215,8 +215,7 @@ nlohmann::json RenderReport::toJson() const {
     j["empty_pixels"] = frame.emptyPixels;
     j["shading"] = plan.shading == ShadingRate::PerSample ? "per-sample" : "per-pixel";
     j["shading_cost"] = plan.shadingCost == ShadingCost::Cheap ? "cheap" : "expensive";
-    if (plan.backend == BackendKind::Mask)
-        j["mask_resolve"] = plan.resolveInShade ? "in-shade" : "sample-buffer";
+    if (plan.mask) j["mask_resolve"] = plan.mask->resolveInShade ? "in-shade" : "sample-buffer";
     j["validation_messages"] = validationMessages;
     return j;
 }

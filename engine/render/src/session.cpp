@@ -69,7 +69,7 @@ void RenderSession::build() {
     gpuScene_ = std::make_unique<GpuScene>(uploadScene(ctx_, scene_, geometry, plan_));
     output_ = std::make_shared<OutputRoute>();
     const OutputRouteScope scope(output_);
-    backend_ = plan_.hasVolume ? makeVolumeBackend(ctx_, plan_, scene_, settings_)
+    backend_ = plan_.volume ? makeVolumeBackend(ctx_, plan_, scene_, settings_)
                                : makeBackend(ctx_, plan_, *gpuScene_, settings_);
     if (scope.bound() != 1)
         throw RenderError("backend " + toString(plan_.backend) + " made " +

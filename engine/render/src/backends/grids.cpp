@@ -179,7 +179,7 @@ GridsBackend::GridsBackend(const vulkan::Context& ctx, const FramePlan& plan,
     guard_ = {guardBand(gridWidth_, limits.maxViewportDimensions[0]),
               guardBand(gridHeight_, limits.maxViewportDimensions[1])};
     ForwardPipelineDesc desc = pipelineDesc();
-    if (plan.hasAreaLight) { // grid k lit from light point k, shadowed by its map
+    if (plan.shadows) { // grid k lit from light point k, shadowed by its map
         shadows_.emplace(ctx, plan, scene, table, desc.layers, glm::uvec2(gridWidth_, gridHeight_),
                          guard_, !multipass);
         desc.shadows = &*shadows_;

@@ -96,8 +96,9 @@ MaskTables buildMaskTables(const sp::InterleavedTable& table,
 std::vector<MaskBand> chooseBands(const vulkan::Context& ctx, const FramePlan& plan,
                                   const RenderSettings& settings, std::uint32_t slots,
                                   const MaskBackend::Options& options) {
-    if (options.bandBudgetBytes == 0 && options.maxBandDimension == 0 && !plan.bands.empty())
-        return plan.bands;
+    if (options.bandBudgetBytes == 0 && options.maxBandDimension == 0 && plan.mask &&
+        !plan.mask->bands.empty())
+        return plan.mask->bands;
     return planMaskBands(
         settings.width, settings.height,
         options.maxBandDimension ? options.maxBandDimension : ctx.info().limits.maxImageDimension2D,
@@ -192,7 +193,7 @@ struct MaskBackend::Impl {
 MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const GpuScene& s,
                         const RenderSettings& rs, const Options& options)
     : ctx(c), scene(s), settings(rs), table(requireTable(c, rs)),
-      resolveInShade(plan.resolveInShade && table), needsDepth(plan.needsDepth),
+      resolveInShade(plan.mask && plan.mask->resolveInShade && table), needsDepth(plan.needsDepth),
       lattice(table ? table->lattice() : rs.random->lattice()),
       slots(table ? maskSlots(*table) : static_cast<std::uint32_t>(rs.random->spp)),
       tileWidth(table ? static_cast<std::uint32_t>(table->tileWidth) : 1u),

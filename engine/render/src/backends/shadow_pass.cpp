@@ -122,7 +122,7 @@ ShadowPass::ShadowPass(const vulkan::Context& ctx, const FramePlan& plan, const 
                        const sp::InterleavedTable& table,
                        const std::vector<gpu::ForwardLayerGpu>& forwardLayers, glm::uvec2 grid,
                        glm::uvec2 guard, bool layered)
-    : scene_(&scene), layered_(layered), size_(plan.shadowMapSize), grid_(grid), guard_(guard) {
+    : scene_(&scene), layered_(layered), size_(plan.shadows ? plan.shadows->mapSize : 0), grid_(grid), guard_(guard) {
     const std::string name = layered ? "grids shadow" : "multipass shadow";
     if (layered && !ctx.has(vulkan::Feature::GeometryShader))
         throw RenderError(name + ": the device has no geometry shaders (layered shadow maps); use "

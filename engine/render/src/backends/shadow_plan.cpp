@@ -19,22 +19,21 @@ void planAreaLight(FramePlan& plan, const scene::SceneFeatures& features) {
     if (features.hasMotion)
         throw RenderError("the scene has an area light and motion: soft shadows of moving objects "
                           "are not supported yet (close the shutter or remove the light)");
-    plan.hasAreaLight = true;
-    plan.shadowMapSize = features.shadowMapSize;
+    plan.shadows = ShadowPlan{features.shadowMapSize};
 }
 
 void addShadowMaps(FramePlan& plan, const PlanLimits& limits, bool multipass) {
-    if (!plan.hasAreaLight) return;
-    const PlanAttachment maps{"shadow maps",      kShadowFormat, plan.shadowMapSize,
-                              plan.shadowMapSize, plan.layers,   1};
-    if (plan.shadowMapSize > limits.maxImageDimension2D)
-        throw RenderError("shadow_map " + std::to_string(plan.shadowMapSize) +
+    if (!plan.shadows) return;
+    const std::uint32_t size = plan.shadows->mapSize;
+    const PlanAttachment maps{"shadow maps", kShadowFormat, size, size, plan.layers, 1};
+    if (size > limits.maxImageDimension2D)
+        throw RenderError("shadow_map " + std::to_string(size) +
                           " passes maxImageDimension2D " +
                           std::to_string(limits.maxImageDimension2D));
     if (maps.bytes() > kShadowMapBudget)
         throw RenderError(
             "the " + std::to_string(plan.layers) + " shadow maps of " +
-            std::to_string(plan.shadowMapSize) + "^2 take " + std::to_string(maps.bytes()) +
+            std::to_string(size) + "^2 take " + std::to_string(maps.bytes()) +
             " bytes, more than the budget of " + std::to_string(kShadowMapBudget) +
             ": use a smaller shadow_map in the area light or a table with fewer samples");
     plan.attachments.push_back(maps);
@@ -53,7 +52,7 @@ void addShadowMaps(FramePlan& plan, const PlanLimits& limits, bool multipass) {
 
 nlohmann::json shadowPlanJson(const FramePlan& plan) {
     const PlanAttachment* maps = plan.attachment("shadow maps");
-    return {{"map_size", plan.shadowMapSize},
+    return {{"map_size", plan.shadows->mapSize},
             {"layers", plan.layers},
             {"bytes", maps ? maps->bytes() : 0}};
 }

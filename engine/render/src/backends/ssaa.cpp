@@ -23,7 +23,7 @@ using Access = vk::AccessFlagBits2;
 class SsaaBackend final : public Backend {
 public:
     SsaaBackend(const vulkan::Context& ctx, const FramePlan& plan, const GpuScene& scene)
-        : ctx_(ctx), scene_(scene), scale_(plan.ssaaScaleX, plan.ssaaScaleY) {
+        : ctx_(ctx), scene_(scene), scale_(plan.ssaa.value().scaleX, plan.ssaa.value().scaleY) {
         if (plan.filter != resolve::Filter{})
             throw RenderError("ssaa resolves with box only (filter " + plan.filter.name() + ")");
         if (scale_.x == 0 || scale_.y == 0 || int(scale_.x * scale_.y) != plan.spp)

@@ -25,6 +25,12 @@ namespace weave::render {
 
 namespace {
 
+// The plan's volume part, or RenderError: the pass's members are made from it.
+const VolumePlan& volumePart(const FramePlan& plan) {
+    if (!plan.volume) throw RenderError("volume pass: the plan has no volume part");
+    return *plan.volume;
+}
+
 using Stage = vk::PipelineStageFlagBits2;
 using Access = vk::AccessFlagBits2;
 
@@ -147,17 +153,17 @@ private:
 VolumeBackend::VolumeBackend(const vulkan::Context& ctx, const FramePlan& plan, const scene::Scene& scene,
                              const RenderSettings& settings)
     : ctx_(ctx), plan_(plan), background_(scene.background),
-      targetFormat_(framebufferVkFormat(plan.framebuffer)),
-      converts_(plan.framebuffer != FramebufferFormat::Rgba32f) {
-    if (!plan.hasVolume || !scene.volume || !settings.table)
-        throw RenderError("volume pass: the plan, the scene or the table has no volume part");
+      targetFormat_(framebufferVkFormat(volumePart(plan).framebuffer)),
+      converts_(volumePart(plan).framebuffer != FramebufferFormat::Rgba32f) {
+    if (!scene.volume || !settings.table)
+        throw RenderError("volume pass: the scene or the table has no volume part");
     table_ = *settings.table;
     const sp::InterleavedTable& table = table_;
     if (plan.layers != table.sampleCount())
         throw RenderError("volume pass: the frame plan does not match table " + table.name);
     requireFormat(ctx, targetFormat_,
                   vk::FormatFeatureFlagBits::eColorAttachment | vk::FormatFeatureFlagBits::eColorAttachmentBlend,
-                  "blend into " + toString(plan.framebuffer) + " framebuffers");
+                  "blend into " + toString(plan.volume->framebuffer) + " framebuffers");
     if (converts_) {
         requireFormat(ctx, targetFormat_, vk::FormatFeatureFlagBits::eBlitSrc, "blit from the framebuffer");
         requireFormat(ctx, vk::Format::eR32G32B32A32Sfloat, vk::FormatFeatureFlagBits::eBlitDst,
@@ -224,7 +230,7 @@ void VolumeBackend::computeFrame(const scene::Scene& scene) {
     const volume::VolumeView view = volumeView(scene.camera, plan_.width, plan_.height);
     const volume::DepthRange range = volume::sliceDepthRange(v, view);
     empty_ = !(range.last > range.first);
-    const double spacing = empty_ ? 1.0 : (range.last - range.first) / plan_.planes;
+    const double spacing = empty_ ? 1.0 : (range.last - range.first) / plan_.volume->planes;
 
     glm::dmat4 texFromRel(1.0); // (rel + origin - boxMin) / size
     const glm::dvec3 size = v.boxSize();
@@ -237,7 +243,7 @@ void VolumeBackend::computeFrame(const scene::Scene& scene) {
     frame.texFromRel = glm::mat4(texFromRel);
     frame.forward = glm::vec4(glm::vec3(view.forward), float(range.first - glm::dot(m.origin, view.forward)));
     frame.slicing = glm::vec4(float(spacing), float(v.transfer.unitLength), float(plan_.width), float(plan_.height));
-    frame.counts = glm::uvec4(std::uint32_t(plan_.planes), std::uint32_t(v.transfer.points.size()), 0, 0);
+    frame.counts = glm::uvec4(std::uint32_t(plan_.volume->planes), std::uint32_t(v.transfer.points.size()), 0, 0);
     std::memcpy(frameBuffer_.mapped, &frame, sizeof(frame));
 
     // The box's screen rectangle, when every corner lies in front of the near plane.
@@ -343,7 +349,7 @@ void VolumeBackend::record(const vk::raii::CommandBuffer& cmd) {
             cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
             cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, set_, {});
             cmd.pushConstants<gpu::VolumeGridPush>(*layout_, vk::ShaderStageFlagBits::eFragment, 0, gridPush_[k]);
-            cmd.draw(3, std::uint32_t(plan_.planes), 0, 0);
+            cmd.draw(3, std::uint32_t(plan_.volume->planes), 0, 0);
         }
         cmd.endRendering();
     }
@@ -391,8 +397,8 @@ FrameResult VolumeBackend::renderFrame() {
     std::uint64_t fragments = 0;
     if (!empty_)
         for (const vk::Rect2D& s : scissors_)
-            fragments += std::uint64_t{s.extent.width} * s.extent.height * std::uint64_t(plan_.planes);
-    result.cost.primitives = empty_ ? 0 : std::uint64_t(plan_.planes) * plan_.layers;
+            fragments += std::uint64_t{s.extent.width} * s.extent.height * std::uint64_t(plan_.volume->planes);
+    result.cost.primitives = empty_ ? 0 : std::uint64_t(plan_.volume->planes) * plan_.layers;
     result.cost.candidatesTested = fragments; // one plane fragment per grid texel in the scissor
     result.cost.samplesShaded = fragments;    // each a 3D texture fetch + classification
     return result;

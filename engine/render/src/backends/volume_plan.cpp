@@ -42,9 +42,7 @@ void planVolume(FramePlan& plan, const scene::SceneFeatures& features, const Ren
             throw RenderError("the volume's side of " + std::to_string(features.volumeDims[a]) +
                               " voxels passes the image limit " +
                               std::to_string(limits.maxImageDimension2D));
-    plan.hasVolume = true;
-    plan.planes = settings.planes;
-    plan.framebuffer = settings.framebuffer;
+    plan.volume = VolumePlan{settings.planes, settings.framebuffer};
     plan.needsDepth = false; // blending in plane order needs no depth test
     plan.materials = {};
     plan.layers = static_cast<std::uint32_t>(table.sampleCount());
@@ -68,7 +66,9 @@ void planVolume(FramePlan& plan, const scene::SceneFeatures& features, const Ren
 }
 
 nlohmann::json volumePlanJson(const FramePlan& plan) {
-    return {{"planes", plan.planes}, {"framebuffer", toString(plan.framebuffer)}, {"grids", plan.layers}};
+    return {{"planes", plan.volume->planes},
+            {"framebuffer", toString(plan.volume->framebuffer)},
+            {"grids", plan.layers}};
 }
 
 volume::VolumeView volumeView(const scene::Camera& camera, int width, int height) {

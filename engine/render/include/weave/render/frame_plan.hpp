@@ -116,6 +116,35 @@ struct PlanMaterials {
     std::vector<std::string> names() const; // "flat", "vertexColor", ... in this order
 };
 
+// The mask backend's part of a plan: the lattice the samples lie on, the coverage slots per
+// pixel and the bands; whether the shade pass resolves (MaskResolve: then the plan's grids
+// are the table's, but no sample buffer exists).
+struct MaskPlan {
+    bool resolveInShade = false;
+    std::uint32_t lattice = 0;       // K = 2^subPixelBits
+    std::uint32_t coverageSlots = 0; // the largest mask (random: spp)
+    std::vector<MaskBand> bands;
+};
+
+// ssaa's part: the image is scaleX W x scaleY H, sx sy = S: sx = sy = sqrt(S) for squares,
+// else sx = 2 sy (as the forward backends' header says).
+struct SsaaPlan {
+    std::uint32_t scaleX = 0;
+    std::uint32_t scaleY = 0;
+};
+
+// A volume scene's part (grids, multipass): the slicing pass of backends/volume_pass.hpp.
+struct VolumePlan {
+    int planes = 0;
+    FramebufferFormat framebuffer = FramebufferFormat::Rgba32f;
+};
+
+// An area light's part (grids, multipass): N shadow maps of mapSize^2, one per grid's light
+// point, rendered before the grids (backends/shadow_pass.hpp).
+struct ShadowPlan {
+    std::uint32_t mapSize = 0;
+};
+
 struct FramePlan {
     BackendKind backend = BackendKind::Mask;
     int width = 0;
@@ -154,25 +183,13 @@ struct FramePlan {
     // layer's texel centres (none in its box, or the few in its box outside its edges; true; a
     // test may turn it off to check that the image does not change).
     bool cullSampleMisses = false;
-    // Mask: the lattice the samples lie on, the coverage slots per pixel and the bands;
-    // whether the shade pass resolves (MaskResolve: then the grids above are the table's, but
-    // no sample buffer exists).
-    bool resolveInShade = false;
-    std::uint32_t lattice = 0;       // K = 2^subPixelBits
-    std::uint32_t coverageSlots = 0; // the largest mask (random: spp)
-    std::vector<MaskBand> bands;
-    // ssaa: the image is ssaaScaleX W x ssaaScaleY H, sx sy = S: sx = sy = sqrt(S) for
-    // squares, else sx = 2 sy (as the forward backends' header says).
-    std::uint32_t ssaaScaleX = 0;
-    std::uint32_t ssaaScaleY = 0;
-    // Volume scenes (grids, multipass): the slicing pass of backends/volume_pass.hpp.
-    bool hasVolume = false;
-    int planes = 0;
-    FramebufferFormat framebuffer = FramebufferFormat::Rgba32f;
-    // Scenes with an area light (grids, multipass): N shadow maps of shadowMapSize^2, one per
-    // grid's light point, rendered before the grids (backends/shadow_pass.hpp).
-    bool hasAreaLight = false;
-    std::uint32_t shadowMapSize = 0;
+    // What only some frames have, present only for them: the mask backend's coverage
+    // (mask), ssaa's scale (ssaa), a volume's slicing (grids / multipass over a volume scene)
+    // and an area light's shadow maps (grids / multipass over a lit scene).
+    std::optional<MaskPlan> mask;
+    std::optional<SsaaPlan> ssaa;
+    std::optional<VolumePlan> volume;
+    std::optional<ShadowPlan> shadows;
     // What the proposed hardware would spend on the frame, as far as it is known before the
     // frame (hardware_cost.hpp; samplesShaded unset): the frame's triangles (a volume's
     // planes), the masks' coverage tests, the resolve's bytes, the table's bits.

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli_util.hpp"
+#include "compare_jobs.hpp"
 #include "commands.hpp"
 #include "weave/compare/report.hpp"
 #include "weave/compare/study.hpp"
@@ -49,6 +50,12 @@ struct CompareFlags {
     bool noPlot = false;
     bool validate = false;
     std::string device;
+    // Scale-out (compare_jobs.hpp): --emit-jobs DIR, --job DIR ID, --collect DIR, and the
+    // hidden --jobs-part that --job and --collect run the recorded arguments with.
+    std::string emitJobs;
+    std::vector<std::string> job;
+    std::string collect;
+    std::string jobsPart;
 };
 
 constexpr int kMaxCompareSide = 4096;
@@ -262,16 +269,28 @@ private:
     double base_ = 0;
 };
 
-void runCompare(const CompareFlags& flags, const CLI::App& cmd) {
+void runCompare(const CompareFlags& given, const CLI::App& cmd) {
+    if (!given.job.empty()) return runJobOf(given.job.at(0), given.job.at(1));
+    if (!given.collect.empty()) return collectFrom(given.collect);
+    CompareFlags flags = given;
+    if (!flags.emitJobs.empty()) {
+        if (!flags.out.empty()) throw UsageError("--emit-jobs: DIR is the output folder; leave out --out");
+        flags.out = flags.emitJobs;
+    }
     const compare::SweepRequest request = toRequest(flags, cmd);
     if (!flags.noPlot) compare::checkPlotting();
     const std::filesystem::path out(flags.out);
+    if (!flags.emitJobs.empty()) return emitJobs(request, flags.scenes, out, givenArguments(cmd));
+    if (flags.jobsPart.rfind("job:", 0) == 0)
+        return runJobPart(request, flags.scenes, out, flags.jobsPart.substr(4));
     compare::prepareOutputDir(out);
 
     ProgressBar bar;
     const auto log = [&](const std::string& message) { bar.message(message); };
     std::vector<compare::SweepResult> results;
-    if (flags.scenes.empty()) {
+    if (flags.jobsPart == "collect") {
+        results = collectPart(request, flags.scenes, out);
+    } else if (flags.scenes.empty()) {
         results.push_back(compare::runSweep(
             request, out,
             [&](int done, int total, const std::string& what) {
@@ -375,8 +394,25 @@ void addCompareCommand(CLI::App& app, Actions& actions) {
                     "On-disk Vulkan pipeline cache folder (default: the --cache folder's "
                     "pipelines/)");
     cmd->add_option("--out", f->out, "Output folder (a rerun of the same command resumes from "
-                                      "its renders/)")
-        ->required();
+                                      "its renders/); required unless --emit-jobs, --job or "
+                                      "--collect");
+    cmd->add_option("--emit-jobs", f->emitJobs,
+                    "Write the sweep as jobs for GNU parallel or Slurm into DIR, the output "
+                    "folder (jobs.txt, references.txt, renders.txt, slurm.sbatch, jobs.json); "
+                    "instead of --out, and renders nothing");
+    cmd->add_option("--job", f->job,
+                    "DIR ID: run job ID of DIR/jobs.txt (what its lines run); skips a result "
+                    "present and valid; LP_NUM_THREADS from SLURM_CPUS_PER_TASK or parallel's "
+                    "slots; log DIR/logs/ID.log")
+        ->expected(2)
+        ->excludes("--emit-jobs");
+    cmd->add_option("--collect", f->collect,
+                    "DIR: the report (results.csv, summary.csv, results.json, index.html) of the "
+                    "jobs of --emit-jobs DIR; refuses missing or failed jobs, naming them")
+        ->excludes("--emit-jobs")
+        ->excludes("--job");
+    cmd->add_option("--jobs-part", f->jobsPart, "internal: what --job and --collect run")
+        ->group("");
     cmd->add_flag("--quick", f->quick, "A small sweep: fence (unless --scene), mask, grids and "
                                         "ssaa at 4 and 16 spp, 128x128, 2 seeds, 1 timed frame");
     cmd->add_flag("--no-plot", f->noPlot, "Do not draw error_vs_time.png (no matplotlib needed)");

@@ -13,6 +13,8 @@ add_library(weave_compare STATIC
     src/scheme.cpp
     src/render_cache.cpp
     src/study.cpp
+    src/jobs.cpp
+    src/job_scripts.cpp
     src/summary.cpp
     src/report_csv.cpp
     src/report_json.cpp

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <iterator>
 #include <fstream>
 
 #include <catch2/catch.hpp>
@@ -74,7 +75,8 @@ TEST_CASE("a cached reference reads back exactly, and a damaged one is refused w
     const std::filesystem::path file = dir / "ref.bin";
     const Reference written = sampleReference("0123456789abcdef");
     writeReferenceCache(written, file);
-    CHECK_FALSE(std::filesystem::exists(dir / "ref.bin.partial")); // renamed into place
+    // Renamed into place: only the file is left (its temporary carried the process id).
+    CHECK(std::distance(std::filesystem::directory_iterator(dir), {}) == 1);
 
     std::string why;
     std::optional<Reference> read = readReferenceCache(file, written.key, 5, 3, why);

@@ -96,18 +96,23 @@ Fnv1a keyBase(const std::string& method, const std::string& scene, int width, in
 
 // Loads the reference of `key` from the cache when valid (reporting an invalid file), else
 // makes it and stores it.
-Reference cached(const std::filesystem::path& cacheDir, const std::string& key, int width,
+Reference cached(const ReferenceOptions& options, const std::string& key, int width,
                  int height, const ReferenceLog& log, const std::function<Reference()>& make) {
+    const std::filesystem::path& cacheDir = options.cacheDir;
     std::filesystem::path file;
     if (!cacheDir.empty()) {
         file = cacheDir / ("reference-" + key + ".bin");
         std::string whyInvalid;
         if (std::optional<Reference> hit = readReferenceCache(file, key, width, height, whyInvalid))
             return *hit;
+        if (!options.renderMissing)
+            throw ReferenceNotCached("the reference cache " + file.string() + " is " +
+                                     (whyInvalid == "missing" ? "missing" : "invalid: " + whyInvalid));
         if (whyInvalid != "missing" && log)
             log("reference cache " + file.string() + " is invalid: " + whyInvalid +
                 "; computing it again");
     }
+    if (!options.renderMissing) throw ReferenceNotCached("no reference cache folder");
     const auto start = std::chrono::steady_clock::now();
     Reference reference = make();
     reference.key = key;
@@ -224,7 +229,7 @@ Reference makeWheelReference(const std::string& sceneName, int width, int height
     const int n = options.wheelPointsPerAxis;
     Fnv1a hash = keyBase("wheel-exact", sceneName, width, height, filter);
     hash.addString(std::to_string(n) + "/" + std::to_string(options.firstSeed));
-    return cached(options.cacheDir, hash.hex(), width, height, log, [&] {
+    return cached(options, hash.hex(), width, height, log, [&] {
         const auto radiance = [&](double x, double y) { return wheelSceneRadiance(scene, {x, y}); };
         const io::Image a = filteredIntegral(radiance, width, height, filter, n, options.firstSeed);
         const io::Image b =
@@ -259,7 +264,7 @@ Reference makeVolumeReference(const std::string& sceneName, int width, int heigh
         hash.add(s.pos.data(), sizeof s.pos);
         hash.add(&s.slice, sizeof s.slice);
     }
-    return cached(options.cacheDir, hash.hex(), width, height, log, [&] {
+    return cached(options, hash.hex(), width, height, log, [&] {
         const volume::VolumeView view = render::volumeView(scene.camera, width, height);
         const glm::dvec3 voxel = vol.boxSize() / glm::dvec3(vol.grid.dims);
         const double fine = std::min({voxel.x, voxel.y, voxel.z}) / options.volumeStepsPerVoxel;

@@ -1,5 +1,7 @@
 #include "weave/compare/reference.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -14,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hash.hpp"
+#include "render_cache.hpp"
 #include "weave/compare/metrics.hpp"
 #include "weave/compare/sweep.hpp"
 #include "weave/render/renderer.hpp"
@@ -129,10 +132,14 @@ Reference passReference(Reference reference, int width, int height, const Refere
         if (std::optional<Reference> cached =
                 readReferenceCache(file, reference.key, width, height, whyInvalid))
             return *cached;
+        if (!options.renderMissing)
+            throw ReferenceNotCached("the reference cache " + file.string() + " is " +
+                                     (whyInvalid == "missing" ? "missing" : "invalid: " + whyInvalid));
         if (whyInvalid != "missing" && log)
             log("reference cache " + file.string() + " is invalid: " + whyInvalid +
                 "; rendering it again");
     }
+    if (!options.renderMissing) throw ReferenceNotCached("no reference cache folder");
     const auto start = std::chrono::steady_clock::now();
     std::vector<io::Image> passes;
     for (int pass = 0; pass < reference.passes; ++pass) passes.push_back(renderPass(pass));
@@ -184,9 +191,10 @@ void writeReferenceCache(const Reference& reference, const std::filesystem::path
         {"rmse_estimate", reference.rmseEstimate},
         {"lowpass_rmse_estimate", reference.lowpassRmseEstimate},
         {"pixel_checksum", toHex(pixelChecksum(reference.image))},
+        {"runner", runnerInfo()}, // where it was made; not read back
     };
     std::filesystem::path temporary = file;
-    temporary += ".partial";
+    temporary += ".partial-" + std::to_string(::getpid());
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         out << header.dump() << "\n";

@@ -5,7 +5,11 @@
 #include "weave/scene/builtin_scenes.hpp"
 #include "weave/shaders/registry.hpp"
 
+#include <unistd.h>
+
+#include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <fstream>
 #include <iterator>
@@ -16,7 +20,7 @@ namespace weave::compare {
 namespace {
 
 constexpr const char* kFormat = "weave-render-result";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2; // 2: the image checksum, the device, the runner
 
 // JSON has no infinity or NaN: those are written as strings.
 nlohmann::json exactNumber(double value) {
@@ -33,9 +37,16 @@ double numberOf(const nlohmann::json& j) {
     throw std::invalid_argument("not a number: " + text);
 }
 
+std::string fileChecksum(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw CompareError("cannot read " + file.string());
+    const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+    return toHex(fnv1a(bytes.data(), bytes.size()));
+}
+
 void writeTextAtomically(const std::string& text, const std::filesystem::path& file) {
     std::filesystem::path temporary = file;
-    temporary += ".partial";
+    temporary += ".partial-" + std::to_string(::getpid());
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         out << text;
@@ -150,6 +161,18 @@ std::string renderKey(const RenderKeyInputs& in) {
     return hash.hex();
 }
 
+nlohmann::json runnerInfo() {
+    char host[HOST_NAME_MAX + 1] = {};
+    if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+    nlohmann::json threads = nullptr;
+    if (const char* value = std::getenv("LP_NUM_THREADS")) {
+        char* end = nullptr;
+        const long n = std::strtol(value, &end, 10);
+        threads = (end != value && *end == '\0') ? nlohmann::json(n) : nlohmann::json(value);
+    }
+    return {{"host", std::string(host)}, {"lp_num_threads", threads}};
+}
+
 std::filesystem::path renderResultFile(const std::filesystem::path& outDir,
                                        const std::string& key) {
     return outDir / "renders" / (key + ".json");
@@ -168,7 +191,9 @@ std::optional<StoredRender> readRenderResult(const std::filesystem::path& outDir
             stored.skipReason = j.at("skipped");
             return stored;
         }
+        stored.device = j.at("device");
         SweepRow row = rowOf(j.at("row"));
+        if (fileChecksum(outDir / row.image) != j.at("image_checksum")) return std::nullopt;
         row.rendered = io::readExr((outDir / row.image).string());
         if (row.rendered.width() != row.width || row.rendered.height() != row.height)
             return std::nullopt;
@@ -182,16 +207,20 @@ std::optional<StoredRender> readRenderResult(const std::filesystem::path& outDir
 void writeExrAtomically(const io::Image& image, const std::filesystem::path& file) {
     std::filesystem::create_directories(file.parent_path());
     const std::filesystem::path temporary =
-        file.parent_path() / (".partial-" + file.filename().string());
+        file.parent_path() /
+        (".partial-" + std::to_string(::getpid()) + "-" + file.filename().string());
     io::writeExr(image, temporary.string());
     std::filesystem::rename(temporary, file);
 }
 
 void writeRenderResult(const std::filesystem::path& outDir, const std::string& key,
                        const StoredRender& stored) {
-    nlohmann::json j = {{"format", kFormat}, {"version", kVersion}, {"key", key}};
+    nlohmann::json j = {{"format", kFormat}, {"version", kVersion}, {"key", key},
+                        {"device", stored.device}, {"runner", runnerInfo()}};
     if (stored.row) {
-        writeExrAtomically(stored.row->rendered, outDir / stored.row->image);
+        const std::filesystem::path image = outDir / stored.row->image;
+        writeExrAtomically(stored.row->rendered, image);
+        j["image_checksum"] = fileChecksum(image);
         j["row"] = rowJson(*stored.row);
     } else {
         j["skipped"] = stored.skipReason;

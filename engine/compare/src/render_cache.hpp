@@ -3,13 +3,18 @@
 // table's bytes or random and its seeds, planes, framebuffer, repeat and warm-up, the
 // reference's key, weave's version, the SPIR-V of every shader). Files are written under a
 // temporary name and renamed, the row's EXR before its JSON, so a killed run leaves either a
-// whole result or none. A rerun loads a valid result instead of rendering it again: adding a
-// table to a study renders only that table.
+// whole result or none (the temporary names carry the process id, so that jobs sharing the
+// folder never write one file together). The result file holds the FNV-1a checksum of the
+// EXR's bytes, and the image must match it. A rerun loads a valid result instead of rendering
+// it again: adding a table to a study renders only that table. Each result also records where
+// it was made (`runner`: the host and LP_NUM_THREADS, lavapipe's thread count, or null when
+// unset), which nothing reads back.
 #pragma once
 
 #include "weave/compare/sweep.hpp"
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -34,7 +39,11 @@ std::string renderKey(const RenderKeyInputs& inputs);
 struct StoredRender {
     std::optional<SweepRow> row;
     std::string skipReason;
+    std::string device; // the device it was rendered on ("" for a skip)
 };
+
+// {"host": gethostname, "lp_num_threads": $LP_NUM_THREADS as a number, or null when unset}.
+nlohmann::json runnerInfo();
 
 std::filesystem::path renderResultFile(const std::filesystem::path& outDir, const std::string& key);
 // nullopt when missing or invalid (a wrong key, a malformed file, a missing or damaged image).
@@ -43,7 +52,7 @@ std::optional<StoredRender> readRenderResult(const std::filesystem::path& outDir
 // Writes the row's image (atomically) and then the result file (atomically).
 void writeRenderResult(const std::filesystem::path& outDir, const std::string& key,
                        const StoredRender& stored);
-// Writes an EXR under a temporary name and renames it to `file`.
+// Writes an EXR under a temporary name (with the process id) and renames it to `file`.
 void writeExrAtomically(const io::Image& image, const std::filesystem::path& file);
 
 } // namespace weave::compare

@@ -1,5 +1,7 @@
 #include "weave/compare/sweep.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -84,7 +86,10 @@ sp::InterleavedTable randomMotionTable(int spp, int seed, const std::filesystem:
     std::filesystem::create_directories(outDir / "tables");
     const std::filesystem::path file = outDir / "tables" / (options.name + ".json");
     sp::InterleavedTable table = sp::generateTable(options);
-    sp::writeTableFile(table, file.string());
+    std::filesystem::path temporary = file; // jobs of other backends write the same table
+    temporary += ".partial-" + std::to_string(::getpid());
+    sp::writeTableFile(table, temporary.string());
+    std::filesystem::rename(temporary, file);
     return table;
 }
 
@@ -156,24 +161,26 @@ std::string describe(const SweepRequest& request, const Configuration& c) {
            c.filter.name() + volume + " on " + sceneLabel(request.scene);
 }
 
-Reference referenceFor(const SweepRequest& request, SceneKind kind, const resolve::Filter& filter,
+// `options`: request.reference, or the same without rendering (SweepScope); `ctx` null then.
+Reference referenceFor(const SweepRequest& request, const ReferenceOptions& options,
+                       SceneKind kind, const resolve::Filter& filter,
                        const render::TableRequest& pattern, const ReferenceLog& log,
-                       const vulkan::Context& ctx) {
+                       const vulkan::Context* ctx) {
     switch (kind) {
     case SceneKind::Moving:
         return makeWheelReference(request.scene, request.width, request.height, filter,
-                                  request.reference, log);
+                                  options, log);
     case SceneKind::Volume:
         return makeVolumeReference(request.scene, request.width, request.height, filter,
-                                   *pattern.table, request.reference, log);
+                                   *pattern.table, options, log);
     case SceneKind::Lens:
     case SceneKind::Lit:
         return makeTableReference(request.scene, request.width, request.height, filter,
-                                  request.reference, request.context, log, &ctx);
+                                  options, request.context, log, ctx);
     case SceneKind::Flat: break;
     }
-    return makeReference(request.scene, request.width, request.height, filter, request.reference,
-                         request.context, log, &ctx);
+    return makeReference(request.scene, request.width, request.height, filter, options,
+                         request.context, log, ctx);
 }
 
 void writeExrImage(const io::Image& image, const std::filesystem::path& outDir,
@@ -315,8 +322,10 @@ void validate(const SweepRequest& given) {
 
 SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& outDir,
                      const SweepProgress& progress, const ReferenceLog& log,
-                     const vulkan::Context* context) {
+                     const vulkan::Context* context, SweepScope* scope) {
     SweepResult result;
+    using Part = SweepScope::Part;
+    const Part part = scope ? scope->part : Part::Everything;
     // One context for the whole sweep, made when something needs rendering (a rerun that
     // loads every result touches no device); its messages at destruction are counted below.
     std::optional<vulkan::Context> own;
@@ -362,27 +371,68 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
         done += renders;
         if (progress) progress(done, total, what);
     };
+    // Only the in-process sweep and a reference's job render a reference (sweep_scope.hpp).
+    ReferenceOptions referenceOptions = request.reference;
+    referenceOptions.renderMissing = part == Part::Everything || part == Part::OneReference;
+    int referenceIndex = 0, renderIndex = 0; // the units' numbers
+    const std::string on = " on " + sceneLabel(request.scene);
 
     for (const FilterWork& w : work) {
         const resolve::Filter& filter = w.filter;
         const std::size_t firstReference = result.references.size();
+        const int firstReferenceIndex = referenceIndex;
+        const int renders = int(std::count_if(w.configurations.begin(), w.configurations.end(),
+                                              [](const Configuration& c) { return c.skipReason.empty(); }));
+        const auto holds = [&](int first, int count) {
+            return scope && scope->index >= first && scope->index < first + count;
+        };
+        // A job of one unit passes over the filters that do not hold it.
+        if ((part == Part::OneReference && !holds(referenceIndex, int(w.patterns.size()))) ||
+            (part == Part::OneRender && !holds(renderIndex, renders))) {
+            referenceIndex += int(w.patterns.size());
+            renderIndex += renders;
+            continue;
+        }
+        std::vector<bool> missing; // Collect: per pattern, no valid reference in the cache
         for (const render::TableRequest& pattern : w.patterns) {
             const std::string name = pattern.hasTable() ? pattern.table->name : "";
             const std::string what =
                 "reference " + filter.name() + (name.empty() ? "" : " " + name);
+            const int index = referenceIndex++;
+            if (part == Part::List) scope->units.push_back({SweepUnit::Kind::Reference, index, what + on, 0, {}});
+            if (part == Part::List || (part == Part::OneReference && index != scope->index)) continue;
             if (progress) progress(done, total, what);
-            Reference reference = referenceFor(request, kind, filter, pattern, log, device());
+            Reference reference;
+            try {
+                reference = referenceFor(request, referenceOptions, kind, filter, pattern, log,
+                                         referenceOptions.renderMissing ? &device() : nullptr);
+            } catch (const ReferenceNotCached& e) {
+                if (part != Part::Collect)
+                    throw CompareError(what + on + " (reference " + std::to_string(index) +
+                                       ") has no result: " + e.what());
+                scope->units.push_back({SweepUnit::Kind::Reference, index, what + on, index, e.what()});
+                missing.push_back(true);
+                result.references.emplace_back().pattern = name;
+                continue;
+            }
+            missing.push_back(false);
+            if (part == Part::OneReference) {
+                scope->found = true;
+                scope->wasPresent = reference.fromCache;
+            }
             result.validationMessages += reference.validationMessages;
-            writeExrImage(reference.image, outDir,
-                          referenceImageName(request.scene, filter.name(), name));
+            if (part == Part::Everything || part == Part::Collect) // one process writes it
+                writeExrImage(reference.image, outDir,
+                              referenceImageName(request.scene, filter.name(), name));
             step(referenceSteps, what + (reference.fromCache ? " (from the cache)" : ""));
             result.references.push_back(std::move(reference));
         }
-        const auto referenceOf = [&](const std::string& tableName) -> const Reference& {
-            for (std::size_t i = firstReference; i < result.references.size(); ++i)
-                if (result.references[i].pattern.empty() || result.references[i].pattern == tableName)
-                    return result.references[i];
-            return result.references[firstReference];
+        if (part == Part::OneReference) continue;
+        // The pattern (in w.patterns) whose reference scores a table's rows.
+        const auto patternOf = [&](const std::string& tableName) -> std::size_t {
+            for (std::size_t i = 0; i < w.patterns.size(); ++i)
+                if (!w.patterns[i].hasTable() || w.patterns[i].table->name == tableName) return i;
+            return 0;
         };
 
         for (const Configuration& c : w.configurations) {
@@ -392,7 +442,20 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
                                           c.planes, framebufferName, c.skipReason});
                 continue;
             }
-            const Reference& reference = referenceOf(c.tableName());
+            const int index = renderIndex++;
+            const std::size_t pattern = patternOf(c.tableName());
+            const int referenceUnit = firstReferenceIndex + int(pattern);
+            if (part == Part::List)
+                scope->units.push_back({SweepUnit::Kind::Render, index, describe(request, c), referenceUnit, {}});
+            if (part == Part::List || (part == Part::OneRender && index != scope->index)) continue;
+            if (part == Part::Collect && missing[pattern]) {
+                scope->units.push_back({SweepUnit::Kind::Render, index, describe(request, c), referenceUnit,
+                                        "its reference (reference " + std::to_string(referenceUnit) +
+                                        ") has no result"});
+                continue;
+            }
+            if (part == Part::OneRender) scope->found = true;
+            const Reference& reference = result.references[firstReference + pattern];
             SweepRow row;
             row.scene = sceneLabel(request.scene);
             row.scheme = c.scheme;
@@ -411,6 +474,8 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
             }
             const std::string key = renderKey(keyInputs(request, c, reference));
             if (std::optional<StoredRender> stored = readRenderResult(outDir, key)) {
+                if (part == Part::OneRender) scope->wasPresent = true;
+                if (result.device.empty()) result.device = stored->device;
                 if (stored->row) {
                     result.rows.push_back(std::move(*stored->row));
                     step(c.seeds, describe(request, c) + " (done before)");
@@ -421,13 +486,18 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
                 }
                 continue;
             }
+            if (part == Part::Collect) {
+                scope->units.push_back({SweepUnit::Kind::Render, index, describe(request, c), referenceUnit,
+                                        "no valid result " + renderResultFile(outDir, key).string()});
+                continue;
+            }
             if (progress) progress(done, total, describe(request, c));
             std::vector<double> raster, resolveMs, totalMs, wall, rmses, psnrs, ssims, lowpass,
                 peaks;
             const auto skip = [&](const std::string& reason) {
                 result.skipped.push_back({c.scheme, row.backend, row.filter, c.spp, c.planes,
                                           framebufferName, reason});
-                writeRenderResult(outDir, key, {std::nullopt, reason});
+                writeRenderResult(outDir, key, {std::nullopt, reason, result.device});
                 step(c.seeds, "skipped " + describe(request, c) + ": " + reason);
             };
             try {
@@ -482,7 +552,7 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
             row.lowpassRmseStd = standardDeviation(lowpass);
             row.image = "images/" + imageName(request.scene, row.pattern, row.backend, row.filter,
                                               row.spp, row.planes, row.framebuffer);
-            writeRenderResult(outDir, key, {row, {}});
+            writeRenderResult(outDir, key, {row, {}, result.device});
             result.rows.push_back(std::move(row));
             step(c.seeds, describe(request, c));
         }

@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,16 @@ struct ReferenceOptions {
     // wheel lattices (in [1, 64]), and the ray integral's steps per voxel (in [1, 1024]).
     int wheelPointsPerAxis = 16;
     double volumeStepsPerVoxel = 16;
+    // false: a reference without a valid cache file is not rendered but ReferenceNotCached
+    // (a job that scores renders against references another job made: sweep_scope.hpp).
+    bool renderMissing = true;
+};
+
+// A reference asked for with renderMissing false that the cache does not hold: names the
+// file and why it was not accepted.
+class ReferenceNotCached : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
 };
 
 struct Reference {

@@ -58,6 +58,7 @@
 
 #include "weave/compare/metrics.hpp"
 #include "weave/compare/reference.hpp"
+#include "weave/compare/sweep_scope.hpp"
 #include "weave/io/image.hpp"
 #include "weave/render/renderer.hpp"
 
@@ -218,10 +219,12 @@ using SweepProgress = std::function<void(int, int, const std::string&)>;
 // request, and what renderScene throws for a failure that is not a skippable combination.
 // Every render (and every pass of a flat, lens or lit reference) runs on one Vulkan context:
 // `context` when given (a study's, kept across scenes), else one made from request.context
-// for this call, whose destruction messages are counted too.
+// for this call when something renders, whose destruction messages are counted too.
+// `scope`: only a part of the sweep (sweep_scope.hpp; null: all of it). A reference that a
+// scope of one render needs and the cache lacks is a CompareError naming it.
 SweepResult runSweep(const SweepRequest& request, const std::filesystem::path& outDir,
                      const SweepProgress& progress = {}, const ReferenceLog& log = {},
-                     const vulkan::Context* context = nullptr);
+                     const vulkan::Context* context = nullptr, SweepScope* scope = nullptr);
 
 // The image name of DESIGN.md section 7: "<scene>_<pattern>_<backend>_<filter>_<spp>.exr",
 // for volume rows (planes > 0) "..._<spp>_<planes>p_<framebuffer>.exr"; the scene is reduced

@@ -1,0 +1,116 @@
+#include "weave/compare/jobs.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace weave::compare {
+
+namespace {
+
+// The request of every scene, validated (as runStudy does).
+std::vector<SweepRequest> sceneRequests(const SweepRequest& base, const std::vector<std::string>& scenes) {
+    if (scenes.empty()) {
+        validate(base);
+        return {base};
+    }
+    std::vector<SweepRequest> requests;
+    for (const std::string& scene : scenes) {
+        SweepRequest r = base;
+        r.scene = scene;
+        try {
+            validate(r);
+        } catch (const CompareError& e) {
+            throw CompareError("--scenes: " + scene + ": " + e.what());
+        } catch (const std::exception& e) {
+            throw CompareError("--scenes: '" + scene + "' fails to load: " + e.what());
+        }
+        requests.push_back(std::move(r));
+    }
+    return requests;
+}
+
+std::string jobId(SweepUnit::Kind kind, int number) {
+    char digits[16];
+    std::snprintf(digits, sizeof digits, "%04d", number);
+    return (kind == SweepUnit::Kind::Reference ? "ref-" : "render-") + std::string(digits);
+}
+
+std::vector<Job> jobsOf(const std::vector<SweepRequest>& requests, const std::filesystem::path& outDir) {
+    std::vector<Job> references, renders;
+    for (std::size_t s = 0; s < requests.size(); ++s) {
+        SweepScope scope;
+        scope.part = SweepScope::Part::List;
+        (void)runSweep(requests[s], outDir, {}, {}, nullptr, &scope);
+        const std::size_t firstReference = references.size();
+        for (const SweepUnit& unit : scope.units) {
+            const bool reference = unit.kind == SweepUnit::Kind::Reference;
+            std::vector<Job>& list = reference ? references : renders;
+            Job job{jobId(unit.kind, int(list.size()) + 1), int(s), unit, ""};
+            if (!reference) job.needs = references.at(firstReference + std::size_t(unit.reference)).id;
+            list.push_back(std::move(job));
+        }
+    }
+    references.insert(references.end(), renders.begin(), renders.end());
+    return references;
+}
+
+} // namespace
+
+std::vector<Job> listJobs(const SweepRequest& base, const std::vector<std::string>& scenes) {
+    return jobsOf(sceneRequests(base, scenes), {});
+}
+
+JobOutcome runJob(const SweepRequest& base, const std::vector<std::string>& scenes, const Job& job,
+                  const std::filesystem::path& outDir, const SweepProgress& progress,
+                  const ReferenceLog& log) {
+    const std::vector<SweepRequest> requests = sceneRequests(base, scenes);
+    if (job.scene < 0 || std::size_t(job.scene) >= requests.size())
+        throw CompareError("job " + job.id + ": no scene " + std::to_string(job.scene));
+    SweepScope scope;
+    scope.part = job.unit.kind == SweepUnit::Kind::Reference ? SweepScope::Part::OneReference
+                                                             : SweepScope::Part::OneRender;
+    scope.index = job.unit.index;
+    SweepResult result;
+    try {
+        result = runSweep(requests[std::size_t(job.scene)], outDir, progress, log, nullptr, &scope);
+    } catch (const CompareError& e) {
+        throw CompareError("job " + job.id + " (" + job.unit.what + "): " + e.what() +
+                           (job.needs.empty() ? "" : "; job " + job.needs + " makes it"));
+    }
+    if (!scope.found)
+        throw CompareError("job " + job.id + ": the sweep has no such unit (" + job.unit.what + ")");
+    return {scope.wasPresent, result.validationMessages};
+}
+
+std::vector<SweepResult> collectJobs(const SweepRequest& base, const std::vector<std::string>& scenes,
+                                     const std::filesystem::path& outDir,
+                                     std::vector<MissingJob>& missing, const ReferenceLog& log) {
+    const std::vector<SweepRequest> requests = sceneRequests(base, scenes);
+    const std::vector<Job> jobs = jobsOf(requests, outDir);
+    std::vector<SweepResult> results;
+    missing.clear();
+    for (std::size_t s = 0; s < requests.size(); ++s) {
+        SweepScope scope;
+        scope.part = SweepScope::Part::Collect;
+        results.push_back(runSweep(requests[s], outDir, {}, log, nullptr, &scope));
+        for (const SweepUnit& unit : scope.units)
+            for (const Job& job : jobs)
+                if (job.scene == int(s) && job.unit.kind == unit.kind && job.unit.index == unit.index)
+                    missing.push_back({job, unit.why});
+    }
+    std::stable_sort(missing.begin(), missing.end(), [&](const MissingJob& a, const MissingJob& b) {
+        const auto position = [&](const MissingJob& m) {
+            return std::find_if(jobs.begin(), jobs.end(), [&](const Job& j) { return j.id == m.job.id; });
+        };
+        return position(a) < position(b);
+    });
+    return results;
+}
+
+std::string shellQuote(const std::string& text) {
+    std::string out = "'";
+    for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+} // namespace weave::compare

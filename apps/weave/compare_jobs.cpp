@@ -202,8 +202,9 @@ void runJobPart(const compare::SweepRequest& request, const std::vector<std::str
     if (outcome.validationMessages > 0)
         throw UsageError("job " + id + ": " + std::to_string(outcome.validationMessages) +
                          " validation message(s) (above)");
-    std::fprintf(stderr, "job %s: %s\n", id.c_str(),
-                 outcome.wasPresent ? "its result was present and valid: nothing to do" : "rendered");
+    std::fprintf(stderr, "job %s: %s\nresult: %s\n", id.c_str(),
+                 outcome.wasPresent ? "its result was present and valid: nothing to do" : "rendered",
+                 outcome.result.c_str());
 }
 
 std::vector<compare::SweepResult> collectPart(const compare::SweepRequest& request,

@@ -10,6 +10,7 @@ add_library(weave_compare STATIC
     src/reference.cpp
     src/exact_reference.cpp
     src/sweep.cpp
+    src/random_scheme.cpp
     src/scheme.cpp
     src/render_cache.cpp
     src/study.cpp

@@ -79,7 +79,7 @@ JobOutcome runJob(const SweepRequest& base, const std::vector<std::string>& scen
     }
     if (!scope.found)
         throw CompareError("job " + job.id + ": the sweep has no such unit (" + job.unit.what + ")");
-    return {scope.wasPresent, result.validationMessages};
+    return {scope.wasPresent, result.validationMessages, scope.result};
 }
 
 std::vector<SweepResult> collectJobs(const SweepRequest& base, const std::vector<std::string>& scenes,
@@ -98,6 +98,11 @@ std::vector<SweepResult> collectJobs(const SweepRequest& base, const std::vector
                 if (job.scene == int(s) && job.unit.kind == unit.kind && job.unit.index == unit.index)
                     missing.push_back({job, unit.why});
     }
+    // A render whose reference has no result: say which job that is.
+    for (MissingJob& m : missing)
+        if (!m.job.needs.empty() &&
+            std::any_of(missing.begin(), missing.end(), [&](const MissingJob& r) { return r.job.id == m.job.needs; }))
+            m.why = "it waits on " + m.job.needs + ", which has no result";
     std::stable_sort(missing.begin(), missing.end(), [&](const MissingJob& a, const MissingJob& b) {
         const auto position = [&](const MissingJob& m) {
             return std::find_if(jobs.begin(), jobs.end(), [&](const Job& j) { return j.id == m.job.id; });

@@ -1,12 +1,11 @@
 #include "weave/compare/sweep.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <limits>
 
+#include "random_scheme.hpp"
 #include "render_cache.hpp"
 #include "statistics.hpp"
 #include "weave/compare/exact_reference.hpp"
@@ -45,53 +44,6 @@ struct Configuration {
     // "" for none, "random", else the table's name (Reference::pattern of a volume's).
     std::string tableName() const { return table.hasTable() ? table.table->name : table.source; }
 };
-
-const char* kRandomVolumeReason =
-    "random needs a per-pixel random slice offset; the slicing pass offsets planes per grid";
-const char* kRandomLensReason =
-    "random needs every sample of every pixel to have its own lens point; grids and multipass "
-    "share one lens point per grid and mask rasterises once, through the pinhole";
-const char* kRandomLightReason =
-    "random needs every sample of every pixel to have its own light point, each a shadow map "
-    "of its own; grids and multipass share one light point (one shadow map) per grid and mask "
-    "serves xy tables only";
-
-const char* randomSkipReason(SceneKind kind) {
-    switch (kind) {
-    case SceneKind::Volume: return kRandomVolumeReason;
-    case SceneKind::Lens: return kRandomLensReason;
-    case SceneKind::Lit: return kRandomLightReason;
-    case SceneKind::Flat:
-    case SceneKind::Moving: break;
-    }
-    return "";
-}
-
-// `random` on a moving scene (sweep.hpp): a fresh table per seed, kRandomMotionTile^2 pixels
-// of independent jittered xyt patterns, written under outDir/tables so that the row can be
-// rerun; returns its path, and its name in `name`.
-constexpr int kRandomMotionTile = 8;
-
-sp::InterleavedTable randomMotionTable(int spp, int seed, const std::filesystem::path& outDir,
-                                       std::string& name) {
-    sp::GeneratorOptions options;
-    options.tileWidth = options.tileHeight = kRandomMotionTile;
-    options.spp = spp;
-    options.method = sp::Method::Jitter;
-    options.dims.t = true;
-    options.seed = std::uint64_t(seed);
-    name = "random-" + std::to_string(kRandomMotionTile) + "x" + std::to_string(kRandomMotionTile) +
-           "-" + std::to_string(spp) + "-xyt";
-    options.name = name + "-seed" + std::to_string(seed);
-    std::filesystem::create_directories(outDir / "tables");
-    const std::filesystem::path file = outDir / "tables" / (options.name + ".json");
-    sp::InterleavedTable table = sp::generateTable(options);
-    std::filesystem::path temporary = file; // jobs of other backends write the same table
-    temporary += ".partial-" + std::to_string(::getpid());
-    sp::writeTableFile(table, temporary.string());
-    std::filesystem::rename(temporary, file);
-    return table;
-}
 
 std::vector<Configuration> configurations(const SweepRequest& request, SceneKind kind,
                                           const resolve::Filter& filter) {
@@ -419,6 +371,7 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
             if (part == Part::OneReference) {
                 scope->found = true;
                 scope->wasPresent = reference.fromCache;
+                scope->result = reference.cacheFile;
             }
             result.validationMessages += reference.validationMessages;
             if (part == Part::Everything || part == Part::Collect) // one process writes it
@@ -473,6 +426,7 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
                 row.subPixelBits = c.table.table->subPixelBits;
             }
             const std::string key = renderKey(keyInputs(request, c, reference));
+            if (part == Part::OneRender) scope->result = renderResultFile(outDir, key);
             if (std::optional<StoredRender> stored = readRenderResult(outDir, key)) {
                 if (part == Part::OneRender) scope->wasPresent = true;
                 if (result.device.empty()) result.device = stored->device;

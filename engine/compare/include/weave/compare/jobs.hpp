@@ -30,6 +30,7 @@ std::vector<Job> listJobs(const SweepRequest& base, const std::vector<std::strin
 struct JobOutcome {
     bool wasPresent = false; // its result was there and valid: nothing was rendered
     std::size_t validationMessages = 0;
+    std::filesystem::path result; // its result file (a reference's cache file)
 };
 
 // Runs one job of listJobs(base, scenes) into outDir: a reference is rendered into the

@@ -12,6 +12,7 @@
 // hold.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -42,8 +43,10 @@ struct SweepScope {
     std::vector<SweepUnit> units;
     // OneReference, OneRender: whether the unit's result was present and valid already.
     bool wasPresent = false;
-    // OneReference, OneRender: whether `index` named a unit of the sweep at all.
+    // OneReference, OneRender: whether `index` named a unit of the sweep at all, and the
+    // unit's result file (the reference's cache file, the render's renders/<key>.json).
     bool found = false;
+    std::filesystem::path result;
 };
 
 } // namespace weave::compare

@@ -22,6 +22,10 @@ if(WEAVE_BUILD_ENGINE)
             add_subdirectory(${part})
         endif()
     endforeach()
+    # compare's jobs under GNU parallel and Slurm (the real binary).
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scaleout/CMakeLists.txt AND TARGET weave)
+        add_subdirectory(scaleout)
+    endif()
     # The demo's window tests run the real binary under Xvfb.
     if(WEAVE_BUILD_DEMO AND TARGET weave-demo AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/demo/CMakeLists.txt)
         add_subdirectory(demo)

@@ -270,8 +270,17 @@ private:
 };
 
 void runCompare(const CompareFlags& given, const CLI::App& cmd) {
-    if (!given.job.empty()) return runJobOf(given.job.at(0), given.job.at(1));
-    if (!given.collect.empty()) return collectFrom(given.collect);
+    if (!given.job.empty() || !given.collect.empty()) {
+        const std::vector<std::string> others = givenArguments(cmd);
+        const std::string flag = given.job.empty() ? "--collect" : "--job";
+        if (!others.empty())
+            throw UsageError(flag + ": takes no other options (the sweep's are in DIR/jobs.json): " +
+                             others.front());
+        if (!given.job.empty()) return runJobOf(given.job.at(0), given.job.at(1));
+        return collectFrom(given.collect);
+    }
+    if (!given.jobsPart.empty() && given.jobsPart != "collect" && given.jobsPart.rfind("job:", 0) != 0)
+        throw UsageError("--jobs-part: '" + given.jobsPart + "' is not job:ID or collect");
     CompareFlags flags = given;
     if (!flags.emitJobs.empty()) {
         if (!flags.out.empty()) throw UsageError("--emit-jobs: DIR is the output folder; leave out --out");

@@ -129,7 +129,13 @@ void emitJobs(const compare::SweepRequest& request, const std::vector<std::strin
                                      {"cwd", std::filesystem::current_path().string()},
                                      {"arguments", arguments},
                                      {"jobs", list}};
-    std::ofstream(dir / "jobs.json") << manifest.dump(1) << "\n";
+    const std::filesystem::path file = dir / "jobs.json", temporary = dir / ".jobs.json.partial";
+    {
+        std::ofstream out(temporary, std::ios::trunc);
+        out << manifest.dump(1) << "\n";
+        if (!out) throw UsageError("--emit-jobs: cannot write " + temporary.string());
+    }
+    std::filesystem::rename(temporary, file);
     compare::writeJobScripts(dir, jobs, command);
     std::fprintf(stderr,
                  "weave compare: %zu jobs in %s: %zu references (references.txt) first, then %zu "

@@ -115,6 +115,10 @@ TEST_CASE("scale-out's bad input is one line naming the culprit and a non-zero e
              Case{kSweep + "--emit-jobs " + root + "/x --out " + root + "/y",
                   "weave: --emit-jobs: DIR is the output folder; leave out --out"},
              Case{"compare --job " + jobs, "weave: --job: At least 2 required", 2},
+             Case{"compare --job " + jobs + " ref-0001 --size 8x8",
+                  "weave: --job: takes no other options (the sweep's are in DIR/jobs.json): --size"},
+             Case{"compare --collect " + jobs + " --validate",
+                  "weave: --collect: takes no other options (the sweep's are in DIR/jobs.json): --validate"},
          }) {
         INFO(c.arguments);
         const auto r = runWeave(c.arguments);

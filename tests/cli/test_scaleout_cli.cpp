@@ -42,7 +42,7 @@ std::string lastLine(const std::string& err) {
 
 } // namespace
 
-TEST_CASE("--emit-jobs writes the references, then the renders, each line one job of weave itself") {
+TEST_CASE("emit-jobs writes the references, then the renders, each line one job of weave itself") {
     const std::string dir = freshTempDir("emit") + "/jobs";
     const auto r = runWeave(kSweep + "--emit-jobs " + dir);
     INFO(r.err);
@@ -63,7 +63,7 @@ TEST_CASE("--emit-jobs writes the references, then the renders, each line one jo
     std::filesystem::remove_all(std::filesystem::path(dir).parent_path());
 }
 
-TEST_CASE("a job takes LP_NUM_THREADS from the engine's grant and records it; a present result is skipped") {
+TEST_CASE("a job takes LP_NUM_THREADS from the engine grant and records it, and skips a present result") {
     const std::string dir = freshTempDir("threads") + "/jobs";
     REQUIRE(runWeave(kSweep + "--emit-jobs " + dir).status == 0);
     // Slurm's grant wins over an LP_NUM_THREADS the caller left in the environment.

@@ -1,18 +1,17 @@
 #include "compare_jobs.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cstdio>
-#include <deque>
-#include <fstream>
-#include <nlohmann/json.hpp>
-#include <sstream>
-
 #include "cli_app.hpp"
 #include "cli_util.hpp"
 #include "job_threads.hpp"
 #include "weave/compare/report.hpp"
+
+#include <cstdio>
+#include <deque>
+#include <fcntl.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <unistd.h>
 
 namespace weave::cli {
 
@@ -20,7 +19,8 @@ namespace {
 
 constexpr const char* kManifestFormat = "weave-compare-jobs";
 constexpr int kManifestVersion = 1;
-const char* const kScaleOutOptions[] = {"--emit-jobs", "--collect", "--job", "--jobs-part", "--out"};
+const char* const kScaleOutOptions[] = {"--emit-jobs", "--collect", "--job", "--jobs-part",
+                                        "--out"};
 
 std::filesystem::path absolute(const std::string& path) {
     return std::filesystem::absolute(path).lexically_normal();
@@ -29,7 +29,8 @@ std::filesystem::path absolute(const std::string& path) {
 nlohmann::json readManifest(const std::filesystem::path& dir, const std::string& flag) {
     const std::filesystem::path file = dir / "jobs.json";
     std::ifstream in(file);
-    if (!in) throw UsageError(flag + ": " + file.string() + " is missing (not a folder of --emit-jobs)");
+    if (!in)
+        throw UsageError(flag + ": " + file.string() + " is missing (not a folder of --emit-jobs)");
     try {
         nlohmann::json j = nlohmann::json::parse(in);
         if (j.at("format") != kManifestFormat || j.at("version") != kManifestVersion)
@@ -121,8 +122,11 @@ void emitJobs(const compare::SweepRequest& request, const std::vector<std::strin
     for (const compare::Job& job : jobs) {
         const bool reference = job.unit.kind == compare::SweepUnit::Kind::Reference;
         references += reference;
-        list.push_back({{"id", job.id}, {"scene", job.scene}, {"what", job.unit.what},
-                        {"needs", job.needs}, {"command", command(job)}});
+        list.push_back({{"id", job.id},
+                        {"scene", job.scene},
+                        {"what", job.unit.what},
+                        {"needs", job.needs},
+                        {"command", command(job)}});
     }
     const nlohmann::json manifest = {{"format", kManifestFormat},
                                      {"version", kManifestVersion},
@@ -137,11 +141,11 @@ void emitJobs(const compare::SweepRequest& request, const std::vector<std::strin
     }
     std::filesystem::rename(temporary, file);
     compare::writeJobScripts(dir, jobs, command);
-    std::fprintf(stderr,
-                 "weave compare: %zu jobs in %s: %zu references (references.txt) first, then %zu "
-                 "renders (renders.txt); slurm.sbatch submits both; then weave compare --collect %s\n",
-                 jobs.size(), (dir / "jobs.txt").c_str(), references, jobs.size() - references,
-                 dir.c_str());
+    std::fprintf(
+        stderr,
+        "weave compare: %zu jobs in %s: %zu references (references.txt) first, then %zu "
+        "renders (renders.txt); slurm.sbatch submits both; then weave compare --collect %s\n",
+        jobs.size(), (dir / "jobs.txt").c_str(), references, jobs.size() - references, dir.c_str());
 }
 
 void runJobOf(const std::string& given, const std::string& id) {
@@ -150,7 +154,8 @@ void runJobOf(const std::string& given, const std::string& id) {
     nlohmann::json entry;
     for (const nlohmann::json& job : manifest.at("jobs"))
         if (job.at("id") == id) entry = job;
-    if (entry.is_null()) throw UsageError("--job: " + (dir / "jobs.json").string() + " has no job '" + id + "'");
+    if (entry.is_null())
+        throw UsageError("--job: " + (dir / "jobs.json").string() + " has no job '" + id + "'");
     const ThreadGrant grant = grantedThreads();
     applyThreadGrant(grant);
 
@@ -168,10 +173,10 @@ void runJobOf(const std::string& given, const std::string& id) {
     ::close(log);
     char host[256] = {};
     ::gethostname(host, sizeof host - 1);
-    std::fprintf(stderr, "job %s: %s\ncommand: %s\nhost %s, LP_NUM_THREADS=%s (%s)\n", id.c_str(),
-                 entry.at("what").get<std::string>().c_str(),
-                 entry.at("command").get<std::string>().c_str(), host,
-                 grant.threads ? std::to_string(*grant.threads).c_str() : "unset", grant.from.c_str());
+    std::fprintf(
+        stderr, "job %s: %s\ncommand: %s\nhost %s, LP_NUM_THREADS=%s (%s)\n", id.c_str(),
+        entry.at("what").get<std::string>().c_str(), entry.at("command").get<std::string>().c_str(),
+        host, grant.threads ? std::to_string(*grant.threads).c_str() : "unset", grant.from.c_str());
     std::fflush(stderr);
     std::string failure;
     try {
@@ -184,7 +189,8 @@ void runJobOf(const std::string& given, const std::string& id) {
     std::fflush(stderr);
     ::dup2(engineErr, STDERR_FILENO);
     ::close(engineErr);
-    if (!failure.empty()) throw UsageError("job " + id + " failed (log " + logFile.string() + "): " + failure);
+    if (!failure.empty())
+        throw UsageError("job " + id + " failed (log " + logFile.string() + "): " + failure);
     std::fprintf(stderr, "weave compare: job %s done (log %s)\n", id.c_str(), logFile.c_str());
 }
 
@@ -203,13 +209,15 @@ void runJobPart(const compare::SweepRequest& request, const std::vector<std::str
             throw UsageError("--job: job " + id + " was '" + entry.at("what").get<std::string>() +
                              "' when the jobs were emitted and is '" + job.unit.what +
                              "' now (weave or the sweep's inputs changed): emit the jobs again");
-    const compare::JobOutcome outcome = compare::runJob(
-        request, scenes, job, dir, {}, [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); });
+    const compare::JobOutcome outcome =
+        compare::runJob(request, scenes, job, dir, {},
+                        [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); });
     if (outcome.validationMessages > 0)
         throw UsageError("job " + id + ": " + std::to_string(outcome.validationMessages) +
                          " validation message(s) (above)");
     std::fprintf(stderr, "job %s: %s\nresult: %s\n", id.c_str(),
-                 outcome.wasPresent ? "its result was present and valid: nothing to do" : "rendered",
+                 outcome.wasPresent ? "its result was present and valid: nothing to do"
+                                    : "rendered",
                  outcome.result.c_str());
 }
 
@@ -217,8 +225,10 @@ std::vector<compare::SweepResult> collectPart(const compare::SweepRequest& reque
                                               const std::vector<std::string>& scenes,
                                               const std::filesystem::path& dir) {
     std::vector<compare::MissingJob> missing;
-    std::vector<compare::SweepResult> results = compare::collectJobs(
-        request, scenes, dir, missing, [](const std::string& m) { std::fprintf(stderr, "weave compare: %s\n", m.c_str()); });
+    std::vector<compare::SweepResult> results =
+        compare::collectJobs(request, scenes, dir, missing, [](const std::string& m) {
+            std::fprintf(stderr, "weave compare: %s\n", m.c_str());
+        });
     if (missing.empty()) return results;
     const nlohmann::json manifest = readManifest(dir, "--collect");
     std::string names;
@@ -236,7 +246,8 @@ std::vector<compare::SweepResult> collectPart(const compare::SweepRequest& reque
             std::fprintf(stderr, "  no log %s: it has not run\n", log.c_str());
     }
     throw UsageError("--collect " + dir.string() + ": " + std::to_string(missing.size()) +
-                     " job(s) have no valid result: " + names + " (each with its command and log above)");
+                     " job(s) have no valid result: " + names +
+                     " (each with its command and log above)");
 }
 
 } // namespace weave::cli

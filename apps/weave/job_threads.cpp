@@ -1,12 +1,11 @@
 #include "job_threads.hpp"
 
-#include <sched.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <sched.h>
+#include <unistd.h>
 #include <vector>
 
 namespace weave::cli {
@@ -56,20 +55,23 @@ std::optional<int> parallelSlots(int cores) {
         args.push_back(raw.substr(at, end - at));
         at = end == std::string::npos ? raw.size() : end + 1;
     }
-    if (std::none_of(args.begin(), args.end(), [](const std::string& a) {
-            return a.find("parallel") != std::string::npos;
-        }))
+    if (std::none_of(args.begin(), args.end(),
+                     [](const std::string& a) { return a.find("parallel") != std::string::npos; }))
         return std::nullopt; // the pid is not parallel here (a job on a remote host)
     std::optional<int> slots;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         const std::string next = i + 1 < args.size() ? args[i + 1] : "";
         for (const std::string flag : {"-j", "-P"})
-            if (a == flag) slots = slotsOf(next, cores);
-            else if (a.rfind(flag, 0) == 0) slots = slotsOf(a.substr(2), cores);
+            if (a == flag)
+                slots = slotsOf(next, cores);
+            else if (a.rfind(flag, 0) == 0)
+                slots = slotsOf(a.substr(2), cores);
         for (const std::string flag : {"--jobs", "--max-procs"})
-            if (a == flag) slots = slotsOf(next, cores);
-            else if (a.rfind(flag + "=", 0) == 0) slots = slotsOf(a.substr(flag.size() + 1), cores);
+            if (a == flag)
+                slots = slotsOf(next, cores);
+            else if (a.rfind(flag + "=", 0) == 0)
+                slots = slotsOf(a.substr(flag.size() + 1), cores);
     }
     return slots.value_or(cores); // parallel's default: one slot per core
 }
@@ -80,18 +82,20 @@ ThreadGrant grantedThreads() {
     if (const std::optional<int> n = positive(std::getenv("SLURM_CPUS_PER_TASK")))
         return {n, "SLURM_CPUS_PER_TASK"};
     if (std::getenv("SLURM_JOB_ID"))
-        return {affinityCores(), "Slurm job without --cpus-per-task: the CPUs of its affinity mask"};
+        return {affinityCores(),
+                "Slurm job without --cpus-per-task: the CPUs of its affinity mask"};
     if (const char* set = std::getenv("LP_NUM_THREADS"); set && *set) {
-        if (const std::optional<int> n = positive(set)) return {n, "LP_NUM_THREADS, set by the caller"};
+        if (const std::optional<int> n = positive(set))
+            return {n, "LP_NUM_THREADS, set by the caller"};
     }
     if (std::getenv("PARALLEL_JOBSLOT")) {
         const int cores = affinityCores();
         const std::optional<int> slots = parallelSlots(cores);
         const int s = slots.value_or(cores);
         // slots is empty only when PARALLEL_PID is not parallel on this host.
-        return {std::max(1, cores / s), "GNU parallel: " + std::to_string(cores) + " cores / " +
-                                            std::to_string(s) + " job slots" +
-                                            (slots ? "" : " (its -j not readable here: one per core)")};
+        return {std::max(1, cores / s),
+                "GNU parallel: " + std::to_string(cores) + " cores / " + std::to_string(s) +
+                    " job slots" + (slots ? "" : " (its -j not readable here: one per core)")};
     }
     return {std::nullopt, "no grant: lavapipe takes every core"};
 }

@@ -52,9 +52,9 @@ TEST_CASE("emit-jobs writes the references, then the renders, each line one job 
     CHECK(text(dir + "/jobs.txt") == text(dir + "/references.txt") + text(dir + "/renders.txt"));
     CHECK(text(dir + "/references.txt") ==
           "'" WEAVE_BINARY "' compare --job '" + dir + "' ref-0001\n");
-    CHECK_THAT(text(dir + "/slurm.sbatch"),
-               Contains("--dependency=$dependency") && Contains("afterok:$references") &&
-                   Contains("SLURM_ARRAY_TASK_ID"));
+    CHECK_THAT(text(dir + "/slurm.sbatch"), Contains("--dependency=$dependency") &&
+                                                Contains("afterok:$references") &&
+                                                Contains("SLURM_ARRAY_TASK_ID"));
     const nlohmann::json manifest = nlohmann::json::parse(text(dir + "/jobs.json"));
     REQUIRE(manifest.at("jobs").size() == 3);
     CHECK(manifest["jobs"][1]["needs"] == "ref-0001"); // a render names its reference's job
@@ -63,23 +63,26 @@ TEST_CASE("emit-jobs writes the references, then the renders, each line one job 
     std::filesystem::remove_all(std::filesystem::path(dir).parent_path());
 }
 
-TEST_CASE("a job takes LP_NUM_THREADS from the engine grant and records it, and skips a present result") {
+TEST_CASE(
+    "a job takes LP_NUM_THREADS from the engine grant and records it, and skips a present result") {
     const std::string dir = freshTempDir("threads") + "/jobs";
     REQUIRE(runWeave(kSweep + "--emit-jobs " + dir).status == 0);
     // Slurm's grant wins over an LP_NUM_THREADS the caller left in the environment.
     const auto slurm = runWeave("compare --job " + dir + " ref-0001");
     REQUIRE(slurm.status == 0);
     const std::string command = "SLURM_CPUS_PER_TASK=3 LP_NUM_THREADS=7 " WEAVE_BINARY
-                                " compare --job " + dir + " render-0001 2>/dev/null";
+                                " compare --job " +
+                                dir + " render-0001 2>/dev/null";
     REQUIRE(std::system(command.c_str()) == 0);
     const std::string log = text(dir + "/logs/render-0001.log");
     CHECK_THAT(log, Contains("LP_NUM_THREADS=3 (SLURM_CPUS_PER_TASK)") && Contains("rendered"));
-    const std::string resultFile = log.substr(log.find("result: ") + 8, log.find(".json") + 5 - log.find("result: ") - 8);
+    const std::string resultFile =
+        log.substr(log.find("result: ") + 8, log.find(".json") + 5 - log.find("result: ") - 8);
     const nlohmann::json result = nlohmann::json::parse(text(resultFile));
     CHECK(result["runner"]["lp_num_threads"] == 3);
     // A caller's LP_NUM_THREADS stands when no engine grants one; the result is there already.
-    const std::string again = "LP_NUM_THREADS=2 " WEAVE_BINARY " compare --job " + dir +
-                              " render-0001 2>/dev/null";
+    const std::string again =
+        "LP_NUM_THREADS=2 " WEAVE_BINARY " compare --job " + dir + " render-0001 2>/dev/null";
     REQUIRE(std::system(again.c_str()) == 0);
     CHECK_THAT(text(dir + "/logs/render-0001.log"),
                Contains("LP_NUM_THREADS=2 (LP_NUM_THREADS, set by the caller)") &&
@@ -87,10 +90,12 @@ TEST_CASE("a job takes LP_NUM_THREADS from the engine grant and records it, and 
     // One render job is still missing: collect refuses and names it, and that it never ran.
     const auto collect = runWeave("compare --collect " + dir);
     CHECK(collect.status == 1);
-    CHECK_THAT(collect.err, Contains("job render-0002 (table/mask 4 spp box on triangles): no valid result") &&
-                                Contains("no log " + dir + "/logs/render-0002.log: it has not run"));
-    CHECK(lastLine(collect.err) == "weave: --collect " + dir + ": 1 job(s) have no valid result: "
-                                   "render-0002 (each with its command and log above)");
+    CHECK_THAT(collect.err,
+               Contains("job render-0002 (table/mask 4 spp box on triangles): no valid result") &&
+                   Contains("no log " + dir + "/logs/render-0002.log: it has not run"));
+    CHECK(lastLine(collect.err) == "weave: --collect " + dir +
+                                       ": 1 job(s) have no valid result: "
+                                       "render-0002 (each with its command and log above)");
     std::filesystem::remove_all(std::filesystem::path(dir).parent_path());
 }
 
@@ -107,18 +112,24 @@ TEST_CASE("scale-out's bad input is one line naming the culprit and a non-zero e
     };
     for (const Case& c : {
              Case{"compare --job " + root + "/empty ref-0001",
-                  "weave: --job: " + root + "/empty/jobs.json is missing (not a folder of --emit-jobs)"},
+                  "weave: --job: " + root +
+                      "/empty/jobs.json is missing (not a folder of --emit-jobs)"},
              Case{"compare --collect " + root + "/empty",
-                  "weave: --collect: " + root + "/empty/jobs.json is missing (not a folder of --emit-jobs)"},
-             Case{"compare --collect " + root + "/broken", "weave: --collect: " + root + "/broken/jobs.json is unreadable: "},
-             Case{"compare --job " + jobs + " render-0099", "weave: --job: " + jobs + "/jobs.json has no job 'render-0099'"},
+                  "weave: --collect: " + root +
+                      "/empty/jobs.json is missing (not a folder of --emit-jobs)"},
+             Case{"compare --collect " + root + "/broken",
+                  "weave: --collect: " + root + "/broken/jobs.json is unreadable: "},
+             Case{"compare --job " + jobs + " render-0099",
+                  "weave: --job: " + jobs + "/jobs.json has no job 'render-0099'"},
              Case{kSweep + "--emit-jobs " + root + "/x --out " + root + "/y",
                   "weave: --emit-jobs: DIR is the output folder; leave out --out"},
              Case{"compare --job " + jobs, "weave: --job: At least 2 required", 2},
-             Case{"compare --job " + jobs + " ref-0001 --size 8x8",
-                  "weave: --job: takes no other options (the sweep's are in DIR/jobs.json): --size"},
+             Case{
+                 "compare --job " + jobs + " ref-0001 --size 8x8",
+                 "weave: --job: takes no other options (the sweep's are in DIR/jobs.json): --size"},
              Case{"compare --collect " + jobs + " --validate",
-                  "weave: --collect: takes no other options (the sweep's are in DIR/jobs.json): --validate"},
+                  "weave: --collect: takes no other options (the sweep's are in DIR/jobs.json): "
+                  "--validate"},
          }) {
         INFO(c.arguments);
         const auto r = runWeave(c.arguments);

@@ -29,7 +29,8 @@ TEST_CASE("jobs run one by one and collected give the in-process sweep's rows", 
     r.schemes = {Scheme::Accum, Scheme::Random};
     r.spp = {4};
     r.filters = {resolve::parseFilter("box"), resolve::parseFilter("tent")};
-    const std::filesystem::path inProcess = freshOutDir("jobs-in-process"), jobs = freshOutDir("jobs");
+    const std::filesystem::path inProcess = freshOutDir("jobs-in-process"),
+                                jobs = freshOutDir("jobs");
     r.reference.cacheDir = inProcess / ".cache";
     const SweepResult whole = runSweep(r, inProcess);
     REQUIRE(whole.rows.size() == 4); // accum and random, box and tent
@@ -60,7 +61,7 @@ TEST_CASE("jobs run one by one and collected give the in-process sweep's rows", 
         CHECK(outcome.validationMessages == 0);
         CHECK(std::filesystem::exists(outcome.result));
     }
-    CHECK(resultFiles(jobs) == 4); // one result file per render job
+    CHECK(resultFiles(jobs) == 4);                  // one result file per render job
     CHECK(runJob(r, {}, list[3], jobs).wasPresent); // a second run does nothing
 
     const std::vector<SweepResult> collected = collectJobs(r, {}, jobs, missing);
@@ -72,7 +73,8 @@ TEST_CASE("jobs run one by one and collected give the in-process sweep's rows", 
         const io::Image& a = collected[0].rows[i].rendered;
         const io::Image& b = whole.rows[i].rendered;
         REQUIRE(a.pixelCount() == b.pixelCount());
-        CHECK(std::memcmp(a.data(), b.data(), a.pixelCount() * sizeof(io::Rgba)) == 0); // bit for bit
+        CHECK(std::memcmp(a.data(), b.data(), a.pixelCount() * sizeof(io::Rgba)) ==
+              0); // bit for bit
     }
     std::filesystem::remove_all(inProcess);
     std::filesystem::remove_all(jobs);

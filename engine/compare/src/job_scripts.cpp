@@ -2,7 +2,6 @@
 #include "weave/compare/jobs.hpp"
 
 #include <fstream>
-
 #include <unistd.h>
 
 namespace weave::compare {
@@ -35,9 +34,11 @@ std::string slurmScript(const std::filesystem::path& dir) {
 # resumes. When they are done: weave compare --collect DIR.
 #SBATCH --job-name=weave-compare
 #SBATCH --cpus-per-task=2
-#SBATCH --output=)SH" + (dir / "logs" / "slurm-%A_%a.out").string() + R"SH(
+#SBATCH --output=)SH" +
+           (dir / "logs" / "slurm-%A_%a.out").string() + R"SH(
 set -euo pipefail
-dir=)SH" + d + R"SH(
+dir=)SH" + d +
+           R"SH(
 if [[ -n "${SLURM_ARRAY_TASK_ID:-}" ]]; then
     list=$1
     line=$(( ${WEAVE_JOB_OFFSET:-0} + SLURM_ARRAY_TASK_ID ))

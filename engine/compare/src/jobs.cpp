@@ -8,7 +8,8 @@ namespace weave::compare {
 namespace {
 
 // The request of every scene, validated (as runStudy does).
-std::vector<SweepRequest> sceneRequests(const SweepRequest& base, const std::vector<std::string>& scenes) {
+std::vector<SweepRequest> sceneRequests(const SweepRequest& base,
+                                        const std::vector<std::string>& scenes) {
     if (scenes.empty()) {
         validate(base);
         return {base};
@@ -35,7 +36,8 @@ std::string jobId(SweepUnit::Kind kind, int number) {
     return (kind == SweepUnit::Kind::Reference ? "ref-" : "render-") + std::string(digits);
 }
 
-std::vector<Job> jobsOf(const std::vector<SweepRequest>& requests, const std::filesystem::path& outDir) {
+std::vector<Job> jobsOf(const std::vector<SweepRequest>& requests,
+                        const std::filesystem::path& outDir) {
     std::vector<Job> references, renders;
     for (std::size_t s = 0; s < requests.size(); ++s) {
         SweepScope scope;
@@ -46,7 +48,8 @@ std::vector<Job> jobsOf(const std::vector<SweepRequest>& requests, const std::fi
             const bool reference = unit.kind == SweepUnit::Kind::Reference;
             std::vector<Job>& list = reference ? references : renders;
             Job job{jobId(unit.kind, int(list.size()) + 1), int(s), unit, ""};
-            if (!reference) job.needs = references.at(firstReference + std::size_t(unit.reference)).id;
+            if (!reference)
+                job.needs = references.at(firstReference + std::size_t(unit.reference)).id;
             list.push_back(std::move(job));
         }
     }
@@ -78,11 +81,13 @@ JobOutcome runJob(const SweepRequest& base, const std::vector<std::string>& scen
                            (job.needs.empty() ? "" : "; job " + job.needs + " makes it"));
     }
     if (!scope.found)
-        throw CompareError("job " + job.id + ": the sweep has no such unit (" + job.unit.what + ")");
+        throw CompareError("job " + job.id + ": the sweep has no such unit (" + job.unit.what +
+                           ")");
     return {scope.wasPresent, result.validationMessages, scope.result};
 }
 
-std::vector<SweepResult> collectJobs(const SweepRequest& base, const std::vector<std::string>& scenes,
+std::vector<SweepResult> collectJobs(const SweepRequest& base,
+                                     const std::vector<std::string>& scenes,
                                      const std::filesystem::path& outDir,
                                      std::vector<MissingJob>& missing, const ReferenceLog& log) {
     const std::vector<SweepRequest> requests = sceneRequests(base, scenes);
@@ -95,17 +100,20 @@ std::vector<SweepResult> collectJobs(const SweepRequest& base, const std::vector
         results.push_back(runSweep(requests[s], outDir, {}, log, nullptr, &scope));
         for (const SweepUnit& unit : scope.units)
             for (const Job& job : jobs)
-                if (job.scene == int(s) && job.unit.kind == unit.kind && job.unit.index == unit.index)
+                if (job.scene == int(s) && job.unit.kind == unit.kind &&
+                    job.unit.index == unit.index)
                     missing.push_back({job, unit.why});
     }
     // A render whose reference has no result: say which job that is.
     for (MissingJob& m : missing)
         if (!m.job.needs.empty() &&
-            std::any_of(missing.begin(), missing.end(), [&](const MissingJob& r) { return r.job.id == m.job.needs; }))
+            std::any_of(missing.begin(), missing.end(),
+                        [&](const MissingJob& r) { return r.job.id == m.job.needs; }))
             m.why = "it waits on " + m.job.needs + ", which has no result";
     std::stable_sort(missing.begin(), missing.end(), [&](const MissingJob& a, const MissingJob& b) {
         const auto position = [&](const MissingJob& m) {
-            return std::find_if(jobs.begin(), jobs.end(), [&](const Job& j) { return j.id == m.job.id; });
+            return std::find_if(jobs.begin(), jobs.end(),
+                                [&](const Job& j) { return j.id == m.job.id; });
         };
         return position(a) < position(b);
     });

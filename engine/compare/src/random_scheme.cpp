@@ -1,9 +1,9 @@
 #include "random_scheme.hpp"
 
-#include <unistd.h>
-
 #include "weave/samplepatterns/generator.hpp"
 #include "weave/samplepatterns/table_io.hpp"
+
+#include <unistd.h>
 
 namespace weave::compare {
 
@@ -23,11 +23,15 @@ const char* const kRandomLightReason =
 
 const char* randomSkipReason(SceneKind kind) {
     switch (kind) {
-    case SceneKind::Volume: return kRandomVolumeReason;
-    case SceneKind::Lens: return kRandomLensReason;
-    case SceneKind::Lit: return kRandomLightReason;
+    case SceneKind::Volume:
+        return kRandomVolumeReason;
+    case SceneKind::Lens:
+        return kRandomLensReason;
+    case SceneKind::Lit:
+        return kRandomLightReason;
     case SceneKind::Flat:
-    case SceneKind::Moving: break;
+    case SceneKind::Moving:
+        break;
     }
     return "";
 }
@@ -52,6 +56,5 @@ sp::InterleavedTable randomMotionTable(int spp, int seed, const std::filesystem:
     std::filesystem::rename(temporary, file);
     return table;
 }
-
 
 } // namespace weave::compare

@@ -7,19 +7,19 @@
 // the in-process run's report by construction (apart from the timing columns).
 #pragma once
 
+#include "weave/compare/sweep.hpp"
+
 #include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "weave/compare/sweep.hpp"
-
 namespace weave::compare {
 
 struct Job {
-    std::string id;  // "ref-0001", "render-0001": 1-based within its kind, in job order
-    int scene = 0;   // index into the study's scenes
-    SweepUnit unit;  // its unit of that scene's sweep
+    std::string id;    // "ref-0001", "render-0001": 1-based within its kind, in job order
+    int scene = 0;     // index into the study's scenes
+    SweepUnit unit;    // its unit of that scene's sweep
     std::string needs; // a render: the id of its reference's job ("" for a reference)
 };
 
@@ -36,9 +36,9 @@ struct JobOutcome {
 // Runs one job of listJobs(base, scenes) into outDir: a reference is rendered into the
 // reference cache, a render into outDir/renders (render_cache.hpp), unless present and valid.
 // CompareError when a render's reference is not in the cache (naming it and its job).
-JobOutcome runJob(const SweepRequest& base, const std::vector<std::string>& scenes,
-                  const Job& job, const std::filesystem::path& outDir,
-                  const SweepProgress& progress = {}, const ReferenceLog& log = {});
+JobOutcome runJob(const SweepRequest& base, const std::vector<std::string>& scenes, const Job& job,
+                  const std::filesystem::path& outDir, const SweepProgress& progress = {},
+                  const ReferenceLog& log = {});
 
 struct MissingJob {
     Job job;
@@ -47,9 +47,11 @@ struct MissingJob {
 
 // Every scene's SweepResult from the results in outDir, rendering nothing. `missing` gets each
 // job without a valid result (in job order); the results are complete only when it is empty.
-std::vector<SweepResult> collectJobs(const SweepRequest& base, const std::vector<std::string>& scenes,
+std::vector<SweepResult> collectJobs(const SweepRequest& base,
+                                     const std::vector<std::string>& scenes,
                                      const std::filesystem::path& outDir,
-                                     std::vector<MissingJob>& missing, const ReferenceLog& log = {});
+                                     std::vector<MissingJob>& missing,
+                                     const ReferenceLog& log = {});
 
 // The scripts an engine runs, in `dir` (each line of a list is `command(job)`):
 //   references.txt  the reference jobs, one command per line

@@ -81,8 +81,9 @@ std::string lastLines(const std::filesystem::path& file, std::size_t count) {
 const compare::Job& findJob(const std::vector<compare::Job>& jobs, const std::string& id) {
     for (const compare::Job& job : jobs)
         if (job.id == id) return job;
-    throw UsageError("--job: no job " + id + " in this sweep (" + jobs.front().id + " .. " +
-                     jobs.back().id + ")");
+    throw UsageError("--job: the sweep has no job " + id +
+                     " now (weave or the sweep's inputs "
+                     "changed since --emit-jobs): emit the jobs again");
 }
 
 } // namespace
@@ -201,14 +202,28 @@ void collectFrom(const std::string& given) {
 
 void runJobPart(const compare::SweepRequest& request, const std::vector<std::string>& scenes,
                 const std::filesystem::path& dir, const std::string& id) {
-    const std::vector<compare::Job> jobs = compare::listJobs(request, scenes);
-    const compare::Job& job = findJob(jobs, id);
+    // Only the job's scene is listed (and loaded): its number is counted from the manifest.
     const nlohmann::json manifest = readManifest(dir, "--job");
+    int scene = -1, referencesBefore = 0, rendersBefore = 0;
+    std::string what;
     for (const nlohmann::json& entry : manifest.at("jobs"))
-        if (entry.at("id") == id && entry.at("what") != job.unit.what)
-            throw UsageError("--job: job " + id + " was '" + entry.at("what").get<std::string>() +
-                             "' when the jobs were emitted and is '" + job.unit.what +
-                             "' now (weave or the sweep's inputs changed): emit the jobs again");
+        if (entry.at("id") == id) {
+            scene = entry.at("scene");
+            what = entry.at("what");
+        }
+    if (scene < 0)
+        throw UsageError("--job: " + (dir / "jobs.json").string() + " has no job '" + id + "'");
+    for (const nlohmann::json& entry : manifest.at("jobs"))
+        if (entry.at("scene").get<int>() < scene)
+            ++(entry.at("id").get<std::string>().rfind("ref-", 0) == 0 ? referencesBefore
+                                                                       : rendersBefore);
+    const std::vector<compare::Job> jobs =
+        compare::listSceneJobs(request, scenes, scene, referencesBefore, rendersBefore);
+    const compare::Job& job = findJob(jobs, id);
+    if (job.unit.what != what)
+        throw UsageError("--job: job " + id + " was '" + what +
+                         "' when the jobs were emitted and is '" + job.unit.what +
+                         "' now (weave or the sweep's inputs changed): emit the jobs again");
     const compare::JobOutcome outcome =
         compare::runJob(request, scenes, job, dir, {},
                         [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); });

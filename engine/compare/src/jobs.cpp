@@ -7,26 +7,32 @@ namespace weave::compare {
 
 namespace {
 
-// The request of every scene, validated (as runStudy does).
+// The request of scene `index`, validated (as runStudy does).
+SweepRequest sceneRequest(const SweepRequest& base, const std::vector<std::string>& scenes,
+                          int index) {
+    if (scenes.empty() && index == 0) {
+        validate(base);
+        return base;
+    }
+    if (index < 0 || std::size_t(index) >= scenes.size())
+        throw CompareError("the study has no scene " + std::to_string(index));
+    SweepRequest r = base;
+    r.scene = scenes[std::size_t(index)];
+    try {
+        validate(r);
+    } catch (const CompareError& e) {
+        throw CompareError("--scenes: " + r.scene + ": " + e.what());
+    } catch (const std::exception& e) {
+        throw CompareError("--scenes: '" + r.scene + "' fails to load: " + e.what());
+    }
+    return r;
+}
+
 std::vector<SweepRequest> sceneRequests(const SweepRequest& base,
                                         const std::vector<std::string>& scenes) {
-    if (scenes.empty()) {
-        validate(base);
-        return {base};
-    }
     std::vector<SweepRequest> requests;
-    for (const std::string& scene : scenes) {
-        SweepRequest r = base;
-        r.scene = scene;
-        try {
-            validate(r);
-        } catch (const CompareError& e) {
-            throw CompareError("--scenes: " + scene + ": " + e.what());
-        } catch (const std::exception& e) {
-            throw CompareError("--scenes: '" + scene + "' fails to load: " + e.what());
-        }
-        requests.push_back(std::move(r));
-    }
+    for (std::size_t i = 0; i < std::max<std::size_t>(1, scenes.size()); ++i)
+        requests.push_back(sceneRequest(base, scenes, int(i)));
     return requests;
 }
 
@@ -36,18 +42,22 @@ std::string jobId(SweepUnit::Kind kind, int number) {
     return (kind == SweepUnit::Kind::Reference ? "ref-" : "render-") + std::string(digits);
 }
 
-std::vector<Job> jobsOf(const std::vector<SweepRequest>& requests,
-                        const std::filesystem::path& outDir) {
+// The jobs of `requests`, scenes firstScene, firstScene + 1, ..., numbered after
+// `referencesBefore` and `rendersBefore` jobs of earlier scenes.
+std::vector<Job> jobsOf(const std::vector<SweepRequest>& requests, int firstScene = 0,
+                        int referencesBefore = 0, int rendersBefore = 0) {
     std::vector<Job> references, renders;
     for (std::size_t s = 0; s < requests.size(); ++s) {
         SweepScope scope;
         scope.part = SweepScope::Part::List;
-        (void)runSweep(requests[s], outDir, {}, {}, nullptr, &scope);
+        (void)runSweep(requests[s], {}, {}, {}, nullptr, &scope);
         const std::size_t firstReference = references.size();
         for (const SweepUnit& unit : scope.units) {
             const bool reference = unit.kind == SweepUnit::Kind::Reference;
             std::vector<Job>& list = reference ? references : renders;
-            Job job{jobId(unit.kind, int(list.size()) + 1), int(s), unit, ""};
+            const int number =
+                int(list.size()) + 1 + (reference ? referencesBefore : rendersBefore);
+            Job job{jobId(unit.kind, number), firstScene + int(s), unit, ""};
             if (!reference)
                 job.needs = references.at(firstReference + std::size_t(unit.reference)).id;
             list.push_back(std::move(job));
@@ -60,22 +70,25 @@ std::vector<Job> jobsOf(const std::vector<SweepRequest>& requests,
 } // namespace
 
 std::vector<Job> listJobs(const SweepRequest& base, const std::vector<std::string>& scenes) {
-    return jobsOf(sceneRequests(base, scenes), {});
+    return jobsOf(sceneRequests(base, scenes));
+}
+
+std::vector<Job> listSceneJobs(const SweepRequest& base, const std::vector<std::string>& scenes,
+                               int scene, int referencesBefore, int rendersBefore) {
+    return jobsOf({sceneRequest(base, scenes, scene)}, scene, referencesBefore, rendersBefore);
 }
 
 JobOutcome runJob(const SweepRequest& base, const std::vector<std::string>& scenes, const Job& job,
                   const std::filesystem::path& outDir, const SweepProgress& progress,
                   const ReferenceLog& log) {
-    const std::vector<SweepRequest> requests = sceneRequests(base, scenes);
-    if (job.scene < 0 || std::size_t(job.scene) >= requests.size())
-        throw CompareError("job " + job.id + ": no scene " + std::to_string(job.scene));
+    const SweepRequest request = sceneRequest(base, scenes, job.scene); // its scene only
     SweepScope scope;
     scope.part = job.unit.kind == SweepUnit::Kind::Reference ? SweepScope::Part::OneReference
                                                              : SweepScope::Part::OneRender;
     scope.index = job.unit.index;
     SweepResult result;
     try {
-        result = runSweep(requests[std::size_t(job.scene)], outDir, progress, log, nullptr, &scope);
+        result = runSweep(request, outDir, progress, log, nullptr, &scope);
     } catch (const CompareError& e) {
         throw CompareError("job " + job.id + " (" + job.unit.what + "): " + e.what() +
                            (job.needs.empty() ? "" : "; job " + job.needs + " makes it"));
@@ -91,7 +104,7 @@ std::vector<SweepResult> collectJobs(const SweepRequest& base,
                                      const std::filesystem::path& outDir,
                                      std::vector<MissingJob>& missing, const ReferenceLog& log) {
     const std::vector<SweepRequest> requests = sceneRequests(base, scenes);
-    const std::vector<Job> jobs = jobsOf(requests, outDir);
+    const std::vector<Job> jobs = jobsOf(requests);
     std::vector<SweepResult> results;
     missing.clear();
     for (std::size_t s = 0; s < requests.size(); ++s) {

@@ -27,15 +27,22 @@ struct Job {
 // that fails) and renders nothing. `scenes` empty: the request's one scene.
 std::vector<Job> listJobs(const SweepRequest& base, const std::vector<std::string>& scenes);
 
+// The jobs of scene `scene` alone (loading no other scene), numbered after the
+// `referencesBefore` reference and `rendersBefore` render jobs of the scenes before it: the
+// same jobs as listJobs gives for that scene.
+std::vector<Job> listSceneJobs(const SweepRequest& base, const std::vector<std::string>& scenes,
+                               int scene, int referencesBefore, int rendersBefore);
+
 struct JobOutcome {
     bool wasPresent = false; // its result was there and valid: nothing was rendered
     std::size_t validationMessages = 0;
     std::filesystem::path result; // its result file (a reference's cache file)
 };
 
-// Runs one job of listJobs(base, scenes) into outDir: a reference is rendered into the
-// reference cache, a render into outDir/renders (render_cache.hpp), unless present and valid.
-// CompareError when a render's reference is not in the cache (naming it and its job).
+// Runs one job of listJobs(base, scenes) into outDir (validating and loading its scene only): a
+// reference is rendered into the reference cache, a render into outDir/renders (render_cache.hpp),
+// unless present and valid. CompareError when a render's reference is not in the cache (naming it
+// and its job).
 JobOutcome runJob(const SweepRequest& base, const std::vector<std::string>& scenes, const Job& job,
                   const std::filesystem::path& outDir, const SweepProgress& progress = {},
                   const ReferenceLog& log = {});

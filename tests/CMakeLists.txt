@@ -20,6 +20,10 @@ if(WEAVE_BUILD_ENGINE)
     foreach(part vk scene resolve render volume compare)
         add_subdirectory(${part})
     endforeach()
+    # compare's jobs under GNU parallel and Slurm (the real binary).
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scaleout/CMakeLists.txt AND TARGET weave)
+        add_subdirectory(scaleout)
+    endif()
     # The demo's window tests run the real binary under Xvfb.
     if(WEAVE_BUILD_DEMO)
         add_subdirectory(demo)

@@ -10,9 +10,12 @@ add_library(weave_compare STATIC
     src/reference.cpp
     src/exact_reference.cpp
     src/sweep.cpp
+    src/random_scheme.cpp
     src/scheme.cpp
     src/render_cache.cpp
     src/study.cpp
+    src/jobs.cpp
+    src/job_scripts.cpp
     src/summary.cpp
     src/report_csv.cpp
     src/report_json.cpp

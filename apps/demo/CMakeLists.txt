@@ -16,6 +16,7 @@ add_executable(weave-demo
     orbit_camera.cpp
     hud.cpp
     demo_app.cpp
+    demo_composite.cpp
     demo_input.cpp
     demo_hud.cpp
     frame_stats.cpp

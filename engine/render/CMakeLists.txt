@@ -6,7 +6,7 @@ file(GLOB render_shader_files CONFIGURE_DEPENDS
     RELATIVE ${CMAKE_SOURCE_DIR}/shaders
     ${CMAKE_SOURCE_DIR}/shaders/forward/*.vert ${CMAKE_SOURCE_DIR}/shaders/forward/*.geom
     ${CMAKE_SOURCE_DIR}/shaders/forward/*.frag ${CMAKE_SOURCE_DIR}/shaders/forward/*.comp
-    ${CMAKE_SOURCE_DIR}/shaders/resolve/*.comp
+    ${CMAKE_SOURCE_DIR}/shaders/resolve/*.comp ${CMAKE_SOURCE_DIR}/shaders/temporal/*.comp
     ${CMAKE_SOURCE_DIR}/shaders/mask/*.vert ${CMAKE_SOURCE_DIR}/shaders/mask/*.geom
     ${CMAKE_SOURCE_DIR}/shaders/mask/*.frag
     ${CMAKE_SOURCE_DIR}/shaders/mask/*.comp)
@@ -18,5 +18,5 @@ weave_add_shaders(TARGET weave_render_shaders SOURCES ${render_shader_files})
 add_library(weave_render STATIC ${render_sources})
 target_include_directories(weave_render PUBLIC include)
 target_link_libraries(weave_render
-    PUBLIC weave_vk weave_scene weave_resolve weave_samplepatterns weave_io weave_render_shaders
+    PUBLIC weave_vk weave_scene weave_resolve weave_temporal weave_samplepatterns weave_io weave_render_shaders
     PRIVATE weave_compile_options)

@@ -8,6 +8,7 @@ add_library(weave_cli STATIC
     render_command.cpp
     bench_command.cpp
     compare_command.cpp
+    compare_temporal_flags.cpp
     devices_command.cpp
 )
 target_include_directories(weave_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -17,6 +17,7 @@
 
 #include "cli_util.hpp"
 #include "commands.hpp"
+#include "compare_temporal_flags.hpp"
 #include "weave/compare/report.hpp"
 #include "weave/compare/study.hpp"
 #include "weave/compare/summary.hpp"
@@ -49,6 +50,7 @@ struct CompareFlags {
     bool noPlot = false;
     bool validate = false;
     std::string device;
+    TemporalFlags temporal; // --frames, --temporal, ... (compare_temporal_flags.hpp)
 };
 
 constexpr int kMaxCompareSide = 4096;
@@ -178,7 +180,11 @@ compare::SweepRequest toRequest(const CompareFlags& f, const CLI::App& cmd) {
     r.repeat = f.repeat;
     r.warmup = f.warmup;
     if (f.referenceSpp < 0) throw UsageError("--reference-spp: must be 0 (automatic) or positive");
-    r.reference.spp = f.referenceSpp > 0 ? f.referenceSpp : autoReferenceSpp(r.spp, r.reference.passSpp);
+    applyTemporalFlags(f.temporal, r);
+    // Over frames the best image has spp x frames samples per pixel.
+    std::vector<int> judged = r.spp;
+    for (int& spp : judged) spp *= largestFrames(f.temporal);
+    r.reference.spp = f.referenceSpp > 0 ? f.referenceSpp : autoReferenceSpp(judged, r.reference.passSpp);
     r.reference.cacheDir = f.cache.empty() ? std::filesystem::path(f.out) / ".cache"
                                            : std::filesystem::path(f.cache);
     // Pipelines compiled once per device, driver and shader build, beside the references.
@@ -368,6 +374,7 @@ void addCompareCommand(CLI::App& app, Actions& actions) {
                     "Reference samples per pixel, an even number of 64-spp passes (0: 128 x the "
                     "largest --spp, at least 256)")
         ->capture_default_str();
+    addTemporalFlags(*cmd, f->temporal);
     cmd->add_option("--repeat", f->repeat, "Timed frames per render (median)")->capture_default_str();
     cmd->add_option("--warmup", f->warmup, "Untimed frames first")->capture_default_str();
     cmd->add_option("--cache", f->cache, "Reference cache folder (default: OUT/.cache)");

@@ -10,6 +10,7 @@ add_library(weave_compare STATIC
     src/reference.cpp
     src/exact_reference.cpp
     src/sweep.cpp
+    src/temporal_sweep.cpp
     src/scheme.cpp
     src/render_cache.cpp
     src/study.cpp
@@ -23,7 +24,7 @@ add_library(weave_compare STATIC
 )
 target_include_directories(weave_compare PUBLIC include PRIVATE ${FFTW3_INCLUDE_DIR})
 target_link_libraries(weave_compare
-    PUBLIC weave_render
+    PUBLIC weave_render weave_temporal
     PRIVATE ${FFTW3_LIBRARY} weave_compile_options)
 # The plot script is found in the source tree weave was built from (WEAVE_PLOT_COMPARE
 # overrides it); the version is part of every reference's cache key.

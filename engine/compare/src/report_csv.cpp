@@ -16,7 +16,8 @@ void writeHeader(std::ostream& out) {
            "wall_ms,rmse,psnr,ssim,lowpass_rmse,spectrum_peak_ratio,rmse_std,lowpass_rmse_std,"
            "seeds,modelled_samples_shaded,hw_primitives,hw_coverage_tests,hw_samples_shaded,"
            "hw_resolve_bytes,hw_table_bits,tile,subpixel_bits,nan_samples,image,planes,"
-           "framebuffer\n";
+           "framebuffer,frames,temporal,temporal_parameter,variation,hw_accumulated_coverage_tests,"
+           "hw_accumulated_bytes,hw_accumulated_table_bits\n";
 }
 
 void writeRows(const SweepResult& result, std::ostream& out) {
@@ -36,7 +37,11 @@ void writeRows(const SweepResult& result, std::ostream& out) {
                                 : "")
             << "," << (r.subPixelBits > 0 ? std::to_string(r.subPixelBits) : "") << ","
             << r.nanSamples << "," << csvField(r.image) << "," << r.planes << ","
-            << r.framebuffer << "\n";
+            << r.framebuffer << "," << r.frames << "," << r.temporal << "," << r.temporalParameter
+            << "," << r.variation << ","
+            << (r.overFrames ? r.accumulatedCoverageTests : hw.coverageTests) << ","
+            << (r.overFrames ? r.accumulatedBytes : hw.resolveBytes()) << ","
+            << (r.overFrames ? r.accumulatedTableBits : hw.tableBits) << "\n";
     }
 }
 

@@ -102,8 +102,12 @@ std::string sceneSectionHtml(const SweepResult& result, const SweepRequest& requ
                    referenceImageName(request.scene, r->filter, r->pattern), nullptr);
         for (const SweepRow* row : rows) {
             const std::string exrName = row->image.substr(std::string("images/").size());
+            const std::string overFrames =
+                row->overFrames ? ", " + row->variation + ", " + row->temporal + row->temporalParameter +
+                                      ", " + std::to_string(row->frames) + " frames"
+                                : "";
             addRow(htmlEscape(row->scheme + " / " + row->backend) + "<br><small>" +
-                       htmlEscape(row->pattern) + ", RMSE " + number(row->metrics.rmse) +
+                       htmlEscape(row->pattern + overFrames) + ", RMSE " + number(row->metrics.rmse) +
                        ", low-pass " + number(row->metrics.lowpassRmse) + ", " +
                        timing(row->totalMs) + " ms</small>",
                    row->rendered, exrName, &referenceOf(*row));

@@ -1,6 +1,7 @@
 // results.json (report.hpp).
 #include "report_format.hpp"
 #include "weave/compare/report.hpp"
+#include "weave/compare/temporal_sweep.hpp"
 
 namespace weave::compare {
 
@@ -40,6 +41,14 @@ nlohmann::json resultsJson(const SweepResult& result, const SweepRequest& given)
         for (const render::TableRequest& t : request.tables) tables.push_back(t.source);
         j["options"]["tables"] = tables;
     }
+    if (!request.frames.empty()) { // the sweep over frames (temporal_sweep.hpp)
+        nlohmann::json modes = nlohmann::json::array(), variations = nlohmann::json::array();
+        for (const temporal::TemporalOptions& m : temporalModes(request)) modes.push_back(m.label());
+        for (temporal::Variation v : request.variations) variations.push_back(temporal::toString(v));
+        j["options"]["frames"] = request.frames;
+        j["options"]["temporal"] = modes;
+        j["options"]["variations"] = variations;
+    }
     j["metrics"] = {{"psnr_peak", kPsnrPeak},
                     {"ssim", "mean SSIM of Rec. 709 luminance, Gaussian window sigma 1.5 "
                              "(radius 5), C1 = 0.01^2, C2 = 0.03^2"},
@@ -76,6 +85,17 @@ nlohmann::json resultsJson(const SweepResult& result, const SweepRequest& given)
                         {"framebuffer", r.framebuffer},
                         {"tile", {r.tileWidth, r.tileHeight}},
                         {"subpixel_bits", r.subPixelBits}});
+    for (std::size_t i = 0; i < result.rows.size(); ++i) {
+        const SweepRow& r = result.rows[i];
+        if (!r.overFrames) continue;
+        rows[i]["frames"] = r.frames;
+        rows[i]["temporal"] = r.temporal;
+        rows[i]["temporal_parameter"] = r.temporalParameter;
+        rows[i]["variation"] = r.variation;
+        rows[i]["hw_accumulated"] = {{"coverage_tests", r.accumulatedCoverageTests},
+                                     {"bytes", r.accumulatedBytes},
+                                     {"table_bits", r.accumulatedTableBits}};
+    }
     j["rows"] = rows;
     nlohmann::json skipped = nlohmann::json::array();
     for (const SkippedCombination& s : result.skipped)

@@ -58,7 +58,7 @@ std::vector<SummaryRow> summarize(const std::vector<const SweepResult*>& scenes)
     for (const SweepResult* scene : scenes) {
         std::map<GroupKey, std::vector<const SweepRow*>> groups;
         for (const SweepRow& row : scene->rows)
-            if (row.tileWidth > 0) groups[groupOf(row)].push_back(&row);
+            if (row.tileWidth > 0 && !row.overFrames) groups[groupOf(row)].push_back(&row);
         for (auto& [key, all] : groups) {
             // A table asked for twice (as a scheme and in --tables) counts once.
             std::vector<const SweepRow*> rows;

@@ -8,6 +8,7 @@
 #include "render_cache.hpp"
 #include "statistics.hpp"
 #include "weave/compare/exact_reference.hpp"
+#include "weave/compare/temporal_sweep.hpp"
 #include "weave/io/image_io.hpp"
 #include "weave/resolve/error.hpp"
 #include "weave/resolve/random_pattern.hpp"
@@ -279,6 +280,7 @@ void validate(const SweepRequest& given) {
             throw CompareError("--framebuffer: scene '" + given.scene + "' has no volume");
     }
     const SweepRequest request = withDefaultsOf(given, kind);
+    validateTemporal(request, kind);
     for (int spp : request.spp) {
         if (spp < 1 || spp > resolve::kMaxRandomSpp)
             throw CompareError("--spp: " + std::to_string(spp) + " must be between 1 and " +
@@ -338,13 +340,21 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
         // One default request (one reference for every row), or the xys tables of a volume
         // scene (a reference each).
         std::vector<render::TableRequest> patterns;
+        // Over frames (temporal_sweep.hpp): the sequences instead of the configurations.
+        std::vector<TemporalSequence> sequences;
     };
     std::vector<FilterWork> work;
     int total = 0, done = 0;
     const bool passReference = kind == SceneKind::Flat || kind == SceneKind::Lens || kind == SceneKind::Lit;
     const int referenceSteps = passReference ? request.reference.spp / request.reference.passSpp : 1;
     for (const resolve::Filter& filter : request.filters) {
-        FilterWork w{filter, configurations(request, kind, filter), {}};
+        FilterWork w{filter, configurations(request, kind, filter), {}, {}};
+        if (!request.frames.empty()) {
+            w.configurations.clear();
+            w.sequences = temporalSequences(request, filter);
+            for (const TemporalSequence& s : w.sequences)
+                if (s.skipReason.empty()) total += *std::max_element(request.frames.begin(), request.frames.end());
+        }
         if (kind != SceneKind::Volume) w.patterns = {render::TableRequest{}};
         for (const Configuration& c : w.configurations) {
             if (c.skipReason.empty()) total += c.seeds;
@@ -385,6 +395,23 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
             return result.references[firstReference];
         };
 
+        for (const TemporalSequence& s : w.sequences) {
+            const std::string label = s.scheme + "/" + toString(s.variation);
+            if (!s.skipReason.empty()) {
+                result.skipped.push_back({label, render::toString(s.backend), s.filter.name(), s.spp, 0, "", s.skipReason});
+                continue;
+            }
+            const std::string what = label + "/" + render::toString(s.backend) + " " + std::to_string(s.spp) +
+                                     " spp " + s.filter.name() + " on " + sceneLabel(request.scene);
+            try {
+                runTemporalSequence(request, s, referenceOf(""), device(), outDir, result,
+                                    [&](const std::string& frame) { step(1, what + ", " + frame); });
+            } catch (const render::RenderError& e) {
+                result.skipped.push_back({label, render::toString(s.backend), s.filter.name(), s.spp, 0, "", e.what()});
+            } catch (const resolve::ResolveError& e) {
+                result.skipped.push_back({label, render::toString(s.backend), s.filter.name(), s.spp, 0, "", e.what()});
+            }
+        }
         for (const Configuration& c : w.configurations) {
             const std::string framebufferName = c.framebuffer ? render::toString(*c.framebuffer) : "";
             if (!c.skipReason.empty()) {

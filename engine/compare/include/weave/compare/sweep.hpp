@@ -60,6 +60,8 @@
 #include "weave/compare/reference.hpp"
 #include "weave/io/image.hpp"
 #include "weave/render/renderer.hpp"
+#include "weave/temporal/temporal.hpp"
+#include "weave/temporal/variation.hpp"
 
 namespace weave::compare {
 
@@ -124,6 +126,14 @@ struct SweepRequest {
     int warmup = 1;
     ReferenceOptions reference; // spp, passes, cache folder
     vulkan::ContextOptions context;
+    // Over frames (temporal_sweep.hpp; flat scenes): with `frames` given, each scheme and table
+    // renders a sequence of max(frames) frames per variation of its samples, accumulated by
+    // each temporal mode, and the rows are taken at every frame count instead of one frame.
+    std::vector<int> frames;                       // empty: one frame per configuration
+    std::vector<temporal::TemporalMode> temporal;  // with frames; empty: mean, ema
+    std::vector<temporal::Variation> variations;   // empty: every variation a scheme takes
+    int temporalWindow = 0;                        // mean's N; 0: the largest of frames
+    float emaAlpha = 0.1f;                         // ema's alpha
 };
 
 // The request with its empty fields filled from the scene's kind (loads the scene).
@@ -167,6 +177,19 @@ struct SweepRow {
     int tileWidth = 0;
     int tileHeight = 0;
     int subPixelBits = 0;
+    // Over frames (temporal_sweep.hpp); a one-frame row has frames 1, temporal "none",
+    // variation "static" and the accumulated costs of its one frame.
+    bool overFrames = false;         // a row of the temporal sweep (left out of the summary)
+    int frames = 1;                  // frames accumulated
+    std::string temporal = "none";   // none, mean, ema
+    std::string temporalParameter;   // mean: the window N; ema: alpha; none: empty
+    std::string variation = "static";
+    // The proposed hardware's cost summed over the frames: coverage tests, and bytes (the
+    // resolve's plus the history's, temporal_sweep.hpp), and the table storage every frame's
+    // table needs (a sequence stores each of its tables).
+    std::uint64_t accumulatedCoverageTests = 0;
+    std::uint64_t accumulatedBytes = 0;
+    std::uint64_t accumulatedTableBits = 0;
     // Not in the CSV: the image itself (seed 1 for random), kept for the report.
     io::Image rendered;
 };

@@ -7,6 +7,7 @@
 #include "cli_util.hpp"
 #include "commands.hpp"
 #include "weave/measure/bench.hpp"
+#include "weave/measure/temporal_bench.hpp"
 
 namespace weave::cli {
 
@@ -26,7 +27,26 @@ struct BenchFlags {
     std::string csv;
     std::string device;
     bool validate = false;
+    std::string temporal; // "": the bench matrix; else the temporal passes' share of a frame
+    int temporalWindow = 16;
+    float emaAlpha = 0.1f;
 };
+
+// --temporal: the modes with their parameters, validated (UsageError naming the flag).
+std::vector<temporal::TemporalOptions> temporalModes(const BenchFlags& f, const std::vector<std::string>& names) {
+    std::vector<temporal::TemporalOptions> modes;
+    for (const std::string& name : names) {
+        temporal::TemporalOptions m;
+        try {
+            m = {temporal::parseTemporalMode(name), f.temporalWindow, f.emaAlpha};
+            temporal::validate(m);
+        } catch (const std::exception& e) {
+            throw UsageError(std::string("--temporal: ") + e.what());
+        }
+        modes.push_back(m);
+    }
+    return modes;
+}
 
 std::vector<std::string> splitList(const std::string& flag, const std::string& text) {
     std::vector<std::string> items;
@@ -99,6 +119,21 @@ void runBenchCommand(const BenchFlags& f) {
     request.context = vulkan::withEnvironment(request.context);
     if (!f.csv.empty()) prepareOutputFile("--csv", f.csv);
 
+    if (!f.temporal.empty()) {
+        const auto rows = measure::runTemporalBench(
+            request, temporalModes(f, splitList("--temporal", f.temporal)), [](const measure::TemporalBenchRow& row) {
+                std::cerr << "weave bench: " << row.scene << " " << row.width << "x" << row.height << " "
+                          << row.backend << " " << row.spp << " spp " << row.temporal << ": " << row.temporalMs
+                          << " of " << row.frameMs << " ms\n";
+            });
+        measure::writeTemporalBenchTable(rows, std::cout);
+        if (!f.csv.empty()) {
+            std::ofstream out(f.csv);
+            measure::writeTemporalBenchCsv(rows, out);
+            if (!out) throw UsageError("--csv: cannot write '" + f.csv + "'");
+        }
+        return;
+    }
     const auto rows = measure::runBench(request, [](const measure::BenchRow& row) {
         std::cerr << "weave bench: " << row.scene << " " << row.width << "x" << row.height << " "
                   << row.backend << " " << row.pattern << " " << row.spp
@@ -135,6 +170,11 @@ void addBenchCommand(CLI::App& app, Actions& actions) {
     cmd->add_option("--warmup", flags->warmup, "Untimed frames first")->capture_default_str();
     cmd->add_option("--rounds", flags->rounds, "Passes over the whole matrix")->capture_default_str();
     cmd->add_option("--csv", flags->csv, "Also write the rows as CSV");
+    cmd->add_option("--temporal", flags->temporal,
+                    "Instead of the matrix: the temporal resolve's share of each frame, modes none, mean, "
+                    "ema (comma-separated), each pass timed in the frame's own command buffer");
+    cmd->add_option("--temporal-window", flags->temporalWindow, "--temporal mean's window")->capture_default_str();
+    cmd->add_option("--ema-alpha", flags->emaAlpha, "--temporal ema's alpha")->capture_default_str();
     cmd->add_option("--device", flags->device, "Vulkan device by name substring");
     cmd->add_flag("--validate", flags->validate, "Khronos validation layer on");
     actions.emplace_back(cmd, [flags] { runBenchCommand(*flags); });

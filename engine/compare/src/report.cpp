@@ -25,8 +25,8 @@ std::pair<int, std::string> runCommand(const std::string& command) {
 
 namespace {
 
-const char* kResultFiles[] = {"results.csv", "summary.csv",       "results.json",
-                              "index.html",  "error_vs_time.png", "error_vs_cost.png"};
+const char* kResultFiles[] = {"results.csv",       "summary.csv",       "results.json",     "index.html",
+                              "error_vs_time.png", "error_vs_cost.png", "error_vs_frames.png"};
 
 void writeText(const std::string& text, const std::filesystem::path& file) {
     std::ofstream out(file);
@@ -66,7 +66,8 @@ void writeScenes(const std::vector<Scene>& scenes, const std::filesystem::path& 
                                 jsonFinal = outDir / "results.json",
                                 plotFinal = outDir / "error_vs_time.png",
                                 costFinal = outDir / "error_vs_cost.png",
-                                htmlFinal = outDir / "index.html";
+                                htmlFinal = outDir / "index.html",
+                                framesFinal = outDir / "error_vs_frames.png";
     std::ostringstream csv, summaryCsv;
     writeResultsCsv(results, csv);
     writeSummaryCsv(summary, summaryCsv);
@@ -88,6 +89,10 @@ void writeScenes(const std::vector<Scene>& scenes, const std::filesystem::path& 
     for (const Scene& s : scenes)
         label += (label.empty() ? "" : ", ") + sceneLabel(s.request->scene);
     const bool costPlot = options.plot && !summary.empty();
+    bool overFrames = false; // the sweep over frames: error against frames and accumulated cost
+    for (const SweepResult* r : results)
+        for (const SweepRow& row : r->rows) overFrames = overFrames || row.overFrames;
+    const bool framesPlot = options.plot && overFrames;
     if (options.plot)
         plot(plotScript(), partial(csvFinal), partial(plotFinal),
              label + ", " + size + ", " + scenes.front().result->device);
@@ -95,6 +100,9 @@ void writeScenes(const std::vector<Scene>& scenes, const std::filesystem::path& 
         plot(summaryPlotScript(), partial(summaryFinal), partial(costFinal),
              std::to_string(scenes.size()) + " scene" + (study ? "s" : "") + " (" + label + "), " +
                  size);
+
+    if (framesPlot)
+        plot(temporalPlotScript(), partial(csvFinal), partial(framesFinal), label + ", " + size);
 
     std::ostringstream html;
     html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>weave compare: "
@@ -107,6 +115,10 @@ void writeScenes(const std::vector<Scene>& scenes, const std::filesystem::path& 
         html << "<h1>weave study: " << scenes.size() << " scenes, " << size
              << "</h1>\n<p>Device: " << htmlEscape(scenes.front().result->device) << ".</p>\n";
     if (!summary.empty()) html << summaryHtml(summary, costPlot);
+    if (framesPlot)
+        html << "<h2>Error over frames</h2>\n<p>Each sequence's error after each frame count, against "
+                "the frames and against the coverage tests per pixel summed over them.</p>\n"
+                "<img src=\"error_vs_frames.png\">\n";
     if (study && options.plot)
         html << "<h2>Error against time</h2>\n<img src=\"error_vs_time.png\">\n";
     html << sections.str() << "</body></html>\n";
@@ -114,6 +126,7 @@ void writeScenes(const std::vector<Scene>& scenes, const std::filesystem::path& 
     std::filesystem::rename(partial(jsonFinal), jsonFinal);
     if (options.plot) std::filesystem::rename(partial(plotFinal), plotFinal);
     if (costPlot) std::filesystem::rename(partial(costFinal), costFinal);
+    if (framesPlot) std::filesystem::rename(partial(framesFinal), framesFinal);
     std::filesystem::rename(partial(htmlFinal), htmlFinal);
     std::filesystem::rename(partial(summaryFinal), summaryFinal);
     std::filesystem::rename(partial(csvFinal),
@@ -132,16 +145,21 @@ std::filesystem::path summaryPlotScript() {
     return std::filesystem::path(WEAVE_SOURCE_DIR) / "tools" / "plot_summary.py";
 }
 
+std::filesystem::path temporalPlotScript() {
+    if (const char* env = std::getenv("WEAVE_PLOT_TEMPORAL"); env && *env) return env;
+    return std::filesystem::path(WEAVE_SOURCE_DIR) / "tools" / "plot_temporal.py";
+}
+
 std::string plotInterpreter() {
     if (const char* env = std::getenv("WEAVE_PYTHON"); env && *env) return env;
     return "/usr/bin/python3";
 }
 
 void checkPlotting() {
-    for (const std::filesystem::path& script : {plotScript(), summaryPlotScript()})
+    for (const std::filesystem::path& script : {plotScript(), summaryPlotScript(), temporalPlotScript()})
         if (!std::filesystem::is_regular_file(script))
             throw CompareError("the plot script " + script.string() +
-                               " is missing (set WEAVE_PLOT_COMPARE and WEAVE_PLOT_SUMMARY, or "
+                               " is missing (set WEAVE_PLOT_COMPARE, WEAVE_PLOT_SUMMARY and WEAVE_PLOT_TEMPORAL, or "
                                "pass --no-plot)");
     const auto [status, output] =
         runCommand(shellQuote(plotInterpreter()) + " -c 'import matplotlib'");

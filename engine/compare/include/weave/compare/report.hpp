@@ -10,6 +10,9 @@
 //                        a rerun of the same command loads instead of rendering
 //   DIR/results.json     everything: options, device, rows, skipped combinations with their
 //                        reasons, the references with their error estimates and checks
+//   DIR/error_vs_frames.png  with --frames: each sequence's RMSE and low-pass RMSE against the
+//                        frames and the coverage tests per pixel summed over them, log-log
+//                        (tools/plot_temporal.py)
 //   DIR/error_vs_time.png  error against GPU time, log-log, one line per scheme/backend and
 //                        filter (tools/plot_compare.py), unless the plot is turned off
 //   DIR/index.html       readable offline: every image side by side (sRGB PNG copies), zoomed
@@ -25,7 +28,10 @@
 // ssim, lowpass_rmse, spectrum_peak_ratio (metrics.hpp; means over seeds for random),
 // rmse_std, lowpass_rmse_std (over seeds), seeds, modelled_samples_shaded, nan_samples,
 // image, planes, framebuffer (volume scenes; 0 and empty otherwise); after hw_table_bits,
-// tile ("WxH") and subpixel_bits of the row's table (empty without one). Numbers other than the timings are printed with 6 significant digits, so the same
+// tile ("WxH") and subpixel_bits of the row's table (empty without one); then frames,
+// temporal, temporal_parameter, variation and hw_accumulated_coverage_tests,
+// hw_accumulated_bytes, hw_accumulated_table_bits (temporal_sweep.hpp; a one-frame row: 1,
+// none, "", static and its own frame's costs). Numbers other than the timings are printed with 6 significant digits, so the same
 // inputs give the same file apart from the timing columns.
 #pragma once
 
@@ -59,6 +65,8 @@ nlohmann::json summaryJson(const std::vector<SummaryRow>& summary);
 // The interpreter: $WEAVE_PYTHON, else /usr/bin/python3.
 std::filesystem::path plotScript();
 std::filesystem::path summaryPlotScript();
+// The sweep over frames' plot (error_vs_frames.png, tools/plot_temporal.py): $WEAVE_PLOT_TEMPORAL.
+std::filesystem::path temporalPlotScript();
 std::string plotInterpreter();
 // Throws CompareError saying what is missing (the script, the interpreter, matplotlib) and
 // that --no-plot skips the plot. Cheap: run it before the sweep.

@@ -11,12 +11,8 @@ layout(local_size_x = kTemporalGroupSize, local_size_y = kTemporalGroupSize) in;
 
 layout(binding = kTemporalInputBinding, rgba32f) uniform readonly image2D frameImage;
 layout(binding = kTemporalOutputBinding, rgba32f) uniform writeonly image2D outputImage;
-layout(std430, binding = kTemporalStateBinding) buffer State {
-    TemporalPixelState state[];
-};
-layout(std430, binding = kTemporalRingBinding) buffer Ring {
-    vec4 ring[];
-};
+layout(binding = kTemporalStateBinding, rgba32f) uniform image2DArray stateImage;
+layout(binding = kTemporalRingBinding, rgba32f) uniform image2DArray ringImage;
 layout(std430, binding = kTemporalCounterBinding) buffer Counters {
     TemporalCountersGpu counters;
 };
@@ -41,8 +37,6 @@ void compensatedAdd(inout vec4 sum, inout vec4 compensation, vec4 term) {
 void main() {
     const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (p.x >= push.size.x || p.y >= push.size.y) return;
-    const uint pixels = uint(push.size.x) * uint(push.size.y);
-    const uint index = uint(p.y) * uint(push.size.x) + uint(p.x);
     const vec4 nan = vec4(uintBitsToFloat(0x7fc00000u));
 
     const vec4 value = imageLoad(frameImage, p);
@@ -55,59 +49,63 @@ void main() {
         return;
     }
 
-    TemporalPixelState s = state[index];
+    vec4 sum = imageLoad(stateImage, ivec3(p, 0));
+    vec4 compensation = imageLoad(stateImage, ivec3(p, 1));
+    float count = imageLoad(stateImage, ivec3(p, 2)).x;
     if (push.reset != 0u) {
-        s.sum = vec4(0.0);
-        s.compensation = vec4(0.0);
-        s.count = vec4(0.0);
+        sum = vec4(0.0);
+        compensation = vec4(0.0);
+        count = 0.0;
         if (push.mode == kTemporalModeMean)
-            for (uint i = 0u; i < push.window; ++i) ring[i * pixels + index] = nan;
+            for (uint i = 0u; i < push.window; ++i) imageStore(ringImage, ivec3(p, int(i)), nan);
     }
     vec4 result = vec4(0.0);
     if (push.mode == kTemporalModeMean) {
-        const uint slotIndex = push.slot * pixels + index;
-        const vec4 old = ring[slotIndex];
+        const ivec3 slot = ivec3(p, int(push.slot));
+        const vec4 old = imageLoad(ringImage, slot);
         if (allFinite(old)) {
             precise vec4 term = -(old * push.invWindow);
-            compensatedAdd(s.sum, s.compensation, term);
-            s.count.x -= 1.0;
+            compensatedAdd(sum, compensation, term);
+            count -= 1.0;
         }
         if (accepted) {
-            ring[slotIndex] = x;
+            imageStore(ringImage, slot, x);
             precise vec4 term = x * push.invWindow;
-            compensatedAdd(s.sum, s.compensation, term);
-            s.count.x += 1.0;
+            compensatedAdd(sum, compensation, term);
+            count += 1.0;
         } else {
-            ring[slotIndex] = nan;
+            imageStore(ringImage, slot, nan);
         }
         if (push.renormalise != 0u) {
-            s.sum = vec4(0.0);
-            s.compensation = vec4(0.0);
-            s.count.x = 0.0;
+            sum = vec4(0.0);
+            compensation = vec4(0.0);
+            count = 0.0;
             for (uint i = 0u; i < push.window; ++i) {
-                const vec4 v = ring[i * pixels + index];
+                const vec4 v = imageLoad(ringImage, ivec3(p, int(i)));
                 if (!allFinite(v)) continue;
                 precise vec4 term = v * push.invWindow;
-                compensatedAdd(s.sum, s.compensation, term);
-                s.count.x += 1.0;
+                compensatedAdd(sum, compensation, term);
+                count += 1.0;
             }
         }
-        if (s.count.x <= 0.0) {
-            s.sum = vec4(0.0);
-            s.compensation = vec4(0.0);
+        if (count <= 0.0) {
+            sum = vec4(0.0);
+            compensation = vec4(0.0);
         } else {
-            const float scale = float(push.window) / s.count.x;
-            result = (s.sum + s.compensation) * scale;
+            const float scale = float(push.window) / count;
+            result = (sum + compensation) * scale;
         }
     } else { // kTemporalModeEma
         if (accepted) {
-            s.count.x = min(s.count.x + 1.0, push.emaCap);
-            const float w = max(push.alpha, 1.0 / s.count.x);
-            precise vec4 term = w * (x - (s.sum + s.compensation));
-            compensatedAdd(s.sum, s.compensation, term);
+            count = min(count + 1.0, push.emaCap);
+            const float w = max(push.alpha, 1.0 / count);
+            precise vec4 term = w * (x - (sum + compensation));
+            compensatedAdd(sum, compensation, term);
         }
-        if (s.count.x > 0.0) result = s.sum + s.compensation;
+        if (count > 0.0) result = sum + compensation;
     }
-    state[index] = s;
+    imageStore(stateImage, ivec3(p, 0), sum);
+    imageStore(stateImage, ivec3(p, 1), compensation);
+    imageStore(stateImage, ivec3(p, 2), vec4(count, 0.0, 0.0, 0.0));
     imageStore(outputImage, p, result);
 }

@@ -14,8 +14,8 @@ WEAVE_CONSTANT(uint, kTemporalModeEma, 2u)
 
 WEAVE_CONSTANT(uint, kTemporalInputBinding, 0u)   // rgba32f image2D: the frame, W x H
 WEAVE_CONSTANT(uint, kTemporalOutputBinding, 1u)  // rgba32f image2D: the accumulated image
-WEAVE_CONSTANT(uint, kTemporalStateBinding, 2u)   // TemporalPixelState[W H]
-WEAVE_CONSTANT(uint, kTemporalRingBinding, 3u)    // vec4 ring[window][W H] (mean only)
+WEAVE_CONSTANT(uint, kTemporalStateBinding, 2u)   // rgba32f image2DArray W x H x 3: sum, compensation, count
+WEAVE_CONSTANT(uint, kTemporalRingBinding, 3u)    // rgba32f image2DArray W x H x window (mean only)
 WEAVE_CONSTANT(uint, kTemporalCounterBinding, 4u) // TemporalCountersGpu
 WEAVE_CONSTANT(uint, kTemporalGroupSize, 8u)      // 8 x 8 pixels per workgroup
 
@@ -38,14 +38,11 @@ struct TemporalPush {
     uint pad1;
 };
 
-// Per pixel: the compensated sum (mean: of value / N; ema: the history itself), its
-// compensation term (Neumaier), and in count.x the frames in the history (mean: valid ring
-// entries; ema: accepted frames, saturating at ceil(1 / alpha)).
-struct TemporalPixelState {
-    vec4 sum;
-    vec4 compensation;
-    vec4 count;
-};
+// Per pixel, the state's three layers: the compensated sum (mean: of value / N; ema: the
+// history itself), its compensation term (Neumaier), and in count.x the frames in the history
+// (mean: valid ring entries; ema: accepted frames, saturating at ceil(1 / alpha)). Images, not
+// buffers, so that no storage buffer range limits the size (lavapipe: 128 MiB).
+WEAVE_CONSTANT(uint, kTemporalStateLayers, 3u)
 
 struct TemporalCountersGpu {
     uint rejectedPixels; // pixels of this frame with a non-finite channel, kept out

@@ -144,7 +144,7 @@ TEST_CASE("compare sweeps a volume over planes and framebuffers, plotted against
                             "--framebuffer rgba8 --repeat 1 --warmup 0 --validate --out " + out);
     INFO(r.err);
     REQUIRE(r.status == 0);
-    CHECK_THAT(firstLine(out + "/results.csv"), Catch::EndsWith(",image,planes,framebuffer"));
+    CHECK_THAT(firstLine(out + "/results.csv"), Catch::Contains(",image,planes,framebuffer,frames,"));
     const auto j = nlohmann::json::parse(std::ifstream(out + "/results.json"));
     CHECK(j["validation_messages"] == 0);
     REQUIRE(j["rows"].size() == 4); // accum and interleaved through grids, at 8 and 16 planes

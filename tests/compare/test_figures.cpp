@@ -206,8 +206,9 @@ TEST_CASE("a volume scene sweeps planes and framebuffers against the ray integra
     std::ostringstream csv;
     writeResultsCsv(result, csv);
     const std::string header = csv.str().substr(0, csv.str().find('\n'));
-    CHECK_THAT(header, Catch::EndsWith(",image,planes,framebuffer"));
-    CHECK_THAT(csv.str(), Catch::Contains(",32,rgba16f\n"));
+    // The volume columns follow the image; the columns over frames come after them.
+    CHECK_THAT(header, Catch::Contains(",image,planes,framebuffer,frames,"));
+    CHECK_THAT(csv.str(), Catch::Contains(",32,rgba16f,1,none,"));
     std::filesystem::remove_all(dir);
 }
 

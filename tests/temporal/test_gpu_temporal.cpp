@@ -75,8 +75,8 @@ TEST_CASE_METHOD(ValidatedContext, "GpuTemporal resets on a size change and on r
     checkAgainstCpu(ctx, {temporal::TemporalMode::Ema, 16, 0.1f}, sizes, 6);
 }
 
-TEST_CASE_METHOD(ValidatedContext, "GpuTemporal refuses a ring beyond the device's buffer range", "[temporal][gpu]") {
-    // 256 frames of 4096x4096 RGBA32F is 64 GiB: more than any storage buffer binding.
+TEST_CASE_METHOD(ValidatedContext, "GpuTemporal refuses a history beyond 4 GiB with a clear error", "[temporal][gpu]") {
+    // 256 frames of 4096x4096 RGBA32F is 64 GiB.
     render::GpuTemporal gpu(ctx, {temporal::TemporalMode::Mean, 256, 0.1f});
     const vulkan::Image input = vulkan::createImage(
         ctx, {.format = vk::Format::eR32G32B32A32Sfloat, .extent = {4096, 4096},

@@ -17,7 +17,7 @@ void writeHeader(std::ostream& out) {
            "seeds,modelled_samples_shaded,hw_primitives,hw_coverage_tests,hw_samples_shaded,"
            "hw_resolve_bytes,hw_table_bits,tile,subpixel_bits,nan_samples,image,planes,"
            "framebuffer,frames,temporal,temporal_parameter,variation,hw_accumulated_coverage_tests,"
-           "hw_accumulated_bytes,hw_accumulated_table_bits\n";
+           "hw_accumulated_bytes,hw_accumulated_table_bits,temporal_rejected_pixels\n";
 }
 
 void writeRows(const SweepResult& result, std::ostream& out) {
@@ -41,7 +41,8 @@ void writeRows(const SweepResult& result, std::ostream& out) {
             << "," << r.variation << ","
             << (r.overFrames ? r.accumulatedCoverageTests : hw.coverageTests) << ","
             << (r.overFrames ? r.accumulatedBytes : hw.resolveBytes()) << ","
-            << (r.overFrames ? r.accumulatedTableBits : hw.tableBits) << "\n";
+            << (r.overFrames ? r.accumulatedTableBits : hw.tableBits) << "," << r.temporalRejectedPixels
+            << "\n";
     }
 }
 

@@ -95,6 +95,7 @@ nlohmann::json resultsJson(const SweepResult& result, const SweepRequest& given)
         rows[i]["hw_accumulated"] = {{"coverage_tests", r.accumulatedCoverageTests},
                                      {"bytes", r.accumulatedBytes},
                                      {"table_bits", r.accumulatedTableBits}};
+        rows[i]["temporal_rejected_pixels"] = r.temporalRejectedPixels;
     }
     j["rows"] = rows;
     nlohmann::json skipped = nlohmann::json::array();

@@ -216,6 +216,7 @@ void runTemporalSequence(const SweepRequest& request, const TemporalSequence& s,
             row.accumulatedCoverageTests = coverage;
             row.accumulatedBytes = bytes + historyBytes[m];
             row.accumulatedTableBits = tableBits;
+            row.temporalRejectedPixels = histories[m]->rejectedPixels();
             const std::string name = imageName(request.scene,
                                                row.pattern + "." + row.variation + "." + modes[m].label() +
                                                    ".f" + std::to_string(f + 1),

@@ -21,14 +21,13 @@ using Access = vk::AccessFlagBits2;
 using Type = vk::DescriptorType;
 
 static_assert(sizeof(gpu::TemporalPush) == 48, "push constants: 12 x 4 bytes");
-static_assert(sizeof(gpu::TemporalPixelState) == 48, "std430: three vec4");
 static_assert(sizeof(gpu::TemporalCountersGpu) == 16, "std430: one uvec4");
 
 std::vector<vulkan::DescriptorBinding> temporalBindings() {
     return {{gpu::kTemporalInputBinding, Type::eStorageImage},
             {gpu::kTemporalOutputBinding, Type::eStorageImage},
-            {gpu::kTemporalStateBinding, Type::eStorageBuffer},
-            {gpu::kTemporalRingBinding, Type::eStorageBuffer},
+            {gpu::kTemporalStateBinding, Type::eStorageImage},
+            {gpu::kTemporalRingBinding, Type::eStorageImage},
             {gpu::kTemporalCounterBinding, Type::eStorageBuffer}};
 }
 
@@ -42,6 +41,20 @@ gpu::uint modeOf(temporal::TemporalMode mode) {
 }
 
 constexpr vk::DeviceSize kPixelBytes = 16; // RGBA32F
+// The most memory one history may take (its state and ring), so that an absurd window x size
+// is a clear error before the driver is asked for it.
+constexpr vk::DeviceSize kMaxHistoryBytes = vk::DeviceSize(4) << 30;
+
+vulkan::Image layeredImage(const vulkan::Context& ctx, vk::Extent2D extent, std::uint32_t layers,
+                           std::string_view name) {
+    return vulkan::createImage(ctx,
+                               {.format = vk::Format::eR32G32B32A32Sfloat,
+                                .extent = extent,
+                                .layers = layers,
+                                .usage = vk::ImageUsageFlagBits::eStorage,
+                                .arrayView = true},
+                               name);
+}
 
 } // namespace
 
@@ -64,21 +77,21 @@ GpuTemporal::GpuTemporal(const vulkan::Context& ctx, const temporal::TemporalOpt
 void GpuTemporal::allocate(vk::Extent2D extent) {
     const vk::DeviceSize pixels = vk::DeviceSize(extent.width) * extent.height;
     const bool mean = options_.mode == temporal::TemporalMode::Mean;
-    const vk::DeviceSize ringBytes = mean ? pixels * kPixelBytes * vk::DeviceSize(options_.window) : kPixelBytes;
-    const vk::DeviceSize limit = ctx_->info().limits.maxStorageBufferRange;
-    if (ringBytes > limit || pixels * sizeof(gpu::TemporalPixelState) > limit)
-        throw RenderError("temporal " + options_.label() + ": the history of " +
-                          std::to_string(extent.width) + "x" + std::to_string(extent.height) +
-                          " needs " + std::to_string(ringBytes) + " bytes in one buffer, more than the device's " +
-                          std::to_string(limit));
+    const std::uint32_t ringLayers = mean ? std::uint32_t(options_.window) : 1u;
+    const vk::DeviceSize bytes = pixels * kPixelBytes * (gpu::kTemporalStateLayers + (mean ? ringLayers : 0));
+    if (bytes > kMaxHistoryBytes || ringLayers > ctx_->info().limits.maxImageArrayLayers)
+        throw RenderError("temporal " + options_.label() + ": the history of " + std::to_string(extent.width) +
+                          "x" + std::to_string(extent.height) + " needs " + std::to_string(bytes) +
+                          " bytes in " + std::to_string(ringLayers) + " ring layers; at most " +
+                          std::to_string(kMaxHistoryBytes) + " bytes and " +
+                          std::to_string(ctx_->info().limits.maxImageArrayLayers) + " layers");
     output_.reset();
     state_.reset();
     ring_.reset();
-    state_ = vulkan::createBuffer(*ctx_, options_.mode != temporal::TemporalMode::None ? pixels * sizeof(gpu::TemporalPixelState) : kPixelBytes,
-                                  vk::BufferUsageFlagBits::eStorageBuffer, vulkan::MemoryUse::DeviceLocal,
-                                  "temporal state");
-    ring_ = vulkan::createBuffer(*ctx_, ringBytes, vk::BufferUsageFlagBits::eStorageBuffer,
-                                 vulkan::MemoryUse::DeviceLocal, "temporal ring");
+    const vk::Extent2D unused{1, 1}; // bound but never read by the mode
+    const bool history = options_.mode != temporal::TemporalMode::None;
+    state_ = layeredImage(*ctx_, history ? extent : unused, gpu::kTemporalStateLayers, "temporal state");
+    ring_ = layeredImage(*ctx_, mean ? extent : unused, ringLayers, "temporal ring");
     output_ = vulkan::createImage(*ctx_,
                                   {.format = vk::Format::eR32G32B32A32Sfloat,
                                    .extent = extent,
@@ -86,6 +99,7 @@ void GpuTemporal::allocate(vk::Extent2D extent) {
                                             vk::ImageUsageFlagBits::eSampled},
                                   "temporal output");
     extent_ = extent;
+    fresh_ = true;
 }
 
 void GpuTemporal::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image& frame,
@@ -101,8 +115,8 @@ void GpuTemporal::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image
     vulkan::DescriptorWriter(set_)
         .storageImage(gpu::kTemporalInputBinding, frame)
         .storageImage(gpu::kTemporalOutputBinding, *output_)
-        .storageBuffer(gpu::kTemporalStateBinding, *state_)
-        .storageBuffer(gpu::kTemporalRingBinding, *ring_)
+        .storageImage(gpu::kTemporalStateBinding, *state_)
+        .storageImage(gpu::kTemporalRingBinding, *ring_)
         .storageBuffer(gpu::kTemporalCounterBinding, counters_)
         .update(*ctx_);
 
@@ -123,6 +137,18 @@ void GpuTemporal::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image
                           .dstStage = Stage::eComputeShader,
                           .dstAccess = Access::eShaderStorageWrite,
                           .newLayout = vk::ImageLayout::eGeneral});
+    // New history images: into GENERAL once (the reset frame writes them before it reads).
+    if (fresh_) {
+        for (const vulkan::Image* image : {&*state_, &*ring_})
+            vulkan::imageBarrier(cmd, *image,
+                                 {.srcStage = Stage::eTopOfPipe,
+                                  .srcAccess = {},
+                                  .oldLayout = vk::ImageLayout::eUndefined,
+                                  .dstStage = Stage::eComputeShader,
+                                  .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite,
+                                  .newLayout = vk::ImageLayout::eGeneral});
+        fresh_ = false;
+    }
     // The previous frame's pass wrote the state and the ring that this one reads.
     vulkan::memoryBarrier(cmd, {.srcStage = Stage::eComputeShader,
                                 .srcAccess = Access::eShaderStorageWrite,
@@ -180,7 +206,7 @@ std::uint64_t GpuTemporal::bytesPerFrame() const {
     const std::uint64_t pixels = std::uint64_t(extent_.width) * extent_.height;
     if (options_.mode == temporal::TemporalMode::None) return pixels * 2 * kPixelBytes;
     const std::uint64_t ring = options_.mode == temporal::TemporalMode::Mean ? 2 * kPixelBytes : 0;
-    return pixels * (2 * kPixelBytes + 2 * sizeof(gpu::TemporalPixelState) + ring);
+    return pixels * (2 * kPixelBytes + 2 * gpu::kTemporalStateLayers * kPixelBytes + ring);
 }
 
 } // namespace weave::render

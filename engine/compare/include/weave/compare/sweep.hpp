@@ -190,6 +190,7 @@ struct SweepRow {
     std::uint64_t accumulatedCoverageTests = 0;
     std::uint64_t accumulatedBytes = 0;
     std::uint64_t accumulatedTableBits = 0;
+    std::uint64_t temporalRejectedPixels = 0; // pixels the history kept out (non-finite), all frames
     // Not in the CSV: the image itself (seed 1 for random), kept for the report.
     io::Image rendered;
 };

@@ -8,7 +8,8 @@
 // setOutput(toHost, [&](cmd, image, layout) { temporal.record(cmd, image, layout); }) puts it
 // behind any backend.
 //
-// Memory: the state (48 bytes a pixel) and, for mean, a ring of `window` RGBA32F frames;
+// Memory: the state (3 RGBA32F layers: 48 bytes a pixel) and, for mean, a ring of `window`
+// RGBA32F layers, as storage images (no buffer range limits them), at most 4 GiB together;
 // both are made on the first frame and made again, with the history reset, when the size
 // changes. Lifetime and threading as GpuResolve: record() must not be called while work
 // recorded by an earlier call is still in flight (every weave frame waits for its fence).
@@ -38,7 +39,7 @@ public:
     // TRANSFER_DST_OPTIMAL, and left in it) made readable by the pass after every earlier write
     // -> the pass -> the output's writes visible to copies, compute and fragment reads, the
     // counter's to the host. A size other than the last frame's (or reset()) resets the history.
-    // RenderError when the ring would pass the device's storage buffer range.
+    // RenderError when the history would pass 4 GiB or the device's image layers.
     void record(const vk::raii::CommandBuffer& cmd, const vulkan::Image& frame, vk::ImageLayout layout);
     // The next recorded frame starts a new history (a camera cut).
     void reset() { frames_ = 0; }
@@ -67,8 +68,9 @@ private:
     vulkan::DescriptorPool pool_;
     vk::DescriptorSet set_;
     vulkan::Buffer counters_;
-    std::optional<vulkan::Buffer> state_;
-    std::optional<vulkan::Buffer> ring_;
+    std::optional<vulkan::Image> state_; // kTemporalStateLayers layers
+    std::optional<vulkan::Image> ring_;  // mean: window layers
+    bool fresh_ = false;                 // state_ and ring_ not yet in GENERAL
     std::optional<vulkan::Image> output_;
     vk::Extent2D extent_{};
     std::uint64_t frames_ = 0;

@@ -1,15 +1,16 @@
 #include "compare_temporal_flags.hpp"
 
-#include <algorithm>
-
 #include "cli_util.hpp"
+
+#include <algorithm>
 
 namespace weave::cli {
 
 void addTemporalFlags(CLI::App& cmd, TemporalFlags& f) {
-    cmd.add_option("--frames", f.frames,
-                   "Over frames (flat scenes): score each scheme after these frame counts of a still "
-                   "scene (comma-separated, 1 to 1024, e.g. 1,2,4,8,16)")
+    cmd.add_option(
+           "--frames", f.frames,
+           "Over frames (flat scenes): score each scheme after these frame counts of a still "
+           "scene (comma-separated, 1 to 1024, e.g. 1,2,4,8,16)")
         ->delimiter(',');
     cmd.add_option("--temporal", f.temporal,
                    "With --frames: temporal resolves none, mean (over the last N frames), ema "
@@ -23,7 +24,8 @@ void addTemporalFlags(CLI::App& cmd, TemporalFlags& f) {
         ->delimiter(',');
     cmd.add_option("--temporal-window", f.window,
                    "mean's window N in frames (1 to 256; default the largest --frames)");
-    cmd.add_option("--ema-alpha", f.alpha, "ema's weight of the newest frame, (0, 1]")->capture_default_str();
+    cmd.add_option("--ema-alpha", f.alpha, "ema's weight of the newest frame, (0, 1]")
+        ->capture_default_str();
 }
 
 void applyTemporalFlags(const TemporalFlags& f, compare::SweepRequest& r) {

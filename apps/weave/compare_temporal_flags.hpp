@@ -3,12 +3,11 @@
 // compare's flags: they only fill SweepRequest's temporal fields.
 #pragma once
 
-#include <string>
-#include <vector>
+#include "weave/compare/sweep.hpp"
 
 #include <CLI/CLI.hpp>
-
-#include "weave/compare/sweep.hpp"
+#include <string>
+#include <vector>
 
 namespace weave::cli {
 

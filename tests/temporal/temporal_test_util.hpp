@@ -2,16 +2,17 @@
 // pixels (NaN, +-Inf, 1e30) at known places.
 #pragma once
 
+#include "weave/io/image.hpp"
+
 #include <cstdint>
 #include <limits>
-
-#include "weave/io/image.hpp"
 
 namespace weave::temporal::testing {
 
 // A value in [0, 1) from (frame, pixel, channel): a splitmix64 hash.
 inline float hashUnit(std::uint64_t frame, std::uint64_t pixel, std::uint64_t channel) {
-    std::uint64_t z = frame * 0x9E3779B97F4A7C15ull + pixel * 0xBF58476D1CE4E5B9ull + channel * 0x94D049BB133111EBull + 1;
+    std::uint64_t z = frame * 0x9E3779B97F4A7C15ull + pixel * 0xBF58476D1CE4E5B9ull +
+                      channel * 0x94D049BB133111EBull + 1;
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     z ^= z >> 31;

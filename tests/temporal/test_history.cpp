@@ -1,14 +1,13 @@
 // The CPU reference of the temporal resolve (weave/temporal/history.hpp): each mode against
 // double-precision sums computed here, the stiff cases of DESIGN.md section 10 and the
 // stability of the compensated sums over 10,000 frames.
+#include "temporal_test_util.hpp"
+#include "weave/temporal/history.hpp"
+
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <deque>
 #include <limits>
-
-#include <catch2/catch.hpp>
-
-#include "temporal_test_util.hpp"
-#include "weave/temporal/history.hpp"
 
 using namespace weave;
 using namespace weave::temporal;
@@ -16,10 +15,16 @@ using temporal::testing::noiseFrame;
 
 namespace {
 
-TemporalOptions meanOf(int window) { return {TemporalMode::Mean, window, 0.1f}; }
-TemporalOptions emaOf(float alpha) { return {TemporalMode::Ema, 16, alpha}; }
+TemporalOptions meanOf(int window) {
+    return {TemporalMode::Mean, window, 0.1f};
+}
+TemporalOptions emaOf(float alpha) {
+    return {TemporalMode::Ema, 16, alpha};
+}
 
-io::Image flat(int w, int h, float v) { return io::Image(w, h, {v, v, v, 1.0f}); }
+io::Image flat(int w, int h, float v) {
+    return io::Image(w, h, {v, v, v, 1.0f});
+}
 
 } // namespace
 
@@ -30,12 +35,13 @@ TEST_CASE("temporal modes parse, print and validate", "[temporal]") {
     CHECK_THROWS_WITH(validate(meanOf(0)), Catch::Contains("window 0"));
     CHECK_THROWS_WITH(validate(meanOf(257)), Catch::Contains("window 257"));
     CHECK_THROWS_WITH(validate(emaOf(0.0f)), Catch::Contains("alpha"));
-    CHECK_THROWS_WITH(validate(emaOf(std::numeric_limits<float>::quiet_NaN())), Catch::Contains("alpha"));
+    CHECK_THROWS_WITH(validate(emaOf(std::numeric_limits<float>::quiet_NaN())),
+                      Catch::Contains("alpha"));
     CHECK(meanOf(8).label() == "mean8");
     CHECK(emaOf(0.25f).label() == "ema0.25");
 }
 
-TEST_CASE("none passes the frame through; a non-finite pixel is 0 and counted", "[temporal]") {
+TEST_CASE("none passes the frame through, a non-finite pixel as 0, counted", "[temporal]") {
     TemporalHistory h({TemporalMode::None});
     io::Image f = flat(3, 2, 0.5f);
     f.at(1, 1).g = std::numeric_limits<float>::quiet_NaN();
@@ -45,7 +51,8 @@ TEST_CASE("none passes the frame through; a non-finite pixel is 0 and counted", 
     CHECK(h.rejectedPixels() == 1);
 }
 
-TEST_CASE("mean is the mean of the last N frames, ema the bias-free exponential history", "[temporal]") {
+TEST_CASE("mean is the mean of the last N frames, ema the bias-free exponential history",
+          "[temporal]") {
     // Against double-precision sums of the same frames: fp32 with compensation agrees to a few
     // roundings of the result.
     const int w = 5, hgt = 4, window = 4;
@@ -77,7 +84,8 @@ TEST_CASE("NaN and Inf pixels never enter the history and are counted", "[tempor
     // Window 3 over values 1, NaN, 3, +Inf, 5: the mean of the finite ones in each window.
     TemporalHistory mean(meanOf(3));
     TemporalHistory ema(emaOf(0.5f));
-    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const float nan = std::numeric_limits<float>::quiet_NaN(),
+                inf = std::numeric_limits<float>::infinity();
     const float values[] = {1.0f, nan, 3.0f, inf, 5.0f};
     const float expectMean[] = {1.0f, 1.0f, 2.0f, 3.0f, 4.0f}; // {1}, {1}, {1,3}, {3}, {3,5}
     // ema with w = max(0.5, 1/n), n counting accepted frames: 1, 1, 2 (w 1/2), 2, 3 (w 1/2)
@@ -113,7 +121,8 @@ TEST_CASE("1e30 samples stay finite and leave no trace when they leave the windo
         CHECK(std::isfinite(big.accumulate(flat(1, 1, v)).at(0, 0).r));
         CHECK(std::isfinite(bigEma.accumulate(flat(1, 1, v)).at(0, 0).r));
     }
-    CHECK(big.output().at(0, 0).r == 0.0f); // 4 of each sign in the window: the clamped values cancel
+    CHECK(big.output().at(0, 0).r ==
+          0.0f); // 4 of each sign in the window: the clamped values cancel
 }
 
 TEST_CASE("10,000 frames: the compensated sums do not drift", "[temporal][stiff]") {
@@ -139,13 +148,17 @@ TEST_CASE("10,000 frames: the compensated sums do not drift", "[temporal][stiff]
         double sum = 0;
         for (float l : last) sum += double(l);
         const double exact = sum / double(last.size());
-        worstMean = std::max(worstMean, std::abs(double(mean.accumulate(frame).at(0, 0).r) - exact) / exact);
-        worstNaive = std::max(worstNaive, std::abs(double(naive / float(last.size())) - exact) / exact);
+        worstMean = std::max(worstMean,
+                             std::abs(double(mean.accumulate(frame).at(0, 0).r) - exact) / exact);
+        worstNaive =
+            std::max(worstNaive, std::abs(double(naive / float(last.size())) - exact) / exact);
         emaRef += std::max(0.05, 1.0 / double(f + 1)) * (double(x) - emaRef);
-        worstEma = std::max(worstEma, std::abs(double(ema.accumulate(frame).at(0, 0).r) - emaRef) / emaRef);
+        worstEma = std::max(worstEma,
+                            std::abs(double(ema.accumulate(frame).at(0, 0).r) - emaRef) / emaRef);
     }
-    INFO("worst relative error: mean " << worstMean << ", ema " << worstEma << ", plain float sum " << worstNaive);
-    CHECK(worstMean < 2e-7);  // about one fp32 rounding (6e-8) of the result, at every frame
+    INFO("worst relative error: mean " << worstMean << ", ema " << worstEma << ", plain float sum "
+                                       << worstNaive);
+    CHECK(worstMean < 2e-7); // about one fp32 rounding (6e-8) of the result, at every frame
     CHECK(worstEma < 2e-7);
     CHECK(worstNaive > 10 * worstMean); // the test can see drift: the plain sum has it
 }

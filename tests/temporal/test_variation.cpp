@@ -1,12 +1,11 @@
 // The per-frame variations of the samples (weave/temporal/variation.hpp): each is a table per
 // frame that any backend renders, so the tests check the tables themselves.
-#include <set>
-
-#include <catch2/catch.hpp>
-
 #include "weave/samplepatterns/table_io.hpp"
 #include "weave/temporal/temporal.hpp"
 #include "weave/temporal/variation.hpp"
+
+#include <catch2/catch.hpp>
+#include <set>
 
 using namespace weave;
 using namespace weave::temporal;
@@ -39,11 +38,13 @@ TEST_CASE("variation names parse and say when they do not apply", "[temporal]") 
     CHECK(variationProblem(Variation::Sequence, &il).empty());
     CHECK(!variationProblem(Variation::Sequence, nullptr).empty());
     const sp::InterleavedTable standard = sp::loadTable("msaa4-standard");
-    CHECK(!variationProblem(Variation::Sequence, &standard).empty()); // fixed positions: no generator
+    CHECK(
+        !variationProblem(Variation::Sequence, &standard).empty()); // fixed positions: no generator
 }
 
 TEST_CASE("the cell offset runs through every cell of the tile, (0, 0) first", "[temporal]") {
-    for (const auto& [tw, th] : {std::pair{4, 4}, std::pair{2, 2}, std::pair{8, 8}, std::pair{3, 5}, std::pair{1, 4}}) {
+    for (const auto& [tw, th] :
+         {std::pair{4, 4}, std::pair{2, 2}, std::pair{8, 8}, std::pair{3, 5}, std::pair{1, 4}}) {
         std::set<std::pair<int, int>> seen;
         for (int f = 0; f < tw * th; ++f) {
             const auto d = cellOffsetOf(std::uint64_t(f), tw, th);
@@ -61,17 +62,20 @@ TEST_CASE("the cell offset runs through every cell of the tile, (0, 0) first", "
     CHECK(cellOffsetOf(1, 4, 4) == std::array<int, 2>{2, 2});
 }
 
-TEST_CASE("an offset table gives pixel (x, y) the samples of pixel (x + dx, y + dy)", "[temporal]") {
+TEST_CASE("an offset table gives pixel (x, y) the samples of pixel (x + dx, y + dy)",
+          "[temporal]") {
     // The hardware's adder on the cell index, as a table: the same pattern, moved by -d.
     const sp::InterleavedTable il = sp::loadTable("il-4x4-4");
-    for (const auto& [dx, dy] : {std::pair{0, 0}, std::pair{1, 0}, std::pair{2, 3}, std::pair{-1, 5}}) {
+    for (const auto& [dx, dy] :
+         {std::pair{0, 0}, std::pair{1, 0}, std::pair{2, 3}, std::pair{-1, 5}}) {
         const sp::InterleavedTable moved = offsetTable(il, dx, dy);
         CHECK(moved.samples.size() == il.samples.size());
         CHECK(moved.subPixelBits == il.subPixelBits);
         for (int y = 0; y < 8; ++y)
             for (int x = 0; x < 8; ++x) {
                 std::multiset<std::pair<double, double>> expect;
-                for (const auto& [px, py] : pixelSamples(il, x + 8 + dx, y + 8 + dy)) // +8: stay >= 0
+                for (const auto& [px, py] :
+                     pixelSamples(il, x + 8 + dx, y + 8 + dy)) // +8: stay >= 0
                     expect.insert({px - 8 - dx, py - 8 - dy});
                 REQUIRE(pixelSamples(moved, x, y) == expect);
             }
@@ -98,7 +102,8 @@ TEST_CASE("taa jitters one pattern along Halton (2, 3) on the table's lattice", 
         positions.insert({p[0], p[1]});
     }
     CHECK(positions.size() == 16); // 16 distinct phases at 4 bits
-    CHECK_THROWS_WITH(jitteredTable(sp::loadTable("il-4x4-4"), 0, 8), Catch::Contains("not a 1x1 table"));
+    CHECK_THROWS_WITH(jitteredTable(sp::loadTable("il-4x4-4"), 0, 8),
+                      Catch::Contains("not a 1x1 table"));
 }
 
 TEST_CASE("a table sequence reruns the generator with the next seeds", "[temporal]") {

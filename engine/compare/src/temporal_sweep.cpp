@@ -1,16 +1,16 @@
 #include "weave/compare/temporal_sweep.hpp"
 
-#include <algorithm>
-#include <chrono>
-#include <memory>
-#include <set>
-#include <sstream>
-
 #include "render_cache.hpp"
 #include "statistics.hpp"
 #include "weave/render/gpu_temporal.hpp"
 #include "weave/render/session.hpp"
 #include "weave/resolve/error.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <set>
+#include <sstream>
 
 namespace weave::compare {
 
@@ -23,7 +23,8 @@ using temporal::Variation;
 constexpr int kMaxFrames = 1024;
 
 bool takesTable(BackendKind kind) {
-    return kind == BackendKind::Mask || kind == BackendKind::Grids || kind == BackendKind::Multipass;
+    return kind == BackendKind::Mask || kind == BackendKind::Grids ||
+           kind == BackendKind::Multipass;
 }
 
 // The variations a scheme takes when none are asked for.
@@ -35,7 +36,8 @@ std::vector<Variation> defaultVariations(const render::TableRequest& table) {
 }
 
 int maxFrames(const SweepRequest& request) {
-    return request.frames.empty() ? 1 : *std::max_element(request.frames.begin(), request.frames.end());
+    return request.frames.empty() ? 1
+                                  : *std::max_element(request.frames.begin(), request.frames.end());
 }
 
 std::string parameterOf(const temporal::TemporalOptions& mode) {
@@ -58,7 +60,8 @@ render::RenderRequest frameRequest(const SweepRequest& request, const TemporalSe
         r.table = s.table;
         r.seed = std::uint32_t(1 + (s.variation == Variation::Reseed ? frame : 0));
     } else {
-        r.table = render::TableRequest::of(temporal::tableOfFrame(*s.table.table, s.variation, frame));
+        r.table =
+            render::TableRequest::of(temporal::tableOfFrame(*s.table.table, s.variation, frame));
     }
     r.context = request.context;
     return r;
@@ -68,14 +71,18 @@ render::RenderRequest frameRequest(const SweepRequest& request, const TemporalSe
 
 std::uint64_t historyBytesPerPixel(TemporalMode mode) {
     switch (mode) {
-    case TemporalMode::None: return 0;
-    case TemporalMode::Mean: return 64;
-    case TemporalMode::Ema: return 32;
+    case TemporalMode::None:
+        return 0;
+    case TemporalMode::Mean:
+        return 64;
+    case TemporalMode::Ema:
+        return 32;
     }
     return 0;
 }
 
-std::vector<TemporalSequence> temporalSequences(const SweepRequest& request, const resolve::Filter& filter) {
+std::vector<TemporalSequence> temporalSequences(const SweepRequest& request,
+                                                const resolve::Filter& filter) {
     std::vector<TemporalSequence> out;
     const auto add = [&](const std::string& scheme, int spp, const render::TableRequest& table) {
         for (BackendKind backend : request.backends) {
@@ -84,19 +91,22 @@ std::vector<TemporalSequence> temporalSequences(const SweepRequest& request, con
             for (Variation v : variations) {
                 TemporalSequence s{scheme, backend, spp, filter, table, v, {}};
                 if (!takesTable(backend))
-                    s.skipReason = "over frames needs a table or random to vary (mask, grids, multipass); " +
-                                   render::toString(backend) + " samples its own fixed pattern";
+                    s.skipReason =
+                        "over frames needs a table or random to vary (mask, grids, multipass); " +
+                        render::toString(backend) + " samples its own fixed pattern";
                 else if (table.isRandom() && backend != BackendKind::Mask)
                     s.skipReason = "random renders through mask only";
                 else
-                    s.skipReason = temporal::variationProblem(v, table.hasTable() ? &*table.table : nullptr);
+                    s.skipReason =
+                        temporal::variationProblem(v, table.hasTable() ? &*table.table : nullptr);
                 out.push_back(std::move(s));
             }
         }
     };
     for (int spp : request.spp)
         for (Scheme scheme : request.schemes)
-            add(toString(scheme), spp, render::requestTable(tableForScheme(scheme, spp, SceneKind::Flat)));
+            add(toString(scheme), spp,
+                render::requestTable(tableForScheme(scheme, spp, SceneKind::Flat)));
     for (const render::TableRequest& table : request.tables)
         add("table", int(std::lround(table.table->samplesPerPixel())), table);
     return out;
@@ -114,7 +124,8 @@ std::vector<temporal::TemporalOptions> temporalModes(const SweepRequest& request
 
 void validateTemporal(const SweepRequest& request, SceneKind kind) {
     if (request.frames.empty()) {
-        if (!request.temporal.empty()) throw CompareError("--temporal: needs --frames (the frame counts to score)");
+        if (!request.temporal.empty())
+            throw CompareError("--temporal: needs --frames (the frame counts to score)");
         if (!request.variations.empty()) throw CompareError("--variations: needs --frames");
         return;
     }
@@ -123,7 +134,8 @@ void validateTemporal(const SweepRequest& request, SceneKind kind) {
         if (f < 1 || f > kMaxFrames)
             throw CompareError("--frames: " + std::to_string(f) + " must be between 1 and " +
                                std::to_string(kMaxFrames));
-        if (!seen.insert(f).second) throw CompareError("--frames: " + std::to_string(f) + " is given twice");
+        if (!seen.insert(f).second)
+            throw CompareError("--frames: " + std::to_string(f) + " is given twice");
     }
     if (kind != SceneKind::Flat)
         throw CompareError("--frames: scene '" + request.scene + "' is " + toString(kind) +
@@ -160,16 +172,20 @@ void runTemporalSequence(const SweepRequest& request, const TemporalSequence& s,
         const bool newTable = !session || (s.variation != Variation::Static);
         if (newTable) {
             session.reset();
-            session = std::make_unique<render::RenderSession>(ctx, frameRequest(request, s, std::uint64_t(f)));
-            session->setOutput(false, [&](const vk::raii::CommandBuffer& cmd, const vulkan::Image& image,
-                                          vk::ImageLayout layout) {
+            session = std::make_unique<render::RenderSession>(
+                ctx, frameRequest(request, s, std::uint64_t(f)));
+            session->setOutput(false, [&](const vk::raii::CommandBuffer& cmd,
+                                          const vulkan::Image& image, vk::ImageLayout layout) {
                 for (auto& h : histories) h->record(cmd, image, layout);
             });
-            if (s.variation == Variation::Sequence || f == 0) tableBits += session->plan().hardwareCost.tableBits;
+            if (s.variation == Variation::Sequence || f == 0)
+                tableBits += session->plan().hardwareCost.tableBits;
         }
         const auto start = std::chrono::steady_clock::now();
         const render::FrameResult frame = session->renderFrame();
-        wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        wall.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count());
         raster.push_back(frame.timings.rasterMs);
         resolveMs.push_back(frame.timings.resolveMs);
         total.push_back(frame.timings.totalMs);
@@ -181,7 +197,8 @@ void runTemporalSequence(const SweepRequest& request, const TemporalSequence& s,
         bytes += hw.resolveBytes();
         nanSamples += frame.nanSamples;
         const std::uint64_t pixels = std::uint64_t(request.width) * std::uint64_t(request.height);
-        for (std::size_t m = 0; m < modes.size(); ++m) historyBytes[m] += historyBytesPerPixel(modes[m].mode) * pixels;
+        for (std::size_t m = 0; m < modes.size(); ++m)
+            historyBytes[m] += historyBytesPerPixel(modes[m].mode) * pixels;
         frameDone("frame " + std::to_string(f + 1) + "/" + std::to_string(frames));
         if (!scored.count(f + 1)) continue;
         for (std::size_t m = 0; m < modes.size(); ++m) {
@@ -218,8 +235,8 @@ void runTemporalSequence(const SweepRequest& request, const TemporalSequence& s,
             row.accumulatedTableBits = tableBits;
             row.temporalRejectedPixels = histories[m]->rejectedPixels();
             const std::string name = imageName(request.scene,
-                                               row.pattern + "." + row.variation + "." + modes[m].label() +
-                                                   ".f" + std::to_string(f + 1),
+                                               row.pattern + "." + row.variation + "." +
+                                                   modes[m].label() + ".f" + std::to_string(f + 1),
                                                row.backend, row.filter, row.spp);
             row.image = "images/" + name;
             writeExrAtomically(row.rendered, outDir / "images" / name);

@@ -1,9 +1,5 @@
 #include "weave/render/gpu_temporal.hpp"
 
-#include <cmath>
-#include <cstring>
-#include <string>
-
 #include "temporal/temporal_interop.h"
 #include "weave/render/frame.hpp"
 #include "weave/render/gpu_scene.hpp"
@@ -11,6 +7,10 @@
 #include "weave/vk/barriers.hpp"
 #include "weave/vk/context.hpp"
 #include "weave/vk/transfer.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <string>
 
 namespace weave::render {
 
@@ -33,9 +33,12 @@ std::vector<vulkan::DescriptorBinding> temporalBindings() {
 
 gpu::uint modeOf(temporal::TemporalMode mode) {
     switch (mode) {
-    case temporal::TemporalMode::None: return gpu::kTemporalModeNone;
-    case temporal::TemporalMode::Mean: return gpu::kTemporalModeMean;
-    case temporal::TemporalMode::Ema: return gpu::kTemporalModeEma;
+    case temporal::TemporalMode::None:
+        return gpu::kTemporalModeNone;
+    case temporal::TemporalMode::Mean:
+        return gpu::kTemporalModeMean;
+    case temporal::TemporalMode::Ema:
+        return gpu::kTemporalModeEma;
     }
     return gpu::kTemporalModeNone;
 }
@@ -59,8 +62,7 @@ vulkan::Image layeredImage(const vulkan::Context& ctx, vk::Extent2D extent, std:
 } // namespace
 
 GpuTemporal::GpuTemporal(const vulkan::Context& ctx, const temporal::TemporalOptions& options)
-    : ctx_(&ctx),
-      options_((temporal::validate(options), options)),
+    : ctx_(&ctx), options_((temporal::validate(options), options)),
       pipeline_(vulkan::makeComputePipeline(ctx,
                                             {.shader = "temporal/accumulate.comp",
                                              .bindings = temporalBindings(),
@@ -78,11 +80,13 @@ void GpuTemporal::allocate(vk::Extent2D extent) {
     const vk::DeviceSize pixels = vk::DeviceSize(extent.width) * extent.height;
     const bool mean = options_.mode == temporal::TemporalMode::Mean;
     const std::uint32_t ringLayers = mean ? std::uint32_t(options_.window) : 1u;
-    const vk::DeviceSize bytes = pixels * kPixelBytes * (gpu::kTemporalStateLayers + (mean ? ringLayers : 0));
+    const vk::DeviceSize bytes =
+        pixels * kPixelBytes * (gpu::kTemporalStateLayers + (mean ? ringLayers : 0));
     if (bytes > kMaxHistoryBytes || ringLayers > ctx_->info().limits.maxImageArrayLayers)
-        throw RenderError("temporal " + options_.label() + ": the history of " + std::to_string(extent.width) +
-                          "x" + std::to_string(extent.height) + " needs " + std::to_string(bytes) +
-                          " bytes in " + std::to_string(ringLayers) + " ring layers; at most " +
+        throw RenderError("temporal " + options_.label() + ": the history of " +
+                          std::to_string(extent.width) + "x" + std::to_string(extent.height) +
+                          " needs " + std::to_string(bytes) + " bytes in " +
+                          std::to_string(ringLayers) + " ring layers; at most " +
                           std::to_string(kMaxHistoryBytes) + " bytes and " +
                           std::to_string(ctx_->info().limits.maxImageArrayLayers) + " layers");
     output_.reset();
@@ -90,12 +94,14 @@ void GpuTemporal::allocate(vk::Extent2D extent) {
     ring_.reset();
     const vk::Extent2D unused{1, 1}; // bound but never read by the mode
     const bool history = options_.mode != temporal::TemporalMode::None;
-    state_ = layeredImage(*ctx_, history ? extent : unused, gpu::kTemporalStateLayers, "temporal state");
+    state_ =
+        layeredImage(*ctx_, history ? extent : unused, gpu::kTemporalStateLayers, "temporal state");
     ring_ = layeredImage(*ctx_, mean ? extent : unused, ringLayers, "temporal ring");
     output_ = vulkan::createImage(*ctx_,
                                   {.format = vk::Format::eR32G32B32A32Sfloat,
                                    .extent = extent,
-                                   .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc |
+                                   .usage = vk::ImageUsageFlagBits::eStorage |
+                                            vk::ImageUsageFlagBits::eTransferSrc |
                                             vk::ImageUsageFlagBits::eSampled},
                                   "temporal output");
     extent_ = extent;
@@ -140,20 +146,22 @@ void GpuTemporal::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image
     // New history images: into GENERAL once (the reset frame writes them before it reads).
     if (fresh_) {
         for (const vulkan::Image* image : {&*state_, &*ring_})
-            vulkan::imageBarrier(cmd, *image,
-                                 {.srcStage = Stage::eTopOfPipe,
-                                  .srcAccess = {},
-                                  .oldLayout = vk::ImageLayout::eUndefined,
-                                  .dstStage = Stage::eComputeShader,
-                                  .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite,
-                                  .newLayout = vk::ImageLayout::eGeneral});
+            vulkan::imageBarrier(
+                cmd, *image,
+                {.srcStage = Stage::eTopOfPipe,
+                 .srcAccess = {},
+                 .oldLayout = vk::ImageLayout::eUndefined,
+                 .dstStage = Stage::eComputeShader,
+                 .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite,
+                 .newLayout = vk::ImageLayout::eGeneral});
         fresh_ = false;
     }
     // The previous frame's pass wrote the state and the ring that this one reads.
-    vulkan::memoryBarrier(cmd, {.srcStage = Stage::eComputeShader,
-                                .srcAccess = Access::eShaderStorageWrite,
-                                .dstStage = Stage::eComputeShader,
-                                .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
+    vulkan::memoryBarrier(cmd,
+                          {.srcStage = Stage::eComputeShader,
+                           .srcAccess = Access::eShaderStorageWrite,
+                           .dstStage = Stage::eComputeShader,
+                           .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
     pipeline_.bind(cmd, set_);
     gpu::TemporalPush push{};
     push.size = {int(extent_.width), int(extent_.height)};

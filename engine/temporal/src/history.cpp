@@ -1,11 +1,11 @@
 #include "weave/temporal/history.hpp"
 
+#include "temporal/temporal_interop.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
-
-#include "temporal/temporal_interop.h"
 
 namespace weave::temporal {
 
@@ -13,8 +13,12 @@ namespace {
 
 using Channels = std::array<float, 4>;
 
-Channels channels(const io::Rgba& c) { return {c.r, c.g, c.b, c.a}; }
-io::Rgba rgba(const Channels& c) { return {c[0], c[1], c[2], c[3]}; }
+Channels channels(const io::Rgba& c) {
+    return {c.r, c.g, c.b, c.a};
+}
+io::Rgba rgba(const Channels& c) {
+    return {c[0], c[1], c[2], c[3]};
+}
 
 bool allFinite(const io::Rgba& c) {
     return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && std::isfinite(c.a);
@@ -35,11 +39,13 @@ TemporalHistory::TemporalHistory(const TemporalOptions& options) : options_(opti
 }
 
 std::uint32_t TemporalHistory::slotOf(const TemporalOptions& options, std::uint64_t frame) {
-    return options.mode == TemporalMode::Mean ? std::uint32_t(frame % std::uint64_t(options.window)) : 0u;
+    return options.mode == TemporalMode::Mean ? std::uint32_t(frame % std::uint64_t(options.window))
+                                              : 0u;
 }
 
 bool TemporalHistory::renormalisesAfter(const TemporalOptions& options, std::uint64_t frame) {
-    return options.mode == TemporalMode::Mean && slotOf(options, frame) == std::uint32_t(options.window - 1);
+    return options.mode == TemporalMode::Mean &&
+           slotOf(options, frame) == std::uint32_t(options.window - 1);
 }
 
 void TemporalHistory::clear(int width, int height) {
@@ -112,7 +118,8 @@ const io::Image& TemporalHistory::accumulate(const io::Image& frame) {
                 const Channels x = clamped(in);
                 s.count = std::min(s.count + 1.0f, emaCap);
                 const float w = std::max(options_.alpha, 1.0f / s.count);
-                for (int c = 0; c < 4; ++c) compensatedAdd(sum[c], comp[c], w * (x[c] - (sum[c] + comp[c])));
+                for (int c = 0; c < 4; ++c)
+                    compensatedAdd(sum[c], comp[c], w * (x[c] - (sum[c] + comp[c])));
             }
             Channels value{};
             if (s.count > 0.0f)

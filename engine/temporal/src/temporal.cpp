@@ -7,9 +7,12 @@ namespace weave::temporal {
 
 std::string toString(TemporalMode mode) {
     switch (mode) {
-    case TemporalMode::None: return "none";
-    case TemporalMode::Mean: return "mean";
-    case TemporalMode::Ema: return "ema";
+    case TemporalMode::None:
+        return "none";
+    case TemporalMode::Mean:
+        return "mean";
+    case TemporalMode::Ema:
+        return "ema";
     }
     return "none";
 }
@@ -33,7 +36,8 @@ void validate(const TemporalOptions& options) {
     if (options.mode == TemporalMode::Mean &&
         (options.window < 1 || options.window > TemporalOptions::kMaxWindow))
         throw TemporalError("temporal window " + std::to_string(options.window) +
-                            " must be between 1 and " + std::to_string(TemporalOptions::kMaxWindow));
+                            " must be between 1 and " +
+                            std::to_string(TemporalOptions::kMaxWindow));
     if (options.mode == TemporalMode::Ema && !(options.alpha > 0.0f && options.alpha <= 1.0f))
         throw TemporalError("temporal alpha " + std::to_string(options.alpha) +
                             " must be in (0, 1]");

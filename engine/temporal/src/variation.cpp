@@ -1,11 +1,11 @@
 #include "weave/temporal/variation.hpp"
 
+#include "weave/samplepatterns/generator.hpp"
+#include "weave/temporal/temporal.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
-
-#include "weave/samplepatterns/generator.hpp"
-#include "weave/temporal/temporal.hpp"
 
 namespace weave::temporal {
 
@@ -27,18 +27,26 @@ double radicalInverse(std::uint64_t i, unsigned base) {
     return result;
 }
 
-int mod(int a, int n) { return ((a % n) + n) % n; }
+int mod(int a, int n) {
+    return ((a % n) + n) % n;
+}
 
 } // namespace
 
 std::string toString(Variation variation) {
     switch (variation) {
-    case Variation::Static: return "static";
-    case Variation::Offset: return "offset";
-    case Variation::Sequence: return "sequence";
-    case Variation::Taa8: return "taa8";
-    case Variation::Taa16: return "taa16";
-    case Variation::Reseed: return "reseed";
+    case Variation::Static:
+        return "static";
+    case Variation::Offset:
+        return "offset";
+    case Variation::Sequence:
+        return "sequence";
+    case Variation::Taa8:
+        return "taa8";
+    case Variation::Taa16:
+        return "taa16";
+    case Variation::Reseed:
+        return "reseed";
     }
     return "static";
 }
@@ -53,18 +61,22 @@ Variation parseVariation(const std::string& name) {
 
 std::string variationProblem(Variation variation, const sp::InterleavedTable* table) {
     switch (variation) {
-    case Variation::Static: return "";
-    case Variation::Reseed: return table ? "reseed varies the random scheme's seed; a table has none" : "";
+    case Variation::Static:
+        return "";
+    case Variation::Reseed:
+        return table ? "reseed varies the random scheme's seed; a table has none" : "";
     case Variation::Offset:
         if (!table) return "offset moves a table's cell index; random has no table";
-        if (table->cellCount() == 1) return "offset needs a tile larger than 1x1 (" + table->name + " has one cell)";
+        if (table->cellCount() == 1)
+            return "offset needs a tile larger than 1x1 (" + table->name + " has one cell)";
         return "";
     case Variation::Taa8:
     case Variation::Taa16:
         if (!table) return "taa jitters a table; random has none";
         if (table->cellCount() != 1)
             return "taa jitters one pattern everywhere (a 1x1 table); " + table->name + " has a " +
-                   std::to_string(table->tileWidth) + "x" + std::to_string(table->tileHeight) + " tile";
+                   std::to_string(table->tileWidth) + "x" + std::to_string(table->tileHeight) +
+                   " tile";
         return "";
     case Variation::Sequence:
         if (!table) return "sequence reruns a table's generator; random has none (see reseed)";
@@ -114,9 +126,9 @@ std::array<double, 2> haltonJitter(std::uint64_t frame, int phases) {
     return {radicalInverse(i, 2) - 0.5, radicalInverse(i, 3) - 0.5};
 }
 
-sp::InterleavedTable jitteredTable(const sp::InterleavedTable& table, std::uint64_t frame, int phases) {
-    if (table.cellCount() != 1)
-        throw TemporalError("taa: " + table.name + " is not a 1x1 table");
+sp::InterleavedTable jitteredTable(const sp::InterleavedTable& table, std::uint64_t frame,
+                                   int phases) {
+    if (table.cellCount() != 1) throw TemporalError("taa: " + table.name + " is not a 1x1 table");
     const std::array<double, 2> j = haltonJitter(frame, phases);
     const double k = table.lattice();
     // The jitter on the lattice: every moved sample stays a lattice point.
@@ -152,14 +164,18 @@ sp::InterleavedTable tableOfFrame(const sp::InterleavedTable& table, Variation v
                                   std::uint64_t frame) {
     switch (variation) {
     case Variation::Static:
-    case Variation::Reseed: return table;
+    case Variation::Reseed:
+        return table;
     case Variation::Offset: {
         const std::array<int, 2> d = cellOffsetOf(frame, table.tileWidth, table.tileHeight);
         return offsetTable(table, d[0], d[1]);
     }
-    case Variation::Sequence: return sequenceTable(table, frame);
-    case Variation::Taa8: return jitteredTable(table, frame, 8);
-    case Variation::Taa16: return jitteredTable(table, frame, 16);
+    case Variation::Sequence:
+        return sequenceTable(table, frame);
+    case Variation::Taa8:
+        return jitteredTable(table, frame, 8);
+    case Variation::Taa16:
+        return jitteredTable(table, frame, 16);
     }
     return table;
 }

@@ -19,12 +19,12 @@
 // not resumable: a rerun renders the sequences again (the references are still cached).
 #pragma once
 
+#include "weave/compare/sweep.hpp"
+
 #include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include "weave/compare/sweep.hpp"
 
 namespace weave::compare {
 
@@ -39,7 +39,8 @@ struct TemporalSequence {
 };
 
 // Every sequence of one filter, in sweep order (spp, scheme, backend, variation; then tables).
-std::vector<TemporalSequence> temporalSequences(const SweepRequest& request, const resolve::Filter& filter);
+std::vector<TemporalSequence> temporalSequences(const SweepRequest& request,
+                                                const resolve::Filter& filter);
 // The temporal modes of the request with their parameters (window: temporalWindow or the
 // largest frame count).
 std::vector<temporal::TemporalOptions> temporalModes(const SweepRequest& request);

@@ -6,13 +6,13 @@
 // and each pass's, medians over the repeat frames, and their ratio, all from one run.
 #pragma once
 
+#include "weave/measure/bench.hpp"
+#include "weave/temporal/temporal.hpp"
+
 #include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include "weave/measure/bench.hpp"
-#include "weave/temporal/temporal.hpp"
 
 namespace weave::measure {
 
@@ -33,9 +33,9 @@ struct TemporalBenchRow {
 
 // The matrix of `request` (patterns and mask resolves are not used: the default table per
 // spp) with `modes` accumulated. Throws what a render throws, temporal::TemporalError.
-std::vector<TemporalBenchRow> runTemporalBench(const BenchRequest& request,
-                                               const std::vector<temporal::TemporalOptions>& modes,
-                                               const std::function<void(const TemporalBenchRow&)>& progress = {});
+std::vector<TemporalBenchRow>
+runTemporalBench(const BenchRequest& request, const std::vector<temporal::TemporalOptions>& modes,
+                 const std::function<void(const TemporalBenchRow&)>& progress = {});
 
 void writeTemporalBenchCsv(const std::vector<TemporalBenchRow>& rows, std::ostream& out);
 void writeTemporalBenchTable(const std::vector<TemporalBenchRow>& rows, std::ostream& out);

@@ -15,14 +15,14 @@
 // recorded by an earlier call is still in flight (every weave frame waits for its fence).
 #pragma once
 
-#include <cstdint>
-#include <optional>
-
 #include "weave/io/image.hpp"
 #include "weave/temporal/temporal.hpp"
 #include "weave/vk/descriptors.hpp"
 #include "weave/vk/memory.hpp"
 #include "weave/vk/pipelines.hpp"
+
+#include <cstdint>
+#include <optional>
 
 namespace weave::vulkan {
 class Context;
@@ -40,7 +40,8 @@ public:
     // -> the pass -> the output's writes visible to copies, compute and fragment reads, the
     // counter's to the host. A size other than the last frame's (or reset()) resets the history.
     // RenderError when the history would pass 4 GiB or the device's image layers.
-    void record(const vk::raii::CommandBuffer& cmd, const vulkan::Image& frame, vk::ImageLayout layout);
+    void record(const vk::raii::CommandBuffer& cmd, const vulkan::Image& frame,
+                vk::ImageLayout layout);
     // The next recorded frame starts a new history (a camera cut).
     void reset() { frames_ = 0; }
 

@@ -13,11 +13,11 @@
 //   reseed    the random scheme with a new seed per frame (seed + f)
 #pragma once
 
+#include "weave/samplepatterns/table.hpp"
+
 #include <array>
 #include <cstdint>
 #include <string>
-
-#include "weave/samplepatterns/table.hpp"
 
 namespace weave::temporal {
 
@@ -49,7 +49,8 @@ std::array<double, 2> haltonJitter(std::uint64_t frame, int phases);
 // A 1x1 table with every sample moved by haltonJitter(frame, phases), rounded to the table's
 // lattice and wrapped into the pixel. TemporalError for a tile other than 1x1. Named
 // "<name>+j<i>of<phases>".
-sp::InterleavedTable jitteredTable(const sp::InterleavedTable& table, std::uint64_t frame, int phases);
+sp::InterleavedTable jitteredTable(const sp::InterleavedTable& table, std::uint64_t frame,
+                                   int phases);
 
 // The table's generator rerun with its seed + frame (frame 0: the table itself). TemporalError
 // for a table without a generator record to rerun.

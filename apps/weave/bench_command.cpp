@@ -125,6 +125,9 @@ void runBenchCommand(const BenchFlags& f) {
                 std::cerr << "weave bench: " << row.scene << " " << row.width << "x" << row.height << " "
                           << row.backend << " " << row.spp << " spp " << row.temporal << ": " << row.temporalMs
                           << " of " << row.frameMs << " ms\n";
+                if (row.validationMessages > 0)
+                    std::cerr << "weave bench: " << row.validationMessages << " validation message(s):\n"
+                              << row.validationSummary << "\n";
             });
         measure::writeTemporalBenchTable(rows, std::cout);
         if (!f.csv.empty()) {

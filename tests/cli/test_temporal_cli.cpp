@@ -97,11 +97,12 @@ TEST_CASE("compare's temporal flags reject bad input with one line naming the fl
 TEST_CASE("bench --temporal times each temporal pass inside the frame, as a share of it") {
     const std::string dir = freshTempDir("temporal-bench");
     const auto r =
-        runWeave("bench --scenes triangles --backends mask,ssaa --spp 4 --shading-cost cheap "
+        runWeave("bench --scenes triangles --backends mask,ssaa,msaa --spp 4 --shading-cost cheap "
                  "--size 64x64 --repeat 2 --warmup 0 --temporal none,mean,ema --validate --csv " +
                  dir + "/t.csv");
     INFO(r.err);
     REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, !Catch::Contains("validation message"));
     std::ifstream csv(dir + "/t.csv");
     std::string line;
     std::getline(csv, line);
@@ -114,7 +115,8 @@ TEST_CASE("bench --temporal times each temporal pass inside the frame, as a shar
         ++rows;
         CHECK_THAT(line, Catch::Contains("64,64,")); // every row at the size asked for
     }
-    CHECK(rows == 2 * 3); // mask and ssaa, each with the three modes
+    CHECK(rows ==
+          3 * 3); // mask, ssaa and msaa (its output in TRANSFER_DST), each with the three modes
     const auto bad =
         runWeave("bench --scenes triangles --size 64x64 --temporal mean --temporal-window 0");
     CHECK(bad.status != 0);

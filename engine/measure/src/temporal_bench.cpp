@@ -81,6 +81,9 @@ runTemporalBench(const BenchRequest& request, const std::vector<temporal::Tempor
                             row.temporalMs = median(pass[m]);
                             row.share = row.frameMs > 0 ? row.temporalMs / row.frameMs : 0;
                             row.device = ctx.info().name;
+                            row.validationMessages = ctx.sharedValidationLog()->count();
+                            if (row.validationMessages > 0)
+                                row.validationSummary = ctx.sharedValidationLog()->summary();
                             if (progress) progress(row);
                             rows.push_back(row);
                         }

@@ -118,22 +118,34 @@ void GpuTemporal::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image
     }
     if (frames_ == 0 && recorded_) ++resets_;
     recorded_ = true;
+    // A frame without a view (msaa's resolved image: transfer only) is copied in first.
+    const bool copyIn = !*frame.view;
+    if (copyIn && (!input_ || input_->extent != frame.extent))
+        input_ = vulkan::createImage(
+            *ctx_,
+            {.format = vk::Format::eR32G32B32A32Sfloat,
+             .extent = frame.extent,
+             .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst},
+            "temporal input copy");
+    const vulkan::Image& source = copyIn ? *input_ : frame;
     vulkan::DescriptorWriter(set_)
-        .storageImage(gpu::kTemporalInputBinding, frame)
+        .storageImage(gpu::kTemporalInputBinding, source)
         .storageImage(gpu::kTemporalOutputBinding, *output_)
         .storageImage(gpu::kTemporalStateBinding, *state_)
         .storageImage(gpu::kTemporalRingBinding, *ring_)
         .storageBuffer(gpu::kTemporalCounterBinding, counters_)
         .update(*ctx_);
 
+    if (copyIn) recordCopyIn(cmd, frame, layout);
     // The frame's last write (any stage) before the pass reads it; GENERAL for a storage read.
-    vulkan::imageBarrier(cmd, frame,
-                         {.srcStage = Stage::eAllCommands,
-                          .srcAccess = Access::eMemoryWrite,
-                          .oldLayout = layout,
-                          .dstStage = Stage::eComputeShader,
-                          .dstAccess = Access::eShaderStorageRead,
-                          .newLayout = vk::ImageLayout::eGeneral});
+    else
+        vulkan::imageBarrier(cmd, frame,
+                             {.srcStage = Stage::eAllCommands,
+                              .srcAccess = Access::eMemoryWrite,
+                              .oldLayout = layout,
+                              .dstStage = Stage::eComputeShader,
+                              .dstAccess = Access::eShaderStorageRead,
+                              .newLayout = vk::ImageLayout::eGeneral});
     // The previous frame's readers of the output (copies, compute, fragment) before it is
     // overwritten; its old contents are not needed.
     vulkan::imageBarrier(cmd, *output_,
@@ -184,19 +196,59 @@ void GpuTemporal::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image
                           .dstAccess = Access::eTransferRead | Access::eShaderStorageRead |
                                        Access::eShaderSampledRead,
                           .newLayout = vk::ImageLayout::eGeneral});
-    vulkan::imageBarrier(cmd, frame,
-                         {.srcStage = Stage::eComputeShader,
-                          .srcAccess = {},
-                          .oldLayout = vk::ImageLayout::eGeneral,
-                          .dstStage = Stage::eAllCommands,
-                          .dstAccess = {},
-                          .newLayout = layout});
+    if (!copyIn) // the frame back in the layout its owner left it in
+        vulkan::imageBarrier(cmd, frame,
+                             {.srcStage = Stage::eComputeShader,
+                              .srcAccess = {},
+                              .oldLayout = vk::ImageLayout::eGeneral,
+                              .dstStage = Stage::eAllCommands,
+                              .dstAccess = {},
+                              .newLayout = layout});
     vulkan::bufferBarrier(cmd, counters_,
                           {.srcStage = Stage::eComputeShader,
                            .srcAccess = Access::eShaderStorageWrite,
                            .dstStage = Stage::eHost,
                            .dstAccess = Access::eHostRead});
     ++frames_;
+}
+
+void GpuTemporal::recordCopyIn(const vk::raii::CommandBuffer& cmd, const vulkan::Image& frame,
+                               vk::ImageLayout layout) {
+    // The frame after its last write, as a copy source; the copy's target after this pass's
+    // previous read of it, its old contents discarded.
+    vulkan::imageBarrier(cmd, frame,
+                         {.srcStage = Stage::eAllCommands,
+                          .srcAccess = Access::eMemoryWrite,
+                          .oldLayout = layout,
+                          .dstStage = Stage::eCopy,
+                          .dstAccess = Access::eTransferRead,
+                          .newLayout = vk::ImageLayout::eTransferSrcOptimal});
+    vulkan::imageBarrier(cmd, *input_,
+                         {.srcStage = Stage::eComputeShader,
+                          .srcAccess = {},
+                          .oldLayout = vk::ImageLayout::eUndefined,
+                          .dstStage = Stage::eCopy,
+                          .dstAccess = Access::eTransferWrite,
+                          .newLayout = vk::ImageLayout::eTransferDstOptimal});
+    const vk::ImageSubresourceLayers layer(vk::ImageAspectFlagBits::eColor, 0, 0, 1);
+    cmd.copyImage(*frame.image, vk::ImageLayout::eTransferSrcOptimal, *input_->image,
+                  vk::ImageLayout::eTransferDstOptimal,
+                  vk::ImageCopy(layer, {0, 0, 0}, layer, {0, 0, 0},
+                                {frame.extent.width, frame.extent.height, 1}));
+    vulkan::imageBarrier(cmd, *input_,
+                         {.srcStage = Stage::eCopy,
+                          .srcAccess = Access::eTransferWrite,
+                          .oldLayout = vk::ImageLayout::eTransferDstOptimal,
+                          .dstStage = Stage::eComputeShader,
+                          .dstAccess = Access::eShaderStorageRead,
+                          .newLayout = vk::ImageLayout::eGeneral});
+    vulkan::imageBarrier(cmd, frame,
+                         {.srcStage = Stage::eCopy,
+                          .srcAccess = {},
+                          .oldLayout = vk::ImageLayout::eTransferSrcOptimal,
+                          .dstStage = Stage::eAllCommands,
+                          .dstAccess = {},
+                          .newLayout = layout});
 }
 
 io::Image GpuTemporal::downloadOutput() const {

@@ -29,6 +29,10 @@ struct TemporalBenchRow {
     double temporalMs = 0; // the pass (GPU, median)
     double share = 0;      // temporalMs / frameMs: what accumulation adds to the frame
     std::string device;
+    // With validation on: the messages its context logged over the configuration (0 expected);
+    // their summary in validationSummary.
+    std::size_t validationMessages = 0;
+    std::string validationSummary;
 };
 
 // The matrix of `request` (patterns and mask resolves are not used: the default table per

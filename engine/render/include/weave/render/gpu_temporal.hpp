@@ -35,8 +35,9 @@ public:
     // Throws temporal::TemporalError for invalid options, vulkan::VulkanError.
     GpuTemporal(const vulkan::Context& ctx, const temporal::TemporalOptions& options);
 
-    // Records: `frame` (RGBA32F, level 0 layer 0, usage STORAGE; in `layout`, GENERAL or
-    // TRANSFER_DST_OPTIMAL, and left in it) made readable by the pass after every earlier write
+    // Records: `frame` (RGBA32F, level 0 layer 0, usage STORAGE, or without a view TRANSFER_SRC
+    // (copied in first); in `layout`, GENERAL or TRANSFER_DST_OPTIMAL, and left in it) made
+    // readable by the pass after every earlier write
     // -> the pass -> the output's writes visible to copies, compute and fragment reads, the
     // counter's to the host. A size other than the last frame's (or reset()) resets the history.
     // RenderError when the history would pass 4 GiB or the device's image layers.
@@ -62,6 +63,10 @@ public:
 
 private:
     void allocate(vk::Extent2D extent);
+    // A frame without a view (no STORAGE usage, e.g. msaa's resolved image, which must have
+    // TRANSFER_SRC) is copied into input_ first and left in `layout`.
+    void recordCopyIn(const vk::raii::CommandBuffer& cmd, const vulkan::Image& frame,
+                      vk::ImageLayout layout);
 
     const vulkan::Context* ctx_;
     temporal::TemporalOptions options_;
@@ -73,6 +78,7 @@ private:
     std::optional<vulkan::Image> ring_;  // mean: window layers
     bool fresh_ = false;                 // state_ and ring_ not yet in GENERAL
     std::optional<vulkan::Image> output_;
+    std::optional<vulkan::Image> input_; // the copy of a frame without a view
     vk::Extent2D extent_{};
     std::uint64_t frames_ = 0;
     std::uint64_t resets_ = 0;

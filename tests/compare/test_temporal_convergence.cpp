@@ -162,4 +162,5 @@ TEST_CASE_METHOD(vulkan::testing::ValidatedContext,
     CHECK(offsetPoints.back().second < 0.5 * offsetPoints.front().second);
     CHECK(offset < -0.25);
     CHECK(result.validationMessages == 0);
+    std::filesystem::remove_all(out);
 }

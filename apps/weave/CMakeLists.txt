@@ -9,6 +9,7 @@ add_library(weave_cli STATIC
     bench_command.cpp
     compare_command.cpp
     compare_jobs.cpp
+    compare_temporal_flags.cpp
     job_threads.cpp
     devices_command.cpp
 )

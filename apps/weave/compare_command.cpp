@@ -290,6 +290,9 @@ void runCompare(const CompareFlags& given, const CLI::App& cmd) {
     CompareFlags flags = given;
     if (!flags.emitJobs.empty()) {
         if (!flags.out.empty()) throw UsageError("--emit-jobs: DIR is the output folder; leave out --out");
+        if (!flags.temporal.frames.empty())
+            throw UsageError("--emit-jobs: a sweep over frames (--frames) does not split into jobs "
+                             "yet; run it in one process with --out");
         flags.out = flags.emitJobs;
     }
     const compare::SweepRequest request = toRequest(flags, cmd);

@@ -123,6 +123,8 @@ TEST_CASE("scale-out's bad input is one line naming the culprit and a non-zero e
                   "weave: --job: " + jobs + "/jobs.json has no job 'render-0099'"},
              Case{kSweep + "--emit-jobs " + root + "/x --out " + root + "/y",
                   "weave: --emit-jobs: DIR is the output folder; leave out --out"},
+             Case{kSweep + "--frames 1,2 --emit-jobs " + root + "/x",
+                  "weave: --emit-jobs: a sweep over frames (--frames) does not split into jobs yet"},
              Case{"compare --job " + jobs, "weave: --job: At least 2 required", 2},
              Case{
                  "compare --job " + jobs + " ref-0001 --size 8x8",

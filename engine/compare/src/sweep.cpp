@@ -412,7 +412,10 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
             return 0;
         };
 
+        // Over-frames sequences are not jobs (compare refuses --frames with --emit-jobs): they
+        // run in the whole sweep only.
         for (const TemporalSequence& s : w.sequences) {
+            if (part != Part::Everything) break;
             const std::string label = s.scheme + "/" + toString(s.variation);
             if (!s.skipReason.empty()) {
                 result.skipped.push_back({label, render::toString(s.backend), s.filter.name(), s.spp, 0, "", s.skipReason});
@@ -421,7 +424,8 @@ SweepResult runSweep(const SweepRequest& given, const std::filesystem::path& out
             const std::string what = label + "/" + render::toString(s.backend) + " " + std::to_string(s.spp) +
                                      " spp " + s.filter.name() + " on " + sceneLabel(request.scene);
             try {
-                runTemporalSequence(request, s, referenceOf(""), device(), outDir, result,
+                runTemporalSequence(request, s, result.references[firstReference + patternOf("")],
+                                    device(), outDir, result,
                                     [&](const std::string& frame) { step(1, what + ", " + frame); });
             } catch (const render::RenderError& e) {
                 result.skipped.push_back({label, render::toString(s.backend), s.filter.name(), s.spp, 0, "", e.what()});

@@ -1,5 +1,5 @@
 // `weave compare` as a study through the real binary (issue 18): --scenes and --tables with
-// generator specs, summary.csv, resuming after SIGKILL with the same CSVs, adding a table
+// generator specs, summary.csv, resuming after SIGKILL or SIGINT with the same CSVs, adding a table
 // renders only it, and one clear line for each kind of bad input.
 #include "run_command.hpp"
 
@@ -70,7 +70,7 @@ const std::vector<std::string> kTimings{"raster_ms", "resolve_ms", "total_ms", "
 } // namespace
 
 TEST_CASE("a study over two scenes writes the summary across them, and resumes after SIGKILL "
-          "with the same CSVs") {
+          "or SIGINT with the same CSVs") {
     const std::string dir = freshTempDir("study");
     const std::string clean = dir + "/clean", killed = dir + "/killed";
     const auto r = runWeave(kStudy + kTables + "--out " + clean);
@@ -97,28 +97,34 @@ TEST_CASE("a study over two scenes writes the summary across them, and resumes a
     CHECK_THAT(page.str(),
                Contains("Summary across scenes") && Contains("zoneplate") && Contains("triangles"));
 
-    // Killed (SIGKILL) after its first result: no results.csv, and the rerun finishes the
-    // rest and gives the same CSVs apart from the timing columns.
-    const std::string command = std::string(WEAVE_BINARY) + " " + kStudy + kTables + "--out " +
-                                killed + " >/dev/null 2>&1 & pid=$!; i=0; while [ $i -lt 3000 ] " +
-                                "&& [ -z \"$(ls " + killed +
-                                "/renders 2>/dev/null | grep 'json$')\" ]; do " +
-                                "sleep 0.02; i=$((i+1)); done; kill -9 $pid; wait $pid";
-    const int raw = std::system(command.c_str());
-    REQUIRE(WIFEXITED(raw));
-    CHECK(WEXITSTATUS(raw) == 128 + 9); // it was still running when killed
-    CHECK_FALSE(std::filesystem::exists(killed + "/results.csv"));
-    CHECK_FALSE(std::filesystem::exists(killed + "/summary.csv"));
-    const std::size_t survived = filesIn(killed + "/renders");
-    CHECK(survived >= 1);
-    CHECK(survived < 6);
-    const auto resumed = runWeave(kStudy + kTables + "--out " + killed);
-    INFO(resumed.err);
-    REQUIRE(resumed.status == 0);
-    CHECK(count(resumed.err, "(done before)") == survived);
-    CHECK(withoutColumns(killed + "/results.csv", kTimings) ==
-          withoutColumns(clean + "/results.csv", kTimings));
-    CHECK(lines(killed + "/summary.csv") == summary);
+    // Killed after its first result, by SIGKILL and by SIGINT (Ctrl-C): no results.csv, and
+    // the rerun finishes the rest and gives the same CSVs apart from the timing columns.
+    for (const int signal : {9, 2}) {
+        INFO("signal " << signal);
+        const std::string stopped = killed + std::to_string(signal);
+        // A shell starts a background job with SIGINT ignored; env gives it the default
+        // action back, as a terminal's foreground job has it.
+        const std::string command =
+            "env --default-signal=INT " + std::string(WEAVE_BINARY) + " " + kStudy + kTables + "--out " + stopped +
+            " >/dev/null 2>&1 & pid=$!; i=0; while [ $i -lt 3000 ] && [ -z \"$(ls " + stopped +
+            "/renders 2>/dev/null | grep 'json$')\" ]; do sleep 0.02; i=$((i+1)); done; kill -" +
+            std::to_string(signal) + " $pid; wait $pid";
+        const int raw = std::system(command.c_str());
+        REQUIRE(WIFEXITED(raw));
+        CHECK(WEXITSTATUS(raw) == 128 + signal); // it was still running when stopped
+        CHECK_FALSE(std::filesystem::exists(stopped + "/results.csv"));
+        CHECK_FALSE(std::filesystem::exists(stopped + "/summary.csv"));
+        const std::size_t survived = filesIn(stopped + "/renders");
+        CHECK(survived >= 1);
+        CHECK(survived < 6);
+        const auto resumed = runWeave(kStudy + kTables + "--out " + stopped);
+        INFO(resumed.err);
+        REQUIRE(resumed.status == 0);
+        CHECK(count(resumed.err, "(done before)") == survived);
+        CHECK(withoutColumns(stopped + "/results.csv", kTimings) ==
+              withoutColumns(clean + "/results.csv", kTimings));
+        CHECK(lines(stopped + "/summary.csv") == summary);
+    }
 
     // One more table renders that table only, once per scene; the rest is loaded.
     const auto more =

@@ -11,33 +11,22 @@ scheme, and rows of scheme "table" one line per table (the `pattern` column).
 Usage: plot_compare.py --csv results.csv --out error_vs_time.png [--title TEXT]
 Needs matplotlib (Debian: python3-matplotlib); weave compare runs it with /usr/bin/python3.
 """
-import argparse
-import csv
 import sys
 
 import matplotlib
+
+from plot_common import parse_args, read_rows
 
 matplotlib.use("Agg")  # no display: the plot is a file
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def read_rows(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    needed = {"scheme", "backend", "filter", "spp", "total_ms", "rmse", "lowpass_rmse"}
-    if rows and not needed.issubset(rows[0]):
-        missing = ", ".join(sorted(needed - set(rows[0])))
-        sys.exit(f"plot_compare.py: {path} lacks the columns {missing}")
-    return rows
+NEEDED = {"scheme", "backend", "filter", "spp", "total_ms", "rmse", "lowpass_rmse"}
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--csv", required=True)
-    parser.add_argument("--out", required=True)
-    parser.add_argument("--title", default="")
-    args = parser.parse_args()
-    rows = read_rows(args.csv)
+    args = parse_args(__doc__)
+    rows = read_rows(args.csv, NEEDED)
     if not rows:
         sys.exit(f"plot_compare.py: {args.csv} has no rows to plot")
 

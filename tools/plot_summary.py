@@ -8,11 +8,12 @@ line at 1 is the Accumulation Buffer.
 Usage: plot_summary.py --csv summary.csv --out error_vs_cost.png [--title TEXT]
 Needs matplotlib (Debian: python3-matplotlib); weave compare runs it with /usr/bin/python3.
 """
-import argparse
-import csv
 import sys
 
 import matplotlib
+
+import plot_common
+from plot_common import parse_args
 
 matplotlib.use("Agg")  # no display: the plot is a file
 import matplotlib.pyplot as plt  # noqa: E402
@@ -20,13 +21,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 MARKERS = "osD^v<>pPX*h"
 
 
+NEEDED = {"pattern", "filter", "spp", "tile", "geomean_lowpass_ratio", "hw_table_bits"}
+
+
 def read_rows(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    needed = {"pattern", "filter", "spp", "tile", "geomean_lowpass_ratio", "hw_table_bits"}
-    if rows and not needed.issubset(rows[0]):
-        missing = ", ".join(sorted(needed - set(rows[0])))
-        sys.exit(f"plot_summary.py: {path} lacks the columns {missing}")
+    rows = plot_common.read_rows(path, NEEDED)
     return [r for r in rows if r["geomean_lowpass_ratio"] not in ("", "nan", "inf")]
 
 
@@ -36,11 +35,7 @@ def tile_area(tile):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--csv", required=True)
-    parser.add_argument("--out", required=True)
-    parser.add_argument("--title", default="")
-    args = parser.parse_args()
+    args = parse_args(__doc__)
     rows = read_rows(args.csv)
     panels = sorted({(r["filter"], int(r["spp"])) for r in rows})
     if not panels:  # nothing has a baseline: an empty, labelled figure

@@ -8,12 +8,12 @@ variation, line style by temporal mode.
 Usage: plot_temporal.py --csv results.csv --out error_vs_frames.png [--title TEXT]
 Needs matplotlib (Debian: python3-matplotlib); weave compare runs it with /usr/bin/python3.
 """
-import argparse
-import csv
 import sys
 from collections import defaultdict
 
 import matplotlib
+
+from plot_common import parse_args, read_rows
 
 matplotlib.use("Agg")  # no display: the plot is a file
 import matplotlib.pyplot as plt  # noqa: E402
@@ -21,25 +21,14 @@ import matplotlib.pyplot as plt  # noqa: E402
 STYLES = {"none": ":", "mean": "-", "ema": "--"}
 
 
-def read_rows(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    needed = {"scene", "pattern", "backend", "filter", "spp", "width", "height", "rmse",
+NEEDED = {"scene", "pattern", "backend", "filter", "spp", "width", "height", "rmse",
               "lowpass_rmse", "frames", "temporal", "temporal_parameter", "variation",
               "hw_accumulated_coverage_tests"}
-    if rows and not needed.issubset(rows[0]):
-        missing = ", ".join(sorted(needed - set(rows[0])))
-        sys.exit(f"plot_temporal.py: {path} lacks the columns {missing}")
-    return rows
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--csv", required=True)
-    parser.add_argument("--out", required=True)
-    parser.add_argument("--title", default="")
-    args = parser.parse_args()
-    rows = read_rows(args.csv)
+    args = parse_args(__doc__)
+    rows = read_rows(args.csv, NEEDED)
     panels = sorted({(r["scene"], r["filter"]) for r in rows}) or [("", "")]
     lines = defaultdict(list)
     for r in rows:

@@ -8,6 +8,11 @@
 
 namespace weave::render {
 
+void Backend::setTable(const sp::InterleavedTable& table) {
+    throw RenderError("backend " + toString(kind()) + " cannot replace its table (with " +
+                      table.name + ") in place: only mask can");
+}
+
 std::unique_ptr<Backend> makeBackend(const vulkan::Context& ctx, const FramePlan& plan,
                                      const GpuScene& scene, const RenderSettings& settings) {
     if (plan.backend != settings.backend)

@@ -76,6 +76,13 @@ void RenderSession::build() {
                           std::to_string(scope.bound()) + " output read-backs, not 1");
 }
 
+void RenderSession::setTable(const sp::InterleavedTable& table) {
+    if (!settings_.table)
+        throw RenderError(scene_.name + ": setTable on a session without a table");
+    backend_->setTable(table);
+    settings_.table = table;
+}
+
 void RenderSession::setOutput(bool toHost, OutputRecorder recorder) {
     output_->toHost = toHost;
     output_->recorder = std::move(recorder);

@@ -547,6 +547,33 @@ resolve::SampleBuffer MaskBackend::downloadSampleBuffer() const {
     return buffer;
 }
 
+void MaskBackend::setTable(const sp::InterleavedTable& next) {
+    Impl& m = *impl_;
+    if (!m.table)
+        throw RenderError("backend mask: the random scheme has no table to replace with " +
+                          next.name);
+    const sp::InterleavedTable& current = *m.table;
+    const auto refuse = [&](const std::string& what) {
+        throw RenderError("backend mask: cannot replace table " + current.name + " by " +
+                          next.name + " in place: " + what);
+    };
+    if (next.tileWidth != current.tileWidth || next.tileHeight != current.tileHeight)
+        refuse("its tile differs");
+    if (next.subPixelBits != current.subPixelBits) refuse("its sub-pixel bits differ");
+    if (!(next.dims == current.dims)) refuse("its dims differ");
+    sp::validate(next, next.name);
+    const MaskTables tables = buildMaskTables(
+        next, m.resolveInShade ? std::optional(m.settings.filter) : std::nullopt);
+    if (tables.offsets != sp::buildCellMasks(current).offsets)
+        refuse("its cells' sample counts differ");
+    if (!m.resolveInShade) // the gather lists' weights follow the positions
+        m.gatherResolve.emplace(m.ctx, next, m.settings.filter, m.settings.width,
+                                m.settings.height);
+    vulkan::uploadBuffer(m.ctx, m.samples, std::as_bytes(std::span(tables.samples)));
+    m.table = next;
+    m.settings.table = next;
+}
+
 const std::vector<MaskBand>& MaskBackend::bands() const { return impl_->bands; }
 
 std::unique_ptr<Backend> makeMaskBackend(const vulkan::Context& ctx, const FramePlan& plan,

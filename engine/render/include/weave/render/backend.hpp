@@ -39,6 +39,14 @@ public:
     // vulkan::VulkanError; a backend that threw must be brought back with another
     // updateView() before its next frame.
     virtual void updateView(const scene::Scene& scene) = 0;
+
+    // Replaces the table with `table`, which has the current one's layout (tile, lattice,
+    // dims and every cell's sample count), and nothing else: pipelines, images and descriptor
+    // sets stay, only the sample positions are uploaded again, so the next frame is bit for
+    // bit the one a backend made with `table` would render (pattern optimisation evaluates
+    // thousands of tables this way). Precondition: no renderFrame() is running. RenderError
+    // when the layout differs or the backend cannot (the default: only mask can).
+    virtual void setTable(const sp::InterleavedTable& table);
 };
 
 // The backend plan.backend names. Throws RenderError("backend X is not built yet") for a

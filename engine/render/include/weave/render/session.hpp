@@ -65,6 +65,10 @@ public:
     // leaving the session as it was.
     void setShutter(const scene::Shutter& shutter);
 
+    // Replaces the table (Backend::setTable: the same layout, only the positions change);
+    // settings().table follows. Throws RenderError, leaving the session as it was.
+    void setTable(const sp::InterleavedTable& table);
+
     // Where each frame's image goes (output_route.hpp): with toHost false renderFrame()'s
     // FrameResult::image is empty and nothing is copied to the host; `recorder`, when set, is
     // recorded into every frame's command buffer after the last write of the output (the

@@ -75,6 +75,10 @@ public:
     // vertices through the scene's descriptor sets, and tables, masks and the gather table
     // do not depend on the view.
     void updateView(const scene::Scene&) override {}
+    // A table of the same tile, lattice and per-cell counts (so the same masks and slots):
+    // uploads its sample positions (and, resolving in shade, their weights) into the
+    // existing buffers; without resolveInShade the gather resolve is rebuilt for it.
+    void setTable(const sp::InterleavedTable& table) override;
 
     // Debugging and tests: the sample buffer of the last frame, read back (CPU layout of
     // resolve::SampleBuffer). Precondition: renderFrame() has run.

@@ -17,7 +17,7 @@ add_subdirectory(samplepatterns)
 add_subdirectory(cli)
 add_subdirectory(io)
 if(WEAVE_BUILD_ENGINE)
-    foreach(part vk scene resolve temporal render volume compare)
+    foreach(part vk scene resolve temporal render volume compare optimize)
         add_subdirectory(${part})
     endforeach()
     # compare's jobs under GNU parallel and Slurm (the real binary).

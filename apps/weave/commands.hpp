@@ -13,6 +13,7 @@ namespace weave::cli {
 using Actions = std::vector<std::pair<CLI::App*, std::function<void()>>>;
 
 void addPatternCommand(CLI::App& app, Actions& actions);
+void addPatternOptimizeCommand(CLI::App& pattern, Actions& actions); // pattern optimize
 void addRenderCommands(CLI::App& app, Actions& actions); // render, plan
 void addBenchCommand(CLI::App& app, Actions& actions);
 void addCompareCommand(CLI::App& app, Actions& actions);

@@ -19,6 +19,7 @@
 #include "commands.hpp"
 #include "compare_jobs.hpp"
 #include "compare_temporal_flags.hpp"
+#include "progress_bar.hpp"
 #include "weave/compare/report.hpp"
 #include "weave/compare/study.hpp"
 #include "weave/compare/summary.hpp"
@@ -210,71 +211,6 @@ compare::SweepRequest toRequest(const CompareFlags& f, const CLI::App& cmd) {
     return r;
 }
 
-// "1h02m", "3m05s", "42s".
-std::string duration(double seconds) {
-    const long s = std::lround(std::max(0.0, seconds));
-    char text[32];
-    if (s >= 3600) std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, s / 60 % 60);
-    else if (s >= 60) std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
-    else std::snprintf(text, sizeof text, "%lds", s);
-    return text;
-}
-
-// A progress bar with the elapsed time and an estimate of the time left on stderr: redrawn in
-// place on a terminal, one line per step otherwise (logs stay readable). The estimate
-// extrapolates the rate since the last step that loaded a result (renders/, the reference
-// cache) instead of rendering it, so that a resumed run's loaded results do not make it
-// optimistic.
-class ProgressBar {
-public:
-    ProgressBar() : terminal_(isatty(STDERR_FILENO) != 0), start_(Clock::now()) {}
-    void operator()(double fraction, const std::string& what) {
-        constexpr int kWidth = 30;
-        fraction = std::clamp(fraction, 0.0, 1.0);
-        const int filled = int(fraction * kWidth);
-        std::string bar(std::size_t(filled), '#');
-        bar.resize(kWidth, '.');
-        const Clock::time_point now = Clock::now();
-        const bool loaded = what.find("(done before)") != std::string::npos ||
-                            what.find("(before)") != std::string::npos ||
-                            what.find("(from the cache)") != std::string::npos;
-        if (loaded || !working_) { // the rate counts from the last step that did no work
-            working_ = !loaded;
-            workStart_ = now;
-            base_ = fraction;
-        }
-        std::string eta = "";
-        const double worked = fraction - base_;
-        if (working_ && worked > 0 && fraction < 1) {
-            const double seconds = std::chrono::duration<double>(now - workStart_).count();
-            eta = ", ETA " + duration(seconds / worked * (1 - fraction));
-        }
-        const std::string elapsed =
-            duration(std::chrono::duration<double>(now - start_).count());
-        if (terminal_)
-            std::fprintf(stderr, "\r\033[K[%s] %3d%% %s%s %s", bar.c_str(), int(fraction * 100),
-                         elapsed.c_str(), eta.c_str(), what.c_str());
-        else
-            std::fprintf(stderr, "weave compare: [%s] %3d%% %s%s %s\n", bar.c_str(),
-                         int(fraction * 100), elapsed.c_str(), eta.c_str(), what.c_str());
-        std::fflush(stderr);
-    }
-    // A line of its own that the next redraw does not overwrite.
-    void message(const std::string& text) {
-        std::fprintf(stderr, "%sweave compare: %s\n", terminal_ ? "\r\033[K" : "", text.c_str());
-    }
-    void finish() {
-        if (terminal_) std::fprintf(stderr, "\n");
-    }
-
-private:
-    using Clock = std::chrono::steady_clock;
-    bool terminal_;
-    Clock::time_point start_, workStart_;
-    bool working_ = false;
-    double base_ = 0;
-};
-
 void runCompare(const CompareFlags& given, const CLI::App& cmd) {
     if (!given.job.empty() || !given.collect.empty()) {
         const std::vector<std::string> others = givenArguments(cmd);
@@ -303,7 +239,7 @@ void runCompare(const CompareFlags& given, const CLI::App& cmd) {
         return runJobPart(request, flags.scenes, out, flags.jobsPart.substr(4));
     compare::prepareOutputDir(out);
 
-    ProgressBar bar;
+    ProgressBar bar("weave compare");
     const auto log = [&](const std::string& message) { bar.message(message); };
     std::vector<compare::SweepResult> results;
     if (flags.jobsPart == "collect") {

@@ -142,6 +142,8 @@ void addPatternCommand(CLI::App& app, Actions& actions) {
     fixed->add_option("name", standard->first, "msaa4-standard (Vulkan's 4x locations)")->required();
     fixed->add_option("-o,--output", standard->second, "Output TABLE.json")->required();
     actions.emplace_back(fixed, [standard] { runStandard(standard->first, standard->second); });
+
+    addPatternOptimizeCommand(*pattern, actions);
 }
 
 } // namespace weave::cli

@@ -15,6 +15,7 @@
 #include "weave/optimize/pattern_optimize.hpp"
 #include "weave/render/table_request.hpp"
 #include "weave/samplepatterns/table_io.hpp"
+#include "weave/vk/context.hpp"
 
 namespace weave::cli {
 
@@ -113,8 +114,9 @@ void runOptimize(const OptimizeFlags& f) {
     const auto log = [&](const std::string& message) { bar.message(message); };
     bar.message("start " + start.name + "; references and sessions of " +
                 std::to_string(o.train.size()) + " training scene(s) at " + f.size);
+    const vulkan::Context ctx(o.context);
     const optimize::OptimizeResult result = optimize::optimizeTable(
-        start, o,
+        ctx, start, o,
         [&](const optimize::Progress& p) {
             std::string history;
             for (const double h : p.history) {
@@ -131,6 +133,9 @@ void runOptimize(const OptimizeFlags& f) {
         },
         log);
     bar.finish();
+    if (const auto validation = ctx.sharedValidationLog(); validation && validation->count() > 0)
+        std::fprintf(stderr, "weave pattern optimize: %zu validation message(s):\n%s\n",
+                     validation->count(), validation->summary().c_str());
     sp::InterleavedTable table = result.table;
     table.name = f.name.empty() ? start.name + "-opt-s" + std::to_string(f.seed) : f.name;
     sp::validate(table, table.name);

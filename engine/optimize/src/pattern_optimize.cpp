@@ -24,6 +24,9 @@ std::string defaultStartTable(int tileWidth, int tileHeight, int spp, int subPix
 
 void validate(const OptimizeOptions& o) {
     if (o.train.empty()) throw OptimizeError("--train: at least one training scene is needed");
+    for (const auto& [flag, scenes] : {std::pair{"--train", &o.train}, {"--holdout", &o.holdout}})
+        for (const std::string& scene : *scenes)
+            if (scene.empty()) throw OptimizeError(std::string(flag) + ": an empty scene name");
     std::set<std::string> seen;
     for (const std::string& scene : o.train)
         if (!seen.insert(scene).second)

@@ -12,6 +12,7 @@ add_library(weave_cli STATIC
     compare_temporal_flags.cpp
     progress_bar.cpp
     pattern_optimize_command.cpp
+    pattern_optimize_jobs.cpp
     job_threads.cpp
     devices_command.cpp
 )

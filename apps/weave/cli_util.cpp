@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <filesystem>
+#include <deque>
 #include <fstream>
 
 namespace weave::cli {
@@ -38,6 +39,18 @@ void prepareOutputFile(const std::string& flag, const std::string& path) {
                          "': " + ec.message());
     if (std::filesystem::is_directory(p, ec))
         throw UsageError(flag + ": '" + path + "' is a folder, not a file");
+}
+
+std::string lastLines(const std::filesystem::path& file, std::size_t count) {
+    std::ifstream in(file);
+    std::deque<std::string> lines;
+    for (std::string line; std::getline(in, line);) {
+        lines.push_back(line);
+        if (lines.size() > count) lines.pop_front();
+    }
+    std::string out;
+    for (const std::string& line : lines) out += "    | " + line + "\n";
+    return out;
 }
 
 } // namespace weave::cli

@@ -1,6 +1,8 @@
 // Small helpers shared by the sub-commands: option parsing that names the flag at fault.
 #pragma once
 
+#include <cstddef>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -23,5 +25,8 @@ Size2 parseSize(const std::string& flag, const std::string& text, int maxValue);
 // Creates the parent folder of `path` if needed; throws UsageError naming `flag` when the
 // file cannot be created there.
 void prepareOutputFile(const std::string& flag, const std::string& path);
+
+// The last `count` lines of a text file (a job's log), each indented as "    | line\n".
+std::string lastLines(const std::filesystem::path& file, std::size_t count);
 
 } // namespace weave::cli

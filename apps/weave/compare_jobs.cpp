@@ -6,7 +6,6 @@
 #include "weave/compare/report.hpp"
 
 #include <cstdio>
-#include <deque>
 #include <fcntl.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -64,18 +63,6 @@ void runRecorded(const nlohmann::json& manifest, const std::filesystem::path& di
         while (!message.empty() && message.back() == '\n') message.pop_back();
         throw UsageError(message);
     }
-}
-
-std::string lastLines(const std::filesystem::path& file, std::size_t count) {
-    std::ifstream in(file);
-    std::deque<std::string> lines;
-    for (std::string line; std::getline(in, line);) {
-        lines.push_back(line);
-        if (lines.size() > count) lines.pop_front();
-    }
-    std::string out;
-    for (const std::string& line : lines) out += "    | " + line + "\n";
-    return out;
 }
 
 const compare::Job& findJob(const std::vector<compare::Job>& jobs, const std::string& id) {

@@ -90,5 +90,16 @@ TEST_CASE("pattern optimize: bad input is one line naming the culprit") {
     refused("--train fence --tile 4x4x4", "--tile");
     refused("--train fence --rmse-bound nan", "--rmse-bound");
     refused("--train wheel", "training scene 'wheel' is a moving scene");
+    refused("--train fence --restarts 0 --emit-jobs " + dir + "/jobs", "--restarts: 0 must be");
+    refused("--train fence --emit-jobs " + dir + "/jobs --stratified", "is not stratified");
+    const auto collect = runWeave("pattern optimize --collect " + dir + "/nothing-here");
+    CHECK(collect.status != 0);
+    CHECK_THAT(collect.err, Contains("optimize.json is missing: not a folder that --emit-jobs wrote"));
+    const auto mixed = runWeave("pattern optimize --collect " + dir + " --budget 3");
+    CHECK(mixed.status != 0);
+    CHECK_THAT(mixed.err, Contains("--collect: takes no other option"));
+    const auto noOutput = runWeave("pattern optimize --train fence");
+    CHECK(noOutput.status != 0);
+    CHECK_THAT(noOutput.err, Contains("-o: the output TABLE.json is required"));
     std::filesystem::remove_all(dir);
 }

@@ -21,18 +21,18 @@ void writeFile(const std::filesystem::path& file, const std::string& text) {
 
 // Run with bash it submits the two phases; as an array task it runs line
 // WEAVE_JOB_OFFSET + SLURM_ARRAY_TASK_ID of the list given as its argument.
-std::string slurmScript(const std::filesystem::path& dir) {
+std::string slurmScript(const std::filesystem::path& dir, const std::string& program,
+                        const std::string& collect) {
     const std::string d = shellQuote(dir.string());
-    return R"SH(#!/bin/bash
-# weave compare --emit-jobs: the study's jobs on Slurm.
+    return "#!/bin/bash\n# " + program + R"SH( --emit-jobs: the jobs on Slurm.
 #   bash slurm.sbatch [sbatch options...]      e.g. --partition=cpu --cpus-per-task=4
 # submits references.txt as one array and renders.txt as a second array that starts once every
 # reference task has succeeded (--dependency=afterok). An array holds at most $WEAVE_ARRAY_MAX
 # tasks (default 1000, below Slurm's default MaxArraySize of 1001); a longer list is several
 # arrays, and the renders wait for all of the references' arrays. Each task runs one line of
 # its list; a job whose result is present and valid returns at once, so submitting again
-# resumes. When they are done: weave compare --collect DIR.
-#SBATCH --job-name=weave-compare
+# resumes. When they are done: )SH" + collect + R"SH(
+#SBATCH --job-name=weave
 #SBATCH --cpus-per-task=2
 #SBATCH --output=)SH" +
            (dir / "logs" / "slurm-%A_%a.out").string() + R"SH(
@@ -63,7 +63,7 @@ submit() {
 references=$(submit "$dir/references.txt")
 renders=""
 if [[ -s "$dir/renders.txt" ]]; then renders=$(submit "$dir/renders.txt" "afterok:$references"); fi
-echo "weave compare: submitted the references as job $references and the renders as job $renders (after the references)"
+echo ")SH" + program + R"SH(: submitted the references as job $references and the renders as job $renders (after the references)"
 )SH";
 }
 
@@ -71,14 +71,23 @@ echo "weave compare: submitted the references as job $references and the renders
 
 void writeJobScripts(const std::filesystem::path& dir, const std::vector<Job>& jobs,
                      const std::function<std::string(const Job&)>& command) {
-    std::string references, renders;
+    std::vector<std::string> references, renders;
     for (const Job& job : jobs)
-        (job.unit.kind == SweepUnit::Kind::Reference ? references : renders) += command(job) + "\n";
+        (job.unit.kind == SweepUnit::Kind::Reference ? references : renders).push_back(command(job));
+    writeJobScripts(dir, references, renders, "weave compare", "weave compare --collect DIR.");
+}
+
+void writeJobScripts(const std::filesystem::path& dir, const std::vector<std::string>& references,
+                     const std::vector<std::string>& renders, const std::string& program,
+                     const std::string& collect) {
+    std::string referenceList, renderList;
+    for (const std::string& line : references) referenceList += line + "\n";
+    for (const std::string& line : renders) renderList += line + "\n";
     std::filesystem::create_directories(dir / "logs");
-    writeFile(dir / "references.txt", references);
-    writeFile(dir / "renders.txt", renders);
-    writeFile(dir / "jobs.txt", references + renders);
-    writeFile(dir / "slurm.sbatch", slurmScript(dir));
+    writeFile(dir / "references.txt", referenceList);
+    writeFile(dir / "renders.txt", renderList);
+    writeFile(dir / "jobs.txt", referenceList + renderList);
+    writeFile(dir / "slurm.sbatch", slurmScript(dir, program, collect));
 }
 
 } // namespace weave::compare

@@ -7,10 +7,11 @@
 
 namespace weave::optimize {
 
-TrainingSet::TrainingSet(const vulkan::Context& ctx, const sp::InterleavedTable& start,
-                         const OptimizeOptions& options, const compare::ReferenceLog& log)
-    : scenes_(options.train) {
-    for (const std::string& scene : scenes_) {
+namespace {
+
+// Every training scene loads and is flat, before any reference renders.
+void checkScenes(const OptimizeOptions& options) {
+    for (const std::string& scene : options.train) {
         const compare::SceneKind kind =
             compare::loadSceneKind(scene, options.width, options.height);
         if (kind != compare::SceneKind::Flat)
@@ -18,11 +19,30 @@ TrainingSet::TrainingSet(const vulkan::Context& ctx, const sp::InterleavedTable&
                                 " scene: tables are optimised on flat scenes (xy samples "
                                 "through mask)");
     }
+}
+
+compare::Reference referenceOf(const vulkan::Context& ctx, const std::string& scene,
+                               const OptimizeOptions& options, const compare::ReferenceLog& log) {
+    return compare::makeReference(scene, options.width, options.height, resolve::Filter{},
+                                  options.reference, options.context, log, &ctx);
+}
+
+} // namespace
+
+void prepareReferences(const vulkan::Context& ctx, const OptimizeOptions& options,
+                       const compare::ReferenceLog& log) {
+    validate(options);
+    checkScenes(options);
+    for (const std::string& scene : options.train) referenceOf(ctx, scene, options, log);
+}
+
+TrainingSet::TrainingSet(const vulkan::Context& ctx, const sp::InterleavedTable& start,
+                         const OptimizeOptions& options, const compare::ReferenceLog& log)
+    : scenes_(options.train) {
+    checkScenes(options);
     const resolve::Filter box{};
     for (const std::string& scene : scenes_) {
-        references_.push_back(compare::makeReference(scene, options.width, options.height, box,
-                                                     options.reference, options.context, log,
-                                                     &ctx));
+        references_.push_back(referenceOf(ctx, scene, options, log));
         render::RenderRequest request;
         request.scene = scene;
         request.settings.width = options.width;

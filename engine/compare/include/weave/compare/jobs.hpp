@@ -73,6 +73,12 @@ std::vector<SweepResult> collectJobs(const SweepRequest& base,
 // Logs go to dir/logs. Throws CompareError when a file cannot be written.
 void writeJobScripts(const std::filesystem::path& dir, const std::vector<Job>& jobs,
                      const std::function<std::string(const Job&)>& command);
+// The same files from the two phases' command lines as they are (pattern optimize's
+// references and restarts); `program` names the submitter in slurm.sbatch's messages and
+// `collect` is the command its comment says to run when they are done.
+void writeJobScripts(const std::filesystem::path& dir, const std::vector<std::string>& references,
+                     const std::vector<std::string>& renders, const std::string& program,
+                     const std::string& collect);
 
 // `text` quoted for a POSIX shell ('...' with ' written as '\'').
 std::string shellQuote(const std::string& text);

@@ -97,6 +97,12 @@ struct OptimizeResult {
     std::vector<double> history;  // as Progress::history, ending with the result's
 };
 
+// Makes (or finds in options.reference.cacheDir) the reference of every scene in
+// options.train, as a search would, and nothing else: a scale-out job's first phase, so that
+// the restarts that follow share them. OptimizeError for a scene that is not flat.
+void prepareReferences(const vulkan::Context& ctx, const OptimizeOptions& options,
+                       const compare::ReferenceLog& log = {});
+
 using ProgressCallback = std::function<void(const Progress&)>;
 
 // Runs the search on `start` (checkRenderable; xy only; stratified when asked) on a context of

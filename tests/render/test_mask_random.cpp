@@ -238,9 +238,8 @@ TEST_CASE_METHOD(ValidatedContext,
     // A grating of thin slanted stripes (period 2.3 px): with one pattern in every pixel the
     // coverage error is a function of the edges' sub-pixel phase, which drifts regularly, so
     // its periodogram has strong peaks (moire); independent per-pixel patterns turn most of it
-    // into noise. Not all: positions on the K = 4 lattice bias every pixel's estimate by the
-    // edge's phase against the lattice, which keeps a periodic part (measured: peak/median
-    // ~3500 for accum, ~700 for random); the margin asserted is 3x.
+    // into noise. Not all: positions on the K = 16 lattice bias every pixel's estimate by the
+    // edge's phase against the lattice, which keeps a periodic part; the margin asserted is 3x.
     const int n = 64;
     std::vector<FlatTriangle> stripes;
     for (int i = 0; i < 34; ++i) {
@@ -268,7 +267,7 @@ TEST_CASE("mask random: the plan and the request select it as the contract says"
     CHECK(plan.pattern == "random");
     REQUIRE(plan.random);
     CHECK(plan.random->seed == 8u);
-    CHECK(plan.mask.value().lattice == 8u);
+    CHECK(plan.mask.value().lattice == 16u); // the hardware's 1/16 px
     CHECK(plan.mask.value().coverageSlots == 16u); // one slot per sample of the pixel
     CHECK(plan.layers == 16u);
     CHECK(plan.gridWidth == 96u);

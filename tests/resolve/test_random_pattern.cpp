@@ -14,10 +14,11 @@ TEST_CASE("random pattern factors spp into strata and picks a lattice with room 
     struct Expect {
         int spp, strataX, strataY, lattice;
     };
-    // strataY = the largest divisor <= sqrt(spp); K = the smallest power of two >= 2 strataX.
-    for (const Expect e : {Expect{1, 1, 1, 2}, {2, 2, 1, 4}, {4, 2, 2, 4}, {8, 4, 2, 8},
-                           {16, 4, 4, 8}, {32, 8, 4, 16}, {64, 8, 8, 16}, {256, 16, 16, 32},
-                           {1024, 32, 32, 64}, {7, 7, 1, 16}, {12, 4, 3, 8}}) {
+    // strataY = the largest divisor <= sqrt(spp); K = 16 (the hardware's 1/16 px), or the
+    // smallest power of two >= 2 strataX where that is finer.
+    for (const Expect e : {Expect{1, 1, 1, 16}, {2, 2, 1, 16}, {4, 2, 2, 16}, {8, 4, 2, 16},
+                           {16, 4, 4, 16}, {32, 8, 4, 16}, {64, 8, 8, 16}, {256, 16, 16, 32},
+                           {1024, 32, 32, 64}, {7, 7, 1, 16}, {12, 4, 3, 16}}) {
         const RandomPattern p = makeRandomPattern(e.spp, 3);
         INFO("spp " << e.spp);
         CHECK(p.strataX == e.strataX);
@@ -53,9 +54,10 @@ TEST_CASE("random samples lie in their pixel, one in each stratum, on the lattic
 }
 
 TEST_CASE("random patterns differ between neighbouring pixels and between seeds") {
-    // At 4 spp each sample has 4 lattice points in its stratum: two independent pixels share
-    // the whole pattern with probability 4^-4 = 1/256, so among 63 x 64 neighbour pairs a few
-    // dozen at most; a pattern that repeated (or depended on x + y alone) would share far more.
+    // At 4 spp each sample has 8 x 8 points of the 1/16 px lattice in its stratum: two
+    // independent pixels share the whole pattern with probability 64^-4, so among 63 x 64
+    // neighbour pairs hardly ever; a pattern that repeated (or depended on x + y alone) would
+    // share far more.
     const RandomPattern a = makeRandomPattern(4, 1), b = makeRandomPattern(4, 2);
     const auto pattern = [](const RandomPattern& p, int x, int y) {
         std::vector<std::uint32_t> v;
@@ -77,11 +79,12 @@ TEST_CASE("random patterns differ between neighbouring pixels and between seeds"
             sameSeed += here == pattern(b, x, y);
         }
     }
-    CHECK(sameRight < 50);
-    CHECK(sameBelow < 50);
-    CHECK(sameDiagonal < 50);
-    CHECK(sameSeed < 50);
-    CHECK(distinct.size() == 256); // every one of the 4^4 patterns occurs in 4096 pixels
+    CHECK(sameRight < 5);
+    CHECK(sameBelow < 5);
+    CHECK(sameDiagonal < 5);
+    CHECK(sameSeed < 5);
+    // 4096 pixels drawing from 64^4 patterns: about half a coincidence is expected.
+    CHECK(distinct.size() >= 4090);
 }
 
 TEST_CASE("random lattice choices are uniform inside each stratum") {

@@ -34,7 +34,7 @@ RandomPattern makeRandomPattern(int spp, std::uint32_t seed) {
     for (int d = 1; d * d <= spp; ++d)
         if (spp % d == 0) p.strataY = d;
     p.strataX = spp / p.strataY;
-    p.subPixelBits = 0;
+    p.subPixelBits = kRandomMinSubPixelBits; // the hardware's 1/16 px, as every table
     while ((1 << p.subPixelBits) < 2 * p.strataX) ++p.subPixelBits;
     return p;
 }

@@ -6,8 +6,9 @@
 //
 // Strata. spp in [1, kMaxRandomSpp] is factored as strataX * strataY with strataY the largest
 // divisor of spp that is <= sqrt(spp) (so 4 = 2x2, 8 = 4x2, 16 = 4x4, 32 = 8x4, 64 = 8x8, a
-// prime p = p x 1). Lattice K = 2^subPixelBits: the smallest power of two >= 2 strataX, so
-// that every stratum holds at least 2 x 2 lattice points to choose from. Sample s of pixel
+// prime p = p x 1). Lattice K = 2^subPixelBits: the hardware's 1/16 px (K = 16, as every
+// table and the rasteriser's sample positions), or where that leaves a stratum fewer than 2 x 2
+// lattice points (strataX > 8: above 64 spp) the smallest power of two >= 2 strataX. Sample s of pixel
 // (x, y) lies in stratum (s mod strataX, s div strataX) at the lattice point that
 // random_interop.h's hash of (x, y, s, seed) picks; same seed -> same pattern everywhere,
 // neighbouring pixels (and seeds) -> unrelated patterns.
@@ -40,13 +41,15 @@
 namespace weave::resolve {
 
 inline constexpr int kMaxRandomSpp = 1024;
+// The random scheme's finest-needed lattice: 4 bits, sp::kHardwareSubPixelBits (1/16 px).
+inline constexpr int kRandomMinSubPixelBits = 4;
 
 struct RandomPattern {
     int spp = 1;
     std::uint32_t seed = 1;
     int strataX = 1;
     int strataY = 1;
-    int subPixelBits = 1;
+    int subPixelBits = 4;
 
     int lattice() const { return 1 << subPixelBits; } // K
     // Lattice point (i, j) in [0, K)^2 of sample `sample` (in [0, spp)) of pixel (x, y); any

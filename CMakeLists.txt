@@ -63,3 +63,6 @@ endif()
 if(WEAVE_BUILD_TESTS OR WEAVE_FUZZ)
     add_subdirectory(tests/fuzz)
 endif()
+
+# cmake --install and find_package(weave): after every target exists (cmake/weave_install.cmake).
+include(cmake/weave_install.cmake)

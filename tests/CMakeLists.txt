@@ -22,6 +22,8 @@ if(WEAVE_BUILD_ENGINE)
     endforeach()
     # compare's jobs under GNU parallel and Slurm (the real binary).
     add_subdirectory(scaleout)
+    # cmake --install, then a project of a user's built against it with find_package(weave).
+    add_subdirectory(install)
     # The demo's window tests run the real binary under Xvfb.
     if(WEAVE_BUILD_DEMO)
         add_subdirectory(demo)

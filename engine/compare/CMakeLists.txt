@@ -10,6 +10,11 @@ add_library(weave_compare STATIC
     src/reference.cpp
     src/exact_reference.cpp
     src/sweep.cpp
+    src/sweep_common.cpp
+    src/sweep_plan.cpp
+    src/sweep_run.cpp
+    src/sweep_references.cpp
+    src/sweep_rows.cpp
     src/random_scheme.cpp
     src/temporal_sweep.cpp
     src/scheme.cpp

@@ -2,6 +2,7 @@
 
 #include "render_cache.hpp"
 #include "statistics.hpp"
+#include "sweep_common.hpp"
 #include "weave/render/gpu_temporal.hpp"
 #include "weave/render/session.hpp"
 #include "weave/resolve/error.hpp"
@@ -21,11 +22,6 @@ using temporal::TemporalMode;
 using temporal::Variation;
 
 constexpr int kMaxFrames = 1024;
-
-bool takesTable(BackendKind kind) {
-    return kind == BackendKind::Mask || kind == BackendKind::Grids ||
-           kind == BackendKind::Multipass;
-}
 
 // The variations a scheme takes when none are asked for.
 std::vector<Variation> defaultVariations(const render::TableRequest& table) {
@@ -49,13 +45,7 @@ std::string parameterOf(const temporal::TemporalOptions& mode) {
 
 render::RenderRequest frameRequest(const SweepRequest& request, const TemporalSequence& s,
                                    std::uint64_t frame) {
-    render::RenderRequest r;
-    r.scene = request.scene;
-    r.settings.width = request.width;
-    r.settings.height = request.height;
-    r.settings.spp = s.spp;
-    r.settings.filter = s.filter;
-    r.backendName = render::toString(s.backend);
+    render::RenderRequest r = sweepRenderRequest(request, s.backend, s.spp, s.filter);
     if (s.table.isRandom()) {
         r.table = s.table;
         r.seed = std::uint32_t(1 + (s.variation == Variation::Reseed ? frame : 0));
@@ -63,7 +53,6 @@ render::RenderRequest frameRequest(const SweepRequest& request, const TemporalSe
         r.table =
             render::TableRequest::of(temporal::tableOfFrame(*s.table.table, s.variation, frame));
     }
-    r.context = request.context;
     return r;
 }
 
@@ -202,15 +191,8 @@ void runTemporalSequence(const SweepRequest& request, const TemporalSequence& s,
         frameDone("frame " + std::to_string(f + 1) + "/" + std::to_string(frames));
         if (!scored.count(f + 1)) continue;
         for (std::size_t m = 0; m < modes.size(); ++m) {
-            SweepRow row;
-            row.scene = sceneLabel(request.scene);
-            row.scheme = s.scheme;
+            SweepRow row = sweepRow(request, s.scheme, s.backend, s.spp, s.filter, s.table);
             row.pattern = s.table.isRandom() ? "random" : s.table.table->name;
-            row.backend = render::toString(s.backend);
-            row.filter = s.filter.name();
-            row.spp = s.spp;
-            row.width = request.width;
-            row.height = request.height;
             row.rasterMs = median(raster);
             row.resolveMs = median(resolveMs);
             row.totalMs = median(total);
@@ -220,11 +202,6 @@ void runTemporalSequence(const SweepRequest& request, const TemporalSequence& s,
             row.modelledSamplesShaded = frame.cost.samplesShaded;
             row.hardwareCost = hw;
             row.nanSamples = nanSamples;
-            if (s.table.hasTable()) {
-                row.tileWidth = s.table.table->tileWidth;
-                row.tileHeight = s.table.table->tileHeight;
-                row.subPixelBits = s.table.table->subPixelBits;
-            }
             row.overFrames = true;
             row.frames = f + 1;
             row.temporal = temporal::toString(modes[m].mode);

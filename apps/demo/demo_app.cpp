@@ -383,6 +383,9 @@ int DemoApp::run() {
                                   {"backend", render::toString(plan.backend)},
                                   {"filter", plan.filter.name()},
                                   {"spp", plan.spp},
+                                  {"temporal", panes_[i]->temporalLabel()},
+                                  {"temporal_frames", panes_[i]->temporalFrames()},
+                                  {"temporal_resets", panes_[i]->temporalResets()},
                                   {"pane_ms_median", median(paneMs_[i])},
                                   {"gpu_total_ms_median", median(paneGpuMs_[i])}});
         }

@@ -23,6 +23,8 @@ const char* const kHelp = "h          this help\n"
                           "s / S      more / fewer samples per pixel\n"
                           "f / F      next / previous filter\n"
                           "b / B      next / previous backend\n"
+                          "a / A      temporal mode none -> mean16 -> ema0.1 (history resets\n"
+                          "           on a camera move, a scene time step, a resize)\n"
                           "space      pause / resume everything that moves (scene time, orbit)\n"
                           "o          camera orbit swing on / off (perspective scenes)\n"
                           "drag       orbit the camera; drag a divider to move it\n"
@@ -70,10 +72,18 @@ void DemoApp::drawHud(double frameMs, double cpuMs) {
             ImGui::Text("time %.3f, shutter [%.3f, %.3f]%s | space: %s", shownTime_, shownTime_,
                         shownTime_ + shutterLength_, paused_ ? " (paused)" : "",
                         paused_ ? "resume" : "pause");
-        if (ImGui::BeginTable("panes", 10,
+        // Only while the selected pane resolves over frames: the HUD keeps its height
+        // otherwise (the screenshot tests read the panes above it).
+        if (const Pane& pane = *panes_[static_cast<std::size_t>(selected_)];
+            pane.scheme().temporal != temporal::TemporalMode::None) {
+            ImGui::Text("pane %d temporal %s, %llu frames accumulated | a: next mode",
+                        selected_ + 1, pane.temporalLabel().c_str(),
+                        static_cast<unsigned long long>(pane.temporalFrames()));
+        }
+        if (ImGui::BeginTable("panes", 11,
                               ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
             for (const char* h : {"#", "pattern", "tile", "backend", "filter", "spp", "raster ms",
-                                  "resolve ms", "pane ms", "shaded / tested"})
+                                  "resolve ms", "pane ms", "shaded / tested", "temporal"})
                 ImGui::TableSetupColumn(h);
             ImGui::TableHeadersRow();
             for (std::size_t i = 0; i < panes_.size(); ++i) {
@@ -109,6 +119,12 @@ void DemoApp::drawHud(double frameMs, double cpuMs) {
                 ImGui::TableNextColumn();
                 ImGui::Text("%.2fM / %.2fM", double(frame.cost.samplesShaded) * 1e-6,
                             double(frame.cost.candidatesTested) * 1e-6);
+                ImGui::TableNextColumn();
+                if (pane.temporalFrames() > 0)
+                    ImGui::Text("%s x%llu", pane.temporalLabel().c_str(),
+                                static_cast<unsigned long long>(pane.temporalFrames()));
+                else
+                    ImGui::TextUnformatted(pane.temporalLabel().c_str());
             }
             ImGui::EndTable();
         }

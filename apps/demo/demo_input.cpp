@@ -48,6 +48,11 @@ void DemoApp::onKey(int key, int mods) {
     case GLFW_KEY_B:
         failure = pane.cycleBackend(dir);
         break;
+    case GLFW_KEY_A:
+        pane.cycleTemporal(dir);
+        setMessage("pane " + std::to_string(selected_ + 1) + ": temporal " +
+                   pane.temporalLabel());
+        return;
     case GLFW_KEY_SPACE:
         if (!sceneMoves_ && !animating_) {
             setMessage("nothing moves in this scene (o swings the camera)");

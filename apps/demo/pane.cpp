@@ -63,7 +63,14 @@ TableCatalogue TableCatalogue::load() {
 }
 
 PaneScheme paneScheme(const DemoOptions& options, const PaneSpec& spec) {
-    return {spec.table, spec.backend, resolve::parseFilter(options.filter), 4};
+    return {spec.table, spec.backend, resolve::parseFilter(options.filter), 4,
+            temporal::TemporalMode::None};
+}
+
+temporal::TemporalOptions paneTemporalOptions(temporal::TemporalMode mode) {
+    temporal::TemporalOptions options;
+    options.mode = mode;
+    return options;
 }
 
 Pane::Pane(const vulkan::Context& ctx, const DemoOptions& options, PaneScheme scheme,
@@ -89,10 +96,44 @@ Pane::Pane(const vulkan::Context& ctx, const DemoOptions& options, PaneScheme sc
                                     .usage = Usage::eTransferDst | Usage::eTransferSrc},
                                    "pane " + std::to_string(index_) + " texture");
     session_ = makeSession(scheme_, scene);
+    makeTemporal();
+}
+
+void Pane::makeTemporal() {
+    temporal_.reset();
+    if (scheme_.temporal != temporal::TemporalMode::None)
+        temporal_.emplace(ctx_, paneTemporalOptions(scheme_.temporal));
+}
+
+void Pane::cycleTemporal(int dir) {
+    constexpr std::array<temporal::TemporalMode, 3> modes = {
+        temporal::TemporalMode::None, temporal::TemporalMode::Mean, temporal::TemporalMode::Ema};
+    const int at = static_cast<int>(std::find(modes.begin(), modes.end(), scheme_.temporal) -
+                                    modes.begin());
+    scheme_.temporal = modes[static_cast<std::size_t>((at + dir + 3) % 3)];
+    makeTemporal(); // the pane's last frame has finished: nothing in flight uses the old one
+}
+
+void Pane::setCamera(const scene::Camera& camera) {
+    session_->setCamera(camera);
+    if (temporal_) temporal_->reset();
+}
+
+void Pane::setShutter(const scene::Shutter& shutter) {
+    session_->setShutter(shutter);
+    if (temporal_) temporal_->reset();
+}
+
+std::string Pane::temporalLabel() const {
+    return paneTemporalOptions(scheme_.temporal).label();
+}
+
+io::Image Pane::downloadImage() const {
+    return temporal_ ? temporal_->downloadOutput() : session_->downloadOutput();
 }
 
 std::unique_ptr<render::RenderSession> Pane::makeSession(const PaneScheme& scheme,
-                                                         const scene::Scene& scene) const {
+                                                         const scene::Scene& scene) {
     render::RenderRequest request = paneRequest(options_, {scheme.table, scheme.backend});
     request.settings.width = width_;
     request.settings.height = height_;
@@ -101,7 +142,7 @@ std::unique_ptr<render::RenderSession> Pane::makeSession(const PaneScheme& schem
     auto session = std::make_unique<render::RenderSession>(ctx_, request, scene);
     session->setOutput(false, [this](const vk::raii::CommandBuffer& cmd,
                                      const vulkan::Image& output, vk::ImageLayout layout) {
-        recordEncode(cmd, output, layout);
+        recordOutput(cmd, output, layout);
     });
     return session;
 }
@@ -112,6 +153,18 @@ void Pane::render() {
     renderMs_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     hasFrame_ = true;
+}
+
+void Pane::recordOutput(const vk::raii::CommandBuffer& cmd, const vulkan::Image& output,
+                        vk::ImageLayout layout) {
+    if (!temporal_) {
+        recordEncode(cmd, output, layout);
+        return;
+    }
+    // The pass reads the output after its last write and leaves the accumulated image in
+    // GENERAL, its writes visible to the encode's blit (GpuTemporal::record's contract).
+    temporal_->record(cmd, output, layout);
+    recordEncode(cmd, *temporal_->output(), vk::ImageLayout::eGeneral);
 }
 
 void Pane::recordEncode(const vk::raii::CommandBuffer& cmd, const vulkan::Image& output,
@@ -185,6 +238,7 @@ std::optional<std::string> Pane::trySwitch(PaneScheme next) {
         session_ = std::move(session);
         scheme_ = std::move(next);
         if (!scheme_.table.empty()) lastTable_ = scheme_.table;
+        if (temporal_) temporal_->reset(); // another scheme: its frames do not mix with these
         hasFrame_ = false;
         return std::nullopt;
     } catch (const std::exception& e) {

@@ -4,14 +4,21 @@
 // R8G8B8A8_SRGB image (the sRGB encode done by the format) and a copy of those bytes into the
 // pane's R8G8B8A8_UNORM texture, from which the window's frame blits the pane's strip and its
 // magnifier inset. The host reads a pane only for EXR output (downloadImage).
+//
+// A pane may resolve over frames (README "Over frames"): with a temporal mode other than
+// none, a render::GpuTemporal records behind the session's output in the same command buffer
+// and the pane shows (and writes as EXR) the accumulated image. The history holds for a still
+// view only: a new camera, a new shutter, a new scheme or size starts it again.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "demo_options.hpp"
+#include "weave/render/gpu_temporal.hpp"
 #include "weave/render/session.hpp"
 #include "weave/vk/memory.hpp"
 
@@ -23,7 +30,12 @@ struct PaneScheme {
     std::string backend; // "" = the table's default
     resolve::Filter filter;
     int spp = 4; // ssaa / msaa and the random pattern; tables bring their own
+    temporal::TemporalMode temporal = temporal::TemporalMode::None; // the a key cycles it
 };
+
+// The demo's temporal options for a mode: mean over 16 frames, ema with alpha 0.1 (the
+// defaults of temporal::TemporalOptions).
+temporal::TemporalOptions paneTemporalOptions(temporal::TemporalMode mode);
 
 // The shipped tables (and the random pattern when the engine has one), to cycle through.
 struct TableCatalogue {
@@ -48,8 +60,9 @@ public:
 
     // Renders one frame into the texture and keeps its FrameResult (timings, costs; no image).
     void render();
-    // The last frame's linear RGBA32F image, read back now (EXR output).
-    io::Image downloadImage() const { return session_->downloadOutput(); }
+    // The last frame's linear RGBA32F image as shown (the accumulated one under a temporal
+    // mode), read back now (EXR output).
+    io::Image downloadImage() const;
 
     // Tries the scheme with one field changed; on failure keeps the current one and returns
     // the reason (shown in the HUD). dir is +1 or -1.
@@ -57,10 +70,19 @@ public:
     std::optional<std::string> cycleSpp(const TableCatalogue& catalogue, int dir);
     std::optional<std::string> cycleFilter(int dir);
     std::optional<std::string> cycleBackend(int dir);
-    // A new camera for the session (perspective scenes).
-    void setCamera(const scene::Camera& camera) { session_->setCamera(camera); }
-    // The next frame's shutter (moving scenes: the demo clock).
-    void setShutter(const scene::Shutter& shutter) { session_->setShutter(shutter); }
+    // none -> mean -> ema -> none (dir -1: backwards); the new mode starts a new history.
+    void cycleTemporal(int dir);
+    // A new camera for the session (perspective scenes); the history starts again.
+    void setCamera(const scene::Camera& camera);
+    // The next frame's shutter (moving scenes: the demo clock); the history starts again.
+    void setShutter(const scene::Shutter& shutter);
+
+    // "none", "mean16", "ema0.1".
+    std::string temporalLabel() const;
+    // Frames in the history since its last reset (0 without a temporal mode or before the
+    // first frame), and how many times it has started again since the mode was chosen.
+    std::uint64_t temporalFrames() const { return temporal_ ? temporal_->frames() : 0; }
+    std::uint64_t temporalResets() const { return temporal_ ? temporal_->resets() : 0; }
 
     const PaneScheme& scheme() const { return scheme_; }
     const render::RenderSession& session() const { return *session_; }
@@ -77,10 +99,15 @@ private:
     std::optional<std::string> trySwitch(PaneScheme next);
     // A session for `scheme` over `scene` (which carries the current camera).
     std::unique_ptr<render::RenderSession> makeSession(const PaneScheme& scheme,
-                                                       const scene::Scene& scene) const;
+                                                       const scene::Scene& scene);
     // The session's output recorder: `output` (in `layout`) -> encoded_ -> texture_.
     void recordEncode(const vk::raii::CommandBuffer& cmd, const vulkan::Image& output,
                       vk::ImageLayout layout) const;
+    // The session's output recorder: through the history first under a temporal mode.
+    void recordOutput(const vk::raii::CommandBuffer& cmd, const vulkan::Image& output,
+                      vk::ImageLayout layout);
+    // temporal_ for scheme_.temporal (none: no pass at all), a new history.
+    void makeTemporal();
 
     const vulkan::Context& ctx_;
     const DemoOptions& options_;
@@ -89,6 +116,7 @@ private:
     PaneScheme scheme_;
     std::string lastTable_; // the table to return to when cycling back from ssaa / msaa
     std::unique_ptr<render::RenderSession> session_;
+    std::optional<render::GpuTemporal> temporal_; // scheme_.temporal other than none
     render::FrameResult frame_;
     double renderMs_ = 0;
     bool hasFrame_ = false;

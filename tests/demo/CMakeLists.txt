@@ -1,7 +1,7 @@
 # test_demo: the real weave-demo binary in a window under Xvfb (GLFW 3.3 has X11 only), with
 # the validation layer on, plus its command-line errors; test_demo_events resizes and
 # minimises it (minimising under twm). xvfb-run, twm and xwininfo come from tools/setup.
-add_executable(test_demo test_demo.cpp test_demo_events.cpp demo_run.cpp)
+add_executable(test_demo test_demo.cpp test_demo_events.cpp test_demo_temporal.cpp demo_run.cpp)
 target_include_directories(test_demo SYSTEM PRIVATE /usr/include/stb)
 target_link_libraries(test_demo PRIVATE weave_io nlohmann_json::nlohmann_json weave_catch_main stb weave_compile_options)
 target_compile_definitions(test_demo PRIVATE WEAVE_DEMO_BINARY="$<TARGET_FILE:weave-demo>"

@@ -12,6 +12,7 @@ add_library(weave_compare STATIC
     src/sweep.cpp
     src/random_scheme.cpp
     src/temporal_sweep.cpp
+    src/moving_camera.cpp
     src/scheme.cpp
     src/render_cache.cpp
     src/study.cpp

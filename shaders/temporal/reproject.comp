@@ -56,24 +56,38 @@ void main() {
             valid = false;
             atomicAdd(counters.offScreen, 1u);
         } else {
-            // Bilinear between the four texel centres around the position (edges repeat);
-            // the position test and the count use the nearest texel.
+            // Bilinear between the four texel centres around the position (edges repeat),
+            // over the taps that saw this surface: a tap whose stored world position lies
+            // farther than the tolerance from this pixel's is left out and the weights of the
+            // rest renormalised; none left is a disocclusion. The count is that of the
+            // heaviest tap kept.
             const vec2 q = screen - 0.5;
             const ivec2 i0 = ivec2(floor(q));
             const vec2 f = q - vec2(i0);
             const ivec2 hi = u.size - 1;
-            const vec4 h00 = imageLoad(historyImage, clamp(i0, ivec2(0), hi));
-            const vec4 h10 = imageLoad(historyImage, clamp(i0 + ivec2(1, 0), ivec2(0), hi));
-            const vec4 h01 = imageLoad(historyImage, clamp(i0 + ivec2(0, 1), ivec2(0), hi));
-            const vec4 h11 = imageLoad(historyImage, clamp(i0 + ivec2(1, 1), ivec2(0), hi));
-            history = mix(mix(h00, h10, f.x), mix(h01, h11, f.x), f.y);
-            const vec4 state = imageLoad(historyState, clamp(ivec2(floor(screen)), ivec2(0), hi));
-            count = state.w;
-            const vec3 seen = state.xyz + u.previousOriginShift.xyz;
-            const float scale = max(length(world - u.eye.xyz), 1.0);
-            if (count <= 0.0) {
+            const float limit = u.positionTolerance * max(length(world - u.eye.xyz), 1.0);
+            float weightSum = 0.0, heaviest = -1.0;
+            for (int t = 0; t < 4; ++t) {
+                const ivec2 o = ivec2(t & 1, t >> 1);
+                const ivec2 tap = clamp(i0 + o, ivec2(0), hi);
+                const float weight = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
+                const vec4 state = imageLoad(historyState, tap);
+                if (state.w <= 0.0 ||
+                    length(state.xyz + u.previousOriginShift.xyz - world) > limit)
+                    continue;
+                history += weight * imageLoad(historyImage, tap);
+                weightSum += weight;
+                if (weight > heaviest) {
+                    heaviest = weight;
+                    count = state.w;
+                }
+            }
+            if (heaviest < 0.0) {
                 valid = false;
-            } else if (length(seen - world) > u.positionTolerance * scale) {
+                atomicAdd(counters.disoccluded, 1u);
+            } else if (weightSum > 0.0) {
+                history /= weightSum;
+            } else { // only taps of weight 0 (the position on a texel centre's row or column)
                 valid = false;
                 atomicAdd(counters.disoccluded, 1u);
             }

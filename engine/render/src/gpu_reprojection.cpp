@@ -94,7 +94,7 @@ void GpuReprojection::allocate(vk::Extent2D extent) {
 
 void GpuReprojection::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image& frame,
                              vk::ImageLayout layout, const vulkan::Image& depth,
-                             const scene::CameraMatrices& camera) {
+                             const scene::CameraMatrices& camera, vk::ImageLayout depthLayout) {
     if (frame.format != vk::Format::eR32G32B32A32Sfloat || !*frame.view)
         throw RenderError("reprojection: the frame is not an RGBA32F storage image");
     if (depth.format != vk::Format::eD32Sfloat || depth.extent != frame.extent)
@@ -148,9 +148,10 @@ void GpuReprojection::record(const vk::raii::CommandBuffer& cmd, const vulkan::I
                           .dstAccess = Access::eShaderStorageRead,
                           .newLayout = Layout::eGeneral});
     vulkan::imageBarrier(cmd, depth,
-                         {.srcStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+                         {.srcStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests |
+                                      Stage::eComputeShader,
                           .srcAccess = Access::eDepthStencilAttachmentWrite,
-                          .oldLayout = Layout::eDepthAttachmentOptimal,
+                          .oldLayout = depthLayout,
                           .dstStage = Stage::eComputeShader,
                           .dstAccess = Access::eShaderSampledRead,
                           .newLayout = Layout::eDepthReadOnlyOptimal});

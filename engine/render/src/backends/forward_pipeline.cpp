@@ -285,7 +285,7 @@ std::uint64_t ForwardPipeline::primitives(std::uint32_t layerCount) const {
 
 void ForwardPipeline::recordClearedPass(const vk::raii::CommandBuffer& cmd,
                                         const vulkan::Image& color, const vulkan::Image* depth,
-                                        vk::Extent2D extent) const {
+                                        vk::Extent2D extent, bool keepDepth) const {
     beginAttachmentWrites(cmd, color, depth);
     const glm::vec3 bg = scene_->background;
     const vk::ClearValue clear = vk::ClearColorValue(std::array<float, 4>{bg.r, bg.g, bg.b, 1.0f});
@@ -294,7 +294,8 @@ void ForwardPipeline::recordClearedPass(const vk::raii::CommandBuffer& cmd,
         vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore, clear);
     const vk::RenderingAttachmentInfo depthInfo(
         depth ? *depth->view : vk::ImageView{}, vk::ImageLayout::eDepthAttachmentOptimal, {}, {},
-        {}, vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eDontCare,
+        {}, vk::AttachmentLoadOp::eClear,
+        keepDepth ? vk::AttachmentStoreOp::eStore : vk::AttachmentStoreOp::eDontCare,
         vk::ClearDepthStencilValue(1.0f, 0));
     const vk::Rect2D area({0, 0}, extent);
     cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, colorInfo, depth ? &depthInfo : nullptr));

@@ -5,9 +5,11 @@
 // Per pixel: this frame's depth (D32, as the forward pipeline writes it) and the inverse of
 // its camera's matrices give the world point the pixel centre sees; the previous camera's
 // matrices give where that point was in the previous frame; the previous history is fetched
-// there (bilinear) and rejected (the pixel starts again from this frame) off the previous
-// frame, or where the position the previous frame's pixel saw is farther than
-// positionTolerance x max(distance to the eye, 1) from this one (a disocclusion); optionally
+// there (bilinear over the four texels around it that saw this surface: a texel whose stored
+// world position lies farther than positionTolerance x max(distance to the eye, 1) from this
+// pixel's is left out and the others' weights renormalised) and rejected (the pixel starts
+// again from this frame) off the previous frame or where no texel saw it (a disocclusion);
+// optionally
 // clamped to the min / max of this frame's 3x3 neighbourhood per channel (neighbourhood
 // clamping: it bounds ghosting, at the price of losing some of the accumulated samples);
 // then h += w (x - h), w = max(alpha, 1 / n), n the history's frames + 1 saturating at
@@ -59,12 +61,14 @@ public:
     // Records the pass for a frame seen through `camera` (its matrices, CameraMatrices: the
     // frame's size): `frame` RGBA32F with STORAGE usage in `layout` (GENERAL or
     // TRANSFER_DST/SRC_OPTIMAL; left in it), `depth` D32_SFLOAT of the same size with SAMPLED
-    // usage in DEPTH_ATTACHMENT_OPTIMAL after its pass's writes (left in
-    // DEPTH_READ_ONLY_OPTIMAL). The first frame, a frame after reset() or of another size has
-    // no history. The output's writes are visible to copies and compute reads after it.
+    // usage in `depthLayout` after its pass's writes: DEPTH_ATTACHMENT_OPTIMAL (DepthPass), or
+    // DEPTH_READ_ONLY_OPTIMAL, where a record() leaves it (a second pass on the same frame).
+    // The first frame, a frame after reset() or of another size has no history. The output's
+    // writes are visible to copies and compute reads after it.
     void record(const vk::raii::CommandBuffer& cmd, const vulkan::Image& frame,
                 vk::ImageLayout layout, const vulkan::Image& depth,
-                const scene::CameraMatrices& camera);
+                const scene::CameraMatrices& camera,
+                vk::ImageLayout depthLayout = vk::ImageLayout::eDepthAttachmentOptimal);
     // The next frame starts a new history (a camera cut).
     void reset() { frames_ = 0; }
 

@@ -81,6 +81,8 @@ public:
     const scene::Scene& scene() const { return scene_; }
     const RenderSettings& settings() const { return settings_; }
     const FramePlan& plan() const { return plan_; }
+    // The scene on the GPU at the current camera and shutter (a DepthPass draws it too).
+    const GpuScene& gpuScene() const { return *gpuScene_; }
 
 private:
     // The GPU scene and backend for scene_ as it is now.

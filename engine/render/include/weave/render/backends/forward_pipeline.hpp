@@ -108,9 +108,11 @@ public:
 
     // One single-layer pass over `extent`: attachment barriers, clear of the colour (to the
     // scene's background, alpha 1) and of the depth (to 1, when given), viewport and scissor
-    // over the extent, recordDraws(cmd, 0, 1), end. The ssaa and msaa frames.
+    // over the extent, recordDraws(cmd, 0, 1), end. The ssaa and msaa frames. The depth is
+    // stored only with keepDepth (DepthPass), else its contents are left undefined.
     void recordClearedPass(const vk::raii::CommandBuffer& cmd, const vulkan::Image& color,
-                           const vulkan::Image* depth, vk::Extent2D extent) const;
+                           const vulkan::Image* depth, vk::Extent2D extent,
+                           bool keepDepth = false) const;
 
     // Triangles the draws of recordDraws(…, layerCount) submit to the rasteriser.
     std::uint64_t primitives(std::uint32_t layerCount) const;

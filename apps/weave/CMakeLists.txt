@@ -10,6 +10,7 @@ add_library(weave_cli STATIC
     compare_command.cpp
     compare_jobs.cpp
     compare_temporal_flags.cpp
+    compare_moving_camera.cpp
     progress_bar.cpp
     pattern_optimize_command.cpp
     job_threads.cpp

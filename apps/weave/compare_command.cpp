@@ -18,6 +18,7 @@
 #include "cli_util.hpp"
 #include "commands.hpp"
 #include "compare_jobs.hpp"
+#include "compare_moving_camera.hpp"
 #include "compare_temporal_flags.hpp"
 #include "progress_bar.hpp"
 #include "weave/compare/report.hpp"
@@ -221,6 +222,23 @@ void runCompare(const CompareFlags& given, const CLI::App& cmd) {
         if (!given.job.empty()) return runJobOf(given.job.at(0), given.job.at(1));
         return collectFrom(given.collect);
     }
+    if (given.temporal.cameraCut != -1 && given.temporal.cameraPath.empty())
+        throw UsageError("--camera-cut needs --camera-path");
+    if (!given.temporal.cameraPath.empty())
+        return runMovingCameraCompare({.scene = given.scene,
+                                       .tables = given.tables,
+                                       .size = given.size,
+                                       .frames = given.temporal.frames,
+                                       .variations = given.temporal.variations,
+                                       .temporal = given.temporal.temporal,
+                                       .alpha = given.temporal.alpha,
+                                       .referenceSpp = given.referenceSpp,
+                                       .cameraPath = given.temporal.cameraPath,
+                                       .cut = given.temporal.cameraCut,
+                                       .out = given.out,
+                                       .device = given.device,
+                                       .validate = given.validate},
+                                      cmd);
     if (!given.jobsPart.empty() && given.jobsPart != "collect" && given.jobsPart.rfind("job:", 0) != 0)
         throw UsageError("--jobs-part: '" + given.jobsPart + "' is not job:ID or collect");
     CompareFlags flags = given;

@@ -26,6 +26,14 @@ void addTemporalFlags(CLI::App& cmd, TemporalFlags& f) {
                    "mean's window N in frames (1 to 256; default the largest --frames)");
     cmd.add_option("--ema-alpha", f.alpha, "ema's weight of the newest frame, (0, 1]")
         ->capture_default_str();
+    cmd.add_option("--camera-path", f.cameraPath,
+                   "With --frames N: a moving camera, yaw:DEG (turn per frame) or truck:DIST "
+                   "(sideways per frame), one flat perspective scene; each frame against its own "
+                   "reference, the history reprojected (ema, with and without the clamp); "
+                   "writes OUT/moving_camera.csv");
+    cmd.add_option("--camera-cut", f.cameraCut,
+                   "With --camera-path: a camera cut before this frame (the path jumps 40 "
+                   "steps, the history resets)");
 }
 
 void applyTemporalFlags(const TemporalFlags& f, compare::SweepRequest& r) {

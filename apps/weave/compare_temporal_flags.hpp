@@ -17,6 +17,8 @@ struct TemporalFlags {
     std::vector<std::string> variations;
     int window = 0;
     float alpha = 0.1f;
+    std::string cameraPath; // --camera-path (compare_moving_camera.hpp); empty: a still camera
+    int cameraCut = -1;     // --camera-cut
 };
 
 void addTemporalFlags(CLI::App& cmd, TemporalFlags& flags);

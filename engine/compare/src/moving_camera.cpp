@@ -51,26 +51,35 @@ render::RenderRequest requestFor(const MovingCameraRequest& r, render::TableRequ
     return request;
 }
 
-// The mean of the passes, each brought to `camera` first.
-io::Image referenceAt(const std::vector<std::unique_ptr<render::RenderSession>>& passes,
-                      const scene::Camera& camera) {
-    io::Image mean;
-    for (const auto& pass : passes) {
-        pass->setCamera(camera);
-        const io::Image image = pass->renderFrame().image;
-        if (mean.pixelCount() == 0) mean = io::Image(image.width(), image.height());
+struct FrameReference {
+    io::Image image;
+    double rmseEstimate = 0, lowpassRmseEstimate = 0; // reference.hpp's half-split estimate
+};
+
+io::Image meanOf(const std::vector<io::Image>& images) {
+    io::Image mean(images.front().width(), images.front().height());
+    const float scale = 1.0f / float(images.size());
+    for (const io::Image& image : images)
         for (std::size_t i = 0; i < image.pixelCount(); ++i) {
             io::Rgba& m = mean.data()[i];
             const io::Rgba& v = image.data()[i];
-            m = {m.r + v.r, m.g + v.g, m.b + v.b, m.a + v.a};
+            m = {m.r + v.r * scale, m.g + v.g * scale, m.b + v.b * scale, m.a + v.a * scale};
         }
-    }
-    const float scale = 1.0f / float(passes.size());
-    for (std::size_t i = 0; i < mean.pixelCount(); ++i) {
-        io::Rgba& m = mean.data()[i];
-        m = {m.r * scale, m.g * scale, m.b * scale, m.a * scale};
-    }
     return mean;
+}
+
+// The mean of the passes, each brought to `camera` first, and the error estimate of its
+// even and odd halves.
+FrameReference referenceAt(const std::vector<std::unique_ptr<render::RenderSession>>& passes,
+                           const scene::Camera& camera) {
+    std::vector<io::Image> all, halves[2];
+    for (std::size_t p = 0; p < passes.size(); ++p) {
+        passes[p]->setCamera(camera);
+        all.push_back(passes[p]->renderFrame().image);
+        halves[p % 2].push_back(all.back());
+    }
+    const io::Image a = meanOf(halves[0]), b = meanOf(halves[1]);
+    return {meanOf(all), rmse(a, b) / 2.0, lowpassRmse(a, b) / 2.0};
 }
 
 } // namespace
@@ -173,10 +182,12 @@ std::vector<MovingCameraRow> runMovingCamera(const vulkan::Context& ctx,
             plain.reset();
         }
         const io::Image frame = session.renderFrame().image;
-        const io::Image reference = referenceAt(passes, camera);
+        const FrameReference reference = referenceAt(passes, camera);
         auto row = [&](const std::string& name, const io::Image& image,
                        render::ReprojectionCounts counts) {
-            rows.push_back({f, name, rmse(image, reference), lowpassRmse(image, reference), counts});
+            rows.push_back({f, name, rmse(image, reference.image),
+                            lowpassRmse(image, reference.image), reference.rmseEstimate,
+                            reference.lowpassRmseEstimate, counts});
         };
         row("none", frame, {});
         row("reproject-clamp", clamped.downloadOutput(), clamped.counts());

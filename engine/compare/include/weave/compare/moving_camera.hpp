@@ -14,7 +14,7 @@
 // The reference of each frame is compare's random reference method (reference.hpp) at that
 // frame's camera: the mean of referenceSpp / 64 renders of the random scheme at 64 spp through
 // mask, seeds 1000001, 1000002 ..., one RenderSession per pass brought to each camera
-// (setCamera), not cached.
+// (setCamera), not cached; each row carries that reference's own error estimate.
 #pragma once
 
 #include <string>
@@ -57,6 +57,8 @@ struct MovingCameraRow {
     int frame = 0;
     std::string temporal;
     double rmse = 0, lowpassRmse = 0;
+    // The frame's reference's own error (reference.hpp: rmse of its even and odd halves / 2).
+    double referenceRmseEstimate = 0, referenceLowpassRmseEstimate = 0;
     render::ReprojectionCounts counts; // none: zeros
 };
 

@@ -16,7 +16,8 @@ DepthPass::DepthPass(const vulkan::Context& ctx, const RenderSession& session)
     depth_ = vulkan::createImage(ctx,
                                  {.format = kForwardDepthFormat,
                                   .extent = extent_,
-                                  .usage = Usage::eDepthStencilAttachment | Usage::eSampled},
+                                  .usage = Usage::eDepthStencilAttachment | Usage::eSampled |
+                                           Usage::eTransferSrc},
                                  "depth pass depth");
     pipeline_.emplace(ctx, session.plan(), session.gpuScene(),
                       ForwardPipelineDesc{.name = "depth pass", .depth = true, .layers = {layer()}});

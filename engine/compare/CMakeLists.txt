@@ -17,6 +17,7 @@ add_library(weave_compare STATIC
     src/sweep_rows.cpp
     src/random_scheme.cpp
     src/temporal_sweep.cpp
+    src/moving_camera.cpp
     src/scheme.cpp
     src/render_cache.cpp
     src/study.cpp

@@ -6,11 +6,11 @@
 // test hung until ctest's TIMEOUT). Without them the process dies at once with glibc's
 // message, and ctest names the test.
 #define CATCH_CONFIG_NO_POSIX_SIGNALS
+#include <cstdio>
+
 #include <catch2/catch.hpp>
 
-#include <cstdio>
 #include "skip.hpp"
-
 
 namespace {
 

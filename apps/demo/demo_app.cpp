@@ -1,10 +1,10 @@
 #include "demo_app.hpp"
+
 #include "demo_app_impl.hpp"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -17,6 +17,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "hud.hpp"
 #include "orbit_camera.hpp"
@@ -40,7 +42,6 @@ constexpr double kScriptedStep = 1.0 / 30.0;
 } // namespace
 
 namespace detail {
-
 
 DemoApp::DemoApp(const DemoOptions& options)
     : options_(options), catalogue_(TableCatalogue::load()),
@@ -162,7 +163,6 @@ void DemoApp::setMessage(std::string text) {
     messageTime_ = Clock::now();
     std::fprintf(stderr, "weave-demo: %s\n", message_.c_str());
 }
-
 
 std::string DemoApp::nextOutputName(const std::string& suffix) {
     std::filesystem::path p;

@@ -111,8 +111,8 @@ private:
     bool cameraDirty_ = false;
     bool showHelp_ = false;
     bool showHud_ = true;
-    bool showDevice_ = false;                 // the device page (d)
-    vulkan::DeviceCapabilities deviceCaps_;   // queried once at start-up
+    bool showDevice_ = false;               // the device page (d)
+    vulkan::DeviceCapabilities deviceCaps_; // queried once at start-up
     bool magnifier_ = false;
     int magnifierZoom_ = 6;
     double cursorX_ = 0, cursorY_ = 0;

@@ -1,6 +1,9 @@
 // DemoApp's window frame on the GPU: the panes' strips and the magnifier's insets blitted
 // from the panes' textures into the swapchain image, then the HUD on top (and the readback
 // of a screenshot frame).
+#include <algorithm>
+#include <cstddef>
+
 #include "demo_app.hpp"
 #include "demo_app_impl.hpp"
 #include "hud.hpp"
@@ -9,9 +12,6 @@
 #include "weave/vk/barriers.hpp"
 #include "weave/vk/context.hpp"
 #include "weave/vk/memory.hpp"
-
-#include <algorithm>
-#include <cstddef>
 
 namespace weave::demo {
 

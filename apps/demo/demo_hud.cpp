@@ -65,7 +65,7 @@ void DemoApp::drawHud(double frameMs, double cpuMs) {
         ImGui::Text("%s | %ux%u | frame %.1f ms (CPU %.2f) | camera %s | h: help",
                     ctx_->info().name.c_str(), swapchain_->extent().width,
                     swapchain_->extent().height, frameMs, cpuMs,
-                    !orbit_                   ? "fixed (pixel)"
+                    !orbit_                  ? "fixed (pixel)"
                     : animating_ && !paused_ ? "swinging"
                                              : "still");
         if (sceneMoves_)

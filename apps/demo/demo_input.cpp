@@ -50,8 +50,7 @@ void DemoApp::onKey(int key, int mods) {
         break;
     case GLFW_KEY_A:
         pane.cycleTemporal(dir);
-        setMessage("pane " + std::to_string(selected_ + 1) + ": temporal " +
-                   pane.temporalLabel());
+        setMessage("pane " + std::to_string(selected_ + 1) + ": temporal " + pane.temporalLabel());
         return;
     case GLFW_KEY_SPACE:
         if (!sceneMoves_ && !animating_) {

@@ -1,10 +1,10 @@
 #include "demo_options.hpp"
 
-#include <CLI/CLI.hpp>
-
 #include <cctype>
 #include <charconv>
 #include <filesystem>
+
+#include <CLI/CLI.hpp>
 
 #include "weave/resolve/filter.hpp"
 
@@ -46,7 +46,9 @@ bool parseWxH(const std::string& text, int& width, int& height) {
            parseInt(text.substr(x + 1), height);
 }
 
-std::vector<PaneSpec> defaultPanes() { return {{"accum-1x1-4", ""}, {"il-4x4-4", ""}, {"random", ""}}; }
+std::vector<PaneSpec> defaultPanes() {
+    return {{"accum-1x1-4", ""}, {"il-4x4-4", ""}, {"random", ""}};
+}
 
 std::vector<PaneSpec> defaultPanesFor(const scene::SceneFeatures& features) {
     if (features.hasMotion) return {{"accum-1x1-16-xyt", ""}, {"il-2x2-16-xyt", ""}};
@@ -84,7 +86,7 @@ render::RenderRequest paneRequest(const DemoOptions& options, const PaneSpec& sp
     request.settings.filter = resolve::parseFilter(options.filter);
     request.settings.shading = options.shading;
     request.settings.shadingCost = options.shadingCost;
-    request.settings.spp = 4; // ssaa / msaa panes; tables bring their own
+    request.settings.spp = 4;                         // ssaa / msaa panes; tables bring their own
     request.table = render::requestTable(spec.table); // a shipped name or a file, or random
     request.backendName = spec.backend;
     return request;

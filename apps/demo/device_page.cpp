@@ -23,7 +23,8 @@ void drawDevicePage(const vulkan::DeviceCapabilities& d, bool& open) {
     ImGui::SetNextWindowPos({12, 40}, ImGuiCond_Appearing);
     ImGui::Begin("device (d)", &open,
                  ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
-    ImGui::Text("%s (%s, Vulkan %s)", d.name.c_str(), std::string(vulkan::deviceTypeName(d.type)).c_str(),
+    ImGui::Text("%s (%s, Vulkan %s)", d.name.c_str(),
+                std::string(vulkan::deviceTypeName(d.type)).c_str(),
                 vulkan::versionString(d.apiVersion).c_str());
     ImGui::Text("driver %s %s, version %s", d.driverName.c_str(), d.driverInfo.c_str(),
                 vulkan::driverVersionString(d.vendorId, d.driverVersion).c_str());

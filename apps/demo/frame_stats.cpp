@@ -1,8 +1,8 @@
 #include "frame_stats.hpp"
 
-#include <algorithm>
-
 #include <time.h>
+
+#include <algorithm>
 
 namespace weave::demo {
 

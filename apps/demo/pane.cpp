@@ -32,9 +32,8 @@ void requireFormat(const vulkan::Context& ctx, vk::Format format, vk::FormatFeat
     const vk::FormatFeatureFlags have =
         ctx.physicalDevice().getFormatProperties(format).optimalTilingFeatures;
     if ((have & needed) != needed)
-        throw render::RenderError(ctx.info().name + " cannot use " +
-                                  vk::to_string(format) + " for " + use + " (has " +
-                                  vk::to_string(have) + ")");
+        throw render::RenderError(ctx.info().name + " cannot use " + vk::to_string(format) +
+                                  " for " + use + " (has " + vk::to_string(have) + ")");
 }
 
 std::uint32_t u32(int v) {
@@ -108,8 +107,8 @@ void Pane::makeTemporal() {
 void Pane::cycleTemporal(int dir) {
     constexpr std::array<temporal::TemporalMode, 3> modes = {
         temporal::TemporalMode::None, temporal::TemporalMode::Mean, temporal::TemporalMode::Ema};
-    const int at = static_cast<int>(std::find(modes.begin(), modes.end(), scheme_.temporal) -
-                                    modes.begin());
+    const int at =
+        static_cast<int>(std::find(modes.begin(), modes.end(), scheme_.temporal) - modes.begin());
     scheme_.temporal = modes[static_cast<std::size_t>((at + dir + 3) % 3)];
     makeTemporal(); // the pane's last frame has finished: nothing in flight uses the old one
 }
@@ -140,10 +139,9 @@ std::unique_ptr<render::RenderSession> Pane::makeSession(const PaneScheme& schem
     request.settings.filter = scheme.filter;
     request.settings.spp = scheme.spp;
     auto session = std::make_unique<render::RenderSession>(ctx_, request, scene);
-    session->setOutput(false, [this](const vk::raii::CommandBuffer& cmd,
-                                     const vulkan::Image& output, vk::ImageLayout layout) {
-        recordOutput(cmd, output, layout);
-    });
+    session->setOutput(false,
+                       [this](const vk::raii::CommandBuffer& cmd, const vulkan::Image& output,
+                              vk::ImageLayout layout) { recordOutput(cmd, output, layout); });
     return session;
 }
 

@@ -34,7 +34,8 @@ struct BenchFlags {
 };
 
 // --temporal: the modes with their parameters, validated (UsageError naming the flag).
-std::vector<temporal::TemporalOptions> temporalModes(const BenchFlags& f, const std::vector<std::string>& names) {
+std::vector<temporal::TemporalOptions> temporalModes(const BenchFlags& f,
+                                                     const std::vector<std::string>& names) {
     std::vector<temporal::TemporalOptions> modes;
     for (const std::string& name : names) {
         temporal::TemporalOptions m;
@@ -55,7 +56,8 @@ std::vector<std::string> splitList(const std::string& flag, const std::string& t
     std::string item;
     while (std::getline(stream, item, ','))
         if (!item.empty()) items.push_back(item);
-    if (items.empty()) throw UsageError(flag + ": expected a comma-separated list, got '" + text + "'");
+    if (items.empty())
+        throw UsageError(flag + ": expected a comma-separated list, got '" + text + "'");
     return items;
 }
 
@@ -87,22 +89,29 @@ void runBenchCommand(const BenchFlags& f) {
         for (const auto& item : splitList("--patterns", f.patterns)) {
             render::TableRequest table = render::requestTable(item); // names or files
             if (!table.hasTable())
-                throw UsageError("--patterns: '" + item + "' is not a table (random is a scheme of "
+                throw UsageError("--patterns: '" + item +
+                                 "' is not a table (random is a scheme of "
                                  "`weave render` and `weave compare`)");
             request.patterns.push_back(std::move(table));
         }
     }
     request.shadingCosts.clear();
     for (const auto& name : splitList("--shading-cost", f.shadingCosts)) {
-        if (name == "cheap") request.shadingCosts.push_back(render::ShadingCost::Cheap);
-        else if (name == "expensive") request.shadingCosts.push_back(render::ShadingCost::Expensive);
-        else throw UsageError("--shading-cost: '" + name + "' (expected cheap or expensive)");
+        if (name == "cheap")
+            request.shadingCosts.push_back(render::ShadingCost::Cheap);
+        else if (name == "expensive")
+            request.shadingCosts.push_back(render::ShadingCost::Expensive);
+        else
+            throw UsageError("--shading-cost: '" + name + "' (expected cheap or expensive)");
     }
     request.maskResolves.clear();
     for (const auto& name : splitList("--mask-resolve", f.maskResolves)) {
-        if (name == "auto") request.maskResolves.push_back(render::MaskResolve::Auto);
-        else if (name == "sample-buffer") request.maskResolves.push_back(render::MaskResolve::SampleBuffer);
-        else throw UsageError("--mask-resolve: '" + name + "' (expected auto or sample-buffer)");
+        if (name == "auto")
+            request.maskResolves.push_back(render::MaskResolve::Auto);
+        else if (name == "sample-buffer")
+            request.maskResolves.push_back(render::MaskResolve::SampleBuffer);
+        else
+            throw UsageError("--mask-resolve: '" + name + "' (expected auto or sample-buffer)");
     }
     request.sizes.clear();
     for (const auto& item : splitList("--size", f.size)) {
@@ -122,12 +131,14 @@ void runBenchCommand(const BenchFlags& f) {
 
     if (!f.temporal.empty()) {
         const auto rows = measure::runTemporalBench(
-            request, temporalModes(f, splitList("--temporal", f.temporal)), [](const measure::TemporalBenchRow& row) {
-                std::cerr << "weave bench: " << row.scene << " " << row.width << "x" << row.height << " "
-                          << row.backend << " " << row.spp << " spp " << row.temporal << ": " << row.temporalMs
-                          << " of " << row.frameMs << " ms\n";
+            request, temporalModes(f, splitList("--temporal", f.temporal)),
+            [](const measure::TemporalBenchRow& row) {
+                std::cerr << "weave bench: " << row.scene << " " << row.width << "x" << row.height
+                          << " " << row.backend << " " << row.spp << " spp " << row.temporal << ": "
+                          << row.temporalMs << " of " << row.frameMs << " ms\n";
                 if (row.validationMessages > 0)
-                    std::cerr << "weave bench: " << row.validationMessages << " validation message(s):\n"
+                    std::cerr << "weave bench: " << row.validationMessages
+                              << " validation message(s):\n"
                               << row.validationSummary << "\n";
             });
         measure::writeTemporalBenchTable(rows, std::cout);
@@ -140,8 +151,8 @@ void runBenchCommand(const BenchFlags& f) {
     }
     const auto rows = measure::runBench(request, [](const measure::BenchRow& row) {
         std::cerr << "weave bench: " << row.scene << " " << row.width << "x" << row.height << " "
-                  << row.backend << " " << row.pattern << " " << row.spp
-                  << " spp " << row.shadingCost << ": " << row.totalMs << " ms\n";
+                  << row.backend << " " << row.pattern << " " << row.spp << " spp "
+                  << row.shadingCost << ": " << row.totalMs << " ms\n";
     });
     std::vector<std::string> printed;
     for (const measure::BenchRow& row : rows)
@@ -165,27 +176,38 @@ void addBenchCommand(CLI::App& app, Actions& actions) {
     auto flags = std::make_shared<BenchFlags>();
     CLI::App* cmd = app.add_subcommand(
         "bench", "Time backends side by side (GPU timestamps), with ratios against ssaa");
-    cmd->add_option("--scenes", flags->scenes, "Comma-separated scenes (names or files)")->capture_default_str();
-    cmd->add_option("--backends", flags->backends, "Comma-separated backends")->capture_default_str();
-    cmd->add_option("--spp", flags->spp, "Comma-separated samples per pixel")->capture_default_str();
+    cmd->add_option("--scenes", flags->scenes, "Comma-separated scenes (names or files)")
+        ->capture_default_str();
+    cmd->add_option("--backends", flags->backends, "Comma-separated backends")
+        ->capture_default_str();
+    cmd->add_option("--spp", flags->spp, "Comma-separated samples per pixel")
+        ->capture_default_str();
     cmd->add_option("--patterns", flags->patterns,
                     "Comma-separated tables (shipped names or files) for mask, grids and "
                     "multipass, each at its own spp (default: the shipped table per --spp, "
                     "which then applies to ssaa and msaa only)");
-    cmd->add_option("--shading-cost", flags->shadingCosts, "cheap,expensive")->capture_default_str();
-    cmd->add_option("--mask-resolve", flags->maskResolves,
-                    "mask: auto (in the shade pass where the filter allows), sample-buffer, or both")
+    cmd->add_option("--shading-cost", flags->shadingCosts, "cheap,expensive")
         ->capture_default_str();
-    cmd->add_option("--size", flags->size, "Comma-separated image sizes WxH")->capture_default_str();
-    cmd->add_option("--repeat", flags->repeat, "Timed frames per configuration")->capture_default_str();
+    cmd->add_option(
+           "--mask-resolve", flags->maskResolves,
+           "mask: auto (in the shade pass where the filter allows), sample-buffer, or both")
+        ->capture_default_str();
+    cmd->add_option("--size", flags->size, "Comma-separated image sizes WxH")
+        ->capture_default_str();
+    cmd->add_option("--repeat", flags->repeat, "Timed frames per configuration")
+        ->capture_default_str();
     cmd->add_option("--warmup", flags->warmup, "Untimed frames first")->capture_default_str();
-    cmd->add_option("--rounds", flags->rounds, "Passes over the whole matrix")->capture_default_str();
+    cmd->add_option("--rounds", flags->rounds, "Passes over the whole matrix")
+        ->capture_default_str();
     cmd->add_option("--csv", flags->csv, "Also write the rows as CSV");
-    cmd->add_option("--temporal", flags->temporal,
-                    "Instead of the matrix: the temporal resolve's share of each frame, modes none, mean, "
-                    "ema (comma-separated), each pass timed in the frame's own command buffer");
-    cmd->add_option("--temporal-window", flags->temporalWindow, "--temporal mean's window")->capture_default_str();
-    cmd->add_option("--ema-alpha", flags->emaAlpha, "--temporal ema's alpha")->capture_default_str();
+    cmd->add_option(
+        "--temporal", flags->temporal,
+        "Instead of the matrix: the temporal resolve's share of each frame, modes none, mean, "
+        "ema (comma-separated), each pass timed in the frame's own command buffer");
+    cmd->add_option("--temporal-window", flags->temporalWindow, "--temporal mean's window")
+        ->capture_default_str();
+    cmd->add_option("--ema-alpha", flags->emaAlpha, "--temporal ema's alpha")
+        ->capture_default_str();
     cmd->add_option("--device", flags->device, "Vulkan device by name substring");
     cmd->add_flag("--validate", flags->validate, "Khronos validation layer on");
     actions.emplace_back(cmd, [flags] { runBenchCommand(*flags); });

@@ -1,10 +1,10 @@
 // The weave command line as a function: main() calls it, and so does the CLI fuzz target.
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <functional>
 #include <iosfwd>
+
+#include <CLI/CLI.hpp>
 
 namespace weave::cli {
 

@@ -1,8 +1,8 @@
 #include "cli_util.hpp"
 
 #include <charconv>
-#include <filesystem>
 #include <deque>
+#include <filesystem>
 #include <fstream>
 
 namespace weave::cli {

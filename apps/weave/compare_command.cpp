@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <functional>
-#include <set>
 #include <cstdio>
+#include <functional>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -36,9 +36,9 @@ struct CompareFlags {
     std::vector<std::string> scenes; // a study: every scene, each against its own reference
     std::vector<std::string> tables; // shipped names, files, generator specs
     std::vector<std::string> schemes{"accum", "interleaved", "random"}; // with --tables: accum
-    std::vector<std::string> backends; // empty: the scene's (compare::defaultBackends)
-    std::vector<int> spp;              // empty: the scene's (compare::defaultSpp)
-    std::vector<int> planes;           // volumes; empty: 20, 40, 128
+    std::vector<std::string> backends;     // empty: the scene's (compare::defaultBackends)
+    std::vector<int> spp;                  // empty: the scene's (compare::defaultSpp)
+    std::vector<int> planes;               // volumes; empty: 20, 40, 128
     std::vector<std::string> framebuffers; // volumes; empty: rgba8, rgba16f
     std::vector<std::string> filters{"box"};
     std::string size = "256x256";
@@ -71,7 +71,8 @@ void applyQuick(CompareFlags& f, const CLI::App& cmd) {
     if (!f.quick) return;
     if (cmd.count("--scene") == 0 && f.scenes.empty()) f.scene = "fence";
     if (f.scene.empty()) f.scene = f.scenes.front();
-    const Size2 size = parseSize("--size", cmd.count("--size") == 0 ? "128x128" : f.size, kMaxCompareSide);
+    const Size2 size =
+        parseSize("--size", cmd.count("--size") == 0 ? "128x128" : f.size, kMaxCompareSide);
     if (compare::loadSceneKind(f.scene, size.width, size.height) == compare::SceneKind::Flat) {
         if (cmd.count("--backends") == 0) f.backends = {"mask", "grids", "ssaa"};
         if (cmd.count("--spp") == 0) f.spp = {4, 16};
@@ -106,7 +107,8 @@ std::vector<render::TableRequest> requestTables(const std::vector<std::string>& 
             throw UsageError(std::string("--tables: ") + e.what());
         }
         if (!table.hasTable())
-            throw UsageError("--tables: '" + entry + "' is not a table (random is a scheme: "
+            throw UsageError("--tables: '" + entry +
+                             "' is not a table (random is a scheme: "
                              "--schemes random)");
         if (!names.insert(table.table->name).second)
             throw UsageError("--tables: '" + entry + "' is the table " + table.table->name +
@@ -120,7 +122,8 @@ compare::SweepRequest toRequest(const CompareFlags& f, const CLI::App& cmd) {
     if (f.scene.empty() && f.scenes.empty())
         throw UsageError("--scene or --scenes: a built-in scene name or a scene file is required");
     if (!f.scene.empty() && !f.scenes.empty())
-        throw UsageError("--scene and --scenes: give one scene with --scene or a list with --scenes");
+        throw UsageError(
+            "--scene and --scenes: give one scene with --scene or a list with --scenes");
     if (f.out.empty()) throw UsageError("--out: an output folder is required");
     compare::SweepRequest r;
     r.scene = f.scene.empty() ? f.scenes.front() : f.scene;
@@ -193,9 +196,10 @@ compare::SweepRequest toRequest(const CompareFlags& f, const CLI::App& cmd) {
     // Over frames the best image has spp x frames samples per pixel.
     std::vector<int> judged = r.spp;
     for (int& spp : judged) spp *= largestFrames(f.temporal);
-    r.reference.spp = f.referenceSpp > 0 ? f.referenceSpp : autoReferenceSpp(judged, r.reference.passSpp);
-    r.reference.cacheDir = f.cache.empty() ? std::filesystem::path(f.out) / ".cache"
-                                           : std::filesystem::path(f.cache);
+    r.reference.spp =
+        f.referenceSpp > 0 ? f.referenceSpp : autoReferenceSpp(judged, r.reference.passSpp);
+    r.reference.cacheDir =
+        f.cache.empty() ? std::filesystem::path(f.out) / ".cache" : std::filesystem::path(f.cache);
     // Pipelines compiled once per device, driver and shader build, beside the references.
     r.context.pipelineCacheDir = f.pipelineCache.empty() ? r.reference.cacheDir / "pipelines"
                                                          : std::filesystem::path(f.pipelineCache);
@@ -217,8 +221,9 @@ void runCompare(const CompareFlags& given, const CLI::App& cmd) {
         const std::vector<std::string> others = givenArguments(cmd);
         const std::string flag = given.job.empty() ? "--collect" : "--job";
         if (!others.empty())
-            throw UsageError(flag + ": takes no other options (the sweep's are in DIR/jobs.json): " +
-                             others.front());
+            throw UsageError(
+                flag +
+                ": takes no other options (the sweep's are in DIR/jobs.json): " + others.front());
         if (!given.job.empty()) return runJobOf(given.job.at(0), given.job.at(1));
         return collectFrom(given.collect);
     }
@@ -239,11 +244,13 @@ void runCompare(const CompareFlags& given, const CLI::App& cmd) {
                                        .device = given.device,
                                        .validate = given.validate},
                                       cmd);
-    if (!given.jobsPart.empty() && given.jobsPart != "collect" && given.jobsPart.rfind("job:", 0) != 0)
+    if (!given.jobsPart.empty() && given.jobsPart != "collect" &&
+        given.jobsPart.rfind("job:", 0) != 0)
         throw UsageError("--jobs-part: '" + given.jobsPart + "' is not job:ID or collect");
     CompareFlags flags = given;
     if (!flags.emitJobs.empty()) {
-        if (!flags.out.empty()) throw UsageError("--emit-jobs: DIR is the output folder; leave out --out");
+        if (!flags.out.empty())
+            throw UsageError("--emit-jobs: DIR is the output folder; leave out --out");
         if (!flags.temporal.frames.empty())
             throw UsageError("--emit-jobs: a sweep over frames (--frames) does not split into jobs "
                              "yet; run it in one process with --out");
@@ -278,8 +285,10 @@ void runCompare(const CompareFlags& given, const CLI::App& cmd) {
     }
     bar.finish();
     const compare::ReportOptions options{.plot = !flags.noPlot};
-    if (flags.scenes.empty()) compare::writeReport(results.front(), request, out, options);
-    else compare::writeStudyReport(results, out, options);
+    if (flags.scenes.empty())
+        compare::writeReport(results.front(), request, out, options);
+    else
+        compare::writeStudyReport(results, out, options);
 
     std::size_t rows = 0, skipped = 0;
     for (const compare::SweepResult& result : results) {
@@ -287,7 +296,8 @@ void runCompare(const CompareFlags& given, const CLI::App& cmd) {
         skipped += result.skipped.size();
         const std::string scene = compare::sceneLabel(result.request.scene);
         for (const compare::SkippedCombination& s : result.skipped) {
-            const std::string volume = s.planes > 0 ? ", " + std::to_string(s.planes) + " planes " + s.framebuffer : "";
+            const std::string volume =
+                s.planes > 0 ? ", " + std::to_string(s.planes) + " planes " + s.framebuffer : "";
             std::fprintf(stderr, "weave compare: skipped %s %s / %s, %d spp, %s%s: %s\n",
                          scene.c_str(), s.scheme.c_str(), s.backend.c_str(), s.spp,
                          s.filter.c_str(), volume.c_str(), s.reason.c_str());
@@ -303,8 +313,9 @@ void runCompare(const CompareFlags& given, const CLI::App& cmd) {
                              scene.c_str(), c.filter.c_str(), c.estimate, c.lowpassEstimate,
                              c.smallestRmse, c.smallestLowpassRmse);
     }
-    std::fprintf(stderr, "weave compare: wrote %s (%zu rows, %zu skipped), summary.csv, "
-                         "results.json, %sindex.html, images/, renders/\n",
+    std::fprintf(stderr,
+                 "weave compare: wrote %s (%zu rows, %zu skipped), summary.csv, "
+                 "results.json, %sindex.html, images/, renders/\n",
                  (out / "results.csv").string().c_str(), rows, skipped,
                  flags.noPlot ? "" : "error_vs_time.png, error_vs_cost.png, ");
 }
@@ -316,9 +327,10 @@ void addCompareCommand(CLI::App& app, Actions& actions) {
     CLI::App* cmd = app.add_subcommand(
         "compare", "Render a scene with every scheme x backend x spp x filter, score each "
                    "against a cached reference, write a table, a plot and an HTML report");
-    cmd->add_option("--scene", f->scene, "Built-in scene (zoneplate, checker-horizon, fence, "
-                                          "triangles; wheel: motion blur; marschner-lobb, "
-                                          "walnut: volumes) or a scene file (--quick: fence)");
+    cmd->add_option("--scene", f->scene,
+                    "Built-in scene (zoneplate, checker-horizon, fence, "
+                    "triangles; wheel: motion blur; marschner-lobb, "
+                    "walnut: volumes) or a scene file (--quick: fence)");
     cmd->add_option("--scenes", f->scenes,
                     "A study: several scenes (built-in names, scene JSON or glTF files, "
                     "comma-separated), each against its own cached reference, with a summary "
@@ -338,18 +350,21 @@ void addCompareCommand(CLI::App& app, Actions& actions) {
                     "rows of their own fixed patterns; default: mask, moving scenes grids and "
                     "multipass, volumes grids)")
         ->delimiter(',');
-    cmd->add_option("--spp", f->spp, "Samples per pixel (comma-separated; default 1,4,16, moving "
-                                      "scenes 16, volumes 1)")
+    cmd->add_option("--spp", f->spp,
+                    "Samples per pixel (comma-separated; default 1,4,16, moving "
+                    "scenes 16, volumes 1)")
         ->delimiter(',');
-    cmd->add_option("--planes", f->planes, "Volume scenes: slicing plane counts, a sweep axis "
-                                            "(comma-separated; default 20,40,128)")
+    cmd->add_option("--planes", f->planes,
+                    "Volume scenes: slicing plane counts, a sweep axis "
+                    "(comma-separated; default 20,40,128)")
         ->delimiter(',');
     cmd->add_option("--framebuffer", f->framebuffers,
                     "Volume scenes: rgba8, rgba16f, rgba32f, a sweep axis (comma-separated; "
                     "default rgba8,rgba16f)")
         ->delimiter(',');
-    cmd->add_option("--filters", f->filters, "box, tent, gaussian, mitchell, lanczos3 "
-                                              "(comma-separated, '-hdr' suffix allowed)")
+    cmd->add_option("--filters", f->filters,
+                    "box, tent, gaussian, mitchell, lanczos3 "
+                    "(comma-separated, '-hdr' suffix allowed)")
         ->delimiter(',')
         ->capture_default_str();
     cmd->add_option("--size", f->size, "Image size WxH")->capture_default_str();
@@ -360,15 +375,17 @@ void addCompareCommand(CLI::App& app, Actions& actions) {
                     "largest --spp, at least 256)")
         ->capture_default_str();
     addTemporalFlags(*cmd, f->temporal);
-    cmd->add_option("--repeat", f->repeat, "Timed frames per render (median)")->capture_default_str();
+    cmd->add_option("--repeat", f->repeat, "Timed frames per render (median)")
+        ->capture_default_str();
     cmd->add_option("--warmup", f->warmup, "Untimed frames first")->capture_default_str();
     cmd->add_option("--cache", f->cache, "Reference cache folder (default: OUT/.cache)");
     cmd->add_option("--pipeline-cache", f->pipelineCache,
                     "On-disk Vulkan pipeline cache folder (default: the --cache folder's "
                     "pipelines/)");
-    cmd->add_option("--out", f->out, "Output folder (a rerun of the same command resumes from "
-                                      "its renders/); required unless --emit-jobs, --job or "
-                                      "--collect");
+    cmd->add_option("--out", f->out,
+                    "Output folder (a rerun of the same command resumes from "
+                    "its renders/); required unless --emit-jobs, --job or "
+                    "--collect");
     cmd->add_option("--emit-jobs", f->emitJobs,
                     "Write the sweep as jobs for GNU parallel or Slurm into DIR, the output "
                     "folder (jobs.txt, references.txt, renders.txt, slurm.sbatch, jobs.json); "
@@ -386,8 +403,9 @@ void addCompareCommand(CLI::App& app, Actions& actions) {
         ->excludes("--job");
     cmd->add_option("--jobs-part", f->jobsPart, "internal: what --job and --collect run")
         ->group("");
-    cmd->add_flag("--quick", f->quick, "A small sweep: fence (unless --scene), mask, grids and "
-                                        "ssaa at 4 and 16 spp, 128x128, 2 seeds, 1 timed frame");
+    cmd->add_flag("--quick", f->quick,
+                  "A small sweep: fence (unless --scene), mask, grids and "
+                  "ssaa at 4 and 16 spp, 128x128, 2 seeds, 1 timed frame");
     cmd->add_flag("--no-plot", f->noPlot, "Do not draw error_vs_time.png (no matplotlib needed)");
     cmd->add_option("--device", f->device, "Vulkan device by name substring (or WEAVE_DEVICE)");
     cmd->add_flag("--validate", f->validate, "Khronos validation layer on (or WEAVE_VALIDATE=1)");

@@ -1,16 +1,18 @@
 #include "compare_jobs.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
 #include "cli_app.hpp"
 #include "cli_util.hpp"
 #include "job_threads.hpp"
 #include "weave/compare/report.hpp"
-
-#include <cstdio>
-#include <fcntl.h>
-#include <fstream>
-#include <nlohmann/json.hpp>
-#include <sstream>
-#include <unistd.h>
 
 namespace weave::cli {
 

@@ -10,12 +10,13 @@
 // hidden --jobs-part (job:ID or collect), so every job sees the request the user gave.
 #pragma once
 
-#include "weave/compare/jobs.hpp"
-
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "weave/compare/jobs.hpp"
 
 namespace weave::cli {
 

@@ -1,12 +1,12 @@
 #include "compare_moving_camera.hpp"
 
-#include "cli_util.hpp"
-#include "weave/compare/moving_camera.hpp"
-#include "weave/compare/sweep.hpp"
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+
+#include "cli_util.hpp"
+#include "weave/compare/moving_camera.hpp"
+#include "weave/compare/sweep.hpp"
 
 namespace weave::cli {
 
@@ -71,8 +71,9 @@ void runMovingCameraCompare(const MovingCameraFlags& f, const CLI::App& cmd) {
         }
         const std::vector<compare::MovingCameraRow>& rows = all.back();
         for (std::size_t i = 0; i + 2 < rows.size(); i += 3)
-            std::fprintf(stderr, "weave compare: %s frame %d rmse none %.4f, reprojected %.4f "
-                                 "(clamped %.4f)\n",
+            std::fprintf(stderr,
+                         "weave compare: %s frame %d rmse none %.4f, reprojected %.4f "
+                         "(clamped %.4f)\n",
                          table.c_str(), rows[i].frame, rows[i].rmse, rows[i + 2].rmse,
                          rows[i + 1].rmse);
     }
@@ -84,13 +85,13 @@ void runMovingCameraCompare(const MovingCameraFlags& f, const CLI::App& cmd) {
            "clamped,non_finite\n";
     for (std::size_t t = 0; t < tables.size(); ++t)
         for (const compare::MovingCameraRow& row : all[t])
-            out << request.scene << ',' << tables[t] << ','
-                << temporal::toString(request.variation) << ',' << request.path.toString() << ','
-                << request.cutAt << ',' << request.alpha << ',' << row.frame << ','
-                << row.temporal << ',' << row.rmse << ',' << row.lowpassRmse << ','
-                << row.referenceRmseEstimate << ',' << row.referenceLowpassRmseEstimate << ','
-                << row.counts.offScreen << ',' << row.counts.disoccluded << ','
-                << row.counts.clamped << ',' << row.counts.nonFinite << '\n';
+            out << request.scene << ',' << tables[t] << ',' << temporal::toString(request.variation)
+                << ',' << request.path.toString() << ',' << request.cutAt << ',' << request.alpha
+                << ',' << row.frame << ',' << row.temporal << ',' << row.rmse << ','
+                << row.lowpassRmse << ',' << row.referenceRmseEstimate << ','
+                << row.referenceLowpassRmseEstimate << ',' << row.counts.offScreen << ','
+                << row.counts.disoccluded << ',' << row.counts.clamped << ','
+                << row.counts.nonFinite << '\n';
     if (ctx.validationEnabled() && ctx.sharedValidationLog()->count() > 0)
         throw std::runtime_error(std::to_string(ctx.sharedValidationLog()->count()) +
                                  " validation message(s):\n" +

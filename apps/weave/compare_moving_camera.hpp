@@ -5,9 +5,10 @@
 // reproject).
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 namespace weave::cli {
 
@@ -15,7 +16,7 @@ struct MovingCameraFlags {
     std::string scene;
     std::vector<std::string> tables;
     std::string size;
-    std::vector<int> frames; // exactly one count
+    std::vector<int> frames;             // exactly one count
     std::vector<std::string> variations; // at most one
     std::vector<std::string> temporal;   // empty or ema
     float alpha = 0.1f;

@@ -1,8 +1,8 @@
 #include "compare_temporal_flags.hpp"
 
-#include "cli_util.hpp"
-
 #include <algorithm>
+
+#include "cli_util.hpp"
 
 namespace weave::cli {
 

@@ -3,11 +3,12 @@
 // compare's flags: they only fill SweepRequest's temporal fields.
 #pragma once
 
-#include "weave/compare/sweep.hpp"
-
-#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "weave/compare/sweep.hpp"
 
 namespace weave::cli {
 

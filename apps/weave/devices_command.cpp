@@ -2,15 +2,15 @@
 // VK_EXT_sample_locations), beside what weave emulates. The query is
 // vulkan::queryDeviceCapabilities (engine/vk); this file only parses, prints and checks the
 // validation log.
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "weave/vk/context.hpp"
@@ -107,9 +107,11 @@ void addDevicesCommand(CLI::App& app, Actions& actions) {
         "devices", "Each Vulkan device's native multisampling: sample counts, "
                    "VK_EXT_sample_locations grid sizes, sub-pixel bits, variable locations");
     cmd->add_flag("--json", flags->json, "One JSON object on stdout");
-    cmd->add_option("--device", flags->device,
-                    "The device weave would use, by name substring (or WEAVE_DEVICE); all are listed");
-    cmd->add_flag("--validate", flags->validate, "Khronos validation layer on (or WEAVE_VALIDATE=1)");
+    cmd->add_option(
+        "--device", flags->device,
+        "The device weave would use, by name substring (or WEAVE_DEVICE); all are listed");
+    cmd->add_flag("--validate", flags->validate,
+                  "Khronos validation layer on (or WEAVE_VALIDATE=1)");
     actions.emplace_back(cmd, [flags] { runDevices(*flags); });
 }
 

@@ -1,11 +1,12 @@
 #include "job_threads.hpp"
 
+#include <sched.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
-#include <sched.h>
-#include <unistd.h>
 #include <vector>
 
 namespace weave::cli {

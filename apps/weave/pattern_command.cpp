@@ -10,8 +10,8 @@
 #include "weave/samplepatterns/analysis.hpp"
 #include "weave/samplepatterns/generator.hpp"
 #include "weave/samplepatterns/standard_tables.hpp"
-#include "weave/samplepatterns/table_report.hpp"
 #include "weave/samplepatterns/table_io.hpp"
+#include "weave/samplepatterns/table_report.hpp"
 
 namespace weave::cli {
 
@@ -79,7 +79,8 @@ void runSpectrum(const SpectrumOptions& o) {
     if (o.periods > 0) view.periods = o.periods;
     if (o.maxFrequency > 0) view.maxFrequency = o.maxFrequency;
     const sp::Periodogram periodogram = sp::screenPeriodogram(table, view);
-    const sp::GrayImage picture = sp::renderLogPeriodogram(periodogram, sp::spectrumDotRadius(table, periodogram));
+    const sp::GrayImage picture =
+        sp::renderLogPeriodogram(periodogram, sp::spectrumDotRadius(table, periodogram));
     io::writePng8(picture.pixels, picture.width, picture.height, 1, o.output);
     if (!o.csv.empty()) {
         prepareOutputFile("--csv", o.csv);
@@ -104,15 +105,18 @@ void runStandard(const std::string& name, const std::string& output) {
 } // namespace
 
 void addPatternCommand(CLI::App& app, Actions& actions) {
-    CLI::App* pattern = app.add_subcommand("pattern", "Generate and analyse interleaved sample tables");
+    CLI::App* pattern =
+        app.add_subcommand("pattern", "Generate and analyse interleaved sample tables");
 
     auto generate = std::make_shared<GenerateOptions>();
     CLI::App* gen = pattern->add_subcommand("generate", "Generate a table and write it as JSON");
     gen->add_option("--tile", generate->tile, "Tile size WxH in pixels")->capture_default_str();
-    gen->add_option("--spp", generate->spp, "Samples per pixel (N = spp * Tw * Th)")->capture_default_str();
+    gen->add_option("--spp", generate->spp, "Samples per pixel (N = spp * Tw * Th)")
+        ->capture_default_str();
     gen->add_option("--method", generate->method, "bluenoise | jitter | halton | random | regular")
         ->capture_default_str();
-    gen->add_option("--dims", generate->dims, "xy[,t][,lens][,light][,slice]")->capture_default_str();
+    gen->add_option("--dims", generate->dims, "xy[,t][,lens][,light][,slice]")
+        ->capture_default_str();
     gen->add_option("--seed", generate->seed, "Random seed")->capture_default_str();
     gen->add_flag("--stratified", generate->stratified, "Exactly spp samples in every pixel");
     gen->add_option("--subpixel-bits", generate->subPixelBits,
@@ -131,15 +135,18 @@ void addPatternCommand(CLI::App& app, Actions& actions) {
     CLI::App* spec = pattern->add_subcommand(
         "spectrum", "Periodogram of the table tiled over the screen (the paper's Figure 1)");
     spec->add_option("table", spectrum->table, "Shipped table name or TABLE.json")->required();
-    spec->add_option("--periods", spectrum->periods, "Region side in units of lcm(Tw, Th) (default: the region nearest 64 px)");
-    spec->add_option("--max-frequency", spectrum->maxFrequency, "Highest frequency shown, cycles per pixel");
+    spec->add_option("--periods", spectrum->periods,
+                     "Region side in units of lcm(Tw, Th) (default: the region nearest 64 px)");
+    spec->add_option("--max-frequency", spectrum->maxFrequency,
+                     "Highest frequency shown, cycles per pixel");
     spec->add_option("-o,--output", spectrum->output, "Output spectrum.png")->required();
     spec->add_option("--csv", spectrum->csv, "Also write the radially averaged power spectrum");
     actions.emplace_back(spec, [spectrum] { runSpectrum(*spectrum); });
 
     auto standard = std::make_shared<std::pair<std::string, std::string>>();
     CLI::App* fixed = pattern->add_subcommand("standard", "Write a table fixed by a standard");
-    fixed->add_option("name", standard->first, "msaa4-standard (Vulkan's 4x locations)")->required();
+    fixed->add_option("name", standard->first, "msaa4-standard (Vulkan's 4x locations)")
+        ->required();
     fixed->add_option("-o,--output", standard->second, "Output TABLE.json")->required();
     actions.emplace_back(fixed, [standard] { runStandard(standard->first, standard->second); });
 

@@ -58,19 +58,18 @@ optimize::OptimizeOptions toOptions(const OptimizeFlags& f) {
 
 sp::InterleavedTable startTable(const OptimizeFlags& f) {
     const Size2 tile = parseSize("--tile", f.tile, sp::InterleavedTable::kMaxTileSize);
-    const std::string entry = f.init.empty() ? optimize::defaultStartTable(
-                                                   tile.width, tile.height, f.spp, f.subPixelBits)
-                                             : f.init;
+    const std::string entry =
+        f.init.empty() ? optimize::defaultStartTable(tile.width, tile.height, f.spp, f.subPixelBits)
+                       : f.init;
     const render::TableRequest request = render::requestTable(entry);
     if (!request.hasTable()) throw UsageError("--init: '" + entry + "' is not a table");
     const sp::InterleavedTable& t = *request.table;
     if (t.tileWidth != tile.width || t.tileHeight != tile.height ||
         t.samplesPerPixel() != double(f.spp) || t.subPixelBits != f.subPixelBits)
         throw UsageError("--init: table " + t.name + " is " + std::to_string(t.tileWidth) + "x" +
-                         std::to_string(t.tileHeight) + ", " +
-                         std::to_string(t.samplesPerPixel()) + " spp, " +
-                         std::to_string(t.subPixelBits) + " bits; --tile " + f.tile + " --spp " +
-                         std::to_string(f.spp) + " --subpixel-bits " +
+                         std::to_string(t.tileHeight) + ", " + std::to_string(t.samplesPerPixel()) +
+                         " spp, " + std::to_string(t.subPixelBits) + " bits; --tile " + f.tile +
+                         " --spp " + std::to_string(f.spp) + " --subpixel-bits " +
                          std::to_string(f.subPixelBits) + " asks for another");
     return t;
 }
@@ -178,8 +177,7 @@ void judgeAndPrint(const OptimizeFlags& f, const optimize::OptimizeOptions& o,
                 result.start.name.c_str());
     for (const optimize::HoldoutScene& s : judged.scenes)
         std::printf("  %-24s low-pass %.4f  RMSE %.4f  peak %.4f\n",
-                    compare::sceneLabel(s.scene).c_str(), s.lowpassRatio, s.rmseRatio,
-                    s.peakRatio);
+                    compare::sceneLabel(s.scene).c_str(), s.lowpassRatio, s.rmseRatio, s.peakRatio);
     std::printf("  %-24s low-pass %.4f  RMSE %.4f  peak %.4f\n", "geometric mean",
                 judged.lowpassRatio, judged.rmseRatio, judged.peakRatio);
     std::printf("against accum at %d spp (the study's summary, %s/summary.csv):\n", f.spp,
@@ -199,15 +197,19 @@ void addPatternOptimizeCommand(CLI::App& pattern, Actions& actions) {
                     "references) and judge it on held-out scenes");
     cmd->add_option("--tile", f->tile, "Tile size WxH in pixels")->capture_default_str();
     cmd->add_option("--spp", f->spp, "Samples per pixel")->capture_default_str();
-    cmd->add_option("--subpixel-bits", f->subPixelBits, "Lattice 1/2^B pixel")->capture_default_str();
-    cmd->add_option("--train", f->train, "Training scenes (built-ins, scene JSON, glTF; comma-separated)")
+    cmd->add_option("--subpixel-bits", f->subPixelBits, "Lattice 1/2^B pixel")
+        ->capture_default_str();
+    cmd->add_option("--train", f->train,
+                    "Training scenes (built-ins, scene JSON, glTF; comma-separated)")
         ->delimiter(',');
-    cmd->add_option("--holdout", f->holdout,
-                    "Held-out scenes, judged after the search with compare's study (comma-separated)")
+    cmd->add_option(
+           "--holdout", f->holdout,
+           "Held-out scenes, judged after the search with compare's study (comma-separated)")
         ->delimiter(',');
-    cmd->add_option("--compare-with", f->compareWith,
-                    "Tables judged beside it on the held-out scenes (default: the shipped xy tables "
-                    "of that spp)")
+    cmd->add_option(
+           "--compare-with", f->compareWith,
+           "Tables judged beside it on the held-out scenes (default: the shipped xy tables "
+           "of that spp)")
         ->delimiter(',');
     cmd->add_option("--init", f->init,
                     "Start table: name, file or generator spec (default: the shipped blue-noise "
@@ -215,7 +217,8 @@ void addPatternOptimizeCommand(CLI::App& pattern, Actions& actions) {
     cmd->add_option("--budget", f->budget, "Candidate evaluations")->capture_default_str();
     cmd->add_option("--seed", f->seed, "Seed of the moves")->capture_default_str();
     cmd->add_flag("--stratified", f->stratified, "Keep every sample in its stratum of its pixel");
-    cmd->add_option("--size", f->size, "Training (and held-out) image size WxH")->capture_default_str();
+    cmd->add_option("--size", f->size, "Training (and held-out) image size WxH")
+        ->capture_default_str();
     cmd->add_option("--temperature", f->temperature,
                     "Annealing temperature at the start, in objective units (0: greedy)")
         ->capture_default_str();
@@ -236,8 +239,9 @@ void addPatternOptimizeCommand(CLI::App& pattern, Actions& actions) {
     cmd->add_option("--emit-jobs", f->emitJobs,
                     "Render nothing: write DIR/references.txt, renders.txt (one restart per "
                     "seed), jobs.txt and slurm.sbatch for GNU parallel or Slurm");
-    cmd->add_option("--restarts", f->restarts, "With --emit-jobs: independent searches, seeds "
-                                               "SEED, SEED+1, ...")
+    cmd->add_option("--restarts", f->restarts,
+                    "With --emit-jobs: independent searches, seeds "
+                    "SEED, SEED+1, ...")
         ->capture_default_str();
     cmd->add_option("--collect", f->collect,
                     "The best of DIR's restarts (by training objective) to -o, judged on the "

@@ -18,8 +18,8 @@ namespace weave::cli {
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(OptimizeFlags, tile, spp, subPixelBits, train, holdout,
                                    compareWith, init, budget, seed, stratified, size, temperature,
-                                   rmseBound, peakWeight, referenceSpp, cache, report, name,
-                                   output, noPlot, validate, device, emitJobs, restarts, collect,
+                                   rmseBound, peakWeight, referenceSpp, cache, report, name, output,
+                                   noPlot, validate, device, emitJobs, restarts, collect,
                                    referencesOnly, asJob)
 
 namespace {
@@ -48,12 +48,18 @@ std::string number(double value) {
 // The search's own flags (what makes its table), as a quoted command line tail.
 std::string searchArguments(const OptimizeFlags& f, const std::vector<std::string>& train,
                             int referenceSpp) {
-    std::vector<std::string> args{
-        "--tile", f.tile, "--spp", std::to_string(f.spp), "--subpixel-bits",
-        std::to_string(f.subPixelBits), "--train", joined(train), "--budget",
-        std::to_string(f.budget), "--size", f.size, "--temperature", number(f.temperature),
-        "--rmse-bound", number(f.rmseBound), "--peak-weight", number(f.peakWeight),
-        "--reference-spp", std::to_string(referenceSpp), "--cache", f.cache, "--as-job"};
+    std::vector<std::string> args{"--tile",          f.tile,
+                                  "--spp",           std::to_string(f.spp),
+                                  "--subpixel-bits", std::to_string(f.subPixelBits),
+                                  "--train",         joined(train),
+                                  "--budget",        std::to_string(f.budget),
+                                  "--size",          f.size,
+                                  "--temperature",   number(f.temperature),
+                                  "--rmse-bound",    number(f.rmseBound),
+                                  "--peak-weight",   number(f.peakWeight),
+                                  "--reference-spp", std::to_string(referenceSpp),
+                                  "--cache",         f.cache,
+                                  "--as-job"};
     if (!f.init.empty()) args.insert(args.end(), {"--init", f.init});
     if (f.stratified) args.push_back("--stratified");
     if (f.validate) args.push_back("--validate");
@@ -81,8 +87,10 @@ void emitOptimizeJobs(const OptimizeFlags& given) {
     for (std::string& scene : f.holdout) scene = absoluteIfFile(scene);
     for (std::string& table : f.compareWith) table = absoluteIfFile(table);
     f.init = absoluteIfFile(f.init);
-    f.cache = (given.cache.empty() ? dir / "cache" : std::filesystem::absolute(given.cache)).string();
-    f.output = (given.output.empty() ? dir / "best.json" : std::filesystem::absolute(given.output)).string();
+    f.cache =
+        (given.cache.empty() ? dir / "cache" : std::filesystem::absolute(given.cache)).string();
+    f.output = (given.output.empty() ? dir / "best.json" : std::filesystem::absolute(given.output))
+                   .string();
     if (!given.report.empty()) f.report = std::filesystem::absolute(given.report).string();
     f.emitJobs.clear();
     // Everything a job would refuse is refused now, before anything is written.
@@ -121,8 +129,11 @@ void emitOptimizeJobs(const OptimizeFlags& given) {
     }
     compare::writeJobScripts(dir, references, restarts, "weave pattern optimize",
                              "weave pattern optimize --collect DIR.");
-    const nlohmann::json record = {{"format", kJobsFormat}, {"version", 1}, {"flags", f},
-                                   {"seeds", seeds}, {"restart_commands", restarts}};
+    const nlohmann::json record = {{"format", kJobsFormat},
+                                   {"version", 1},
+                                   {"flags", f},
+                                   {"seeds", seeds},
+                                   {"restart_commands", restarts}};
     std::ofstream(dir / "optimize.json") << record.dump(2) << "\n";
     std::fprintf(stderr,
                  "weave pattern optimize: wrote %s: %zu reference job(s) (references.txt), %d "
@@ -136,8 +147,9 @@ void collectOptimizeJobs(const std::string& given) {
     nlohmann::json record;
     try {
         std::ifstream in(dir / "optimize.json");
-        if (!in) throw UsageError("--collect: " + (dir / "optimize.json").string() +
-                                  " is missing: not a folder that --emit-jobs wrote");
+        if (!in)
+            throw UsageError("--collect: " + (dir / "optimize.json").string() +
+                             " is missing: not a folder that --emit-jobs wrote");
         record = nlohmann::json::parse(in);
         if (record.at("format") != kJobsFormat || record.at("version") != 1)
             throw UsageError("--collect: " + (dir / "optimize.json").string() +
@@ -177,26 +189,32 @@ void collectOptimizeJobs(const std::string& given) {
             }
         } catch (const std::exception& e) {
             ++missingCount;
-            const std::filesystem::path log = dir / "logs" / ("seed-" + std::to_string(seeds[i]) + ".log");
+            const std::filesystem::path log =
+                dir / "logs" / ("seed-" + std::to_string(seeds[i]) + ".log");
             missing += "\n  seed " + std::to_string(seeds[i]) + ": " +
                        (std::filesystem::exists(file) ? std::string(e.what()) : "no table yet") +
                        "\n    command: " + commands.at(i) + "\n" +
-                       (std::filesystem::exists(log) ? "    log " + log.string() + " ends:\n" + lastLines(log, 8) : "");
+                       (std::filesystem::exists(log)
+                            ? "    log " + log.string() + " ends:\n" + lastLines(log, 8)
+                            : "");
         }
     }
     if (missingCount > 0)
         throw UsageError("--collect: " + std::to_string(missingCount) + " of " +
-                         std::to_string(seeds.size()) + " restarts have no valid table (run "
-                         "their lines of renders.txt again):" + missing);
+                         std::to_string(seeds.size()) +
+                         " restarts have no valid table (run "
+                         "their lines of renders.txt again):" +
+                         missing);
     optimize::OptimizeResult result;
     result.table = *best;
     if (!f.name.empty()) result.table.name = f.name;
     result.start = startTable(f);
     writeTableAtomically(result.table, f.output);
-    std::fprintf(stderr, "weave pattern optimize: the best of %zu restarts is seed %llu (%s): "
-                         "wrote %s\n",
-                 seeds.size(), static_cast<unsigned long long>(bestSeed),
-                 result.table.name.c_str(), f.output.c_str());
+    std::fprintf(stderr,
+                 "weave pattern optimize: the best of %zu restarts is seed %llu (%s): "
+                 "wrote %s\n",
+                 seeds.size(), static_cast<unsigned long long>(bestSeed), result.table.name.c_str(),
+                 f.output.c_str());
     if (!f.holdout.empty()) judgeAndPrint(f, toOptions(f), result, f.output);
 }
 

@@ -20,7 +20,7 @@ namespace {
 struct RenderFlags {
     std::string scene;
     std::string pattern;
-    int spp = 0; // 0: the table's, or 4
+    int spp = 0;        // 0: the table's, or 4
     long long seed = 1; // --pattern random only
     std::string backend;
     std::string filter = "box";
@@ -28,7 +28,7 @@ struct RenderFlags {
     std::string shading = "per-sample";
     std::string shadingCost = "cheap";
     std::string maskResolve = "auto";
-    int planes = 128;                   // volume scenes
+    int planes = 128;                    // volume scenes
     std::string framebuffer = "rgba32f"; // volume scenes
     std::vector<std::string> outputs;
     bool json = false;
@@ -41,7 +41,8 @@ struct RenderFlags {
 constexpr int kMaxImageSide = 16384;
 
 render::RenderRequest toRequest(const RenderFlags& f) {
-    if (f.scene.empty()) throw UsageError("--scene: a built-in scene name or a scene file is required");
+    if (f.scene.empty())
+        throw UsageError("--scene: a built-in scene name or a scene file is required");
     render::RenderRequest request;
     request.scene = f.scene;
     render::RenderSettings& s = request.settings;
@@ -120,28 +121,33 @@ render::RenderRequest toRequest(const RenderFlags& f) {
 }
 
 void addSharedFlags(CLI::App* cmd, RenderFlags& f) {
-    cmd->add_option("--scene", f.scene, "Built-in scene (zoneplate, checker-horizon, fence, "
-                                         "triangles, marschner-lobb, walnut, ...) or a .json / "
-                                         ".gltf / .glb file")
+    cmd->add_option("--scene", f.scene,
+                    "Built-in scene (zoneplate, checker-horizon, fence, "
+                    "triangles, marschner-lobb, walnut, ...) or a .json / "
+                    ".gltf / .glb file")
         ->required();
-    cmd->add_option("--pattern", f.pattern, "Shipped table name, TABLE.json, or random (an "
-                                             "independent stratified pattern per pixel, mask "
-                                             "only; default: the shipped interleaved table for --spp)");
+    cmd->add_option("--pattern", f.pattern,
+                    "Shipped table name, TABLE.json, or random (an "
+                    "independent stratified pattern per pixel, mask "
+                    "only; default: the shipped interleaved table for --spp)");
     cmd->add_option("--seed", f.seed, "Seed of --pattern random (same seed, same image)")
         ->capture_default_str();
     cmd->add_option("--spp", f.spp, "Samples per pixel (default: the table's, else 4)");
     cmd->add_option("--backend", f.backend,
                     "mask | grids | multipass | ssaa | msaa (default: mask for xy tables, "
                     "grids for tables with more dimensions)");
-    cmd->add_option("--filter", f.filter, "box | tent | gaussian | mitchell | lanczos3, "
-                                           "'-hdr' suffix for the HDR-robust variant")
+    cmd->add_option("--filter", f.filter,
+                    "box | tent | gaussian | mitchell | lanczos3, "
+                    "'-hdr' suffix for the HDR-robust variant")
         ->capture_default_str();
     cmd->add_option("--size", f.size, "Image size WxH")->capture_default_str();
-    cmd->add_option("--shading", f.shading, "mask: per-sample (supersampling) or per-pixel "
-                                             "(multisampling: once per pixel and primitive)")
+    cmd->add_option("--shading", f.shading,
+                    "mask: per-sample (supersampling) or per-pixel "
+                    "(multisampling: once per pixel and primitive)")
         ->capture_default_str();
-    cmd->add_option("--shading-cost", f.shadingCost, "cheap | expensive (adds ALU work per "
-                                                      "shading evaluation, for benchmarks)")
+    cmd->add_option("--shading-cost", f.shadingCost,
+                    "cheap | expensive (adds ALU work per "
+                    "shading evaluation, for benchmarks)")
         ->capture_default_str();
     cmd->add_option("--mask-resolve", f.maskResolve,
                     "mask: auto (resolve in the shade pass where each pixel's gather list is its "
@@ -150,8 +156,9 @@ void addSharedFlags(CLI::App* cmd, RenderFlags& f) {
         ->capture_default_str();
     cmd->add_option("--planes", f.planes, "Volume scenes: view-aligned slicing planes")
         ->capture_default_str();
-    cmd->add_option("--framebuffer", f.framebuffer, "Volume scenes: rgba8 | rgba16f | rgba32f, the "
-                                                    "format the slices are blended in")
+    cmd->add_option("--framebuffer", f.framebuffer,
+                    "Volume scenes: rgba8 | rgba16f | rgba32f, the "
+                    "format the slices are blended in")
         ->capture_default_str();
     cmd->add_option("--device", f.device, "Vulkan device by name substring (or WEAVE_DEVICE)");
     cmd->add_flag("--validate", f.validate, "Khronos validation layer on (or WEAVE_VALIDATE=1)");
@@ -198,7 +205,8 @@ void addRenderCommands(CLI::App& app, Actions& actions) {
     cmd->add_option("-o,--output", render->outputs,
                     "Output image (.exr RGBA32F or .png sRGB); may be given more than once");
     cmd->add_flag("--json", render->json, "Print one JSON object: options, timings, cost");
-    cmd->add_option("--repeat", render->repeat, "Timed runs (median reported)")->capture_default_str();
+    cmd->add_option("--repeat", render->repeat, "Timed runs (median reported)")
+        ->capture_default_str();
     cmd->add_option("--warmup", render->warmup, "Untimed runs first")->capture_default_str();
     actions.emplace_back(cmd, [render] { runRender(*render); });
 

@@ -1,13 +1,13 @@
 // Continuous blue-noise relaxation on the tile torus, and the snap of its result to the
 // sub-pixel lattice (detail/relaxation.hpp).
-#include "prng.hpp"
-#include "weave/samplepatterns/detail/relaxation.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <unordered_set>
+
+#include "prng.hpp"
+#include "weave/samplepatterns/detail/relaxation.hpp"
 
 namespace weave::sp::detail {
 

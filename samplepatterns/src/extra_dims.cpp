@@ -1,11 +1,11 @@
 // Extra dimensions of generated tables (extra_dims.hpp).
 #include "extra_dims.hpp"
 
-#include "prng.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+
+#include "prng.hpp"
 
 namespace weave::sp::detail {
 

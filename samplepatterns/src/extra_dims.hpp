@@ -2,10 +2,10 @@
 // library; generator.cpp calls these after the positions are final and sorted.
 #pragma once
 
-#include "weave/samplepatterns/table.hpp"
-
 #include <cstdint>
 #include <vector>
+
+#include "weave/samplepatterns/table.hpp"
 
 namespace weave::sp::detail {
 

@@ -2,14 +2,14 @@
 // generator record.
 #include "weave/samplepatterns/generator.hpp"
 
-#include "extra_dims.hpp"
-#include "prng.hpp"
-#include "weave/samplepatterns/detail/relaxation.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <tuple>
 #include <unordered_set>
+
+#include "extra_dims.hpp"
+#include "prng.hpp"
+#include "weave/samplepatterns/detail/relaxation.hpp"
 
 namespace weave::sp {
 

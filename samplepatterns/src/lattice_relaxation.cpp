@@ -1,13 +1,13 @@
 // Discrete blue-noise relaxation on the sub-pixel lattice (detail/relaxation.hpp): void and
 // cluster moves under a toroidal soft-disk energy, with argmax/argmin trees so that each
 // move costs O(kernel taps * log(lattice points)).
-#include "weave/samplepatterns/detail/relaxation.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+
+#include "weave/samplepatterns/detail/relaxation.hpp"
 
 namespace weave::sp::detail {
 

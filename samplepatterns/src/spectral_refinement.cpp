@@ -3,13 +3,13 @@
 // A relaxed pattern of a few hundred samples on a torus tends to crystallise: a handful of
 // tile harmonics carry a large share of the power, and tiling turns them into the very
 // regular-grid aliasing that interleaving is meant to break up (the paper's Figure 1).
-#include "portable_math.hpp"
-#include "prng.hpp"
-#include "weave/samplepatterns/detail/relaxation.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <unordered_set>
+
+#include "portable_math.hpp"
+#include "prng.hpp"
+#include "weave/samplepatterns/detail/relaxation.hpp"
 
 namespace weave::sp::detail {
 

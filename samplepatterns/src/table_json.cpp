@@ -13,7 +13,8 @@ namespace {
 
 using Json = nlohmann::json;
 
-[[noreturn]] void fail(const std::string& where, const std::string& field, const std::string& what) {
+[[noreturn]] void fail(const std::string& where, const std::string& field,
+                       const std::string& what) {
     throw TableError(where + ": " + field + ": " + what);
 }
 
@@ -100,12 +101,13 @@ Sample parseSample(const Json& value, const DimSet& dims, const std::string& whe
     if (dims.t) s.t = number(member(value, "t", where, field), where, field + ".t");
     if (dims.lens) s.lens = pair(member(value, "lens", where, field), where, field + ".lens");
     if (dims.light) s.light = pair(member(value, "light", where, field), where, field + ".light");
-    if (dims.slice)
-        s.slice = number(member(value, "slice", where, field), where, field + ".slice");
+    if (dims.slice) s.slice = number(member(value, "slice", where, field), where, field + ".slice");
     return s;
 }
 
-std::string numberText(double v) { return Json(v).dump(); }
+std::string numberText(double v) {
+    return Json(v).dump();
+}
 
 std::string pairText(const std::array<double, 2>& p) {
     return "[" + numberText(p[0]) + ", " + numberText(p[1]) + "]";
@@ -115,12 +117,13 @@ std::string pairText(const std::array<double, 2>& p) {
 
 InterleavedTable tableFromJson(const Json& document, const std::string& where) {
     if (!document.is_object()) fail(where, "(document)", "expected a JSON object");
-    rejectUnknownKeys(document,
-                      {"format", "version", "name", "tile", "subPixelBits", "dims", "samples",
-                       "generator"},
-                      where, "");
+    rejectUnknownKeys(
+        document,
+        {"format", "version", "name", "tile", "subPixelBits", "dims", "samples", "generator"},
+        where, "");
     const Json& format = member(document, "format", where, "");
-    if (format != "weave-table") fail(where, "format", "expected \"weave-table\", got " + format.dump());
+    if (format != "weave-table")
+        fail(where, "format", "expected \"weave-table\", got " + format.dump());
     const int version = integer(member(document, "version", where, ""), where, "version");
     if (version != 1) fail(where, "version", "unsupported version " + std::to_string(version));
 
@@ -132,7 +135,8 @@ InterleavedTable tableFromJson(const Json& document, const std::string& where) {
     if (!tile.is_array() || tile.size() != 2) fail(where, "tile", "expected [Tw, Th]");
     table.tileWidth = integer(tile[0], where, "tile[0]");
     table.tileHeight = integer(tile[1], where, "tile[1]");
-    table.subPixelBits = integer(member(document, "subPixelBits", where, ""), where, "subPixelBits");
+    table.subPixelBits =
+        integer(member(document, "subPixelBits", where, ""), where, "subPixelBits");
     table.dims = parseDims(member(document, "dims", where, ""), where);
 
     const Json& samples = member(document, "samples", where, "");
@@ -231,8 +235,8 @@ std::vector<std::string> shippedTableNames() {
 }
 
 InterleavedTable loadTable(const std::string& nameOrPath) {
-    const bool looksLikePath = nameOrPath.find('/') != std::string::npos ||
-                               nameOrPath.ends_with(".json");
+    const bool looksLikePath =
+        nameOrPath.find('/') != std::string::npos || nameOrPath.ends_with(".json");
     if (looksLikePath) return readTableFile(nameOrPath);
     const std::filesystem::path shipped =
         std::filesystem::path(shippedTablesDir()) / (nameOrPath + ".json");

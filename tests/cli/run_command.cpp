@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+
 #include "test_files.hpp"
 
 namespace weave::test {

@@ -1,12 +1,12 @@
 // weave bench through the real binary: the bandwidth columns and the size list.
-#include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "run_command.hpp"
 
@@ -52,7 +52,8 @@ TEST_CASE("bench measures the resolve's bandwidth against a copy in the same run
     INFO(r.err);
     REQUIRE(r.status == 0);
     BenchCsv csv(dir + "/b.csv");
-    for (const char* name : {"width", "height", "resolve_share", "resolve_gbps", "copy_gbps", "modelled_primitives"})
+    for (const char* name :
+         {"width", "height", "resolve_share", "resolve_gbps", "copy_gbps", "modelled_primitives"})
         REQUIRE(csv.column.count(name) == 1);
     int rows = 0, gridsRows = 0;
     for (const std::vector<std::string>& f : csv.rows) {
@@ -85,7 +86,8 @@ TEST_CASE("bench runs mask with both resolves side by side when asked") {
     const std::string dir = freshTempDir("bench-mask-resolve");
     const auto r = runWeave("bench --scenes triangles --backends mask,ssaa --spp 4 --size 32x32 "
                             "--shading-cost cheap --mask-resolve auto,sample-buffer --repeat 1 "
-                            "--warmup 0 --csv " + dir + "/b.csv");
+                            "--warmup 0 --csv " +
+                            dir + "/b.csv");
     INFO(r.err);
     REQUIRE(r.status == 0);
     BenchCsv csv(dir + "/b.csv");

@@ -1,16 +1,15 @@
 // `weave compare` through the real binary on tiny sizes: the files of DESIGN.md section 7,
 // and one clear line with a non-zero exit, and no results.csv, for every kind of bad input.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include "run_command.hpp"
+#include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "run_command.hpp"
 #include "weave/io/image_io.hpp"
 
 using weave::test::freshTempDir;
@@ -33,20 +32,41 @@ std::string firstLine(const std::string& path) {
 
 TEST_CASE("compare writes results.csv, results.json, the plot, index.html and the images") {
     const std::string dir = freshTempDir("compare");
-    const auto r = runWeave(kTiny + "--schemes accum,interleaved,random --backends mask,msaa "
-                                    "--out " + dir + "/out");
+    const auto r = runWeave(kTiny +
+                            "--schemes accum,interleaved,random --backends mask,msaa "
+                            "--out " +
+                            dir + "/out");
     INFO(r.err);
     REQUIRE(r.status == 0);
     const std::string out = dir + "/out";
     const std::string header = firstLine(out + "/results.csv");
-    for (const char* column :
-         {"scene", "scheme", "pattern", "backend", "filter", "spp", "width", "height", "raster_ms",
-          "resolve_ms", "total_ms", "rmse", "psnr", "ssim", "lowpass_rmse",
-          "modelled_samples_shaded", "seeds", "rmse_std", "spectrum_peak_ratio", "hw_primitives",
-          "hw_coverage_tests", "hw_samples_shaded", "hw_resolve_bytes", "hw_table_bits"})
+    for (const char* column : {"scene",
+                               "scheme",
+                               "pattern",
+                               "backend",
+                               "filter",
+                               "spp",
+                               "width",
+                               "height",
+                               "raster_ms",
+                               "resolve_ms",
+                               "total_ms",
+                               "rmse",
+                               "psnr",
+                               "ssim",
+                               "lowpass_rmse",
+                               "modelled_samples_shaded",
+                               "seeds",
+                               "rmse_std",
+                               "spectrum_peak_ratio",
+                               "hw_primitives",
+                               "hw_coverage_tests",
+                               "hw_samples_shaded",
+                               "hw_resolve_bytes",
+                               "hw_table_bits"})
         CHECK_THAT(header, Catch::Contains(column));
     const auto j = nlohmann::json::parse(std::ifstream(out + "/results.json"));
-    CHECK(j["rows"].size() == 4); // accum, interleaved, random via mask; msaa's own pattern
+    CHECK(j["rows"].size() == 4);       // accum, interleaved, random via mask; msaa's own pattern
     for (const auto& row : j["rows"]) { // 32x32 pixels, 4 samples each, whatever the pattern
         INFO(row["pattern"]);
         CHECK(row["hardware_cost"]["coverage_tests"] == 32 * 32 * 4);
@@ -56,9 +76,10 @@ TEST_CASE("compare writes results.csv, results.json, the plot, index.html and th
     REQUIRE(j["references"].size() == 1);
     CHECK(j["references"][0].contains("rmse_estimate"));
     CHECK(j["references"][0].contains("converged"));
-    for (const char* image : {"triangles_accum-1x1-4_mask_box_4.exr", "triangles_il-4x4-4_mask_box_4.exr",
-                              "triangles_random_mask_box_4.exr", "triangles_msaa4-standard_msaa_box_4.exr",
-                              "triangles_reference_box.exr"}) {
+    for (const char* image :
+         {"triangles_accum-1x1-4_mask_box_4.exr", "triangles_il-4x4-4_mask_box_4.exr",
+          "triangles_random_mask_box_4.exr", "triangles_msaa4-standard_msaa_box_4.exr",
+          "triangles_reference_box.exr"}) {
         INFO(image);
         CHECK(weave::io::readExr(out + "/images/" + image).width() == 32);
     }
@@ -71,8 +92,10 @@ TEST_CASE("compare writes results.csv, results.json, the plot, index.html and th
     CHECK(std::filesystem::exists(out + "/images/triangles_il-4x4-4_mask_box_4.inset1.png"));
 
     // Again: the reference comes from the cache, and the table is the same but for timings.
-    const auto again = runWeave(kTiny + "--schemes accum,interleaved,random --backends mask,msaa "
-                                        "--no-plot --out " + out);
+    const auto again = runWeave(kTiny +
+                                "--schemes accum,interleaved,random --backends mask,msaa "
+                                "--no-plot --out " +
+                                out);
     INFO(again.err);
     REQUIRE(again.status == 0);
     CHECK_THAT(again.err, Catch::Contains("from the cache"));
@@ -120,7 +143,8 @@ TEST_CASE("compare rejects bad input with one line and writes no results") {
 TEST_CASE("compare refuses an output folder it cannot write") {
     const std::string dir = freshTempDir("compare-unwritable");
     std::ofstream(dir + "/file") << "not a folder\n";
-    const auto r = runWeave("compare --scene triangles --size 16x16 --no-plot --out " + dir + "/file/out");
+    const auto r =
+        runWeave("compare --scene triangles --size 16x16 --no-plot --out " + dir + "/file/out");
     CHECK(r.status != 0);
     CHECK_THAT(r.err, Catch::Contains("--out"));
     std::filesystem::remove_all(dir);
@@ -141,10 +165,12 @@ TEST_CASE("compare sweeps a volume over planes and framebuffers, plotted against
     const std::string dir = freshTempDir("compare-volume");
     const std::string out = dir + "/out";
     const auto r = runWeave("compare --scene marschner-lobb --size 24x24 --planes 8,16 "
-                            "--framebuffer rgba8 --repeat 1 --warmup 0 --validate --out " + out);
+                            "--framebuffer rgba8 --repeat 1 --warmup 0 --validate --out " +
+                            out);
     INFO(r.err);
     REQUIRE(r.status == 0);
-    CHECK_THAT(firstLine(out + "/results.csv"), Catch::Contains(",image,planes,framebuffer,frames,"));
+    CHECK_THAT(firstLine(out + "/results.csv"),
+               Catch::Contains(",image,planes,framebuffer,frames,"));
     const auto j = nlohmann::json::parse(std::ifstream(out + "/results.json"));
     CHECK(j["validation_messages"] == 0);
     REQUIRE(j["rows"].size() == 4); // accum and interleaved through grids, at 8 and 16 planes
@@ -156,7 +182,8 @@ TEST_CASE("compare sweeps a volume over planes and framebuffers, plotted against
     REQUIRE(j["references"].size() == 2); // one per table: the rays it casts
     CHECK(j["references"][0]["method"] == "volume-rays");
     CHECK(j["skipped"].size() == 2); // random, at each plane count
-    CHECK(std::filesystem::exists(out + "/images/marschner-lobb_il-4x4-1-xys_grids_box_1_16p_rgba8.exr"));
+    CHECK(std::filesystem::exists(out +
+                                  "/images/marschner-lobb_il-4x4-1-xys_grids_box_1_16p_rgba8.exr"));
     CHECK(std::filesystem::file_size(out + "/error_vs_time.png") > 1000);
     std::filesystem::remove_all(dir);
 }

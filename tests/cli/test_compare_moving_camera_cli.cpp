@@ -1,13 +1,13 @@
 // weave compare --camera-path through the real binary: a tiny run's moving_camera.csv, and one
 // clear line with a non-zero exit, and no file, for every kind of bad input.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "run_command.hpp"
 
@@ -33,7 +33,8 @@ std::vector<std::vector<std::string>> readCsv(const std::string& path) {
 TEST_CASE("compare --camera-path writes a row per frame and resolve") {
     const std::string dir = freshTempDir("compare-camera-path");
     const auto r = runWeave("compare --scene fence --size 32x32 --frames 3 --camera-path yaw:1 "
-                            "--camera-cut 2 --reference-spp 128 --validate --out " + dir);
+                            "--camera-cut 2 --reference-spp 128 --validate --out " +
+                            dir);
     INFO(r.err);
     REQUIRE(r.status == 0);
     const auto rows = readCsv(dir + "/moving_camera.csv");
@@ -84,7 +85,8 @@ TEST_CASE("compare --camera-path rejects bad input with one line and writes no f
         CHECK_FALSE(std::filesystem::exists(dir + "/out/moving_camera.csv"));
     }
     const auto pixel = runWeave("compare --scene zoneplate --size 16x16 --frames 2 --camera-path "
-                                "yaw:1 --out " + dir + "/out");
+                                "yaw:1 --out " +
+                                dir + "/out");
     CHECK(pixel.status != 0);
     CHECK_THAT(pixel.err, Catch::Contains("pixel camera"));
     std::filesystem::remove_all(dir);

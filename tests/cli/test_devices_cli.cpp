@@ -1,10 +1,10 @@
 // `weave devices` through the real binary: every device's native multisampling, with the
 // device weave uses marked, as text and as JSON, under the validation layer.
-#include <catch2/catch.hpp>
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <string>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
 

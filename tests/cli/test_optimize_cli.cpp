@@ -1,14 +1,14 @@
 // `weave pattern optimize` through the real binary (issue 20): a small search that writes a
 // valid table and judges it on a held-out scene with compare's study, which the printed
 // `weave compare` command reruns to the same summary; one clear line for each bad input.
-#include "run_command.hpp"
-
-#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include <catch2/catch.hpp>
+
+#include "run_command.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 
 using Catch::Contains;
@@ -24,14 +24,17 @@ std::string fileText(const std::filesystem::path& path) {
     return s.str();
 }
 
-const std::string kSmall = "pattern optimize --size 48x48 --reference-spp 256 --validate --no-plot ";
+const std::string kSmall =
+    "pattern optimize --size 48x48 --reference-spp 256 --validate --no-plot ";
 
 } // namespace
 
 TEST_CASE("pattern optimize: a table, its held-out study, and the command that reruns it") {
     const std::string dir = freshTempDir("optimize-cli");
-    const auto r = runWeave(kSmall + "--train fence,triangles --holdout checker-horizon --budget 40 "
-                                     "--seed 4 -o " + dir + "/opt.json");
+    const auto r = runWeave(kSmall +
+                            "--train fence,triangles --holdout checker-horizon --budget 40 "
+                            "--seed 4 -o " +
+                            dir + "/opt.json");
     INFO(r.err);
     REQUIRE(r.status == 0);
     CHECK_THAT(r.err, Contains("40/40 evaluations") && Contains("history 1.000") &&
@@ -48,8 +51,8 @@ TEST_CASE("pattern optimize: a table, its held-out study, and the command that r
     // against accum, in the study's format.
     const std::string study = dir + "/opt-holdout";
     const std::string summary = fileText(study + "/summary.csv");
-    for (const char* pattern : {"il-4x4-4-opt-s4", "il-4x4-4", "il-2x2-4", "il-8x8-4",
-                                "msaa4-standard", "accum-1x1-4"})
+    for (const char* pattern :
+         {"il-4x4-4-opt-s4", "il-4x4-4", "il-2x2-4", "il-8x8-4", "msaa4-standard", "accum-1x1-4"})
         CHECK_THAT(summary, Contains(std::string("\n") + pattern + ",mask,box,4,"));
     CHECK_THAT(r.out, Contains("held-out scenes: il-4x4-4-opt-s4 against il-4x4-4") &&
                           Contains("checker-horizon") && Contains("geometric mean"));
@@ -80,7 +83,8 @@ TEST_CASE("pattern optimize: bad input is one line naming the culprit") {
         CHECK_FALSE(std::filesystem::exists(dir + "/t.json"));
     };
     refused("--train no-such-scene", "no-such-scene");
-    refused("--train fence --holdout grass,fence", "--holdout: scene 'fence' is also a training scene");
+    refused("--train fence --holdout grass,fence",
+            "--holdout: scene 'fence' is also a training scene");
     refused("--train fence --budget 0", "--budget: 0 must be at least 1");
     refused("--train ''", "--train");
     refused("--train fence --init il-8x8-4", "--init: table il-8x8-4 is 8x8");
@@ -94,7 +98,8 @@ TEST_CASE("pattern optimize: bad input is one line naming the culprit") {
     refused("--train fence --emit-jobs " + dir + "/jobs --stratified", "is not stratified");
     const auto collect = runWeave("pattern optimize --collect " + dir + "/nothing-here");
     CHECK(collect.status != 0);
-    CHECK_THAT(collect.err, Contains("optimize.json is missing: not a folder that --emit-jobs wrote"));
+    CHECK_THAT(collect.err,
+               Contains("optimize.json is missing: not a folder that --emit-jobs wrote"));
     const auto mixed = runWeave("pattern optimize --collect " + dir + " --budget 3");
     CHECK(mixed.status != 0);
     CHECK_THAT(mixed.err, Contains("--collect: takes no other option"));

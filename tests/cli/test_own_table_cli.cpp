@@ -1,8 +1,6 @@
 // Bring your own table (issue 17, part 3): a table file renders, plans and benches through
 // every backend that takes a table, exactly as the same table under a shipped name, and a
 // bad table file is one line naming the file and the culprit. The real binary, validated.
-#include <catch2/catch.hpp>
-
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -10,9 +8,10 @@
 #include <map>
 #include <string>
 
-#include "run_command.hpp"
+#include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "run_command.hpp"
 #include "weave/io/image_io.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 
@@ -43,7 +42,8 @@ nlohmann::json render(const std::string& arguments) {
 }
 
 // `table` under another name in `path`.
-void writeRenamed(weave::sp::InterleavedTable table, const std::string& name, const std::string& path) {
+void writeRenamed(weave::sp::InterleavedTable table, const std::string& name,
+                  const std::string& path) {
     table.name = name;
     weave::sp::writeTableFile(table, path);
 }
@@ -55,7 +55,9 @@ std::string shippedFile(const std::string& name) {
 // WEAVE_TABLES_DIR for the commands run while it lives (the child inherits the environment).
 class TablesDirOverride {
 public:
-    explicit TablesDirOverride(const std::string& dir) { ::setenv("WEAVE_TABLES_DIR", dir.c_str(), 1); }
+    explicit TablesDirOverride(const std::string& dir) {
+        ::setenv("WEAVE_TABLES_DIR", dir.c_str(), 1);
+    }
     ~TablesDirOverride() { ::unsetenv("WEAVE_TABLES_DIR"); }
     TablesDirOverride(const TablesDirOverride&) = delete;
     TablesDirOverride& operator=(const TablesDirOverride&) = delete;
@@ -90,20 +92,21 @@ TEST_CASE("a generated table file renders and plans through mask, grids and mult
     for (const char* backend : kTableBackends) {
         INFO(backend);
         const std::string file = dir + "/" + backend + "-file.exr";
-        const nlohmann::json j =
-            render("--backend " + std::string(backend) + " --pattern " + dir + "/t.json -o " + file);
+        const nlohmann::json j = render("--backend " + std::string(backend) + " --pattern " + dir +
+                                        "/t.json -o " + file);
         CHECK(j["pattern"] == table.name); // the file's own table, not a lookup of its name
         CHECK(j["backend"] == backend);
         CHECK(j["hardware_cost"]["table_bits"] == expectedBits);
         CHECK(j["hardware_cost"]["coverage_tests"] == expectedTests);
-        CHECK(j["hardware_cost"]["primitives"] == j["modelled_cost"]["primitives"].get<std::uint64_t>() /
-                                                       (std::string(backend) == "mask" ? 1 : table.sampleCount()));
+        CHECK(j["hardware_cost"]["primitives"] ==
+              j["modelled_cost"]["primitives"].get<std::uint64_t>() /
+                  (std::string(backend) == "mask" ? 1 : table.sampleCount()));
         if (std::string(backend) == "mask") // the one backend that counts what it shades
             CHECK(j["hardware_cost"]["samples_shaded"] == j["modelled_cost"]["samples_shaded"]);
         else
             CHECK_FALSE(j["hardware_cost"].contains("samples_shaded"));
-        const auto plan = runWeave("plan --scene fence --size 42x30 --backend " + std::string(backend) +
-                                   " --pattern " + dir + "/t.json");
+        const auto plan = runWeave("plan --scene fence --size 42x30 --backend " +
+                                   std::string(backend) + " --pattern " + dir + "/t.json");
         INFO(plan.err);
         REQUIRE(plan.status == 0);
         const auto p = nlohmann::json::parse(plan.out);
@@ -131,7 +134,8 @@ TEST_CASE("a shipped table copied to a file under another name gives the shipped
     for (const char* backend : kTableBackends) {
         INFO(backend);
         const std::string b = std::string(" --backend ") + backend;
-        const nlohmann::json j = render(b + " --pattern " + dir + "/copy.json -o " + dir + "/copy.exr");
+        const nlohmann::json j =
+            render(b + " --pattern " + dir + "/copy.json -o " + dir + "/copy.exr");
         CHECK(j["pattern"] == "my-copy");
         render(b + " --pattern il-4x4-4 -o " + dir + "/shipped.exr");
         CHECK(sameImage(dir + "/copy.exr", dir + "/shipped.exr"));
@@ -163,11 +167,15 @@ TEST_CASE("a table file named like a shipped table is read from the file") {
 TEST_CASE("bench --patterns renders every table-taking backend with each table") {
     const std::string dir = freshTempDir("byot-bench");
     REQUIRE(runWeave("pattern generate --tile 4x4 --spp 4 --method bluenoise --seed 5 -o " + dir +
-                     "/t.json").status == 0);
+                     "/t.json")
+                .status == 0);
     const std::string name = weave::sp::readTableFile(dir + "/t.json").name;
     const auto r = runWeave("bench --scenes fence --backends ssaa,mask,grids,multipass --spp 4 "
-                            "--patterns " + dir + "/t.json,il-4x4-4 --size 24x20 --shading-cost "
-                            "cheap --repeat 1 --warmup 0 --validate --csv " + dir + "/b.csv");
+                            "--patterns " +
+                            dir +
+                            "/t.json,il-4x4-4 --size 24x20 --shading-cost "
+                            "cheap --repeat 1 --warmup 0 --validate --csv " +
+                            dir + "/b.csv");
     INFO(r.err);
     REQUIRE(r.status == 0);
     CHECK(r.err.find("validation message") == std::string::npos);
@@ -179,7 +187,8 @@ TEST_CASE("bench --patterns renders every table-taking backend with each table")
     while (std::getline(csv, line)) {
         const auto first = line.find(','), second = line.find(',', first + 1);
         const std::string backend = line.substr(first + 1, second - first - 1);
-        const std::string pattern = line.substr(second + 1, line.find(',', second + 1) - second - 1);
+        const std::string pattern =
+            line.substr(second + 1, line.find(',', second + 1) - second - 1);
         ++rows[backend + "/" + pattern];
     }
     // ssaa once (its own pattern), the three table backends once per table.
@@ -195,11 +204,13 @@ TEST_CASE("bench --patterns renders every table-taking backend with each table")
 TEST_CASE("bad table files are one line naming the file and the culprit, for render, plan and "
           "bench") {
     const std::string dir = freshTempDir("byot-bad");
-    const std::string good = R"("format": "weave-table", "version": 1, "name": "bad", "tile": [1, 1], )"
-                             R"("dims": ["x", "y"], )";
+    const std::string good =
+        R"("format": "weave-table", "version": 1, "name": "bad", "tile": [1, 1], )"
+        R"("dims": ["x", "y"], )";
     std::ofstream(dir + "/scene.json") << R"({"camera": {"type": "pixel"}, "objects": []})";
     std::ofstream(dir + "/notjson.json") << "this is not a table";
-    std::ofstream(dir + "/scene-as-table.json") << R"({"camera": {"type": "pixel"}, "objects": []})";
+    std::ofstream(dir + "/scene-as-table.json")
+        << R"({"camera": {"type": "pixel"}, "objects": []})";
     std::ofstream(dir + "/bits-validator.json")
         << "{" << good << R"("subPixelBits": 20, "samples": [{"pos": [0.5, 0.5]}]})";
     std::ofstream(dir + "/bits-render.json")
@@ -229,7 +240,8 @@ TEST_CASE("bad table files are one line naming the file and the culprit, for ren
         for (const std::string& command :
              {"render --scene fence --size 16x16 --pattern " + path + " -o " + dir + "/x.png",
               "plan --scene fence --pattern " + path,
-              "bench --scenes fence --size 16x16 --repeat 1 --warmup 0 --patterns il-4x4-4," + path}) {
+              "bench --scenes fence --size 16x16 --repeat 1 --warmup 0 --patterns il-4x4-4," +
+                  path}) {
             const auto r = runWeave(command);
             INFO(command << "\n" << r.err);
             CHECK(r.status != 0);

@@ -1,9 +1,9 @@
 // `weave pattern ...` through the real binary, as DESIGN.md section 7 specifies it.
-#include <catch2/catch.hpp>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+
+#include <catch2/catch.hpp>
 
 #include "run_command.hpp"
 #include "weave/samplepatterns/table_io.hpp"
@@ -14,7 +14,8 @@ using weave::test::runWeave;
 TEST_CASE("pattern generate writes a valid table that info and spectrum read") {
     const std::string dir = freshTempDir("pattern");
     const std::string table = dir + "/t.json";
-    auto r = runWeave("pattern generate --tile 4x2 --spp 4 --method bluenoise --seed 3 -o " + table);
+    auto r =
+        runWeave("pattern generate --tile 4x2 --spp 4 --method bluenoise --seed 3 -o " + table);
     REQUIRE(r.status == 0);
     const auto parsed = weave::sp::readTableFile(table);
     CHECK(parsed.samples.size() == 32); // 4 spp x 4x2 pixels
@@ -27,7 +28,8 @@ TEST_CASE("pattern generate writes a valid table that info and spectrum read") {
     CHECK(info["samples"] == 32);
     CHECK(info["tile"] == nlohmann::json::array({4, 2}));
     CHECK(info["subPixelBits"] == 4);
-    for (const char* key : {"dims", "per_cell", "delta", "mean_nn_distance", "low_frequency_energy"})
+    for (const char* key :
+         {"dims", "per_cell", "delta", "mean_nn_distance", "low_frequency_energy"})
         CHECK(info.contains(key));
 
     r = runWeave("pattern spectrum " + table + " -o " + dir + "/s.png --csv " + dir + "/raps.csv");
@@ -46,8 +48,9 @@ TEST_CASE("pattern generate --subpixel-bits gives coarser and finer tables than 
     for (int bits : {2, 3, 5, 8}) {
         INFO(bits << " bits");
         const std::string table = dir + "/t" + std::to_string(bits) + ".json";
-        const auto r = runWeave("pattern generate --tile 4x4 --spp 4 --stratified --subpixel-bits " +
-                                std::to_string(bits) + " -o " + table);
+        const auto r =
+            runWeave("pattern generate --tile 4x4 --spp 4 --stratified --subpixel-bits " +
+                     std::to_string(bits) + " -o " + table);
         REQUIRE(r.status == 0);
         const auto parsed = weave::sp::readTableFile(table);
         CHECK(parsed.subPixelBits == bits);

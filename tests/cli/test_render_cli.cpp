@@ -1,15 +1,14 @@
 // `weave render` and `weave plan` through the real binary: the JSON contract of DESIGN.md
 // section 7 and one clear line for every kind of bad input.
-#include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
-#include "run_command.hpp"
+#include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "run_command.hpp"
 #include "weave/io/image_io.hpp"
 
 using weave::test::freshTempDir;
@@ -18,7 +17,8 @@ using weave::test::runWeave;
 TEST_CASE("render writes the image and prints the DESIGN.md keys with --json") {
     const std::string dir = freshTempDir("render");
     const auto r = runWeave("render --scene triangles --size 64x48 --pattern il-4x4-4 "
-                            "--validate --json -o " + dir + "/t.exr");
+                            "--validate --json -o " +
+                            dir + "/t.exr");
     INFO(r.err);
     REQUIRE(r.status == 0);
     const auto j = nlohmann::json::parse(r.out);
@@ -45,16 +45,18 @@ TEST_CASE("render and bench write the loader's warnings to stderr, once") {
     const std::string warning = "colors: ignored by the flat material";
     const auto count = [&](const std::string& text) {
         std::size_t n = 0;
-        for (auto at = text.find(warning); at != std::string::npos; at = text.find(warning, at + 1)) ++n;
+        for (auto at = text.find(warning); at != std::string::npos; at = text.find(warning, at + 1))
+            ++n;
         return n;
     };
-    const auto render = runWeave("render --scene " + dir + "/colors.json --size 32x32 -o " + dir +
-                                 "/c.png");
+    const auto render =
+        runWeave("render --scene " + dir + "/colors.json --size 32x32 -o " + dir + "/c.png");
     INFO(render.err);
     REQUIRE(render.status == 0);
     CHECK(count(render.err) == 1);
     CHECK(render.err.find("weave: warning: ") != std::string::npos);
-    const auto bench = runWeave("bench --scenes " + dir + "/colors.json --size 32x32 --spp 4 "
+    const auto bench = runWeave("bench --scenes " + dir +
+                                "/colors.json --size 32x32 --spp 4 "
                                 "--backends mask --shading-cost cheap --repeat 1 --warmup 0 "
                                 "--rounds 2");
     INFO(bench.err);
@@ -87,7 +89,8 @@ TEST_CASE("bad render input gives one clear line naming the culprit and a non-ze
         << R"({"camera": {"type": "pixel"}, "shutter": [1, 0], "objects": [)" + wheel + "]}";
     std::ofstream(dir + "/aperture.json")
         << R"({"camera": {"type": "perspective", "eye": [0, 0, 5], "target": [0, 0, 0],
-              "aperture": -0.1}, "objects": [)" + wheel + "]}";
+              "aperture": -0.1}, "objects": [)" +
+               wheel + "]}";
     std::ofstream(dir + "/badwheel.json")
         << R"({"camera": {"type": "pixel"}, "objects": [{"type": "wheel", "center": [8, 8],
               "radius_out": 6, "spokes": 4, "duty": 2, "turns_per_shutter": 1, "color": [1, 1, 1]}]})";
@@ -108,7 +111,8 @@ TEST_CASE("bad render input gives one clear line naming the culprit and a non-ze
         {"render --scene triangles -o " + dir + "/x.tiff", "must end in .exr or .png"},
         {"render --scene triangles --backend mask --pattern il-2x2-16-xyt" + out, "xy"},
         {"render --scene triangles --backend msaa --spp 16" + out, "msaa"},
-        {"render --scene " + dir + "/shutter.json" + out, "shutter: closes (0) before it opens (1)"},
+        {"render --scene " + dir + "/shutter.json" + out,
+         "shutter: closes (0) before it opens (1)"},
         {"render --scene " + dir + "/aperture.json" + out, "camera.aperture"},
         {"render --scene " + dir + "/badwheel.json" + out, "objects[0].duty"},
         {"render --scene wheel --backend mask" + out, "backend mask cannot render it"},
@@ -128,7 +132,8 @@ TEST_CASE("bad render input gives one clear line naming the culprit and a non-ze
 TEST_CASE("bench times each backend in one run and gives ratios against ssaa") {
     const std::string dir = freshTempDir("bench");
     const auto r = runWeave("bench --scenes triangles --backends mask,ssaa --spp 4 --size 32x32 "
-                            "--shading-cost cheap --repeat 1 --warmup 0 --csv " + dir + "/b.csv");
+                            "--shading-cost cheap --repeat 1 --warmup 0 --csv " +
+                            dir + "/b.csv");
     INFO(r.err);
     REQUIRE(r.status == 0);
     std::ifstream csv(dir + "/b.csv");
@@ -175,7 +180,8 @@ TEST_CASE("render --pattern random: mask by default, the seed in the JSON, bit-i
     CHECK(pixels("a.exr") == pixels("b.exr")); // same seed: the same image, bit for bit
     CHECK(pixels("a.exr") != pixels("c.exr"));
 
-    const auto plan = runWeave("plan --scene triangles --size 40x32 --pattern random --spp 16 --seed 3");
+    const auto plan =
+        runWeave("plan --scene triangles --size 40x32 --pattern random --spp 16 --seed 3");
     INFO(plan.err);
     REQUIRE(plan.status == 0);
     const auto p = nlohmann::json::parse(plan.out);
@@ -190,10 +196,12 @@ TEST_CASE("render --pattern random with another backend names it and says random
     const std::string dir = freshTempDir("badrandom");
     const std::string out = " -o " + dir + "/x.png";
     for (const std::string backend : {"grids", "ssaa"}) {
-        const auto r = runWeave("render --scene triangles --pattern random --backend " + backend + out);
+        const auto r =
+            runWeave("render --scene triangles --pattern random --backend " + backend + out);
         INFO(backend << ": " << r.err);
         CHECK(r.status != 0);
-        CHECK_THAT(r.err, Catch::Contains("backend " + backend) && Catch::Contains("random needs --backend mask"));
+        CHECK_THAT(r.err, Catch::Contains("backend " + backend) &&
+                              Catch::Contains("random needs --backend mask"));
         CHECK_FALSE(std::filesystem::exists(dir + "/x.png"));
     }
     const auto seed = runWeave("render --scene triangles --pattern random --seed -1" + out);
@@ -207,7 +215,8 @@ TEST_CASE("render --pattern random with another backend names it and says random
 
 TEST_CASE("render a volume: --planes and --framebuffer in the plan, bad volume input named") {
     const std::string dir = freshTempDir("volume");
-    const auto plan = runWeave("plan --scene marschner-lobb --size 32x32 --planes 40 --framebuffer rgba8");
+    const auto plan =
+        runWeave("plan --scene marschner-lobb --size 32x32 --planes 40 --framebuffer rgba8");
     INFO(plan.err);
     REQUIRE(plan.status == 0);
     const auto j = nlohmann::json::parse(plan.out);
@@ -219,14 +228,18 @@ TEST_CASE("render a volume: --planes and --framebuffer in the plan, bad volume i
     const auto volumeScene = [&](const std::string& name, const std::string& object) {
         std::ofstream(dir + "/" + name)
             << R"({"camera": {"type": "perspective", "eye": [0, -4, 0], "target": [0, 0, 0], "up": [0, 0, 1]},
-                  "objects": [)" << object << "]}";
+                  "objects": [)"
+            << object << "]}";
         return dir + "/" + name;
     };
-    const std::string tf = R"("transfer": {"points": [{"value": 0, "color": [1, 1, 1], "opacity": 0.5}]})";
+    const std::string tf =
+        R"("transfer": {"points": [{"value": 0, "color": [1, 1, 1], "opacity": 0.5}]})";
     const std::string dims = volumeScene(
-        "dims.json", R"({"type": "volume", "source": {"file": "v.raw", "dims": [2, 2, 3], "type": "uint8"}, )" + tf + "}");
-    const std::string key = volumeScene(
-        "key.json", R"({"type": "volume", "source": "marschner-lobb",
+        "dims.json",
+        R"({"type": "volume", "source": {"file": "v.raw", "dims": [2, 2, 3], "type": "uint8"}, )" +
+            tf + "}");
+    const std::string key =
+        volumeScene("key.json", R"({"type": "volume", "source": "marschner-lobb",
                         "transfer": {"points": [{"value": 0, "colour": [1, 1, 1], "opacity": 0.5}]}})");
     const std::string order = volumeScene(
         "order.json", R"({"type": "volume", "source": "marschner-lobb", "transfer": {"points": [
@@ -238,7 +251,8 @@ TEST_CASE("render a volume: --planes and --framebuffer in the plan, bad volume i
     };
     const Case cases[] = {
         {"render --scene marschner-lobb --planes 0" + out, "--planes: 0"},
-        {"render --scene marschner-lobb --framebuffer rgba4" + out, "--framebuffer: unknown framebuffer format \"rgba4\""},
+        {"render --scene marschner-lobb --framebuffer rgba4" + out,
+         "--framebuffer: unknown framebuffer format \"rgba4\""},
         {"render --scene " + dims + out, "dims 2x2x3 of uint8 need 12 bytes, the file has 8"},
         {"render --scene " + key + out, "objects[0].transfer.points[0].colour: unknown key"},
         {"render --scene " + order + out, "points[1].value: values must increase strictly"},

@@ -1,15 +1,16 @@
 // `weave compare --emit-jobs / --job / --collect` through the real binary (issue 19): the job
 // lists, where a job's LP_NUM_THREADS comes from, and one clear line for each bad input. The
 // engines themselves (GNU parallel, Slurm) run the jobs in tests/scaleout.
-#include "run_command.hpp"
-
-#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
 
 using Catch::Contains;
 using Catch::StartsWith;
@@ -123,8 +124,9 @@ TEST_CASE("scale-out's bad input is one line naming the culprit and a non-zero e
                   "weave: --job: " + jobs + "/jobs.json has no job 'render-0099'"},
              Case{kSweep + "--emit-jobs " + root + "/x --out " + root + "/y",
                   "weave: --emit-jobs: DIR is the output folder; leave out --out"},
-             Case{kSweep + "--frames 1,2 --emit-jobs " + root + "/x",
-                  "weave: --emit-jobs: a sweep over frames (--frames) does not split into jobs yet"},
+             Case{
+                 kSweep + "--frames 1,2 --emit-jobs " + root + "/x",
+                 "weave: --emit-jobs: a sweep over frames (--frames) does not split into jobs yet"},
              Case{"compare --job " + jobs, "weave: --job: At least 2 required", 2},
              Case{
                  "compare --job " + jobs + " ref-0001 --size 8x8",

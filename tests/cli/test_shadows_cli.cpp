@@ -1,12 +1,13 @@
 // Soft shadows through the real binary: `weave plan` shows the shadow pass only for a scene
 // with an area light, `weave render` picks grids and an xyl table for it, and bad lights or
 // backends give one line naming the culprit and a non-zero exit.
-#include "run_command.hpp"
+#include <fstream>
+#include <string>
 
 #include <catch2/catch.hpp>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <string>
+
+#include "run_command.hpp"
 
 using weave::test::freshTempDir;
 using weave::test::runWeave;

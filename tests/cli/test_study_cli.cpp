@@ -1,16 +1,18 @@
 // `weave compare` as a study through the real binary (issue 18): --scenes and --tables with
 // generator specs, summary.csv, resuming after SIGKILL or SIGINT with the same CSVs, adding a table
 // renders only it, and one clear line for each kind of bad input.
-#include "run_command.hpp"
+#include <sys/wait.h>
 
-#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "run_command.hpp"
 
 using Catch::Contains;
 using weave::test::freshTempDir;
@@ -105,7 +107,8 @@ TEST_CASE("a study over two scenes writes the summary across them, and resumes a
         // A shell starts a background job with SIGINT ignored; env gives it the default
         // action back, as a terminal's foreground job has it.
         const std::string command =
-            "env --default-signal=INT " + std::string(WEAVE_BINARY) + " " + kStudy + kTables + "--out " + stopped +
+            "env --default-signal=INT " + std::string(WEAVE_BINARY) + " " + kStudy + kTables +
+            "--out " + stopped +
             " >/dev/null 2>&1 & pid=$!; i=0; while [ $i -lt 3000 ] && [ -z \"$(ls " + stopped +
             "/renders 2>/dev/null | grep 'json$')\" ]; do sleep 0.02; i=$((i+1)); done; kill -" +
             std::to_string(signal) + " $pid; wait $pid";

@@ -1,13 +1,14 @@
 // `weave compare --frames ... --temporal ...` through the real binary: the rows per frame count
 // with the temporal columns, the plot, and one clear line with a non-zero exit for bad input.
-#include "run_command.hpp"
-
 #include <algorithm>
-#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
 
 using weave::test::freshTempDir;
 using weave::test::runWeave;

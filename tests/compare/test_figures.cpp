@@ -1,17 +1,18 @@
 // compare on the paper's Figure 4 (a spinning wheel, xyt tables, the exact time integral as
 // reference) and Figure 5 (volume slicing, xys tables, planes and framebuffer as sweep axes,
 // the CPU ray integral as reference), small enough for CI.
-#include "compare_test_util.hpp"
-#include "weave/compare/exact_reference.hpp"
-#include "weave/scene/scene_loader.hpp"
-#include "weave/scene/wheel.hpp"
-
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
+
+#include <catch2/catch.hpp>
+
+#include "compare_test_util.hpp"
+#include "weave/compare/exact_reference.hpp"
+#include "weave/scene/scene_loader.hpp"
+#include "weave/scene/wheel.hpp"
 
 using namespace weave;
 using namespace weave::compare;
@@ -142,7 +143,8 @@ TEST_CASE("a moving scene sweeps xyt tables through grids and multipass against 
         CHECK(random->seeds == 2);
         CHECK(random->rmseStd > 0);
         CHECK(random->metrics.rmse < 0.2);
-        CHECK(random->metrics.lowpassRmse < findRow(first, "accum", backend, 16)->metrics.lowpassRmse);
+        CHECK(random->metrics.lowpassRmse <
+              findRow(first, "accum", backend, 16)->metrics.lowpassRmse);
     }
     CHECK(std::filesystem::exists(a / "tables" / "random-8x8-16-xyt-seed2.json"));
     CHECK(first.skipped.empty());

@@ -1,12 +1,13 @@
 // A sweep cut into jobs (jobs.hpp, sweep_scope.hpp): the jobs are the sweep's own units, one
 // job renders exactly its unit, a render refuses to run without its reference's result, and
 // collecting the jobs' results gives the in-process sweep's rows, or names what is missing.
+#include <cstring>
+
+#include <catch2/catch.hpp>
+
 #include "compare_test_util.hpp"
 #include "weave/compare/jobs.hpp"
 #include "weave/render/table_request.hpp"
-
-#include <catch2/catch.hpp>
-#include <cstring>
 
 using namespace weave;
 using namespace weave::compare;

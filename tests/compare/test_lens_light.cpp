@@ -27,8 +27,8 @@ SweepRequest lensLightRequest(const std::string& scene, int width, int height,
 }
 
 // The rows of one sweep by (scheme, backend, spp), every one of them present.
-const SweepRow& row(const SweepResult& result, const std::string& scheme, const std::string& backend,
-                    int spp) {
+const SweepRow& row(const SweepResult& result, const std::string& scheme,
+                    const std::string& backend, int spp) {
     const SweepRow* found = findRow(result, scheme, backend, spp);
     INFO(scheme << " / " << backend << " at " << spp << " spp");
     REQUIRE(found);

@@ -13,7 +13,9 @@ using namespace weave::compare;
 
 namespace {
 
-io::Image grey(int w, int h, float value) { return io::Image(w, h, {value, value, value, 1}); }
+io::Image grey(int w, int h, float value) {
+    return io::Image(w, h, {value, value, value, 1});
+}
 
 // A grey image whose value is f(x, y).
 template <class F>
@@ -50,13 +52,15 @@ TEST_CASE("a constant offset c gives RMSE c, PSNR -20 log10 c and the same low-p
     // Both images flat: variances and covariance 0, so SSIM is the luminance term alone,
     // (2 x y + C1) / (x^2 + y^2 + C1) with C1 = 1e-4.
     const double x = 0.6f, y = 0.5f;
-    CHECK(ssim(test, reference) == Approx((2 * x * y + 1e-4) / (x * x + y * y + 1e-4)).epsilon(1e-9));
+    CHECK(ssim(test, reference) ==
+          Approx((2 * x * y + 1e-4) / (x * x + y * y + 1e-4)).epsilon(1e-9));
 }
 
 TEST_CASE("RMSE counts the R, G and B channels, not alpha", "[metrics]") {
     io::Image test(4, 4, {0.3f, 0, 0, 0}), reference(4, 4, {0, 0, 0, 1});
     // Only R differs, by 0.3: mean square over three channels is 0.09 / 3.
-    CHECK(rmse(test, reference) == Approx(std::sqrt(double(0.3f) * double(0.3f) / 3)).epsilon(1e-9));
+    CHECK(rmse(test, reference) ==
+          Approx(std::sqrt(double(0.3f) * double(0.3f) / 3)).epsilon(1e-9));
 }
 
 TEST_CASE("SSIM falls for structure the reference does not have", "[metrics]") {
@@ -77,11 +81,11 @@ TEST_CASE("low-pass RMSE removes pixel-scale noise and keeps low-frequency error
     CHECK(lowpassRmse(checker, reference) < 0.01);
     // A sinusoidal error of period 64 px passes with exp(-2 pi^2 1.5^2 / 64^2) = 0.989.
     const double amplitude = 0.1;
-    const io::Image slow = pattern(n, n, [&](int x, int) {
-        return 0.5 + amplitude * std::cos(2 * std::numbers::pi * x / n);
-    });
-    const double expected = amplitude / std::sqrt(2.0) *
-                            std::exp(-2 * std::numbers::pi * std::numbers::pi * 1.5 * 1.5 / (n * n));
+    const io::Image slow = pattern(
+        n, n, [&](int x, int) { return 0.5 + amplitude * std::cos(2 * std::numbers::pi * x / n); });
+    const double expected =
+        amplitude / std::sqrt(2.0) *
+        std::exp(-2 * std::numbers::pi * std::numbers::pi * 1.5 * 1.5 / (n * n));
     CHECK(rmse(slow, reference) == Approx(amplitude / std::sqrt(2.0)).epsilon(1e-4));
     CHECK(lowpassRmse(slow, reference) == Approx(expected).epsilon(0.01));
 }
@@ -90,9 +94,8 @@ TEST_CASE("a sinusoidal error has one spectral peak of the hand-computed power",
     const int n = 64, u0 = 8;
     const double a = 0.1;
     const io::Image reference = grey(n, n, 0.5f);
-    const io::Image test = pattern(n, n, [&](int x, int) {
-        return 0.5 + a * std::cos(2 * std::numbers::pi * u0 * x / n);
-    });
+    const io::Image test = pattern(
+        n, n, [&](int x, int) { return 0.5 + a * std::cos(2 * std::numbers::pi * u0 * x / n); });
     const ErrorSpectrum s = errorSpectrum(test, reference);
     REQUIRE(s.width == n);
     REQUIRE(s.height == n);
@@ -136,13 +139,15 @@ TEST_CASE("white-noise error has a flat spectrum of its variance and a small pea
 
     // The same noise plus a coherent sinusoid: one peak far above the noise.
     const io::Image aliased = pattern(n, n, [&](int x, int y) {
-        return double(test.at(x, y).r) + 0.05 * std::cos(2 * std::numbers::pi * (5 * x + 9 * y) / n);
+        return double(test.at(x, y).r) +
+               0.05 * std::cos(2 * std::numbers::pi * (5 * x + 9 * y) / n);
     });
     CHECK(peakToMedian(errorSpectrum(aliased, reference)) > 10 * ratio);
 }
 
 TEST_CASE("metrics reject images of different sizes and propagate NaN", "[metrics]") {
-    CHECK_THROWS_WITH(rmse(grey(4, 4, 0), grey(4, 5, 0)), Catch::Contains("4x4") && Catch::Contains("4x5"));
+    CHECK_THROWS_WITH(rmse(grey(4, 4, 0), grey(4, 5, 0)),
+                      Catch::Contains("4x4") && Catch::Contains("4x5"));
     CHECK_THROWS(ssim(grey(4, 4, 0), grey(5, 4, 0)));
     io::Image broken = grey(8, 8, 0.5f);
     broken.at(3, 3).g = std::numeric_limits<float>::quiet_NaN();

@@ -1,16 +1,15 @@
 // compare's moving camera (moving_camera.hpp): camera paths, the per-frame rows of a run on
 // fence along a yaw and a truck, the cut, and its refusals. Under the validation layer.
-#include "weave/compare/moving_camera.hpp"
-#include "weave/compare/sweep.hpp"
-
-#include "../vk/vk_test_context.hpp"
+#include <cmath>
+#include <map>
+#include <string>
 
 #include <catch2/catch.hpp>
 #include <glm/glm.hpp>
 
-#include <cmath>
-#include <map>
-#include <string>
+#include "../vk/vk_test_context.hpp"
+#include "weave/compare/moving_camera.hpp"
+#include "weave/compare/sweep.hpp"
 
 using namespace weave;
 
@@ -63,7 +62,8 @@ TEST_CASE_METHOD(vulkan::testing::ValidatedContext,
     }
     // Frame 0 and the cut's frame have no history: the frame itself.
     for (const int f : {0, 6}) {
-        CHECK(rmse["reproject"][std::size_t(f)] == Approx(rmse["none"][std::size_t(f)]).epsilon(1e-6));
+        CHECK(rmse["reproject"][std::size_t(f)] ==
+              Approx(rmse["none"][std::size_t(f)]).epsilon(1e-6));
         CHECK(rmse["reproject-clamp"][std::size_t(f)] ==
               Approx(rmse["none"][std::size_t(f)]).epsilon(1e-6));
     }

@@ -1,10 +1,10 @@
 // compare with tables of one's own (issue 17, part 3): a table file goes through the sweep's
 // one path to a table (render::requestTable) and scores exactly as the same table under its
 // shipped name, through every backend that takes a table; the rows carry the hardware cost.
-#include <catch2/catch.hpp>
-
 #include <cstring>
 #include <sstream>
+
+#include <catch2/catch.hpp>
 
 #include "compare_test_util.hpp"
 #include "weave/samplepatterns/generator.hpp"
@@ -45,7 +45,8 @@ TEST_CASE("compare scores table files through mask, grids and multipass as their
 
     SweepRequest r = smallRequest("triangles", 32);
     r.schemes = {Scheme::Interleaved};
-    r.backends = {render::BackendKind::Mask, render::BackendKind::Grids, render::BackendKind::Multipass};
+    r.backends = {render::BackendKind::Mask, render::BackendKind::Grids,
+                  render::BackendKind::Multipass};
     r.spp = {4};
     r.tables = {render::requestTable((out / "copy.json").string()),
                 render::requestTable((out / "generated.json").string())};

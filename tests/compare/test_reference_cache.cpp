@@ -2,8 +2,8 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <iterator>
 #include <fstream>
+#include <iterator>
 
 #include <catch2/catch.hpp>
 
@@ -62,7 +62,8 @@ TEST_CASE("the reference key changes with every input and only with them", "[ref
     const std::filesystem::path scene = dir / "scene.json";
     std::ofstream(scene) << R"({"camera": {"type": "pixel"}, "objects": []})";
     const std::string fileKey = referenceKey(scene.string(), 64, 64, box, options);
-    std::ofstream(scene) << R"({"camera": {"type": "pixel"}, "background": [1, 0, 0], "objects": []})";
+    std::ofstream(scene)
+        << R"({"camera": {"type": "pixel"}, "background": [1, 0, 0], "objects": []})";
     CHECK(referenceKey(scene.string(), 64, 64, box, options) != fileKey);
     CHECK_THROWS_WITH(referenceKey((dir / "missing.json").string(), 64, 64, box, options),
                       Catch::Contains("missing.json"));

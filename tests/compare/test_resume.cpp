@@ -1,14 +1,15 @@
 // Resumable sweeps (render_cache.hpp): every configuration's result is a file keyed by its
 // inputs; a rerun loads the valid ones, renders what is missing or damaged, and gives the
 // same results.csv apart from the timing columns.
-#include "compare_test_util.hpp"
-#include "weave/compare/study.hpp"
-#include "weave/render/table_request.hpp"
-
 #include <algorithm>
 #include <fstream>
 #include <iterator>
+
 #include <catch2/catch.hpp>
+
+#include "compare_test_util.hpp"
+#include "weave/compare/study.hpp"
+#include "weave/render/table_request.hpp"
 
 using namespace weave;
 using namespace weave::compare;

@@ -1,13 +1,14 @@
 // The study's summary across scenes (summary.hpp) on rows made by hand: CPU only, so every
 // expected value follows from the numbers written here.
+#include <cmath>
+#include <sstream>
+
+#include <catch2/catch.hpp>
+
 #include "weave/compare/summary.hpp"
 #include "weave/render/table_request.hpp"
 #include "weave/samplepatterns/generator.hpp"
 #include "weave/samplepatterns/table_io.hpp"
-
-#include <catch2/catch.hpp>
-#include <cmath>
-#include <sstream>
 
 using namespace weave;
 using namespace weave::compare;

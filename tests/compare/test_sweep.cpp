@@ -41,8 +41,7 @@ TEST_CASE("the same sweep twice gives the same results.csv apart from the timing
     std::filesystem::remove_all(b);
 }
 
-TEST_CASE("combinations a backend cannot render are skipped with the engine's reason",
-          "[sweep]") {
+TEST_CASE("combinations a backend cannot render are skipped with the engine's reason", "[sweep]") {
     SweepRequest r = smallRequest("triangles", 32);
     r.schemes = {Scheme::Random};
     r.backends = {render::BackendKind::Grids, render::BackendKind::Msaa};

@@ -3,15 +3,16 @@
 // test computes itself by clipping each triangle to each pixel square. With the box filter a
 // pixel converges to that coverage, so the error over frames shows each variation's
 // convergence order, fitted as the log-log slope of RMSE against frames 1..16.
-#include "compare_test_util.hpp"
-#include "weave/compare/temporal_sweep.hpp"
-
 #include <algorithm>
 #include <array>
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
 #include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "compare_test_util.hpp"
+#include "weave/compare/temporal_sweep.hpp"
 
 using namespace weave;
 using namespace weave::compare;

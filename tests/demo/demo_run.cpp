@@ -1,6 +1,5 @@
 #include "demo_run.hpp"
 
-#include <catch2/catch.hpp>
 #include <stb_image.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -8,6 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+
+#include <catch2/catch.hpp>
+
 #include "test_files.hpp"
 #include "weave/io/image_io.hpp"
 

@@ -1,13 +1,13 @@
 // weave-demo as a user runs it: --help, bad input, and a few validated frames in an Xvfb
 // window whose screenshot must show each pane's own image in its strip.
-#include <catch2/catch.hpp>
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include "demo_run.hpp"
 #include "weave/io/image.hpp"
@@ -86,7 +86,8 @@ TEST_CASE("the keys change the selected pane only: s more samples, b next backen
     CHECK(stats["panes"][1]["backend"] == "grids"); // mask -> grids
 }
 
-TEST_CASE("stats split the frame into CPU time, GPU waits and the HUD, with the device page shown") {
+TEST_CASE(
+    "stats split the frame into CPU time, GPU waits and the HUD, with the device page shown") {
     REQUIRE(haveXvfb());
     const Run r = runDemo("--validate --frames 4 --size 160x120 --scene triangles "
                           "--panes accum-1x1-4,il-4x4-4 --keys d --stats",
@@ -107,7 +108,8 @@ TEST_CASE("stats split the frame into CPU time, GPU waits and the HUD, with the 
 
 TEST_CASE("the default panes follow the scene: xyt tables for motion, xys tables for a volume") {
     REQUIRE(haveXvfb());
-    const Run wheel = runDemo("--validate --frames 1 --size 96x96 --scene wheel --stats", Display::Xvfb);
+    const Run wheel =
+        runDemo("--validate --frames 1 --size 96x96 --scene wheel --stats", Display::Xvfb);
     INFO(wheel.err);
     REQUIRE(wheel.status == 0);
     const auto moving = nlohmann::json::parse(wheel.out);
@@ -116,7 +118,8 @@ TEST_CASE("the default panes follow the scene: xyt tables for motion, xys tables
     CHECK(moving["panes"][1]["pattern"] == "il-2x2-16-xyt");
     CHECK(moving["panes"][1]["backend"] == "grids");
 
-    const Run volume = runDemo("--validate --frames 1 --size 64x64 --scene marschner-lobb --stats", Display::Xvfb);
+    const Run volume =
+        runDemo("--validate --frames 1 --size 64x64 --scene marschner-lobb --stats", Display::Xvfb);
     INFO(volume.err);
     REQUIRE(volume.status == 0);
     const auto slices = nlohmann::json::parse(volume.out);
@@ -133,7 +136,8 @@ TEST_CASE("moving scenes advance over frames and space pauses them") {
     const auto dir = tempDir("clock");
     auto pane = [&](int frames, const std::string& keys) {
         const std::string prefix =
-            (dir / ("wheel_" + std::to_string(frames) + "_" + std::to_string(keys.size()))).string();
+            (dir / ("wheel_" + std::to_string(frames) + "_" + std::to_string(keys.size())))
+                .string();
         const Run r = runDemo("--validate --frames " + std::to_string(frames) +
                                   " --size 96x96 --scene wheel --stats --pane-exr " + prefix +
                                   (keys.empty() ? "" : " --keys '" + keys + "'"),
@@ -176,11 +180,11 @@ TEST_CASE("a moving scene's screenshot shows this frame's panes, not the previou
     constexpr int W = 320, H = 320;
     auto run = [&](int frames, bool shot) {
         const std::string prefix = (dir / ("pane" + std::to_string(frames))).string();
-        const Run r = runDemo("--validate --frames " + std::to_string(frames) + " --size " +
-                                  std::to_string(W) + "x" + std::to_string(H) +
-                                  " --scene wheel --pane-exr " + prefix +
-                                  (shot ? " --screenshot " + (dir / "shot.png").string() : ""),
-                              Display::Xvfb);
+        const Run r =
+            runDemo("--validate --frames " + std::to_string(frames) + " --size " +
+                        std::to_string(W) + "x" + std::to_string(H) + " --scene wheel --pane-exr " +
+                        prefix + (shot ? " --screenshot " + (dir / "shot.png").string() : ""),
+                    Display::Xvfb);
         INFO(r.err);
         REQUIRE(r.status == 0); // 0 validation messages, synchronization checks included
         return std::make_pair(weave::io::readExr(prefix + "_0.exr"),

@@ -2,14 +2,14 @@
 // scripted run, with the validation layer on. Plain Xvfb (CI's display) has no window
 // manager: X applies a resize at once but ignores an iconify request, so the minimise runs
 // under twm, which iconifies for real (unmaps the window and sets WM_STATE Iconic).
-#include <catch2/catch.hpp>
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include "demo_run.hpp"
 #include "weave/io/image.hpp"

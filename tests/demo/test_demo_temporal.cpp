@@ -1,13 +1,13 @@
 // weave-demo's temporal mode (the a key): the selected pane resolves over frames through
 // render::GpuTemporal, its --stats say the mode and the frames in its history, and the
 // history starts again on a camera move and on a resize. Under Xvfb with validation.
-#include <catch2/catch.hpp>
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include "demo_run.hpp"
 #include "weave/io/image.hpp"
@@ -30,7 +30,8 @@ TemporalRun temporalRun(const std::string& tag, int frames, const std::string& k
     const std::string prefix = (dir / "pane").string();
     const Run r = runDemo("--validate --frames " + std::to_string(frames) +
                               " --size 160x120 --scene fence --panes accum-1x1-4,il-4x4-4"
-                              " --stats --pane-exr " + prefix + " --keys '" + keys + "'" + extra,
+                              " --stats --pane-exr " +
+                              prefix + " --keys '" + keys + "'" + extra,
                           Display::Xvfb);
     INFO(r.err);
     REQUIRE(r.status == 0); // also: no validation message
@@ -71,7 +72,8 @@ TEST_CASE("a cycles the selected pane's temporal mode: none, mean16, ema0.1, non
     // are that image to fp32 rounding (the compensated sums of value / 16 times 16 / 5),
     // which also says the pane shows the history's output and not something else.
     double level = 0.0;
-    for (std::size_t i = 0; i < none.right.pixelCount(); ++i) level += double(none.right.data()[i].g);
+    for (std::size_t i = 0; i < none.right.pixelCount(); ++i)
+        level += double(none.right.data()[i].g);
     CHECK(level > 0.01 * double(none.right.pixelCount())); // not blank
     CHECK(maxDifference(none.right, mean.right) < 1e-5);
     CHECK(maxDifference(none.right, ema.right) < 1e-5);

@@ -1,9 +1,9 @@
 // RenderSession (engine/render/include/weave/render/session.hpp), the persistent renderer
 // under weave-demo's panes, on the device at hand under the validation layer.
-#include <catch2/catch.hpp>
-
 #include <cstring>
 #include <string>
+
+#include <catch2/catch.hpp>
 
 #include "../vk/vk_test_context.hpp"
 #include "weave/render/renderer.hpp"
@@ -82,8 +82,8 @@ TEST_CASE_METHOD(ValidatedContext,
         CHECK_THROWS_AS(render::RenderSession(ctx, request).downloadOutput(), render::RenderError);
 
         int recorded = 0;
-        session.setOutput(false, [&](const vk::raii::CommandBuffer&, const weave::vulkan::Image& out,
-                                     vk::ImageLayout layout) {
+        session.setOutput(false, [&](const vk::raii::CommandBuffer&,
+                                     const weave::vulkan::Image& out, vk::ImageLayout layout) {
             ++recorded;
             CHECK(out.extent.width == 64);
             CHECK(layout != vk::ImageLayout::eUndefined);

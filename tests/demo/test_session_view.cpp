@@ -3,19 +3,19 @@
 // bit, the frame of a fresh session made with that camera or shutter from the start, in every
 // backend that derives something from the view (mask, grids, multipass, ssaa, msaa, soft
 // shadows, volumes, skinned glTF posed per grid, textured glTF).
-#include <catch2/catch.hpp>
-
 #include <cstring>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
 #include "../vk/vk_test_context.hpp"
+#include "skip.hpp"
 #include "weave/render/session.hpp"
 #include "weave/scene/gltf_loader.hpp"
 #include "weave/scene/scene_loader.hpp"
-#include "skip.hpp"
 
 using weave::vulkan::testing::ValidatedContext;
 namespace render = weave::render;

@@ -2,13 +2,12 @@
 // list, one argument per line. Every sub-command's options are parsed and checked; the
 // actions that need no device and write no file run (`plan`, `pattern info`), the others stop
 // after parsing. Any exit status is fine; a crash, a hang or an escaped exception is not.
-#include "fuzz_target.hpp"
-
 #include <iostream>
 #include <sstream>
 #include <vector>
 
 #include "cli_app.hpp"
+#include "fuzz_target.hpp"
 
 namespace {
 
@@ -33,10 +32,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // plan prints its JSON on stdout; keep the fuzzer's output readable.
     std::streambuf* const out = std::cout.rdbuf(nullptr);
     std::cout.clear();
-    weave::cli::runCommandLine(int(argv.size()), argv.data(), nullStream(),
-                               [](const CLI::App& cmd) {
-                                   return cmd.get_name() == "plan" || cmd.get_name() == "info";
-                               });
+    weave::cli::runCommandLine(
+        int(argv.size()), argv.data(), nullStream(),
+        [](const CLI::App& cmd) { return cmd.get_name() == "plan" || cmd.get_name() == "info"; });
     std::cout.rdbuf(out);
     std::cout.clear();
     return 0;

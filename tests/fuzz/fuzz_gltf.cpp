@@ -3,7 +3,6 @@
 // input is written to a scratch file named .glb when it starts with the binary magic "glTF",
 // else .gltf. Bad input must be a SceneError; a scene that loads must give its render geometry.
 #include "fuzz_target.hpp"
-
 #include "weave/scene/gltf_loader.hpp"
 #include "weave/scene/render_geometry.hpp"
 
@@ -11,8 +10,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     using namespace weave::scene;
     constexpr int kWidth = 64, kHeight = 48;
     const std::string_view bytes = weave::fuzz::asText(data, size);
-    const auto file = weave::fuzz::writeScratchFile(
-        bytes.starts_with("glTF") ? "fuzz.glb" : "fuzz.gltf", bytes);
+    const auto file =
+        weave::fuzz::writeScratchFile(bytes.starts_with("glTF") ? "fuzz.glb" : "fuzz.gltf", bytes);
     Scene scene;
     try {
         scene = loadGltfScene(file, kWidth, kHeight);

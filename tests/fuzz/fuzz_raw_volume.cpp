@@ -4,7 +4,6 @@
 // the file. Bad input must be a VolumeError; a grid that loads must be valid: every value
 // finite and in [0, 1] (validateGrid), as the renderer and the reference assume.
 #include "fuzz_target.hpp"
-
 #include "weave/volume/raw_volume.hpp"
 #include "weave/volume/voxel_grid.hpp"
 

@@ -2,7 +2,6 @@
 // (glTF, raw volumes) resolved in tests/fuzz/data. Bad input must be a SceneError; a scene
 // that parses must give its camera matrices and its render geometry, as every frame does.
 #include "fuzz_target.hpp"
-
 #include "weave/scene/camera.hpp"
 #include "weave/scene/render_geometry.hpp"
 #include "weave/scene/scene_json.hpp"

@@ -2,7 +2,6 @@
 // Bad input must be a TableError; a table that parses must survive its own round trip
 // (serializeTable gives the same bytes again) and give its cell masks.
 #include "fuzz_target.hpp"
-
 #include "weave/samplepatterns/table.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 

@@ -6,6 +6,8 @@
 // regressions (tests/fuzz/corpus/<target>, tests/fuzz/regressions/<target>).
 #pragma once
 
+#include <unistd.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -15,8 +17,6 @@
 #include <string>
 #include <string_view>
 #include <system_error>
-
-#include <unistd.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
@@ -35,8 +35,8 @@ inline std::string_view asText(const std::uint8_t* data, std::size_t size) {
 // A folder of this process's own under the system temp folder, for inputs that the code under
 // test reads from a file (glTF, raw volumes); created on first use, removed at exit.
 struct ScratchDirectory {
-    std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                 ("weave-fuzz-" + std::to_string(::getpid()));
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("weave-fuzz-" + std::to_string(::getpid()));
     ScratchDirectory() { std::filesystem::create_directories(path); }
     ~ScratchDirectory() {
         std::error_code ec;

@@ -1,9 +1,9 @@
 // Image files: the EXR is the measured output, so it must round-trip exactly.
-#include <catch2/catch.hpp>
-
 #include <cmath>
 #include <filesystem>
 #include <limits>
+
+#include <catch2/catch.hpp>
 
 #include "weave/io/image_io.hpp"
 

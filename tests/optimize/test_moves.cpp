@@ -1,7 +1,7 @@
 // The moves of pattern optimisation (weave/optimize/moves.hpp), on the CPU.
-#include <catch2/catch.hpp>
-
 #include <set>
+
+#include <catch2/catch.hpp>
 
 #include "weave/optimize/moves.hpp"
 #include "weave/samplepatterns/generator.hpp"

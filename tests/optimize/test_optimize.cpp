@@ -1,12 +1,12 @@
 // The search of `weave pattern optimize` (weave/optimize/pattern_optimize.hpp) on the device
 // at hand, under the validation layer: it finds the known best table of a case built for it,
 // is deterministic, writes valid tables, and refuses bad options by name.
-#include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+
+#include <catch2/catch.hpp>
 
 #include "../vk/vk_test_context.hpp"
 #include "test_files.hpp"
@@ -36,10 +36,11 @@ std::string edgeScene(const std::filesystem::path& dir) {
     json << R"({"camera": {"type": "pixel"}, "background": [0, 0, 0], "objects": [)";
     for (int bar = 0; bar < 8; ++bar) {
         const double x0 = 3.0 + 7.37 * bar, x1 = x0 + 2.61, lean = 3.0;
-        json << (bar ? "," : "") << R"({"type": "mesh", "material": {"type": "flat", "color": [1, 1, 1]},)"
-             << R"("positions": [)" << "[" << x0 << ",0,0],[" << x1 << ",0,0],[" << x0 + lean
-             << ",64,0]," << "[" << x1 << ",0,0],[" << x1 + lean << ",64,0],[" << x0 + lean
-             << ",64,0]]}";
+        json << (bar ? "," : "")
+             << R"({"type": "mesh", "material": {"type": "flat", "color": [1, 1, 1]},)"
+             << R"("positions": [)"
+             << "[" << x0 << ",0,0],[" << x1 << ",0,0],[" << x0 + lean << ",64,0],"
+             << "[" << x1 << ",0,0],[" << x1 + lean << ",64,0],[" << x0 + lean << ",64,0]]}";
     }
     json << "]}";
     const std::filesystem::path file = dir / "edges.json";
@@ -90,7 +91,8 @@ std::string bytesOf(const sp::InterleavedTable& t, const std::filesystem::path& 
 
 } // namespace
 
-TEST_CASE_METHOD(ValidatedContext, "optimize: on a scene of vertical edges it spreads each pixel's samples in x") {
+TEST_CASE_METHOD(ValidatedContext,
+                 "optimize: on a scene of vertical edges it spreads each pixel's samples in x") {
     const std::filesystem::path dir = scratch("edges");
     optimize::OptimizeOptions o = small({edgeScene(dir)}, dir / "cache");
     o.budget = 1000;
@@ -110,7 +112,9 @@ TEST_CASE_METHOD(ValidatedContext, "optimize: on a scene of vertical edges it sp
     std::filesystem::remove_all(dir);
 }
 
-TEST_CASE_METHOD(ValidatedContext, "optimize: the same seed gives the same bytes, and the table is valid and keeps its layout") {
+TEST_CASE_METHOD(
+    ValidatedContext,
+    "optimize: the same seed gives the same bytes, and the table is valid and keeps its layout") {
     const std::filesystem::path dir = scratch("determinism");
     optimize::OptimizeOptions o = small({"fence", "checker-horizon"}, dir / "cache");
     o.budget = 40;
@@ -158,7 +162,8 @@ TEST_CASE_METHOD(ValidatedContext, "optimize: --stratified keeps one sample per 
     std::filesystem::remove_all(dir);
 }
 
-TEST_CASE_METHOD(ValidatedContext, "optimize: bad options are refused by name before anything renders") {
+TEST_CASE_METHOD(ValidatedContext,
+                 "optimize: bad options are refused by name before anything renders") {
     optimize::OptimizeOptions o;
     o.train = {"fence"};
     const auto refused = [](optimize::OptimizeOptions bad, const std::string& what) {

@@ -1,9 +1,9 @@
 // RenderSession::setTable (Backend::setTable): a mask session's table replaced in place
 // renders what a session made with that table renders, bit for bit; what cannot be swapped
 // is refused by name. Under the validation layer.
-#include <catch2/catch.hpp>
-
 #include <cstring>
+
+#include <catch2/catch.hpp>
 
 #include "../vk/vk_test_context.hpp"
 #include "weave/optimize/moves.hpp"
@@ -63,7 +63,7 @@ TEST_CASE_METHOD(ValidatedContext,
             render::RenderSession fresh(ctx, request(scene, next, filter));
             CHECK(sameImage(after, fresh.renderFrame().image));
             CHECK_FALSE(sameImage(before, after)); // the swap changed the image
-            swapped.setTable(start); // and back
+            swapped.setTable(start);               // and back
             CHECK(sameImage(swapped.renderFrame().image, before));
         }
     }

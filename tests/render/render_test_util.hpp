@@ -25,8 +25,8 @@ using ValidatedContext = vulkan::testing::ValidatedContext;
 
 inline std::filesystem::path testOutputDir() {
     const char* env = std::getenv("WEAVE_TEST_OUTPUT");
-    std::filesystem::path dir = env && *env ? std::filesystem::path(env)
-                                            : std::filesystem::current_path() / "test-output";
+    std::filesystem::path dir =
+        env && *env ? std::filesystem::path(env) : std::filesystem::current_path() / "test-output";
     std::filesystem::create_directories(dir);
     return dir;
 }
@@ -51,7 +51,8 @@ inline vulkan::Image uploadSampleBuffer(const vulkan::Context& ctx, const resolv
         {.format = vk::Format::eR32G32B32A32Sfloat,
          .extent = {static_cast<uint32_t>(s.texelsX), static_cast<uint32_t>(s.texelsY)},
          .layers = static_cast<uint32_t>(s.layers),
-         .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst | extraUsage,
+         .usage =
+             vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst | extraUsage,
          .arrayView = true},
         "test sample buffer");
     vulkan::uploadImage(ctx, image, std::as_bytes(std::span(s.rgba)), vk::ImageLayout::eGeneral);
@@ -62,9 +63,9 @@ struct ImageDifference {
     bool sameSize = false;
     std::size_t badValues = 0; // channels outside the tolerance (NaN counts as bad)
     double maxAbs = 0;
-    double maxRel = 0;         // |a - e| / max(|e|, tiny)
-    std::string where;         // the first bad value
-    std::string files;         // where the images went, when written
+    double maxRel = 0; // |a - e| / max(|e|, tiny)
+    std::string where; // the first bad value
+    std::string files; // where the images went, when written
 
     bool ok() const { return sameSize && badValues == 0; }
     std::string describe() const {
@@ -79,7 +80,8 @@ struct ImageDifference {
 // Per channel: |actual - expected| <= absTolerance + relTolerance |expected|. On failure
 // writes <name>_{actual,expected,diff}.{exr,png}; diff = |actual - expected| per channel.
 inline ImageDifference compareImages(const io::Image& actual, const io::Image& expected,
-                                     double absTolerance, double relTolerance, const std::string& name) {
+                                     double absTolerance, double relTolerance,
+                                     const std::string& name) {
     ImageDifference d;
     d.sameSize = actual.width() == expected.width() && actual.height() == expected.height();
     if (d.sameSize) {
@@ -90,10 +92,12 @@ inline ImageDifference compareImages(const io::Image& actual, const io::Image& e
                 const float av[4] = {a.r, a.g, a.b, a.a}, ev[4] = {e.r, e.g, e.b, e.a};
                 for (int c = 0; c < 4; ++c) {
                     const double diff = std::abs(double(av[c]) - double(ev[c]));
-                    const bool bad = !(diff <= absTolerance + relTolerance * std::abs(double(ev[c])));
+                    const bool bad =
+                        !(diff <= absTolerance + relTolerance * std::abs(double(ev[c])));
                     if (std::isfinite(diff)) {
                         d.maxAbs = std::max(d.maxAbs, diff);
-                        d.maxRel = std::max(d.maxRel, diff / std::max(std::abs(double(ev[c])), 1e-30));
+                        d.maxRel =
+                            std::max(d.maxRel, diff / std::max(std::abs(double(ev[c])), 1e-30));
                     }
                     if (bad && d.badValues++ == 0) {
                         std::ostringstream w;

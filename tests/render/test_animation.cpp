@@ -7,10 +7,10 @@
 #include <catch2/catch.hpp>
 
 #include "forward_test_util.hpp"
+#include "skip.hpp"
 #include "weave/io/image_io.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 #include "weave/scene/gltf_loader.hpp"
-#include "skip.hpp"
 
 using namespace weave;
 using namespace weave::render;
@@ -20,7 +20,9 @@ namespace {
 
 constexpr int kSize = 64;
 
-std::string foxPath() { return std::string(WEAVE_SHARED_DATA_DIR) + "/gltf/Fox/Fox.glb"; }
+std::string foxPath() {
+    return std::string(WEAVE_SHARED_DATA_DIR) + "/gltf/Fox/Fox.glb";
+}
 
 // The Fox playing "Run" (animation 2, the fastest) over [open, close] seconds.
 scene::Scene runningFox(double open, double close) {
@@ -51,8 +53,10 @@ void save(const io::Image& image, const std::string& name) {
 
 } // namespace
 
-TEST_CASE_METHOD(ValidatedContext, "animation: a zero-length shutter is the pose at that moment in "
-                                   "every backend", "[animation][motion]") {
+TEST_CASE_METHOD(ValidatedContext,
+                 "animation: a zero-length shutter is the pose at that moment in "
+                 "every backend",
+                 "[animation][motion]") {
     if (!std::filesystem::exists(foxPath())) {
         WEAVE_SKIP(foxPath() << " is absent");
     }
@@ -90,7 +94,8 @@ TEST_CASE_METHOD(ValidatedContext, "animation: an open shutter blurs the Fox bet
     // vertex copies per layer). The blurred image is a 16-moment estimate of the time average,
     // so it must be nearer the average of stills across the shutter than either end pose.
     const double open = 0.3, close = 0.4;
-    ForwardRun blurRun(ctx, runningFox(open, close), tableSettings("il-4x4-16-xyt", BackendKind::Grids));
+    ForwardRun blurRun(ctx, runningFox(open, close),
+                       tableSettings("il-4x4-16-xyt", BackendKind::Grids));
     CHECK(blurRun.plan.dims == std::vector<std::string>{"x", "y", "t"});
     // The Fox is skinned: posed vertex copies, one per layer, and no layer transform.
     CHECK(blurRun.plan.motionTransforms == 0);
@@ -121,19 +126,20 @@ TEST_CASE_METHOD(ValidatedContext, "animation: an open shutter blurs the Fox bet
     const double toAverage = meanAbsoluteDifference(blur, average);
     const double openToAverage = meanAbsoluteDifference(first, average);
     const double closeToAverage = meanAbsoluteDifference(last, average);
-    INFO("blur-average " << toAverage << ", open-average " << openToAverage
-                         << ", close-average " << closeToAverage);
+    INFO("blur-average " << toAverage << ", open-average " << openToAverage << ", close-average "
+                         << closeToAverage);
     CHECK(meanAbsoluteDifference(blur, first) > 0.0);
     CHECK(toAverage < 0.75 * openToAverage);
     CHECK(toAverage < 0.75 * closeToAverage);
 
     // multipass poses the same copies, one pass per layer: the same samples, up to float
     // rounding between the vertex and geometry shader paths (measured 1.3e-6 at 3 values).
-    const io::Image multipass =
-        ForwardRun(ctx, runningFox(open, close), tableSettings("il-4x4-16-xyt", BackendKind::Multipass))
-            .render()
-            .image;
-    const ImageDifference d = compareImages(multipass, blur, 1e-5, 0.0, "animation_grids_multipass");
+    const io::Image multipass = ForwardRun(ctx, runningFox(open, close),
+                                           tableSettings("il-4x4-16-xyt", BackendKind::Multipass))
+                                    .render()
+                                    .image;
+    const ImageDifference d =
+        compareImages(multipass, blur, 1e-5, 0.0, "animation_grids_multipass");
     INFO(d.describe());
     CHECK(d.ok());
 }

@@ -70,7 +70,8 @@ std::vector<CellSamples> cellSamples(const sp::InterleavedTable& table) {
     return cells;
 }
 
-void checkEdgeLevels(const vulkan::Context& ctx, BackendKind backend, const sp::InterleavedTable& table) {
+void checkEdgeLevels(const vulkan::Context& ctx, BackendKind backend,
+                     const sp::InterleavedTable& table) {
     INFO(table.name << " through " << toString(backend));
     REQUIRE(table.lattice() * table.tileWidth <= 128); // the snap argument above
     const std::vector<FlatTriangle> triangles = stripes(table.lattice());
@@ -83,7 +84,8 @@ void checkEdgeLevels(const vulkan::Context& ctx, BackendKind backend, const sp::
     std::size_t wrong = 0, notLevels = 0;
     for (int y = 0; y < kHeight; ++y)
         for (int x = 0; x < kWidth; ++x) {
-            const std::size_t c = std::size_t((y % table.tileHeight) * table.tileWidth + x % table.tileWidth);
+            const std::size_t c =
+                std::size_t((y % table.tileHeight) * table.tileWidth + x % table.tileWidth);
             const auto& offsets = cells[c].offsets;
             int covered = 0;
             for (const glm::dvec2& o : offsets) {
@@ -98,13 +100,15 @@ void checkEdgeLevels(const vulkan::Context& ctx, BackendKind backend, const sp::
             const double scaled = double(frame.image.at(x, y).r) * double(offsets.size());
             const int level = int(std::lround(scaled));
             if (std::abs(scaled - level) > 1e-3) {
-                if (notLevels++ < 5) UNSCOPED_INFO("pixel " << x << "," << y << " value " << scaled << " / N");
+                if (notLevels++ < 5)
+                    UNSCOPED_INFO("pixel " << x << "," << y << " value " << scaled << " / N");
                 continue;
             }
             renderedLevels[c].insert(level);
             if (level != covered && wrong++ < 5)
-                UNSCOPED_INFO("pixel " << x << "," << y << ": " << level << " samples covered, expected "
-                                       << covered << " of " << offsets.size());
+                UNSCOPED_INFO("pixel " << x << "," << y << ": " << level
+                                       << " samples covered, expected " << covered << " of "
+                                       << offsets.size());
         }
     CHECK(notLevels == 0);
     CHECK(wrong == 0);
@@ -120,11 +124,13 @@ void checkEdgeLevels(const vulkan::Context& ctx, BackendKind backend, const sp::
 
 } // namespace
 
-TEST_CASE_METHOD(ValidatedContext, "cts: an edge sweeps through exactly N+1 coverage levels per cell",
+TEST_CASE_METHOD(ValidatedContext,
+                 "cts: an edge sweeps through exactly N+1 coverage levels per cell",
                  "[mask][grids][cts]") {
     const std::vector<sp::InterleavedTable> tables = {
-        sp::msaa4StandardTable(), testTable(1, 8), testTable(2, 4), testTable(4, 4, sp::Method::BlueNoise),
-        testTable(4, 16), testTable(2, 2, sp::Method::Random)};
+        sp::msaa4StandardTable(), testTable(1, 8),
+        testTable(2, 4),          testTable(4, 4, sp::Method::BlueNoise),
+        testTable(4, 16),         testTable(2, 2, sp::Method::Random)};
     for (const sp::InterleavedTable& table : tables) {
         checkEdgeLevels(ctx, BackendKind::Mask, table);
         checkEdgeLevels(ctx, BackendKind::Grids, table);

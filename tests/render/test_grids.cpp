@@ -111,8 +111,7 @@ void interpolationTest(const vulkan::Context& ctx, const sp::InterleavedTable& t
         for (std::uint32_t b = 0; b < grids.gridHeight(); ++b)
             for (std::uint32_t a = 0; a < grids.gridWidth(); ++a) {
                 const auto pos = grid.screenPosition(int(a), int(b));
-                if (pos[0] >= width || pos[1] >= height)
-                    continue; // off screen: no pixel reads it
+                if (pos[0] >= width || pos[1] >= height) continue; // off screen: no pixel reads it
                 const float* t = texel(buffer, grids, k, a, b);
                 maxError = std::max({maxError, std::abs(double(t[0]) - pos[0] / width),
                                      std::abs(double(t[1]) - pos[1] / height)});
@@ -191,7 +190,7 @@ TEST_CASE_METHOD(ValidatedContext, "grids: a tiny triangle at a sample lights ex
 TEST_CASE_METHOD(ValidatedContext, "grids: varyings are interpolated at each sample position",
                  "[grids][cts]") {
     interpolationTest(ctx, sp::msaa4StandardTable(), 16, 12);
-    interpolationTest(ctx, jitterTable(2, 4), 17, 9);  // not a multiple of the tile
+    interpolationTest(ctx, jitterTable(2, 4), 17, 9); // not a multiple of the tile
     interpolationTest(ctx, jitterTable(4, 2), 32, 30);
 }
 

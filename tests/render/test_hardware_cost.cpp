@@ -26,14 +26,24 @@ sp::InterleavedTable tableOf(int tw, int th, int bits,
 //   3 1 0 2 | 1 1 1 1 | 0 2 1 0 | 1 0 0 4   samples: 18 in all, some cells empty.
 sp::InterleavedTable unevenTable() {
     return tableOf(4, 4, 2,
-                   {{0.0, 0.0}, {0.25, 0.5}, {0.75, 0.75},            // cell (0,0): 3
-                    {1.5, 0.5},                                        // (1,0): 1
-                    {3.0, 0.25}, {3.5, 0.75},                          // (3,0): 2
-                    {0.5, 1.5}, {1.25, 1.25}, {2.5, 1.0}, {3.75, 1.75}, // row 1: 1 each
-                    {1.0, 2.0}, {1.75, 2.5},                           // (1,2): 2
-                    {2.25, 2.75},                                      // (2,2): 1
-                    {0.5, 3.5},                                        // (0,3): 1
-                    {3.0, 3.0}, {3.25, 3.5}, {3.5, 3.25}, {3.75, 3.75}}); // (3,3): 4
+                   {{0.0, 0.0},
+                    {0.25, 0.5},
+                    {0.75, 0.75}, // cell (0,0): 3
+                    {1.5, 0.5},   // (1,0): 1
+                    {3.0, 0.25},
+                    {3.5, 0.75}, // (3,0): 2
+                    {0.5, 1.5},
+                    {1.25, 1.25},
+                    {2.5, 1.0},
+                    {3.75, 1.75}, // row 1: 1 each
+                    {1.0, 2.0},
+                    {1.75, 2.5},  // (1,2): 2
+                    {2.25, 2.75}, // (2,2): 1
+                    {0.5, 3.5},   // (0,3): 1
+                    {3.0, 3.0},
+                    {3.25, 3.5},
+                    {3.5, 3.25},
+                    {3.75, 3.75}}); // (3,3): 4
 }
 
 } // namespace
@@ -49,8 +59,8 @@ TEST_CASE("hardware cost: a 4x4 table with uneven cells on a 5x7 image", "[hardw
     // row 2: 0 + 2*1*2 + 1*1*2 + 0 = 6;  row 3: 1*2*1 + 0 + 0 + 4*1*1 = 6: 40 tests for 35 pixels.
     CHECK(cost.coverageTests == 40);
     CHECK_FALSE(cost.samplesShaded.has_value()); // not known before the frame
-    CHECK(cost.resolveBytesRead == 40 * 16);  // each enabled sample once, RGBA32F
-    CHECK(cost.resolveBytesWritten == 35 * 16); // each pixel once, RGBA32F
+    CHECK(cost.resolveBytesRead == 40 * 16);     // each enabled sample once, RGBA32F
+    CHECK(cost.resolveBytesWritten == 35 * 16);  // each pixel once, RGBA32F
     CHECK(cost.resolveBytes() == 1200);
     // 18 positions x 2 coordinates x 2 bits = 72, plus 16 cell counts of ceil(log2(4 + 1)) = 3
     // bits (the counts differ) = 48.
@@ -96,8 +106,7 @@ TEST_CASE("hardware cost: random is spp tests per pixel and no table", "[hardwar
 }
 
 TEST_CASE("hardware cost: extra dimensions take the bits their values need", "[hardware-cost]") {
-    sp::InterleavedTable table =
-        tableOf(1, 1, 2, {{0.0, 0.0}, {0.5, 0.0}, {0.0, 0.5}, {0.5, 0.5}});
+    sp::InterleavedTable table = tableOf(1, 1, 2, {{0.0, 0.0}, {0.5, 0.0}, {0.0, 0.5}, {0.5, 0.5}});
     table.dims.t = true;
     const double quarters[] = {0.0, 0.25, 0.5, 0.75};
     for (std::size_t i = 0; i < 4; ++i) table.samples[i].t = quarters[i];

@@ -117,7 +117,8 @@ TEST_CASE_METHOD(ValidatedContext, "mask: a wide frame renders in columns that m
     BackendRun banded(ctx, flatScene(triangles), settings, {.maxBandDimension = 1024});
     REQUIRE(banded.mask().bands().size() == 3);
     for (const MaskBand& band : banded.mask().bands()) CHECK(band.width <= 1024);
-    BackendRun native(ctx, flatScene(triangles), backendSettings(BackendKind::Msaa, w, h, std::nullopt));
+    BackendRun native(ctx, flatScene(triangles),
+                      backendSettings(BackendKind::Msaa, w, h, std::nullopt));
     const ImageDifference d =
         compareImages(banded.render().image, native.render().image, 1e-3, 0.0, "mask_columns");
     INFO(d.describe());

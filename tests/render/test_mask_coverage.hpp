@@ -47,5 +47,4 @@ inline double coveredArea(const std::vector<FlatTriangle>& triangles, int x, int
     return sum;
 }
 
-
 } // namespace weave::render::testing

@@ -36,8 +36,11 @@ void checkPrimitiveIds(const vulkan::Context& ctx, const sp::InterleavedTable& t
     const double r = 0.3 / table.lattice();
     std::vector<FlatTriangle> triangles;
     forEachOnScreenSample(table, w, h, [&](int k, int a, int b, std::array<double, 2> p) {
-        triangles.push_back({{p[0] - r, p[1] - r}, {p[0] + r, p[1] - r}, {p[0], p[1] + r},
-                             {}, {float(k + 1), float(a), float(b)}});
+        triangles.push_back({{p[0] - r, p[1] - r},
+                             {p[0] + r, p[1] - r},
+                             {p[0], p[1] + r},
+                             {},
+                             {float(k + 1), float(a), float(b)}});
     });
     BackendRun run(ctx, flatScene(triangles), maskSampleBufferSettings(w, h, table));
     const FrameResult frame = run.render();
@@ -45,8 +48,8 @@ void checkPrimitiveIds(const vulkan::Context& ctx, const sp::InterleavedTable& t
     std::size_t wrong = 0;
     forEachOnScreenSample(table, w, h, [&](int k, int a, int b, std::array<double, 2>) {
         const resolve::Rgba c = samples.at(k, a, b);
-        const bool ok = std::abs(c[0] - float(k + 1)) < 1e-3f && std::abs(c[1] - float(a)) < 1e-3f &&
-                        std::abs(c[2] - float(b)) < 1e-3f;
+        const bool ok = std::abs(c[0] - float(k + 1)) < 1e-3f &&
+                        std::abs(c[1] - float(a)) < 1e-3f && std::abs(c[2] - float(b)) < 1e-3f;
         if (!ok && wrong++ < 5)
             UNSCOPED_INFO(table.name << " sample " << k << " texel " << a << "," << b << ": "
                                      << c[0] << " " << c[1] << " " << c[2]);
@@ -71,8 +74,8 @@ TEST_CASE_METHOD(ValidatedContext, "mask: varyings are interpolated at the exact
     // A screen-filling quad whose vertex colour is (x / W, y / H): with the pixel camera the
     // interpolation is affine, so every sample must hold its own position / size (the stored
     // barycentrics are exact to fp32 rounding, far below 2e-3).
-    for (const sp::InterleavedTable& table : {sp::msaa4StandardTable(), testTable(2, 4),
-                                              testTable(4, 4, sp::Method::BlueNoise)}) {
+    for (const sp::InterleavedTable& table :
+         {sp::msaa4StandardTable(), testTable(2, 4), testTable(4, 4, sp::Method::BlueNoise)}) {
         const int w = 4 * table.tileWidth + 3, h = 3 * table.tileHeight + 2;
         scene::Scene s;
         s.name = "interpolation";
@@ -93,7 +96,8 @@ TEST_CASE_METHOD(ValidatedContext, "mask: varyings are interpolated at the exact
         double worst = 0;
         forEachOnScreenSample(table, w, h, [&](int k, int a, int b, std::array<double, 2> p) {
             const resolve::Rgba c = samples.at(k, a, b);
-            worst = std::max({worst, std::abs(double(c[0]) - p[0] / w), std::abs(double(c[1]) - p[1] / h)});
+            worst = std::max(
+                {worst, std::abs(double(c[0]) - p[0] / w), std::abs(double(c[1]) - p[1] / h)});
         });
         INFO(table.name << ": worst interpolation error " << worst);
         CHECK(worst < 2e-3);
@@ -123,9 +127,9 @@ TEST_CASE_METHOD(ValidatedContext, "mask: depth is tested at the emulated sample
     // inside pixel 5, off every lattice position; red is nearer exactly where x < 5.3 and,
     // drawn second, must lose to green elsewhere (depth test, not draw order).
     const int w = 12, h = 6;
-    const scene::Scene s = flatScene(
-        {{{0, -1}, {24, -1}, {0, 24}, {}, {0, 1, 0}},
-         {{0, -1}, {24, -1}, {0, 24}, {0 - 5.3, 24 - 5.3, 0 - 5.3}, {1, 0, 0}}});
+    const scene::Scene s =
+        flatScene({{{0, -1}, {24, -1}, {0, 24}, {}, {0, 1, 0}},
+                   {{0, -1}, {24, -1}, {0, 24}, {0 - 5.3, 24 - 5.3, 0 - 5.3}, {1, 0, 0}}});
     for (const sp::InterleavedTable& table : {sp::msaa4StandardTable(), testTable(2, 4)}) {
         BackendRun run(ctx, s, maskSampleBufferSettings(w, h, table));
         REQUIRE(run.plan.needsDepth);

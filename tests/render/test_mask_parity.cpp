@@ -100,7 +100,8 @@ void checkFence(const vulkan::Context& ctx, int w, int h, bool wiresOnly, FenceC
     BackendRun mask(ctx, s, maskSettings(w, h, sp::msaa4StandardTable()));
     BackendRun grids(ctx, s, backendSettings(BackendKind::Grids, w, h, sp::msaa4StandardTable()));
     const FrameResult n = native.render(), m = mask.render(), g = grids.render();
-    const std::string tag = std::to_string(w) + "x" + std::to_string(h) + (wiresOnly ? "_wires" : "");
+    const std::string tag =
+        std::to_string(w) + "x" + std::to_string(h) + (wiresOnly ? "_wires" : "");
     const ImageDifference mg = compareImages(m.image, g.image, 0.0, 0.0, "mask_grids_fence_" + tag);
     const ImageDifference mn = compareImages(m.image, n.image, 1e-3, 0.0, "mask_msaa_fence_" + tag);
     INFO(tag << " mask/grids: " << mg.describe() << "; mask/msaa: " << mn.describe());
@@ -146,8 +147,8 @@ TEST_CASE_METHOD(ValidatedContext, "mask per-pixel shading evaluates once per pi
     // samples is shaded; per pixel one evaluation per pixel and triangle, W H plus the pixels
     // the diagonal crosses.
     const int w = 32, h = 32;
-    const scene::Scene quad = flatScene({{{0, 0}, {32, 0}, {32, 32}, {}, {1, 0, 0}},
-                                         {{0, 0}, {32, 32}, {0, 32}, {}, {1, 0, 0}}});
+    const scene::Scene quad = flatScene(
+        {{{0, 0}, {32, 0}, {32, 32}, {}, {1, 0, 0}}, {{0, 0}, {32, 32}, {0, 32}, {}, {1, 0, 0}}});
     RenderSettings perSample = maskSettings(w, h, sp::msaa4StandardTable());
     RenderSettings perPixel = perSample;
     perPixel.shading = ShadingRate::PerPixel;

@@ -138,9 +138,9 @@ TEST_CASE_METHOD(ValidatedContext, "mask random: the shade pass takes the CPU ha
                     const auto expected = p.candidate(x, y, s);
                     if (i != long(expected[0]) || j != long(expected[1])) {
                         if (mismatches++ == 0)
-                            UNSCOPED_INFO("pixel (" << x << "," << y << ") sample " << s << ": GPU ("
-                                                    << i << "," << j << "), CPU (" << expected[0]
-                                                    << "," << expected[1] << ")");
+                            UNSCOPED_INFO("pixel (" << x << "," << y << ") sample " << s
+                                                    << ": GPU (" << i << "," << j << "), CPU ("
+                                                    << expected[0] << "," << expected[1] << ")");
                     }
                 }
         INFO(spp << " spp, seed " << seed);
@@ -157,11 +157,12 @@ TEST_CASE_METHOD(ValidatedContext, "mask random: the GPU resolve equals the CPU 
     const int w = 23, h = 17;
     for (const int spp : {1, 4, 8}) {
         const resolve::RandomPattern p = resolve::makeRandomPattern(spp, 5);
-        resolve::SampleBuffer samples = resolve::shadeRandomSampleBuffer(p, w, h, [](double x, double y) {
-            return resolve::Rgba{float(0.5 + 0.5 * std::sin(0.7 * x + 0.3 * y)),
-                                 float(0.5 + 0.5 * std::cos(0.45 * x * y / 8.0)),
-                                 float(std::fmod(x + 2.0 * y, 3.0)), 1.0f};
-        });
+        resolve::SampleBuffer samples =
+            resolve::shadeRandomSampleBuffer(p, w, h, [](double x, double y) {
+                return resolve::Rgba{float(0.5 + 0.5 * std::sin(0.7 * x + 0.3 * y)),
+                                     float(0.5 + 0.5 * std::cos(0.45 * x * y / 8.0)),
+                                     float(std::fmod(x + 2.0 * y, 3.0)), 1.0f};
+            });
         samples.set(0, 3, 4, {std::numeric_limits<float>::quiet_NaN(), 0, 0, 1});
         samples.set(spp - 1, 10, 0, {0, std::numeric_limits<float>::infinity(), 0, 1});
         samples.set(0, 12, 9, {1e30f, 1e30f, 1e30f, 1});
@@ -169,8 +170,10 @@ TEST_CASE_METHOD(ValidatedContext, "mask random: the GPU resolve equals the CPU 
             samples.set(s, 22, 16, {std::numeric_limits<float>::quiet_NaN(), 0, 0, 0});
         const vulkan::Image input = uploadSampleBuffer(ctx, samples);
         const vulkan::Image output = vulkan::createImage(
-            ctx, {.format = vk::Format::eR32G32B32A32Sfloat, .extent = {uint32_t(w), uint32_t(h)},
-                  .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc},
+            ctx,
+            {.format = vk::Format::eR32G32B32A32Sfloat,
+             .extent = {uint32_t(w), uint32_t(h)},
+             .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc},
             "test random output");
         for (const std::string& name : resolve::filterNames()) {
             for (const bool hdr : {false, true}) {
@@ -178,13 +181,14 @@ TEST_CASE_METHOD(ValidatedContext, "mask random: the GPU resolve equals the CPU 
                 filter.hdrRobust = hdr;
                 const resolve::ResolveResult cpu = resolve::resolveRandom(p, filter, samples);
                 RandomResolve gpu(ctx, p, filter, w, h);
-                vulkan::submitAndWait(ctx, "test random resolve", [&](const vk::raii::CommandBuffer& cmd) {
-                    gpu.record(cmd, input, output);
-                });
-                const std::string label = "random_resolve_" + std::to_string(spp) + "_" + filter.name();
+                vulkan::submitAndWait(
+                    ctx, "test random resolve",
+                    [&](const vk::raii::CommandBuffer& cmd) { gpu.record(cmd, input, output); });
+                const std::string label =
+                    "random_resolve_" + std::to_string(spp) + "_" + filter.name();
                 const double relative = filter.hasNegativeLobes() ? 2e-4 : 1e-5;
-                const auto diff = compareImages(downloadImage(ctx, output), toImage(cpu.image), 1e-6,
-                                                relative, label);
+                const auto diff = compareImages(downloadImage(ctx, output), toImage(cpu.image),
+                                                1e-6, relative, label);
                 INFO(label << ": " << diff.describe());
                 CHECK(diff.ok());
                 const ResolveCounters counters = gpu.readCounters();
@@ -260,14 +264,15 @@ TEST_CASE_METHOD(ValidatedContext,
     CHECK(accumPeak > 3.0 * randomPeak);
 }
 
-TEST_CASE("mask random: the plan and the request select it as the contract says", "[mask][random]") {
+TEST_CASE("mask random: the plan and the request select it as the contract says",
+          "[mask][random]") {
     scene::SceneFeatures features;
     RenderSettings s = randomSettings(96, 64, 16, 8);
     const FramePlan plan = makeFramePlan(features, s, PlanLimits{});
     CHECK(plan.pattern == "random");
     REQUIRE(plan.random);
     CHECK(plan.random->seed == 8u);
-    CHECK(plan.mask.value().lattice == 16u); // the hardware's 1/16 px
+    CHECK(plan.mask.value().lattice == 16u);       // the hardware's 1/16 px
     CHECK(plan.mask.value().coverageSlots == 16u); // one slot per sample of the pixel
     CHECK(plan.layers == 16u);
     CHECK(plan.gridWidth == 96u);

@@ -18,11 +18,10 @@ TEST_CASE_METHOD(ValidatedContext, "mask box resolve converges to the exact pixe
     // filter averages the pixel's own samples, an estimate of the covered area whose error
     // falls as the stratified sample count grows: RMSE < 0.01 at 64 spp, and 4 > 16 > 64.
     const int w = 128, h = 128;
-    const std::vector<FlatTriangle> triangles = {
-        {{4.4, 6.2}, {61.4, 11.8}, {18.8, 56.6}},
-        {{68.2, 5.0}, {124.6, 60.4}, {73.2, 62.2}},
-        {{7.0, 80.4}, {121.6, 67.4}, {40.2, 83.8}},
-        {{10.6, 95.4}, {117.8, 122.8}, {24.4, 125.6}}};
+    const std::vector<FlatTriangle> triangles = {{{4.4, 6.2}, {61.4, 11.8}, {18.8, 56.6}},
+                                                 {{68.2, 5.0}, {124.6, 60.4}, {73.2, 62.2}},
+                                                 {{7.0, 80.4}, {121.6, 67.4}, {40.2, 83.8}},
+                                                 {{10.6, 95.4}, {117.8, 122.8}, {24.4, 125.6}}};
     std::vector<double> errors;
     for (const int spp : {4, 16, 64}) {
         const sp::InterleavedTable table = testTable(4, spp);

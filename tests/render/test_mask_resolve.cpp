@@ -8,9 +8,9 @@
 #include <limits>
 #include <string>
 
+#include "skip.hpp"
 #include "test_mask_util.hpp"
 #include "weave/render/renderer.hpp"
-#include "skip.hpp"
 
 using namespace weave;
 using namespace weave::render;
@@ -105,9 +105,10 @@ TEST_CASE("mask: per-pixel shading resolved in the shade pass matches to roundin
     CHECK(inShade.frame.cost.samplesShaded == gathered.frame.cost.samplesShaded);
 }
 
-TEST_CASE_METHOD(ValidatedContext,
-                 "mask: resolving in the shade pass drops and counts NaN samples as the gather does",
-                 "[mask][resolve]") {
+TEST_CASE_METHOD(
+    ValidatedContext,
+    "mask: resolving in the shade pass drops and counts NaN samples as the gather does",
+    "[mask][resolve]") {
     // A NaN-coloured triangle over a corner (whole pixels of NaN samples: empty pixels, and
     // partly covered ones), a 1e30 one across the middle, a grey background. Scenes refuse
     // NaN colours, so the colour is set after validation: what a shader producing NaN gives.

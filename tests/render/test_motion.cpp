@@ -62,7 +62,8 @@ io::Image blurred(const io::Image& in) {
     const int radius = 5;
     std::vector<double> w(2 * radius + 1);
     double total = 0;
-    for (int i = -radius; i <= radius; ++i) total += w[i + radius] = std::exp(-i * i / (2 * 1.5 * 1.5));
+    for (int i = -radius; i <= radius; ++i)
+        total += w[i + radius] = std::exp(-i * i / (2 * 1.5 * 1.5));
     const auto pass = [&](const io::Image& src, bool horizontal) {
         io::Image dst(src.width(), src.height());
         for (int y = 0; y < src.height(); ++y)
@@ -132,7 +133,8 @@ TEST_CASE_METHOD(ValidatedContext, "motion: the wheel at 16 spp, interleaved aga
     const int size = 128;
     const scene::Scene s = scene::makeBuiltinScene("wheel", size, size);
     const io::Image reference = wheelReference(s, size, size);
-    const io::Image accum = ForwardRun(ctx, s, gridsSettings("accum-1x1-16-xyt", size)).render().image;
+    const io::Image accum =
+        ForwardRun(ctx, s, gridsSettings("accum-1x1-16-xyt", size)).render().image;
     const io::Image il = ForwardRun(ctx, s, gridsSettings("il-2x2-16-xyt", size)).render().image;
     save(reference, "motion_wheel_reference");
     save(accum, "motion_wheel_accum");
@@ -157,18 +159,22 @@ TEST_CASE_METHOD(ValidatedContext, "motion: grids and multipass render the same 
     const scene::Scene s = scene::makeBuiltinScene("wheel", size, size);
     const io::Image grids = ForwardRun(ctx, s, gridsSettings("il-4x4-16-xyt", size)).render().image;
     const io::Image multipass =
-        ForwardRun(ctx, s, gridsSettings("il-4x4-16-xyt", size, BackendKind::Multipass)).render().image;
+        ForwardRun(ctx, s, gridsSettings("il-4x4-16-xyt", size, BackendKind::Multipass))
+            .render()
+            .image;
     // The same transforms per (draw, layer), applied in the geometry or the vertex shader.
     CHECK(compareImages(multipass, grids, 1e-6, 0.0, "motion_grids_multipass").ok());
 }
 
-TEST_CASE_METHOD(ValidatedContext, "motion: a zero-length shutter is the still image at that moment",
+TEST_CASE_METHOD(ValidatedContext,
+                 "motion: a zero-length shutter is the still image at that moment",
                  "[motion][wheel]") {
     // 10 turns per unit time, shutter closed at t = 0.0125: the wheel turned by 45 degrees.
     const int size = 64;
     const scene::Scene moving = wheelScene(10.0, size, {0.0125, 0.0125});
     scene::Scene still = wheelScene(0.0, size);
-    still.objects[0].transform = scene::motionBetween(scene::wheelMotion(moving.wheels[0]), 0.0, 0.0125);
+    still.objects[0].transform =
+        scene::motionBetween(scene::wheelMotion(moving.wheels[0]), 0.0, 0.0125);
     const auto settings = gridsSettings("il-4x4-16-xyt", size);
     ForwardRun run(ctx, moving, settings);
     CHECK(run.plan.dims == std::vector<std::string>{"x", "y"}); // nothing moves in the frame
@@ -195,7 +201,8 @@ TEST_CASE_METHOD(ValidatedContext, "motion: a static scene ignores the table's t
     CHECK(withTime.plan.dims == std::vector<std::string>{"x", "y"});
     CHECK(withTime.plan.motionTransforms == 0);
     const io::Image a = withTime.render().image;
-    const io::Image b = renderBuiltin(ctx, "triangles", forwardSettings(BackendKind::Grids, 64, 48, 16, xy)).image;
+    const io::Image b =
+        renderBuiltin(ctx, "triangles", forwardSettings(BackendKind::Grids, 64, 48, 16, xy)).image;
     CHECK(compareImages(a, b, 0.0, 0.0, "motion_static_xyt").ok());
 }
 
@@ -216,7 +223,8 @@ TEST_CASE_METHOD(ValidatedContext, "motion: very fast motion stays finite and in
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
             const io::Rgba& c = frame.image.at(x, y);
-            bad += !(std::isfinite(c.r) && c.r >= 0.0f && c.r <= 1.0f + 1e-6f && c.g <= 1.0f + 1e-6f);
+            bad +=
+                !(std::isfinite(c.r) && c.r >= 0.0f && c.r <= 1.0f + 1e-6f && c.g <= 1.0f + 1e-6f);
         }
     CHECK(bad == 0);
 }
@@ -266,11 +274,14 @@ TEST_CASE_METHOD(ValidatedContext, "motion: a turning lit surface turns its norm
         ForwardRun run(ctx, moving, forwardSettings(backend, size, size, 1, oneMoment));
         REQUIRE(run.plan.dims == std::vector<std::string>{"x", "y", "t"});
         const io::Image a = run.render().image;
-        const io::Image b = ForwardRun(ctx, still, forwardSettings(backend, size, size, 1, oneMoment))
-                                .render()
-                                .image;
+        const io::Image b =
+            ForwardRun(ctx, still, forwardSettings(backend, size, size, 1, oneMoment))
+                .render()
+                .image;
         const io::Image flat =
-            ForwardRun(ctx, rest, forwardSettings(backend, size, size, 1, oneMoment)).render().image;
+            ForwardRun(ctx, rest, forwardSettings(backend, size, size, 1, oneMoment))
+                .render()
+                .image;
         const float centre = a.at(size / 2, size / 2).r;
         INFO("centre: turning " << centre << ", turned still " << b.at(size / 2, size / 2).r
                                 << ", unturned " << flat.at(size / 2, size / 2).r);

@@ -55,7 +55,9 @@ scene::Scene dofScene(double aperture) {
 
 io::Image render(const vulkan::Context& ctx, const scene::Scene& s, const sp::InterleavedTable& t) {
     const int spp = int(std::lround(t.samplesPerPixel()));
-    return ForwardRun(ctx, s, forwardSettings(BackendKind::Grids, kSize, kSize, spp, t)).render().image;
+    return ForwardRun(ctx, s, forwardSettings(BackendKind::Grids, kSize, kSize, spp, t))
+        .render()
+        .image;
 }
 
 double rmse(const io::Image& a, const io::Image& b, int x0 = 0, int x1 = kSize) {
@@ -83,7 +85,8 @@ TEST_CASE_METHOD(ValidatedContext, "dof: error against a high-sample reference f
     double previous = 1e9;
     for (const int spp : {4, 16, 64}) {
         const io::Image image = render(ctx, s, lensTable(2, spp, 5));
-        io::writePng(image, (testOutputDir() / ("dof_il2x2_" + std::to_string(spp) + ".png")).string());
+        io::writePng(image,
+                     (testOutputDir() / ("dof_il2x2_" + std::to_string(spp) + ".png")).string());
         const double error = rmse(image, reference);
         INFO("spp " << spp << ": rmse " << error << " (previous " << previous << ")");
         CHECK(error < previous); // ~1/sqrt(spp) for stratified samples: halves per 4x
@@ -108,7 +111,8 @@ TEST_CASE_METHOD(ValidatedContext, "dof: the focal plane stays sharp, the near c
     CHECK(cardError > 0.02);  // the card is blurred
 }
 
-TEST_CASE_METHOD(ValidatedContext, "dof: aperture 0 is the pinhole image exactly", "[motion][dof]") {
+TEST_CASE_METHOD(ValidatedContext, "dof: aperture 0 is the pinhole image exactly",
+                 "[motion][dof]") {
     const sp::InterleavedTable table = lensTable(2, 16, 3);
     sp::InterleavedTable pinholeTable = table;
     pinholeTable.dims.lens = false;

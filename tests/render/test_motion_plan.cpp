@@ -15,13 +15,16 @@ using weave::render::testing::planSettings;
 
 namespace {
 
-scene::SceneFeatures wheelFeatures() { return scene::makeBuiltinScene("wheel", 64, 64).features(); }
+scene::SceneFeatures wheelFeatures() {
+    return scene::makeBuiltinScene("wheel", 64, 64).features();
+}
 
 } // namespace
 
 TEST_CASE("plan: a moving scene samples time, with one transform per moving draw and layer",
           "[motion][plan]") {
-    const FramePlan plan = makeFramePlan(wheelFeatures(), planSettings(BackendKind::Grids, "il-2x2-16-xyt"));
+    const FramePlan plan =
+        makeFramePlan(wheelFeatures(), planSettings(BackendKind::Grids, "il-2x2-16-xyt"));
     CHECK(plan.dims == std::vector<std::string>{"x", "y", "t"});
     CHECK(plan.layers == 64);
     CHECK(plan.motionTransforms == 64); // one wheel x 64 grids
@@ -58,7 +61,8 @@ TEST_CASE("plan: what cannot render motion or a lens says so", "[motion][plan][e
 }
 
 TEST_CASE("plan: a moving scene's default table has a time dimension, a lens scene's a lens "
-          "dimension", "[motion][dof][plan]") {
+          "dimension",
+          "[motion][dof][plan]") {
     struct Case {
         std::string scene, table, extra;
     };
@@ -80,12 +84,14 @@ TEST_CASE("plan: a moving scene's default table has a time dimension, a lens sce
     CHECK(defaultTableFor(4, time) == "il-4x4-4-xyt");
     CHECK(defaultTableFor(4, lens) == "il-4x4-4-xy-lens");
     CHECK_THROWS_AS(defaultTableFor(8, time), RenderError); // no il-*-8-xyt ships
-    CHECK_THAT([&] {
-        try {
-            (void)defaultTableFor(8, lens);
-        } catch (const RenderError& e) {
-            return std::string(e.what());
-        }
-        return std::string();
-    }(), Catch::Contains("spp 8 with lens") && Catch::Contains("il-4x4-8-xy-lens"));
+    CHECK_THAT(
+        [&] {
+            try {
+                (void)defaultTableFor(8, lens);
+            } catch (const RenderError& e) {
+                return std::string(e.what());
+            }
+            return std::string();
+        }(),
+        Catch::Contains("spp 8 with lens") && Catch::Contains("il-4x4-8-xy-lens"));
 }

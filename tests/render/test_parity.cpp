@@ -32,8 +32,7 @@ scene::Scene flattened(scene::Scene s) {
 void checkParity(const vulkan::Context& ctx, const std::string& sceneName, int width, int height,
                  BackendKind emulator, bool flatten = false, std::size_t expectedBadValues = 0) {
     scene::Scene s = scene::loadScene(sceneName, width, height);
-    if (flatten)
-        s = flattened(std::move(s));
+    if (flatten) s = flattened(std::move(s));
     ForwardRun nativeRun(ctx, s, forwardSettings(BackendKind::Msaa, width, height, 4));
     const FrameResult native = nativeRun.render();
     ForwardRun emulatedRun(ctx, s,
@@ -41,10 +40,10 @@ void checkParity(const vulkan::Context& ctx, const std::string& sceneName, int w
     const FrameResult emulated = emulatedRun.render();
     // Same coverage per sample and the same shading positions give the same four samples per
     // pixel; the only difference allowed is fp32 rounding of the averages (< 1/1000).
-    const ImageDifference d = compareImages(
-        emulated.image, native.image, 1e-3, 0.0,
-        "parity_" + sceneName + "_" + toString(emulator) + "_" + std::to_string(width) + "x" +
-            std::to_string(height));
+    const ImageDifference d =
+        compareImages(emulated.image, native.image, 1e-3, 0.0,
+                      "parity_" + sceneName + "_" + toString(emulator) + "_" +
+                          std::to_string(width) + "x" + std::to_string(height));
     INFO(sceneName << " " << width << "x" << height << " " << toString(emulator) << ": "
                    << d.describe());
     CHECK(d.badValues == expectedBadValues);
@@ -77,7 +76,8 @@ TEST_CASE_METHOD(ValidatedContext, "multipass with msaa4-standard equals native 
     checkParity(ctx, "fence", 128, 96, BackendKind::Multipass, true, 87);
 }
 
-TEST_CASE_METHOD(ValidatedContext, "grids shade the zone plate where msaa does", "[parity][grids]") {
+TEST_CASE_METHOD(ValidatedContext, "grids shade the zone plate where msaa does",
+                 "[parity][grids]") {
     // The zone plate is evaluated at each sample's screen position: the same positions, the
     // same colours (fp32 cos of the same arguments).
     checkParity(ctx, "zoneplate", 128, 128, BackendKind::Grids);

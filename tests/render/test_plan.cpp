@@ -5,11 +5,11 @@
 
 #include <catch2/catch.hpp>
 
+#include "skip.hpp"
 #include "weave/render/frame_plan.hpp"
 #include "weave/render/renderer.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 #include "weave/scene/scene_loader.hpp"
-#include "skip.hpp"
 
 using namespace weave;
 using namespace weave::render;
@@ -142,7 +142,8 @@ TEST_CASE("the mask plan sizes the triangle setup table from the triangle count"
     // The coverage set-up: 14 texels per triangle, one texel buffer.
     const PlanAttachment* coverage = plan.attachment("coverage setup");
     REQUIRE(coverage != nullptr);
-    CHECK(coverage->width == 14 * std::max<std::uint32_t>(1, std::uint32_t(flat2D().triangleCount)));
+    CHECK(coverage->width ==
+          14 * std::max<std::uint32_t>(1, std::uint32_t(flat2D().triangleCount)));
     CHECK(coverage->format == vk::Format::eR32G32B32A32Uint);
     PlanLimits tight;
     tight.maxTexelBufferElements = 14 * std::uint32_t(flat2D().triangleCount) - 1;
@@ -171,8 +172,8 @@ TEST_CASE("the plan follows the scene's own features: triangles and zoneplate", 
 }
 
 TEST_CASE("a textured glTF scene has depth and the texture pipeline", "[plan]") {
-    const std::filesystem::path file =
-        std::filesystem::path(WEAVE_SHARED_DATA_DIR) / "gltf/FlightHelmet_bevy512/FlightHelmet.gltf";
+    const std::filesystem::path file = std::filesystem::path(WEAVE_SHARED_DATA_DIR) /
+                                       "gltf/FlightHelmet_bevy512/FlightHelmet.gltf";
     if (!std::filesystem::exists(file)) {
         WEAVE_SKIP("no " << file);
     }
@@ -207,7 +208,8 @@ TEST_CASE("fence with grids has a layered depth attachment, checker-horizon need
     // grids drops triangles from the layers whose samples they miss; multipass draws all.
     CHECK(plan.cullSampleMisses);
     CHECK(toJson(plan)["cull_sample_misses"] == true);
-    const FramePlan multipass = makeFramePlan(fence, settingsFor(BackendKind::Multipass, "il-2x2-4"));
+    const FramePlan multipass =
+        makeFramePlan(fence, settingsFor(BackendKind::Multipass, "il-2x2-4"));
     CHECK_FALSE(multipass.cullSampleMisses);
     CHECK_FALSE(toJson(multipass).contains("cull_sample_misses"));
 }
@@ -335,9 +337,10 @@ TEST_CASE("a plan carries only its own backend's part", "[plan]") {
         std::string table;
         int spp;
     };
-    for (const Case& c : {Case{BackendKind::Mask, "il-4x4-4", 4}, Case{BackendKind::Grids, "il-4x4-4", 4},
-                          Case{BackendKind::Multipass, "il-4x4-4", 4}, Case{BackendKind::Ssaa, "", 4},
-                          Case{BackendKind::Msaa, "", 4}}) {
+    for (const Case& c :
+         {Case{BackendKind::Mask, "il-4x4-4", 4}, Case{BackendKind::Grids, "il-4x4-4", 4},
+          Case{BackendKind::Multipass, "il-4x4-4", 4}, Case{BackendKind::Ssaa, "", 4},
+          Case{BackendKind::Msaa, "", 4}}) {
         RenderSettings s = settingsFor(c.backend, c.table);
         s.spp = c.spp;
         const FramePlan plan = makeFramePlan(flat2D(), s);

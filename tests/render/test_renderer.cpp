@@ -11,8 +11,8 @@ using namespace weave::render;
 
 namespace {
 
-RenderRequest request(const std::string& scene, const std::string& backend, const std::string& table,
-                      int w = 64, int h = 48) {
+RenderRequest request(const std::string& scene, const std::string& backend,
+                      const std::string& table, int w = 64, int h = 48) {
     RenderRequest r;
     r.scene = scene;
     r.backendName = backend;
@@ -26,15 +26,16 @@ RenderRequest request(const std::string& scene, const std::string& backend, cons
 
 double meanLuminance(const io::Image& image) {
     double sum = 0;
-    for (std::size_t i = 0; i < image.pixelCount(); ++i) sum += double(io::luminance(image.data()[i]));
+    for (std::size_t i = 0; i < image.pixelCount(); ++i)
+        sum += double(io::luminance(image.data()[i]));
     return sum / double(image.pixelCount());
 }
 
 } // namespace
 
 TEST_CASE("defaultTableFor picks the shipped interleaved table", "[renderer]") {
-    CHECK(defaultTableFor(4) == "il-4x4-4");   // shipped in 4x4
-    CHECK(defaultTableFor(16) == "il-4x4-16"); // shipped in 4x4
+    CHECK(defaultTableFor(4) == "il-4x4-4");          // shipped in 4x4
+    CHECK(defaultTableFor(16) == "il-4x4-16");        // shipped in 4x4
     CHECK_THROWS_AS(defaultTableFor(3), RenderError); // neither il-4x4-3 nor il-2x2-3 ships
 }
 
@@ -49,8 +50,10 @@ TEST_CASE("planScene needs no device and resolves the default backend", "[render
     CHECK(planScene(request("zoneplate", "", "il-4x4-4-xyt")).backend == BackendKind::Grids);
     CHECK_THROWS_WITH(planScene(request("zoneplate", "mask", "il-4x4-4-xyt")),
                       Catch::Contains("use --backend grids"));
-    CHECK_THROWS_WITH(planScene(request("zoneplate", "nosuch", "")), Catch::Contains("unknown backend"));
-    CHECK_THROWS_WITH(planScene(request("zoneplate", "ssaa", "il-4x4-4")), Catch::Contains("own pattern"));
+    CHECK_THROWS_WITH(planScene(request("zoneplate", "nosuch", "")),
+                      Catch::Contains("unknown backend"));
+    CHECK_THROWS_WITH(planScene(request("zoneplate", "ssaa", "il-4x4-4")),
+                      Catch::Contains("own pattern"));
 }
 
 TEST_CASE("renderScene renders every backend end to end with zero validation messages",
@@ -80,10 +83,10 @@ TEST_CASE("renderScene renders every backend end to end with zero validation mes
         CHECK(report.minTimings.totalMs <= report.frame.timings.totalMs);
         CHECK(report.frame.timings.totalMs <= report.maxTimings.totalMs);
         const nlohmann::json j = report.toJson();
-        for (const char* key : {"device", "backend", "pattern", "spp", "filter", "width", "height",
-                                "raster_ms", "resolve_ms", "total_ms", "wall_ms", "modelled_cost",
-                                "nan_samples", "min", "max", "repeat", "scene", "shading",
-                                "validation_messages"})
+        for (const char* key :
+             {"device", "backend", "pattern", "spp", "filter", "width", "height", "raster_ms",
+              "resolve_ms", "total_ms", "wall_ms", "modelled_cost", "nan_samples", "min", "max",
+              "repeat", "scene", "shading", "validation_messages"})
             CHECK(j.contains(key));
         CHECK(j["backend"] == backend);
         CHECK(j["repeat"] == 3);

@@ -34,7 +34,8 @@ sp::InterleavedTable table3x5() {
         if (c == 4 || c == 11) continue;
         const double x = c % 3, y = c / 3;
         t.samples.push_back({{x + 0.25 * ((c * 3) % 4), y + 0.25 * ((c * 5 + 1) % 4)}});
-        if (c % 2 == 0) t.samples.push_back({{x + 0.25 * ((c + 2) % 4), y + 0.25 * ((c * 3 + 2) % 4)}});
+        if (c % 2 == 0)
+            t.samples.push_back({{x + 0.25 * ((c + 2) % 4), y + 0.25 * ((c * 3 + 2) % 4)}});
     }
     sp::validate(t, "test-3x5");
     return t;
@@ -65,8 +66,9 @@ GpuResult resolveOnGpu(const vulkan::Context& ctx, const sp::InterleavedTable& t
          .extent = {static_cast<uint32_t>(samples.width), static_cast<uint32_t>(samples.height)},
          .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc},
         "test resolve output");
-    vulkan::submitAndWait(ctx, "test resolve",
-                          [&](const vk::raii::CommandBuffer& cmd) { gpuResolve.record(cmd, input, output); });
+    vulkan::submitAndWait(ctx, "test resolve", [&](const vk::raii::CommandBuffer& cmd) {
+        gpuResolve.record(cmd, input, output);
+    });
     return {downloadImage(ctx, output), gpuResolve.readCounters()};
 }
 
@@ -76,7 +78,8 @@ void checkAgainstCpu(const vulkan::Context& ctx, const sp::InterleavedTable& tab
     const resolve::ResolveResult cpu =
         resolve::resolveWithGatherTable(resolve::buildGatherTable(table, filter), samples);
     const GpuResult gpu = resolveOnGpu(ctx, table, filter, samples);
-    const auto diff = testing::compareImages(gpu.image, testing::toImage(cpu.image), 1e-6, 1e-5, name);
+    const auto diff =
+        testing::compareImages(gpu.image, testing::toImage(cpu.image), 1e-6, 1e-5, name);
     INFO(name << ": " << diff.describe());
     CHECK(diff.ok());
     CHECK(gpu.counters.nanSamples == cpu.stats.nonFiniteSamples);
@@ -85,10 +88,11 @@ void checkAgainstCpu(const vulkan::Context& ctx, const sp::InterleavedTable& tab
 
 } // namespace
 
-TEST_CASE_METHOD(ValidatedContext, "GpuResolve equals the CPU resolve for every filter, tile and size",
-                 "[resolve]") {
+TEST_CASE_METHOD(ValidatedContext,
+                 "GpuResolve equals the CPU resolve for every filter, tile and size", "[resolve]") {
     // Off-screen texels hold NaN: had the GPU read one, a pixel would change or be counted.
-    const std::vector<sp::InterleavedTable> tables = {sp::loadTable("accum-1x1-4"), sp::loadTable("il-2x2-4"),
+    const std::vector<sp::InterleavedTable> tables = {sp::loadTable("accum-1x1-4"),
+                                                      sp::loadTable("il-2x2-4"),
                                                       sp::loadTable("il-4x4-4"), table3x5()};
     std::vector<resolve::Filter> filters;
     for (const auto& name : resolve::filterNames()) filters.push_back(resolve::parseFilter(name));
@@ -114,7 +118,8 @@ TEST_CASE_METHOD(ValidatedContext, "GpuResolve drops and counts NaN/Inf samples 
     // counts match the CPU's, the huge samples stay finite (clamp rule 3), nothing is NaN.
     // 37x29: every workgroup touches a border; 150x300: most do not.
     for (const auto& [tableName, width, height] :
-         {std::tuple{"il-2x2-4", 37, 29}, std::tuple{"il-4x4-4", 37, 29}, std::tuple{"il-2x2-4", 150, 300}}) {
+         {std::tuple{"il-2x2-4", 37, 29}, std::tuple{"il-4x4-4", 37, 29},
+          std::tuple{"il-2x2-4", 150, 300}}) {
         const sp::InterleavedTable table = sp::loadTable(tableName);
         resolve::SampleBuffer samples = resolve::shadeSampleBuffer(table, width, height, shade);
         int n = 0;
@@ -149,7 +154,9 @@ TEST_CASE_METHOD(ValidatedContext, "GpuResolve writes 0 and counts pixels with n
     // All samples NaN: every pixel is empty (rule 5) and every on-screen sample counted once.
     const sp::InterleavedTable table = sp::loadTable("il-2x2-4");
     const resolve::SampleBuffer samples =
-        resolve::shadeSampleBuffer(table, 9, 6, [](double, double) { return resolve::Rgba{kNaN, 0, 0, 1}; });
+        resolve::shadeSampleBuffer(table, 9, 6, [](double, double) {
+            return resolve::Rgba{kNaN, 0, 0, 1};
+        });
     const GpuResult gpu = resolveOnGpu(ctx, table, resolve::parseFilter("tent"), samples);
     CHECK(gpu.counters.emptyPixels == 9 * 6);
     CHECK(gpu.counters.nanSamples == 9 * 6 * 4); // 4 samples per pixel, all on screen
@@ -162,7 +169,8 @@ TEST_CASE_METHOD(ValidatedContext, "GpuResolve writes 0 and counts pixels with n
     checkAgainstCpu(ctx, table, resolve::parseFilter("box"), samples, "empty_box_il-2x2-4");
 }
 
-TEST_CASE_METHOD(ValidatedContext, "GpuResolve takes the own-pixel loop for box lists only, in rows of 64",
+TEST_CASE_METHOD(ValidatedContext,
+                 "GpuResolve takes the own-pixel loop for box lists only, in rows of 64",
                  "[resolve]") {
     // The lean loop (no on-screen test, signed sums only) is correct only for lists of the
     // pixel's own samples with positive weights; the tests above compare both loops with the CPU.
@@ -170,7 +178,8 @@ TEST_CASE_METHOD(ValidatedContext, "GpuResolve takes the own-pixel loop for box 
     CHECK(GpuResolve(ctx, il4, resolve::parseFilter("box"), 300, 280).ownPixel());
     CHECK(GpuResolve(ctx, il4, resolve::parseFilter("box-hdr"), 300, 280).ownPixel());
     CHECK_FALSE(GpuResolve(ctx, il4, resolve::parseFilter("tent"), 300, 280).ownPixel());
-    CHECK_FALSE(GpuResolve(ctx, table3x5(), resolve::parseFilter("box"), 300, 280).ownPixel()); // fallback cells
+    CHECK_FALSE(GpuResolve(ctx, table3x5(), resolve::parseFilter("box"), 300, 280)
+                    .ownPixel()); // fallback cells
     // Workgroups are rows of 64 texels, narrower only where the grid is: 300 / 4 = 75 texels
     // across, 7 / 3 = 3 (a group of 4 x 16), 1 (1 x 64).
     const auto shape = [&](const sp::InterleavedTable& t, int width) {
@@ -184,7 +193,8 @@ TEST_CASE_METHOD(ValidatedContext, "GpuResolve takes the own-pixel loop for box 
     CHECK(shape(table3x5(), 1) == std::pair{1u, 64u});
 }
 
-TEST_CASE_METHOD(ValidatedContext, "GpuResolve reads small tables from a uniform buffer, large ones from storage",
+TEST_CASE_METHOD(ValidatedContext,
+                 "GpuResolve reads small tables from a uniform buffer, large ones from storage",
                  "[resolve]") {
     // gather_uniform.comp and gather.comp run the same loop over entries read from a uniform
     // and from a storage buffer: both must give the CPU's image. The tests above run the

@@ -21,15 +21,16 @@ using Access = vk::AccessFlagBits2;
 
 namespace {
 
-void benchResolve(const vulkan::Context& ctx, const std::string& tableName, const std::string& filterName,
-                  int size, int runs) {
+void benchResolve(const vulkan::Context& ctx, const std::string& tableName,
+                  const std::string& filterName, int size, int runs) {
     const sp::InterleavedTable table = sp::loadTable(tableName);
     GpuResolve gpuResolve(ctx, table, resolve::parseFilter(filterName), size, size);
     const auto texels = static_cast<uint32_t>((size + table.tileWidth - 1) / table.tileWidth);
     const vulkan::Image samples = vulkan::createImage(
         ctx,
         {.format = vk::Format::eR32G32B32A32Sfloat,
-         .extent = {texels, static_cast<uint32_t>((size + table.tileHeight - 1) / table.tileHeight)},
+         .extent = {texels,
+                    static_cast<uint32_t>((size + table.tileHeight - 1) / table.tileHeight)},
          .layers = static_cast<uint32_t>(table.sampleCount()),
          .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
          .arrayView = true},
@@ -40,25 +41,31 @@ void benchResolve(const vulkan::Context& ctx, const std::string& tableName, cons
          .extent = {static_cast<uint32_t>(size), static_cast<uint32_t>(size)},
          .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc},
         "bench output");
-    const vk::DeviceSize bytes = vk::DeviceSize(samples.extent.width) * samples.extent.height *
-                                 samples.layers * 16;
+    const vk::DeviceSize bytes =
+        vk::DeviceSize(samples.extent.width) * samples.extent.height * samples.layers * 16;
     using Usage = vk::BufferUsageFlagBits;
-    const vulkan::Buffer src = vulkan::createBuffer(ctx, bytes, Usage::eTransferSrc | Usage::eTransferDst,
-                                                    vulkan::MemoryUse::DeviceLocal, "bench copy src");
-    const vulkan::Buffer dst = vulkan::createBuffer(ctx, bytes, Usage::eTransferDst,
-                                                    vulkan::MemoryUse::DeviceLocal, "bench copy dst");
+    const vulkan::Buffer src =
+        vulkan::createBuffer(ctx, bytes, Usage::eTransferSrc | Usage::eTransferDst,
+                             vulkan::MemoryUse::DeviceLocal, "bench copy src");
+    const vulkan::Buffer dst = vulkan::createBuffer(
+        ctx, bytes, Usage::eTransferDst, vulkan::MemoryUse::DeviceLocal, "bench copy dst");
     vulkan::submitAndWait(ctx, "bench fill", [&](const vk::raii::CommandBuffer& cmd) {
         vulkan::imageBarrier(cmd, samples,
-                             {.srcStage = Stage::eNone, .srcAccess = {}, .oldLayout = vk::ImageLayout::eUndefined,
-                              .dstStage = Stage::eClear, .dstAccess = Access::eTransferWrite,
+                             {.srcStage = Stage::eNone,
+                              .srcAccess = {},
+                              .oldLayout = vk::ImageLayout::eUndefined,
+                              .dstStage = Stage::eClear,
+                              .dstAccess = Access::eTransferWrite,
                               .newLayout = vk::ImageLayout::eGeneral});
         cmd.clearColorImage(*samples.image, vk::ImageLayout::eGeneral,
                             vk::ClearColorValue(std::array<float, 4>{0.5f, 0.25f, 0.125f, 1.0f}),
                             samples.allSubresources());
         cmd.fillBuffer(*src.buffer, 0, VK_WHOLE_SIZE, 0x3f000000u);
-        vulkan::memoryBarrier(cmd, {.srcStage = Stage::eAllTransfer, .srcAccess = Access::eTransferWrite,
-                                    .dstStage = Stage::eComputeShader | Stage::eAllTransfer,
-                                    .dstAccess = Access::eShaderStorageRead | Access::eTransferRead});
+        vulkan::memoryBarrier(cmd,
+                              {.srcStage = Stage::eAllTransfer,
+                               .srcAccess = Access::eTransferWrite,
+                               .dstStage = Stage::eComputeShader | Stage::eAllTransfer,
+                               .dstAccess = Access::eShaderStorageRead | Access::eTransferRead});
     });
     std::vector<double> resolveMs, copyMs;
     for (int run = 0; run < runs; ++run) {

@@ -88,7 +88,8 @@ void save(const io::Image& image, const std::string& name) {
 // over the few pixels of a penumbra).
 double litFraction(const io::Image& image, const scene::AreaLight& light, int x, int y) {
     const glm::dvec3 p(x + 0.5, y + 0.5, 0.0), n(0.0, 0.0, -1.0);
-    const double lit = scene::lightShading(light, glm::dvec3(kGround), p, n, light.center(), true).r;
+    const double lit =
+        scene::lightShading(light, glm::dvec3(kGround), p, n, light.center(), true).r;
     const double umbra = double(kGround.r) * light.ambient;
     return (double(image.at(x, y).r) - umbra) / (lit - umbra);
 }
@@ -100,7 +101,8 @@ std::vector<double> litProfile(const io::Image& image, const scene::AreaLight& l
     std::vector<double> profile;
     for (int x = kProfileStart; x < kWidth; ++x) {
         double sum = 0.0;
-        for (int y = 0; y < kHeight; ++y) sum += std::clamp(litFraction(image, light, x, y), 0.0, 1.0);
+        for (int y = 0; y < kHeight; ++y)
+            sum += std::clamp(litFraction(image, light, x, y), 0.0, 1.0);
         profile.push_back(sum / kHeight);
     }
     return profile;
@@ -134,8 +136,10 @@ double rmse(const io::Image& a, const io::Image& b) {
 
 } // namespace
 
-TEST_CASE_METHOD(ValidatedContext, "shadows: lit ground and card match the analytic value, the "
-                                   "umbra is the ambient term", "[shadows]") {
+TEST_CASE_METHOD(ValidatedContext,
+                 "shadows: lit ground and card match the analytic value, the "
+                 "umbra is the ambient term",
+                 "[shadows]") {
     const scene::AreaLight light = squareLight(4.0, 512);
     const sp::InterleavedTable table = sp::loadTable("accum-1x1-16-xyl");
     const io::Image image = render(ctx, shadowScene(light), table);
@@ -165,8 +169,10 @@ TEST_CASE_METHOD(ValidatedContext, "shadows: lit ground and card match the analy
     }
 }
 
-TEST_CASE_METHOD(ValidatedContext, "shadows: a point-like light casts a hard shadow whose edge "
-                                   "sits where geometry puts it", "[shadows]") {
+TEST_CASE_METHOD(ValidatedContext,
+                 "shadows: a point-like light casts a hard shadow whose edge "
+                 "sits where geometry puts it",
+                 "[shadows]") {
     const scene::AreaLight light = squareLight(0.01, 1024);
     const io::Image image = render(ctx, shadowScene(light), sp::loadTable("accum-1x1-16-xyl"));
     save(image, "shadows_hard");
@@ -202,8 +208,10 @@ TEST_CASE_METHOD(ValidatedContext, "shadows: the penumbra widens with the light'
     }
 }
 
-TEST_CASE_METHOD(ValidatedContext, "shadows: error against a high-sample reference falls with "
-                                   "spp", "[shadows]") {
+TEST_CASE_METHOD(ValidatedContext,
+                 "shadows: error against a high-sample reference falls with "
+                 "spp",
+                 "[shadows]") {
     const scene::Scene s = shadowScene(squareLight(12.0, 256));
     // 256 stratified light and position samples per pixel, another seed than the tables.
     const io::Image reference = render(ctx, s, lightTable(1, 256, 99));
@@ -232,8 +240,10 @@ TEST_CASE_METHOD(ValidatedContext, "shadows: grids and multipass render the same
     CHECK(d.ok());
 }
 
-TEST_CASE_METHOD(ValidatedContext, "shadows: a scene without an area light ignores the light "
-                                   "dimension and renders as before", "[shadows]") {
+TEST_CASE_METHOD(ValidatedContext,
+                 "shadows: a scene without an area light ignores the light "
+                 "dimension and renders as before",
+                 "[shadows]") {
     const sp::InterleavedTable table = sp::loadTable("il-4x4-4-xyl");
     sp::InterleavedTable xy = table; // the same positions, no light dimension
     xy.dims = {};
@@ -243,22 +253,24 @@ TEST_CASE_METHOD(ValidatedContext, "shadows: a scene without an area light ignor
     CHECK_FALSE(run.plan.hasPass("shadow maps"));
     CHECK(run.plan.attachment("shadow maps") == nullptr);
     const io::Image withTable = run.render().image;
-    const ImageDifference same = compareImages(withTable, render(ctx, unlit, xy), 0.0, 0.0,
-                                               "shadows_no_light");
+    const ImageDifference same =
+        compareImages(withTable, render(ctx, unlit, xy), 0.0, 0.0, "shadows_no_light");
     INFO(same.describe());
     CHECK(same.ok());
     // And the lit path with no direct light and ambient 1 is the unlit colour exactly.
     scene::AreaLight dark = squareLight(4.0, 64);
     dark.intensity = 0.0;
     dark.ambient = 1.0;
-    const ImageDifference lit = compareImages(render(ctx, shadowScene(dark), table), withTable,
-                                              0.0, 0.0, "shadows_dark_light");
+    const ImageDifference lit = compareImages(render(ctx, shadowScene(dark), table), withTable, 0.0,
+                                              0.0, "shadows_dark_light");
     INFO(lit.describe());
     CHECK(lit.ok());
 }
 
-TEST_CASE_METHOD(ValidatedContext, "shadows: the built-in soft-shadows scene renders with its "
-                                   "default table", "[shadows]") {
+TEST_CASE_METHOD(ValidatedContext,
+                 "shadows: the built-in soft-shadows scene renders with its "
+                 "default table",
+                 "[shadows]") {
     RenderRequest request;
     request.scene = "soft-shadows";
     request.settings.width = 128;

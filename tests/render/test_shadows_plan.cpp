@@ -1,12 +1,12 @@
 // The frame plan of scenes with an area light (DESIGN.md section 4): shadow maps only with a
 // light, one layered pass (grids) or one pass per light point (multipass) before the grids,
 // and clear errors for what a backend or table cannot do. CPU only (no device).
+#include <catch2/catch.hpp>
+
 #include "plan_test_util.hpp"
 #include "weave/render/renderer.hpp"
 #include "weave/samplepatterns/table_io.hpp"
 #include "weave/scene/builtin_scenes.hpp"
-
-#include <catch2/catch.hpp>
 
 using namespace weave;
 using namespace weave::render;

@@ -49,19 +49,20 @@ io::Image coverageReference(const scene::Scene& s, const scene::RenderGeometry& 
             return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
         };
         const double area = edge(t.v[0], t.v[1], t.v[2]);
-        if (area == 0)
-            continue;
+        if (area == 0) continue;
         const glm::dvec2 lo = glm::min(glm::min(t.v[0], t.v[1]), t.v[2]);
         const glm::dvec2 hi = glm::max(glm::max(t.v[0], t.v[1]), t.v[2]);
-        const int x0 = std::max(0, int(std::floor(lo.x * kSub))), x1 = std::min(sw - 1, int(hi.x * kSub));
-        const int y0 = std::max(0, int(std::floor(lo.y * kSub))), y1 = std::min(sh - 1, int(hi.y * kSub));
+        const int x0 = std::max(0, int(std::floor(lo.x * kSub))),
+                  x1 = std::min(sw - 1, int(hi.x * kSub));
+        const int y0 = std::max(0, int(std::floor(lo.y * kSub))),
+                  y1 = std::min(sh - 1, int(hi.y * kSub));
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x) {
                 const glm::dvec2 p((x + 0.5) / kSub, (y + 0.5) / kSub);
-                const double e0 = edge(t.v[0], t.v[1], p) * area, e1 = edge(t.v[1], t.v[2], p) * area,
+                const double e0 = edge(t.v[0], t.v[1], p) * area,
+                             e1 = edge(t.v[1], t.v[2], p) * area,
                              e2 = edge(t.v[2], t.v[0], p) * area;
-                if (e0 >= 0 && e1 >= 0 && e2 >= 0)
-                    ids[std::size_t(y) * sw + x] = t.id;
+                if (e0 >= 0 && e1 >= 0 && e2 >= 0) ids[std::size_t(y) * sw + x] = t.id;
             }
     }
     io::Image out(width, height);

@@ -1,11 +1,11 @@
 // Generator specs (table_spec.hpp): a table named by how to make it, resolved by the one
 // place that turns words into tables (requestTable). CPU only, no device.
+#include <catch2/catch.hpp>
+
 #include "weave/render/table_request.hpp"
 #include "weave/render/table_spec.hpp"
 #include "weave/samplepatterns/generator.hpp"
 #include "weave/samplepatterns/table_io.hpp"
-
-#include <catch2/catch.hpp>
 
 using namespace weave;
 using namespace weave::render;

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "render_test_util.hpp"
-#include "weave/render/renderer.hpp"
 #include "skip.hpp"
+#include "weave/render/renderer.hpp"
 
 using namespace weave;
 using namespace weave::render;
@@ -40,7 +40,8 @@ double meanAbsoluteDifference(const io::Image& a, const io::Image& b) {
 TEST_CASE("single-sided glTF materials cull back faces in every backend", "[renderer][texture]") {
     // Khronos' TextureSettingsTest shows a red cross in its "single-sided" row where a
     // renderer draws the back face of a single-sided quad, a green tick where it culls it.
-    const std::string path = std::string(WEAVE_SHARED_DATA_DIR) + "/gltf/TextureSettingsTest/TextureSettingsTest.glb";
+    const std::string path =
+        std::string(WEAVE_SHARED_DATA_DIR) + "/gltf/TextureSettingsTest/TextureSettingsTest.glb";
     if (!std::filesystem::exists(path)) {
         WEAVE_SKIP(path << " is absent");
     }
@@ -48,7 +49,8 @@ TEST_CASE("single-sided glTF materials cull back faces in every backend", "[rend
         INFO(backend);
         const RenderReport report = renderTextured(path, backend, 256);
         CHECK(report.validationMessages == 0);
-        // Linear values: sRGB (> 0.5, < 0.25, < 0.25) is the cross's red, the reverse the ticks' green.
+        // Linear values: sRGB (> 0.5, < 0.25, < 0.25) is the cross's red, the reverse the ticks'
+        // green.
         int red = 0, green = 0;
         for (std::size_t i = 0; i < report.frame.image.pixelCount(); ++i) {
             const io::Rgba p = report.frame.image.data()[i];

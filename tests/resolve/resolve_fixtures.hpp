@@ -1,15 +1,15 @@
 // Hand-made tables for the resolve tests (independent of the pattern generators).
 #pragma once
 
-#include "weave/resolve/filter.hpp"
-#include "weave/samplepatterns/table.hpp"
-
 #include <cmath>
 #include <cstdint>
 #include <set>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "weave/resolve/filter.hpp"
+#include "weave/samplepatterns/table.hpp"
 
 namespace weave::resolve::test {
 

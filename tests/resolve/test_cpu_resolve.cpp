@@ -1,11 +1,12 @@
-#include "resolve_fixtures.hpp"
-#include "weave/resolve/cpu_resolve.hpp"
-
 #include <algorithm>
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <string>
+
+#include <catch2/catch.hpp>
+
+#include "resolve_fixtures.hpp"
+#include "weave/resolve/cpu_resolve.hpp"
 
 using namespace weave::resolve;
 using namespace weave::resolve::test;

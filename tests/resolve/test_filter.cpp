@@ -1,9 +1,10 @@
-#include "weave/resolve/filter.hpp"
-
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 #include <string>
+
+#include <catch2/catch.hpp>
+
+#include "weave/resolve/filter.hpp"
 
 using namespace weave::resolve;
 

@@ -1,11 +1,12 @@
-#include "resolve_fixtures.hpp"
-#include "weave/resolve/gather_table.hpp"
-
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstddef>
 #include <string>
 #include <tuple>
+
+#include <catch2/catch.hpp>
+
+#include "resolve_fixtures.hpp"
+#include "weave/resolve/gather_table.hpp"
 
 using namespace weave::resolve;
 using namespace weave::resolve::test;
@@ -109,7 +110,8 @@ TEST_CASE("box gathers exactly each cell's sample mask, equally weighted", "[gat
     }
 }
 
-TEST_CASE("ownPixelOnly: box over a table with a sample in every cell, and nothing else", "[gather]") {
+TEST_CASE("ownPixelOnly: box over a table with a sample in every cell, and nothing else",
+          "[gather]") {
     // The GPU resolve's lean loop rests on it: no entry can be off screen, no weight <= 0.
     for (const auto& table : someTables()) {
         const sp::CellMasks masks = sp::buildCellMasks(table);
@@ -120,7 +122,8 @@ TEST_CASE("ownPixelOnly: box over a table with a sample in every cell, and nothi
         CHECK(buildGatherTable(table, parseFilter("box-hdr")).ownPixelOnly() == everyCell);
     }
     // Wider filters reach the neighbours' samples...
-    for (const auto& table : {randomTable(4, 4, 2, true, 1), regularTable(1, 1, 4), regularTable(1, 1, 2)})
+    for (const auto& table :
+         {randomTable(4, 4, 2, true, 1), regularTable(1, 1, 4), regularTable(1, 1, 2)})
         for (const std::string name : {"tent", "gaussian", "mitchell", "lanczos3"})
             CHECK_FALSE(buildGatherTable(table, parseFilter(name)).ownPixelOnly());
     // ...except where they cannot: a sample at each pixel centre is 1 px from the next one,

@@ -1,10 +1,10 @@
 // The random scheme's pattern (resolve/random_pattern.hpp) and its CPU reference resolve.
-#include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 #include <set>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "weave/resolve/random_pattern.hpp"
 
@@ -16,9 +16,17 @@ TEST_CASE("random pattern factors spp into strata and picks a lattice with room 
     };
     // strataY = the largest divisor <= sqrt(spp); K = 16 (the hardware's 1/16 px), or the
     // smallest power of two >= 2 strataX where that is finer.
-    for (const Expect e : {Expect{1, 1, 1, 16}, {2, 2, 1, 16}, {4, 2, 2, 16}, {8, 4, 2, 16},
-                           {16, 4, 4, 16}, {32, 8, 4, 16}, {64, 8, 8, 16}, {256, 16, 16, 32},
-                           {1024, 32, 32, 64}, {7, 7, 1, 16}, {12, 4, 3, 16}}) {
+    for (const Expect e : {Expect{1, 1, 1, 16},
+                           {2, 2, 1, 16},
+                           {4, 2, 2, 16},
+                           {8, 4, 2, 16},
+                           {16, 4, 4, 16},
+                           {32, 8, 4, 16},
+                           {64, 8, 8, 16},
+                           {256, 16, 16, 32},
+                           {1024, 32, 32, 64},
+                           {7, 7, 1, 16},
+                           {12, 4, 3, 16}}) {
         const RandomPattern p = makeRandomPattern(e.spp, 3);
         INFO("spp " << e.spp);
         CHECK(p.strataX == e.strataX);
@@ -128,8 +136,9 @@ TEST_CASE("random resolve: box is the mean of the pixel's own samples") {
 
 TEST_CASE("random resolve keeps a constant image constant for every filter, borders too") {
     const RandomPattern p = makeRandomPattern(4, 2);
-    const SampleBuffer b =
-        shadeRandomSampleBuffer(p, 9, 7, [](double, double) { return Rgba{0.25f, 2.0f, 0.0f, 1.0f}; });
+    const SampleBuffer b = shadeRandomSampleBuffer(p, 9, 7, [](double, double) {
+        return Rgba{0.25f, 2.0f, 0.0f, 1.0f};
+    });
     for (const std::string& name : filterNames()) {
         for (const bool hdr : {false, true}) {
             Filter f = parseFilter(name);
@@ -148,7 +157,9 @@ TEST_CASE("random resolve keeps a constant image constant for every filter, bord
 
 TEST_CASE("random resolve drops and counts non-finite samples by their own pixel") {
     const RandomPattern p = makeRandomPattern(4, 4);
-    SampleBuffer b = shadeRandomSampleBuffer(p, 6, 5, [](double, double) { return Rgba{1, 1, 1, 1}; });
+    SampleBuffer b = shadeRandomSampleBuffer(p, 6, 5, [](double, double) {
+        return Rgba{1, 1, 1, 1};
+    });
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const float inf = std::numeric_limits<float>::infinity();
     b.set(0, 2, 2, {nan, 0, 0, 1});

@@ -1,10 +1,10 @@
 // Generator timings (Google Benchmark; not a test). The budget: a 4096-sample
 // bluenoise table (16x16 tile, 16 spp, default lattice) in at most 2 s on 2 cores.
 // Each benchmark also reports the delta and low-frequency energy of what it made.
+#include <benchmark/benchmark.h>
+
 #include "weave/samplepatterns/analysis.hpp"
 #include "weave/samplepatterns/generator.hpp"
-
-#include <benchmark/benchmark.h>
 
 namespace {
 

@@ -1,12 +1,13 @@
 // Pattern analysis against cases with known answers: exact periodograms of lattices,
 // brute-force sums, white noise, and the paper's Figure 1 as a number.
-#include "weave/samplepatterns/analysis.hpp"
-#include "weave/samplepatterns/generator.hpp"
-
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
 #include <numbers>
+
+#include <catch2/catch.hpp>
+
+#include "weave/samplepatterns/analysis.hpp"
+#include "weave/samplepatterns/generator.hpp"
 
 using namespace weave::sp;
 

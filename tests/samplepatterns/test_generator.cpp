@@ -1,13 +1,14 @@
 // The generators: what each method promises (spacing, spectrum, strata), the option errors,
 // the sample order, and the record that regenerates a table bit for bit.
-#include "weave/samplepatterns/analysis.hpp"
-#include "weave/samplepatterns/generator.hpp"
-
 #include <algorithm>
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
 #include <set>
+
+#include <catch2/catch.hpp>
+
+#include "weave/samplepatterns/analysis.hpp"
+#include "weave/samplepatterns/generator.hpp"
 
 using namespace weave::sp;
 using Catch::Matchers::Contains;

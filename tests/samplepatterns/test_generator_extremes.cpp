@@ -1,13 +1,14 @@
 // Stiff and extreme generator inputs (DESIGN.md section 10): coincident starting points,
 // N = 1 to 65536, 1x1 to 64x64 tiles, 1 to 1024 spp. Each must terminate, validate and
 // be deterministic.
+#include <cmath>
+#include <set>
+
+#include <catch2/catch.hpp>
+
 #include "weave/samplepatterns/analysis.hpp"
 #include "weave/samplepatterns/detail/relaxation.hpp"
 #include "weave/samplepatterns/generator.hpp"
-
-#include <catch2/catch.hpp>
-#include <cmath>
-#include <set>
 
 using namespace weave::sp;
 using detail::Point;

@@ -1,10 +1,10 @@
 // The shipped tables are the "fixed table of the hardware": valid, named after what they
 // hold, reproducible from their own records, and showing the paper's Figure 1 as numbers.
-#include <catch2/catch.hpp>
-
 #include <fstream>
 #include <regex>
 #include <sstream>
+
+#include <catch2/catch.hpp>
 
 #include "weave/samplepatterns/standard_tables.hpp"
 #include "weave/samplepatterns/table_io.hpp"

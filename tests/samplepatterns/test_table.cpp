@@ -1,7 +1,7 @@
 // The table's derived structures: cell masks and regular grids (DESIGN.md section 1).
-#include <catch2/catch.hpp>
-
 #include <set>
+
+#include <catch2/catch.hpp>
 
 #include "weave/samplepatterns/table.hpp"
 
@@ -133,8 +133,8 @@ TEST_CASE("validation names the field at fault") {
     }
     SECTION("duplicate quantised positions") {
         t.samples[6].pos = t.samples[2].pos;
-        CHECK_THROWS_WITH(validate(t), Catch::Contains("samples[6].pos") &&
-                                           Catch::Contains("duplicates"));
+        CHECK_THROWS_WITH(validate(t),
+                          Catch::Contains("samples[6].pos") && Catch::Contains("duplicates"));
     }
     SECTION("empty") {
         t.samples.clear();

@@ -1,10 +1,10 @@
 // Table files: round trip, canonical bytes, and an error naming the field for every
 // malformed case (DESIGN.md sections 5 and 7).
-#include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <limits>
+
+#include <catch2/catch.hpp>
 
 #include "weave/samplepatterns/table_io.hpp"
 

@@ -1,16 +1,18 @@
 // Helpers shared by the scene tests: temporary files and checks on SceneError messages.
 #pragma once
 
-#include "weave/scene/scene.hpp"
+#include <unistd.h>
 
-#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <initializer_list>
 #include <string>
-#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
 #include "skip.hpp"
+#include "weave/scene/scene.hpp"
 
 namespace weave::scene::test {
 

@@ -1,19 +1,20 @@
 // glTF animation and skinning on the CPU (animation.hpp): interpolation against hand-computed
 // values, the rig's hierarchy, skinning, the loader on small hand-made files and on the Fox,
 // and bad input.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <numbers>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
 #include "scene_test_util.hpp"
 #include "weave/scene/animation.hpp"
 #include "weave/scene/gltf_loader.hpp"
 #include "weave/scene/render_geometry.hpp"
 #include "weave/scene/scene_loader.hpp"
-
-#include <algorithm>
-#include <catch2/catch.hpp>
-#include <cmath>
-#include <cstring>
-#include <functional>
-#include <nlohmann/json.hpp>
-#include <numbers>
 
 using namespace weave::scene;
 using weave::scene::test::checkMessage;
@@ -73,10 +74,10 @@ struct SkinnedTriangle {
             {{"bufferView", vt}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}},
             {{"bufferView", vm}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}},
         });
-        gltf["meshes"] = Json::array({{{"primitives", Json::array({{{"attributes",
-                                                                      {{"POSITION", 0},
-                                                                       {"JOINTS_0", 1},
-                                                                       {"WEIGHTS_0", 2}}}}})}}});
+        gltf["meshes"] = Json::array(
+            {{{"primitives",
+               Json::array(
+                   {{{"attributes", {{"POSITION", 0}, {"JOINTS_0", 1}, {"WEIGHTS_0", 2}}}}})}}});
         gltf["nodes"] = Json::array({
             {{"name", "body"}, {"mesh", 0}, {"skin", 0}},
             {{"name", "root"}, {"children", {2}}},
@@ -86,12 +87,12 @@ struct SkinnedTriangle {
         gltf["animations"] = Json::array({
             {{"name", "Move"},
              {"samplers", Json::array({{{"input", 4}, {"output", 5}}})},
-             {"channels", Json::array({{{"sampler", 0},
-                                        {"target", {{"node", 2}, {"path", "translation"}}}}})}},
+             {"channels",
+              Json::array({{{"sampler", 0}, {"target", {{"node", 2}, {"path", "translation"}}}}})}},
             {{"name", "Hold"},
              {"samplers", Json::array({{{"input", 4}, {"output", 5}, {"interpolation", "STEP"}}})},
-             {"channels", Json::array({{{"sampler", 0},
-                                        {"target", {{"node", 2}, {"path", "translation"}}}}})}},
+             {"channels",
+              Json::array({{{"sampler", 0}, {"target", {{"node", 2}, {"path", "translation"}}}}})}},
         });
         gltf["scenes"] = Json::array({{{"nodes", {0, 1}}}});
     }
@@ -108,8 +109,7 @@ struct SkinnedTriangle {
 
 TEST_CASE("animation samplers interpolate as glTF says") {
     // Translation from (0,0,0) at t=0 to (4,2,0) at t=2: a quarter of the way at t=0.5.
-    const AnimationSampler linear =
-        sampler(Interpolation::linear, {0, 2}, 3, {0, 0, 0, 4, 2, 0});
+    const AnimationSampler linear = sampler(Interpolation::linear, {0, 2}, 3, {0, 0, 0, 4, 2, 0});
     CHECK(near(sampleAnimation(linear, AnimatedPath::translation, 0.5), {1, 0.5, 0, 0}));
     // Outside the keys the end values hold.
     CHECK(near(sampleAnimation(linear, AnimatedPath::translation, -1), {0, 0, 0, 0}));
@@ -128,18 +128,20 @@ TEST_CASE("animation samplers interpolate as glTF says") {
     // Rotation: identity to 90 degrees about z; half way is 45 degrees (slerp, not nlerp:
     // at u = 1/4 the angle is exactly 22.5 degrees).
     const double h = std::sqrt(0.5);
-    const AnimationSampler turn = sampler(Interpolation::linear, {0, 1}, 4, {0, 0, 0, 1, 0, 0, h, h});
+    const AnimationSampler turn =
+        sampler(Interpolation::linear, {0, 1}, 4, {0, 0, 0, 1, 0, 0, h, h});
     const double a = std::numbers::pi / 16; // half of 22.5 degrees
-    CHECK(near(sampleAnimation(turn, AnimatedPath::rotation, 0.25), {0, 0, std::sin(a), std::cos(a)}));
+    CHECK(near(sampleAnimation(turn, AnimatedPath::rotation, 0.25),
+               {0, 0, std::sin(a), std::cos(a)}));
     // The second key negated is the same rotation: slerp takes the short way all the same.
     const AnimationSampler flipped =
         sampler(Interpolation::linear, {0, 1}, 4, {0, 0, 0, 1, 0, 0, -h, -h});
     const glm::dvec4 q = sampleAnimation(flipped, AnimatedPath::rotation, 0.25);
     CHECK(near(q * (q.w < 0 ? -1.0 : 1.0), {0, 0, std::sin(a), std::cos(a)}));
     // A cubic rotation is normalised: the value keys 2 q halfway lerp to a length of 2.
-    const AnimationSampler cubicTurn = sampler(Interpolation::cubicSpline, {0, 1}, 4,
-                                               {0, 0, 0, 0, 0, 0, 0, 2, 0, 0, 0, 0,
-                                                0, 0, 0, 0, 0, 0, 0, 2, 0, 0, 0, 0});
+    const AnimationSampler cubicTurn =
+        sampler(Interpolation::cubicSpline, {0, 1}, 4,
+                {0, 0, 0, 0, 0, 0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 0, 0, 0, 0});
     CHECK(near(sampleAnimation(cubicTurn, AnimatedPath::rotation, 0.5), {0, 0, 0, 1}));
 }
 
@@ -272,8 +274,9 @@ TEST_CASE("malformed skins and animations are one-line SceneErrors naming the fi
         const auto file = t.write(dir, "bad");
         return sceneErrorOf([&] { loadSceneFile(file, 8, 8); });
     };
-    checkMessage(errorOf([](Json& g) { g["animations"][0]["samplers"][0]["interpolation"] = "SMOOTH"; }),
-                 {"bad.gltf: animations[0].samplers[0].interpolation: unknown \"SMOOTH\""});
+    checkMessage(
+        errorOf([](Json& g) { g["animations"][0]["samplers"][0]["interpolation"] = "SMOOTH"; }),
+        {"bad.gltf: animations[0].samplers[0].interpolation: unknown \"SMOOTH\""});
     checkMessage(errorOf([](Json& g) { g["animations"][0]["channels"][0]["target"]["node"] = 7; }),
                  {"bad.gltf: ", "node"});
     checkMessage(errorOf([](Json& g) { g["animations"][0]["channels"][0]["sampler"] = 3; }),
@@ -286,7 +289,9 @@ TEST_CASE("malformed skins and animations are one-line SceneErrors naming the fi
                  {"bad.gltf: animations[0].samplers[0].output: 2 values for 2 keys (expected 6)"});
     checkMessage(errorOf([](Json& g) { g["skins"][0]["joints"] = {1}; }),
                  {"bad.gltf: nodes[0]: mesh ", "JOINTS_0 names joint 1 of a skin with 1 joints"});
-    checkMessage(errorOf([](Json& g) { g["skins"][0]["joints"] = {1, 9}; }),
+    checkMessage(errorOf([](Json& g) {
+                     g["skins"][0]["joints"] = {1, 9};
+                 }),
                  {"bad.gltf: skins[0].joints: node 9 does not exist"});
     checkMessage(errorOf([](Json& g) { g["nodes"][0]["skin"] = 4; }),
                  {"bad.gltf: nodes[0].skin: 4 does not exist"});
@@ -294,10 +299,9 @@ TEST_CASE("malformed skins and animations are one-line SceneErrors naming the fi
                      g["nodes"][2]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
                  }),
                  {"bad.gltf: animations[0].channels[0].target.node: node 2 has a matrix"});
-    checkMessage(errorOf([](Json& g) {
-                     g["meshes"][0]["primitives"][0]["attributes"].erase("WEIGHTS_0");
-                 }),
-                 {"bad.gltf: meshes[0].primitives[0]: JOINTS_0 and WEIGHTS_0 come together"});
+    checkMessage(
+        errorOf([](Json& g) { g["meshes"][0]["primitives"][0]["attributes"].erase("WEIGHTS_0"); }),
+        {"bad.gltf: meshes[0].primitives[0]: JOINTS_0 and WEIGHTS_0 come together"});
     // Morph weight channels are a warning, not an error.
     SkinnedTriangle t;
     t.gltf["animations"][1]["channels"][0]["target"]["path"] = "weights";
@@ -328,8 +332,9 @@ TEST_CASE("the Fox plays animation 0 over the default shutter and moves its join
     const Mesh& mesh = fox.meshes[std::size_t(object.mesh)];
     double worst = 0.0;
     for (std::size_t v = 0; v < mesh.positions.size(); ++v)
-        worst = std::max(worst, glm::length(restPose.positions[v] -
-                                            glm::dvec3(object.transform * glm::dvec4(mesh.positions[v], 1))));
+        worst = std::max(
+            worst, glm::length(restPose.positions[v] -
+                               glm::dvec3(object.transform * glm::dvec4(mesh.positions[v], 1))));
     CHECK(worst < 1e-3);
     // Poses a second apart differ (Survey turns the head).
     const SkinnedVertices a = skinObject(fox, object, 0.0), b = skinObject(fox, object, 1.0);

@@ -1,11 +1,12 @@
 // Built-in scenes: they build at every size and keep their pixel-scale promises.
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
 #include "scene_test_util.hpp"
 #include "weave/scene/builtin_scenes.hpp"
 #include "weave/scene/render_geometry.hpp"
 #include "weave/scene/scene_loader.hpp"
-
-#include <catch2/catch.hpp>
-#include <cmath>
 
 using namespace weave::scene;
 
@@ -53,8 +54,9 @@ TEST_CASE("every built-in scene builds at 1x1, 17x9, 512^2 and 1024^2") {
 TEST_CASE("unknown built-in names list the known ones") {
     const std::string message =
         weave::scene::test::sceneErrorOf([] { makeBuiltinScene("spinner", 8, 8); });
-    weave::scene::test::checkMessage(
-        message, {"unknown scene \"spinner\"", "checker-horizon, depth-of-field, fence", "triangles", "wheel", "zoneplate"});
+    weave::scene::test::checkMessage(message, {"unknown scene \"spinner\"",
+                                               "checker-horizon, depth-of-field, fence",
+                                               "triangles", "wheel", "zoneplate"});
 }
 
 TEST_CASE("depth-of-field is the fence through a lens focused on the fence") {

@@ -1,10 +1,11 @@
 // Camera matrices: Vulkan conventions, the exact pixel camera, the thin lens, far-away cameras.
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
 #include "weave/scene/camera.hpp"
 #include "weave/scene/render_geometry.hpp"
 #include "weave/scene/shapes.hpp"
-
-#include <catch2/catch.hpp>
-#include <cmath>
 
 using namespace weave::scene;
 

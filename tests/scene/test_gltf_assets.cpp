@@ -1,12 +1,13 @@
 // The shared glTF assets (../shared/data/gltf) load with their known contents.
+#include <algorithm>
+
+#include <catch2/catch.hpp>
+
 #include "scene_test_util.hpp"
 #include "weave/scene/camera.hpp"
 #include "weave/scene/gltf_loader.hpp"
 #include "weave/scene/render_geometry.hpp"
 #include "weave/scene/scene_loader.hpp"
-
-#include <algorithm>
-#include <catch2/catch.hpp>
 
 using namespace weave::scene;
 using weave::scene::test::sharedData;

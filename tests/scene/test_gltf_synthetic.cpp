@@ -1,12 +1,13 @@
 // glTF reading on small hand-made files: accessor types and strides, hierarchy, modes, errors.
+#include <algorithm>
+#include <cstring>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
 #include "scene_test_util.hpp"
 #include "weave/scene/gltf_loader.hpp"
 #include "weave/scene/scene_loader.hpp"
-
-#include <algorithm>
-#include <catch2/catch.hpp>
-#include <cstring>
-#include <nlohmann/json.hpp>
 
 using namespace weave::scene;
 using weave::scene::test::checkMessage;

@@ -1,12 +1,13 @@
 // The area light of soft shadows (scene/light.hpp): its scene JSON object, strict bad-input
 // messages naming file and field, its shading formula and the built-in soft-shadows scene.
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
 #include "scene_test_util.hpp"
 #include "weave/scene/builtin_scenes.hpp"
 #include "weave/scene/light.hpp"
 #include "weave/scene/scene_json.hpp"
-
-#include <catch2/catch.hpp>
-#include <cmath>
 
 using namespace weave::scene;
 using weave::scene::test::checkMessage;

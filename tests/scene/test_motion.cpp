@@ -1,16 +1,17 @@
 // Motion over the shutter and the spinning wheel (issue 5): rigid motion as transforms, the
 // wheel's exact time-averaged coverage, its tessellation, the scene JSON and its bad input.
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <catch2/catch.hpp>
+
 #include "scene_test_util.hpp"
 #include "weave/scene/builtin_scenes.hpp"
 #include "weave/scene/motion.hpp"
 #include "weave/scene/render_geometry.hpp"
 #include "weave/scene/scene_json.hpp"
 #include "weave/scene/wheel.hpp"
-
-#include <catch2/catch.hpp>
-#include <cmath>
-#include <numbers>
-#include <random>
 
 using namespace weave::scene;
 using weave::scene::test::checkMessage;
@@ -20,7 +21,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-glm::dvec3 apply(const glm::dmat4& m, glm::dvec3 p) { return glm::dvec3(m * glm::dvec4(p, 1.0)); }
+glm::dvec3 apply(const glm::dmat4& m, glm::dvec3 p) {
+    return glm::dvec3(m * glm::dvec4(p, 1.0));
+}
 
 WheelShape testWheel(double turns) {
     WheelShape w;
@@ -45,7 +48,9 @@ bool insideAt(const WheelShape& w, glm::dvec2 p, double t) {
     return a < w.duty * 2.0 * kPi / w.spokes;
 }
 
-Scene parse(const std::string& text) { return parseSceneJson(text, "scene.json", ".", 64, 64); }
+Scene parse(const std::string& text) {
+    return parseSceneJson(text, "scene.json", ".", 64, 64);
+}
 
 const std::string kWheelJson =
     R"({"type": "wheel", "center": [32, 32], "radius_in": 4, "radius_out": 30, "spokes": 12,
@@ -79,7 +84,8 @@ TEST_CASE("motionBetween composes poses and translates with the velocity", "[mot
     const glm::dvec3 p{5.0, -1.0, 2.0};
     // Pose(b) Pose(a)^-1 Pose(a) = Pose(b): carrying a -> b after 0 -> a is 0 -> b.
     const glm::dvec3 direct = apply(motionBetween(m, 0.0, 0.8), p);
-    const glm::dvec3 twoSteps = apply(motionBetween(m, 0.3, 0.8), apply(motionBetween(m, 0.0, 0.3), p));
+    const glm::dvec3 twoSteps =
+        apply(motionBetween(m, 0.3, 0.8), apply(motionBetween(m, 0.0, 0.3), p));
     CHECK(glm::length(direct - twoSteps) < 1e-12);
     // The centre only translates.
     const glm::dvec3 c = apply(motionBetween(m, 0.0, 0.5), m.center);
@@ -111,12 +117,14 @@ TEST_CASE("wheelCoverage: ten turns give the duty, zero-length shutters the inst
           "[motion][wheel]") {
     const WheelShape w = testWheel(10.0);
     for (const glm::dvec2 p : {glm::dvec2(40, 33), glm::dvec2(20, 50), glm::dvec2(32, 6)})
-        CHECK(wheelCoverage(w, p, 0.0, 1.0) == Approx(w.duty).margin(1e-12)); // 80 whole spokes pass
-    CHECK(wheelCoverage(w, {32.0, 32.0}, 0.0, 1.0) == 0.0);  // the hub: inside radius_in
-    CHECK(wheelCoverage(w, {63.0, 63.0}, 0.0, 1.0) == 0.0);  // beyond radius_out
+        CHECK(wheelCoverage(w, p, 0.0, 1.0) ==
+              Approx(w.duty).margin(1e-12));                // 80 whole spokes pass
+    CHECK(wheelCoverage(w, {32.0, 32.0}, 0.0, 1.0) == 0.0); // the hub: inside radius_in
+    CHECK(wheelCoverage(w, {63.0, 63.0}, 0.0, 1.0) == 0.0); // beyond radius_out
     const glm::dvec2 onSpoke = w.center + 20.0 * glm::dvec2(std::cos(0.1), std::sin(0.1));
     const glm::dvec2 offSpoke = w.center + 20.0 * glm::dvec2(std::cos(0.5), std::sin(0.5));
-    CHECK(wheelCoverage(w, onSpoke, 0.0, 0.0) == 1.0); // spoke 0 spans [0, 0.3 * 2pi/8) = [0, 0.236)
+    CHECK(wheelCoverage(w, onSpoke, 0.0, 0.0) ==
+          1.0); // spoke 0 spans [0, 0.3 * 2pi/8) = [0, 0.236)
     CHECK(wheelCoverage(w, offSpoke, 0.0, 0.0) == 0.0);
     CHECK(wheelCoverage(w, offSpoke, 0.5, 0.5) == 1.0 * insideAt(w, offSpoke, 0.5));
 }
@@ -127,20 +135,24 @@ TEST_CASE("makeWheelMesh: annular sectors within the sagitta bound", "[motion][w
     REQUIRE(mesh.indices.size() % 3 == 0);
     double area = 0.0, maxChord = 0.0;
     for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
-        const glm::dvec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]],
+        const glm::dvec3 a = mesh.positions[mesh.indices[t]],
+                         b = mesh.positions[mesh.indices[t + 1]],
                          c = mesh.positions[mesh.indices[t + 2]];
         area += 0.5 * std::abs(glm::cross(b - a, c - a).z);
     }
-    const std::size_t perSpoke = mesh.positions.size() / std::size_t(w.spokes); // inner, outer pairs
+    const std::size_t perSpoke =
+        mesh.positions.size() / std::size_t(w.spokes); // inner, outer pairs
     for (std::size_t v = 0; v < mesh.positions.size(); v += 2) {
         const double r = glm::length(glm::dvec2(mesh.positions[v + 1]) - w.center);
         CHECK(r == Approx(w.radiusOut).epsilon(1e-12)); // odd vertices lie on the outer arc
-        if ((v + 2) % perSpoke != 0) // the next pair is on the same spoke
-            maxChord = std::max(maxChord, glm::length(mesh.positions[v + 3] - mesh.positions[v + 1]));
+        if ((v + 2) % perSpoke != 0)                    // the next pair is on the same spoke
+            maxChord =
+                std::max(maxChord, glm::length(mesh.positions[v + 3] - mesh.positions[v + 1]));
     }
     CHECK(maxChord > 0.0);
     // Sagitta of a chord c on radius r: r - sqrt(r^2 - c^2/4), within the promised bound.
-    const double sagitta = w.radiusOut - std::sqrt(w.radiusOut * w.radiusOut - maxChord * maxChord / 4);
+    const double sagitta =
+        w.radiusOut - std::sqrt(w.radiusOut * w.radiusOut - maxChord * maxChord / 4);
     CHECK(sagitta <= kWheelMaxSagitta * 1.0001);
     // The polygon's area is that of the sectors to within the sagitta along the arcs.
     const double exact = w.duty * kPi * (w.radiusOut * w.radiusOut - w.radiusIn * w.radiusIn);
@@ -162,15 +174,17 @@ TEST_CASE("the wheel JSON object and the shutter", "[motion][wheel][json]") {
 
     // A zero-length shutter is a still image: nothing moves in the frame.
     const Scene still = parse(R"({"camera": {"type": "pixel"}, "shutter": [0.25, 0.25],
-                                  "objects": [)" + kWheelJson + "]}");
+                                  "objects": [)" +
+                              kWheelJson + "]}");
     CHECK_FALSE(still.features().hasMotion);
     CHECK(still.features().movingObjects == 0);
 }
 
 TEST_CASE("a zero-length shutter places moving objects at that moment", "[motion][wheel]") {
     // 10 turns per unit time: at t = 0.0125 the wheel has turned 0.125 turns (45 degrees).
-    Scene scene = parse(R"({"camera": {"type": "pixel"}, "shutter": [0.0125, 0.0125], "objects": [)" +
-                        kWheelJson + "]}");
+    Scene scene =
+        parse(R"({"camera": {"type": "pixel"}, "shutter": [0.0125, 0.0125], "objects": [)" +
+              kWheelJson + "]}");
     const RenderGeometry g = buildRenderGeometry(scene, 64, 64);
     const glm::dvec3 first(g.vertices[1].position); // outer vertex of spoke 0 at angle 0
     const double angle = std::atan2(first.y - 32.0, first.x - 32.0);
@@ -199,9 +213,7 @@ TEST_CASE("the built-in wheel scene", "[motion][wheel][builtin]") {
 }
 
 TEST_CASE("bad motion, shutter and wheel input: one-line errors", "[motion][json][errors]") {
-    const auto errorOf = [](const std::string& text) {
-        return sceneErrorOf([&] { parse(text); });
-    };
+    const auto errorOf = [](const std::string& text) { return sceneErrorOf([&] { parse(text); }); };
     const auto wheel = [](const std::string& fields) {
         return R"({"camera": {"type": "pixel"}, "objects": [{"type": "wheel", )" + fields + "}]}";
     };
@@ -228,7 +240,8 @@ TEST_CASE("bad motion, shutter and wheel input: one-line errors", "[motion][json
         {wheel(R"("center": [8, 8], "radius_out": 6, "spokes": 4, "duty": 1.5,
                   "turns_per_shutter": 1, "color": [1, 1, 1])"),
          {"objects[0].duty", "(0, 1]"}},
-        {wheel(R"("center": [8, 8], "radius_out": 6, "spokes": 4, "duty": 0.5, "color": [1, 1, 1])"),
+        {wheel(
+             R"("center": [8, 8], "radius_out": 6, "spokes": 4, "duty": 0.5, "color": [1, 1, 1])"),
          {"objects[0].turns_per_shutter", "missing"}},
         {wheel(good + R"(, "spin": 3)"), {"objects[0]", "spin"}},
         {wheel(good + R"(, "motion": {"turns": 1})"), {"objects[0].motion", "wheel"}},

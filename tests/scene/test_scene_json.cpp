@@ -1,10 +1,11 @@
 // Scene JSON: every object kind, material kind, camera and transform form parses as documented.
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
 #include "scene_test_util.hpp"
 #include "weave/scene/scene_json.hpp"
 #include "weave/scene/scene_loader.hpp"
-
-#include <catch2/catch.hpp>
-#include <cmath>
 
 using namespace weave::scene;
 

@@ -1,9 +1,9 @@
 // Scene JSON bad input: every case is one SceneError line naming the file and the field.
+#include <catch2/catch.hpp>
+
 #include "scene_test_util.hpp"
 #include "weave/scene/scene_json.hpp"
 #include "weave/scene/scene_loader.hpp"
-
-#include <catch2/catch.hpp>
 
 using namespace weave::scene;
 using weave::scene::test::checkMessage;

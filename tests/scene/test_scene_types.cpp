@@ -1,9 +1,9 @@
 // Scene types: bounds, features for the frame plan, validation, render geometry layout.
+#include <catch2/catch.hpp>
+
 #include "scene_test_util.hpp"
 #include "weave/scene/render_geometry.hpp"
 #include "weave/scene/shapes.hpp"
-
-#include <catch2/catch.hpp>
 
 using namespace weave::scene;
 using weave::scene::test::checkMessage;
@@ -119,7 +119,8 @@ TEST_CASE("render geometry generates unit normals where the mesh has none") {
     for (const auto& v : g.vertices) CHECK(v.normal == glm::vec3(0, 0, 1));
 }
 
-TEST_CASE("render geometry: single-sided draws cull, mirrored objects keep counter-clockwise fronts") {
+TEST_CASE(
+    "render geometry: single-sided draws cull, mirrored objects keep counter-clockwise fronts") {
     Scene scene;
     scene.materials.push_back(Material{});
     Material single;
@@ -136,7 +137,8 @@ TEST_CASE("render geometry: single-sided draws cull, mirrored objects keep count
     // The signed area of each triangle as rendered (xy of the camera-relative positions):
     // the plain and the mirrored copy wind the same way.
     const auto area = [&](std::size_t t) {
-        const glm::vec3 a = g.vertices[g.indices[3 * t]].position, b = g.vertices[g.indices[3 * t + 1]].position,
+        const glm::vec3 a = g.vertices[g.indices[3 * t]].position,
+                        b = g.vertices[g.indices[3 * t + 1]].position,
                         c = g.vertices[g.indices[3 * t + 2]].position;
         return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
     };

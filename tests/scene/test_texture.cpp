@@ -1,7 +1,7 @@
 // Textures: the CPU mip chain (sizes, linear-space box filter, alpha weighting).
-#include "weave/scene/texture.hpp"
-
 #include <catch2/catch.hpp>
+
+#include "weave/scene/texture.hpp"
 
 using namespace weave::scene;
 

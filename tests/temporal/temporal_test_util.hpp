@@ -2,10 +2,10 @@
 // pixels (NaN, +-Inf, 1e30) at known places.
 #pragma once
 
-#include "weave/io/image.hpp"
-
 #include <cstdint>
 #include <limits>
+
+#include "weave/io/image.hpp"
 
 namespace weave::temporal::testing {
 

@@ -2,14 +2,14 @@
 // the plane y = 0, so each pixel centre's ray meets it at a point whose projected depth is
 // known in closed form; above the horizon the pass keeps its clear, 1. Also after a new
 // camera (updateView). Under the validation layer.
+#include <cmath>
+
 #include "../render/render_test_util.hpp"
 #include "weave/render/depth_pass.hpp"
 #include "weave/render/session.hpp"
 #include "weave/scene/scene_loader.hpp"
 #include "weave/vk/commands.hpp"
 #include "weave/vk/transfer.hpp"
-
-#include <cmath>
 
 using namespace weave;
 using weave::render::testing::ValidatedContext;
@@ -34,7 +34,8 @@ double worstDepthError(const vulkan::Context& ctx, const render::RenderSession& 
     ground = sky = 0;
     for (int y = 0; y < m.height; ++y)
         for (int x = 0; x < m.width; ++x) {
-            const glm::dvec2 ndc = (glm::dvec2(x, y) + 0.5) / glm::dvec2(m.width, m.height) * 2.0 - 1.0;
+            const glm::dvec2 ndc =
+                (glm::dvec2(x, y) + 0.5) / glm::dvec2(m.width, m.height) * 2.0 - 1.0;
             const glm::dvec3 near = unproject(ndc, 0.0), far = unproject(ndc, 1.0);
             const glm::dvec3 dir = far - near;
             const double planeY = -m.origin.y; // world y = 0, camera-relative

@@ -2,6 +2,14 @@
 // pixel cameras (world (x, y) at screen (x, y) minus the camera's pan), so that a pan by whole
 // pixels must carry every surviving pixel's history exactly, new pixels start from their frame,
 // a changed depth rejects, and the clamp bounds the history. Under the validation layer.
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "../render/render_test_util.hpp"
 #include "temporal_test_util.hpp"
 #include "weave/render/frame.hpp"
@@ -9,14 +17,6 @@
 #include "weave/temporal/history.hpp"
 #include "weave/vk/barriers.hpp"
 #include "weave/vk/commands.hpp"
-
-#include <glm/gtc/matrix_transform.hpp>
-
-#include <algorithm>
-#include <cmath>
-#include <functional>
-#include <string>
-#include <vector>
 
 using namespace weave;
 using weave::render::testing::ValidatedContext;
@@ -232,11 +232,11 @@ TEST_CASE_METHOD(ValidatedContext, "bad reprojection options and inputs are clea
                       Catch::Contains("tolerance"));
     render::GpuReprojection pass(ctx, {});
     const Inputs in = upload(ctx, constantFrame(8, 8, 0.5f), flatDepth);
-    vulkan::submitAndWait(ctx, "test reprojection wrong camera",
-                          [&](const vk::raii::CommandBuffer& cmd) {
-                              CHECK_THROWS_WITH(pass.record(cmd, in.frame, vk::ImageLayout::eGeneral,
-                                                            in.depth, pannedCamera(9, 8, {0, 0})),
-                                                Catch::Contains("9x8"));
-                          });
+    vulkan::submitAndWait(
+        ctx, "test reprojection wrong camera", [&](const vk::raii::CommandBuffer& cmd) {
+            CHECK_THROWS_WITH(pass.record(cmd, in.frame, vk::ImageLayout::eGeneral, in.depth,
+                                          pannedCamera(9, 8, {0, 0})),
+                              Catch::Contains("9x8"));
+        });
     CHECK_THROWS_WITH(pass.downloadOutput(), Catch::Contains("no frame"));
 }

@@ -2,14 +2,14 @@
 // (noise with NaN, Inf and 1e30 pixels), the same rules operation for operation, so the
 // images agree to fp32 rounding (the GPU's division may differ by an ulp or two) and the
 // rejected-pixel counts exactly. Under the validation layer, zero messages.
+#include <cstring>
+#include <string>
+
 #include "../render/render_test_util.hpp"
 #include "temporal_test_util.hpp"
 #include "weave/render/gpu_temporal.hpp"
 #include "weave/temporal/history.hpp"
 #include "weave/vk/commands.hpp"
-
-#include <cstring>
-#include <string>
 
 using namespace weave;
 using weave::render::testing::ValidatedContext;

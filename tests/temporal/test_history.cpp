@@ -1,13 +1,14 @@
 // The CPU reference of the temporal resolve (weave/temporal/history.hpp): each mode against
 // double-precision sums computed here, the stiff cases of DESIGN.md section 10 and the
 // stability of the compensated sums over 10,000 frames.
-#include "temporal_test_util.hpp"
-#include "weave/temporal/history.hpp"
-
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <deque>
 #include <limits>
+
+#include <catch2/catch.hpp>
+
+#include "temporal_test_util.hpp"
+#include "weave/temporal/history.hpp"
 
 using namespace weave;
 using namespace weave::temporal;

@@ -1,11 +1,12 @@
 // The per-frame variations of the samples (weave/temporal/variation.hpp): each is a table per
 // frame that any backend renders, so the tests check the tables themselves.
+#include <set>
+
+#include <catch2/catch.hpp>
+
 #include "weave/samplepatterns/table_io.hpp"
 #include "weave/temporal/temporal.hpp"
 #include "weave/temporal/variation.hpp"
-
-#include <catch2/catch.hpp>
-#include <set>
 
 using namespace weave;
 using namespace weave::temporal;

@@ -4,9 +4,9 @@
 
 #include <catch2/catch.hpp>
 
+#include "skip.hpp"
 #include "vk_test_context.hpp"
 #include "weave/vk/device_selection.hpp"
-#include "skip.hpp"
 
 using namespace weave::vulkan;
 using Catch::Matchers::Contains;

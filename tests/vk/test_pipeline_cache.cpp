@@ -1,14 +1,16 @@
 // The on-disk pipeline cache (pipeline_cache.hpp): saved when a context ends, loaded by the
 // next one for the same device, driver and shaders, and a damaged or foreign file is never
 // used (the cache then starts empty). Every context runs under validation, zero messages.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <catch2/catch.hpp>
+
 #include "test/fill.h"
 #include "vk_test_context.hpp"
 #include "weave/vk/pipelines.hpp"
-
-#include <catch2/catch.hpp>
-#include <filesystem>
-#include <fstream>
-#include <unistd.h>
 
 using namespace weave::vulkan;
 namespace gpu = weave::gpu;

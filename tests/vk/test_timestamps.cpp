@@ -2,11 +2,11 @@
 
 #include <catch2/catch.hpp>
 
+#include "skip.hpp"
 #include "vk_test_context.hpp"
 #include "weave/vk/commands.hpp"
 #include "weave/vk/memory.hpp"
 #include "weave/vk/timestamps.hpp"
-#include "skip.hpp"
 
 using namespace weave::vulkan;
 using Stage = vk::PipelineStageFlagBits2;

@@ -2,10 +2,10 @@
 
 #include <catch2/catch.hpp>
 
+#include "skip.hpp"
 #include "vk_test_context.hpp"
 #include "weave/vk/commands.hpp"
 #include "weave/vk/memory.hpp"
-#include "skip.hpp"
 
 using namespace weave::vulkan;
 using Catch::Matchers::Contains;

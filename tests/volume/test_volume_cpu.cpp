@@ -3,11 +3,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "skip.hpp"
 #include "volume_test_util.hpp"
 #include "weave/volume/marschner_lobb.hpp"
 #include "weave/volume/raw_volume.hpp"
 #include "weave/volume/reference.hpp"
-#include "skip.hpp"
 
 using namespace weave;
 using namespace weave::volume;
@@ -69,10 +69,12 @@ TEST_CASE("raw volumes: x fastest, uint8 / 255, uint16 little endian / the file'
     CHECK(b.at(2, 0, 0) == Approx(0.25));
     // The size check names the file, the dims, the type and both sizes.
     CHECK_THROWS_WITH(loadRawVolume(dir / "b.raw", {2, 2, 2}, VoxelType::Uint16),
-                      Contains("b.raw") && Contains("2x2x2 of uint16 need 16 bytes, the file has 6"));
+                      Contains("b.raw") &&
+                          Contains("2x2x2 of uint16 need 16 bytes, the file has 6"));
     CHECK_THROWS_WITH(loadRawVolume(dir / "none.raw", {1, 1, 1}, VoxelType::Uint8),
                       Contains("none.raw: no such file"));
-    CHECK_THROWS_WITH(loadRawVolume(dir / "a.raw", {0, 2, 2}, VoxelType::Uint8), Contains("dims 0x2x2"));
+    CHECK_THROWS_WITH(loadRawVolume(dir / "a.raw", {0, 2, 2}, VoxelType::Uint8),
+                      Contains("dims 0x2x2"));
     CHECK_THROWS_WITH(parseVoxelType("float"), Contains("uint8, int8, uint16, int16, float32"));
     std::filesystem::remove_all(dir);
 }

@@ -22,7 +22,8 @@ constexpr int kSize = 48;
 std::string marschnerLobbJson(const std::string& transfer) {
     return R"({"camera": )" + volume::test::cameraJson() + R"(, "background": [0.1, 0.1, 0.1],
       "objects": [{"type": "volume", "source": "marschner-lobb", "resolution": 24,
-                   "transfer": )" + transfer + "}]}";
+                   "transfer": )" +
+           transfer + "}]}";
 }
 const char* kShells = R"({"unit_length": 0.1, "points": [
     {"value": 0.45, "color": [0.2, 0.3, 0.8], "opacity": 0.0},
@@ -57,13 +58,13 @@ RenderReport renderChecked(const RenderRequest& r) {
 io::Image referenceFor(const std::string& scenePath, const std::string& tableName) {
     const scene::Scene scene = scene::loadScene(scenePath, kSize, kSize);
     const sp::InterleavedTable table = sp::loadTable(tableName);
-    return volume::referenceImage(*scene.volume, volumeView(scene.camera, kSize, kSize),
-                                  glm::dvec3(scene.background), 32.0, [&](int x, int y) {
-                                      return volume::test::tableSamplePosition(table, x, y);
-                                  });
+    return volume::referenceImage(
+        *scene.volume, volumeView(scene.camera, kSize, kSize), glm::dvec3(scene.background), 32.0,
+        [&](int x, int y) { return volume::test::tableSamplePosition(table, x, y); });
 }
 
-std::string writeScene(const std::filesystem::path& dir, const std::string& name, const std::string& json) {
+std::string writeScene(const std::filesystem::path& dir, const std::string& name,
+                       const std::string& json) {
     const std::filesystem::path file = dir / name;
     volume::test::writeText(file, json);
     return file.string();
@@ -78,7 +79,8 @@ TEST_CASE("slicing in rgba32f converges to the CPU reference as the planes grow"
         const io::Image reference = referenceFor(scene, table);
         double previous = 1e9;
         for (const int planes : {8, 32, 128, 512}) {
-            const double error = rmse(renderChecked(request(scene, table, planes)).frame.image, reference);
+            const double error =
+                rmse(renderChecked(request(scene, table, planes)).frame.image, reference);
             INFO(table << ", " << planes << " planes: rmse " << error);
             std::printf("volume converge %s planes %d rmse %.6f\n", table.c_str(), planes, error);
             CHECK(error < previous); // each 4x the planes shrinks the error
@@ -89,14 +91,17 @@ TEST_CASE("slicing in rgba32f converges to the CPU reference as the planes grow"
     std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("rgba8 with 1000 slices stays finite and its quantisation error is reported", "[volume][gpu]") {
+TEST_CASE("rgba8 with 1000 slices stays finite and its quantisation error is reported",
+          "[volume][gpu]") {
     const auto dir = volume::test::tempDir("rgba8");
     const std::string scene = writeScene(dir, "ml.json", marschnerLobbJson(kShells));
     const io::Image exact = renderChecked(request(scene, "accum-1x1-1-xys", 1000)).frame.image;
     const io::Image rgba8 =
-        renderChecked(request(scene, "accum-1x1-1-xys", 1000, FramebufferFormat::Rgba8)).frame.image;
+        renderChecked(request(scene, "accum-1x1-1-xys", 1000, FramebufferFormat::Rgba8))
+            .frame.image;
     const io::Image rgba16f =
-        renderChecked(request(scene, "accum-1x1-1-xys", 1000, FramebufferFormat::Rgba16f)).frame.image;
+        renderChecked(request(scene, "accum-1x1-1-xys", 1000, FramebufferFormat::Rgba16f))
+            .frame.image;
     const double error8 = rmse(rgba8, exact), error16 = rmse(rgba16f, exact);
     std::printf("volume 1000 slices quantisation rmse: rgba8 %.6f rgba16f %.6f (against rgba32f)\n",
                 error8, error16);
@@ -125,13 +130,15 @@ TEST_CASE("a 1x1x1 volume is a homogeneous box: slicing matches the closed-form 
           "[volume][gpu]") {
     const auto dir = volume::test::tempDir("tiny");
     volume::test::writeBytes(dir / "one.raw", {128});
-    const std::string scene = writeScene(dir, "one.json", R"({"camera": )" + volume::test::cameraJson() + R"(,
+    const std::string scene =
+        writeScene(dir, "one.json", R"({"camera": )" + volume::test::cameraJson() + R"(,
         "objects": [{"type": "volume", "source": {"file": "one.raw", "dims": [1, 1, 1], "type": "uint8",
                      "spacing": [2, 2, 2]},
                      "transfer": {"unit_length": 0.5, "points": [{"value": 0.0, "color": [0.9, 0.5, 0.1], "opacity": 0.4}]}}]})");
     const io::Image reference = referenceFor(scene, "il-2x2-1-xys");
     // Constant along every ray, so even few planes integrate it exactly up to the box's ends.
-    const double error = rmse(renderChecked(request(scene, "il-2x2-1-xys", 200)).frame.image, reference);
+    const double error =
+        rmse(renderChecked(request(scene, "il-2x2-1-xys", 200)).frame.image, reference);
     CHECK(error < 0.01);
     std::filesystem::remove_all(dir);
 }
@@ -139,18 +146,21 @@ TEST_CASE("a 1x1x1 volume is a homogeneous box: slicing matches the closed-form 
 TEST_CASE("opacity 1 saturates at the first sample inside (early saturation)", "[volume][gpu]") {
     const auto dir = volume::test::tempDir("opaque");
     volume::test::writeBytes(dir / "one.raw", {255});
-    const std::string scene = writeScene(dir, "opaque.json", R"({"camera": )" + volume::test::cameraJson() + R"(,
+    const std::string scene =
+        writeScene(dir, "opaque.json", R"({"camera": )" + volume::test::cameraJson() + R"(,
         "background": [0, 0, 1],
         "objects": [{"type": "volume", "source": {"file": "one.raw", "dims": [1, 1, 1], "type": "uint8"},
                      "transfer": {"points": [{"value": 0.0, "color": [1, 0.5, 0], "opacity": 1.0}]}}]})");
     for (const FramebufferFormat format : {FramebufferFormat::Rgba8, FramebufferFormat::Rgba32f}) {
-        const io::Image image = renderChecked(request(scene, "accum-1x1-1-xys", 64, format)).frame.image;
+        const io::Image image =
+            renderChecked(request(scene, "accum-1x1-1-xys", 64, format)).frame.image;
         // Every pixel is either the opaque colour or the background, never a mix (no NaN from
         // the infinite extinction), and the centre shows the box.
         std::size_t opaque = 0;
         for (std::size_t i = 0; i < image.pixelCount(); ++i) {
             const io::Rgba p = image.data()[i];
-            const bool box = p.r == Approx(1.0f).margin(1e-3) && p.g == Approx(0.5f).margin(3e-3) && p.b == 0.0f;
+            const bool box =
+                p.r == Approx(1.0f).margin(1e-3) && p.g == Approx(0.5f).margin(3e-3) && p.b == 0.0f;
             const bool bg = p.r == 0.0f && p.g == 0.0f && p.b == Approx(1.0f);
             CHECK((box || bg));
             opaque += box;
@@ -176,11 +186,14 @@ TEST_CASE("interleaved and classic slicing at equal planes: same cost, noise ins
     // Against the pixel-centre reference, both err; interleaving moves the error from the
     // depth-aliasing rings to fine noise: its low-pass error is the smaller one.
     const scene::Scene s = scene::loadScene(scene, kSize, kSize);
-    const io::Image reference = volume::referenceImage(*s.volume, volumeView(s.camera, kSize, kSize),
-                                                       glm::dvec3(s.background), 32.0);
-    const double lowClassic = rmse(volume::test::boxBlur(classic.frame.image), volume::test::boxBlur(reference));
-    const double lowInterleaved = rmse(volume::test::boxBlur(interleaved.frame.image), volume::test::boxBlur(reference));
-    std::printf("volume 20 planes low-pass rmse: classic %.5f interleaved %.5f\n", lowClassic, lowInterleaved);
+    const io::Image reference = volume::referenceImage(
+        *s.volume, volumeView(s.camera, kSize, kSize), glm::dvec3(s.background), 32.0);
+    const double lowClassic =
+        rmse(volume::test::boxBlur(classic.frame.image), volume::test::boxBlur(reference));
+    const double lowInterleaved =
+        rmse(volume::test::boxBlur(interleaved.frame.image), volume::test::boxBlur(reference));
+    std::printf("volume 20 planes low-pass rmse: classic %.5f interleaved %.5f\n", lowClassic,
+                lowInterleaved);
     CHECK(lowInterleaved < lowClassic);
     std::filesystem::remove_all(dir);
 }

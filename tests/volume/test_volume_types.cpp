@@ -90,7 +90,8 @@ TEST_CASE("a window maps [lo, hi] to [0, 1] for any voxel type, clamped", "[volu
     CHECK(ct.at(1, 0, 0) == Approx(0.5));
     CHECK(ct.at(2, 0, 0) == 1.0f); // above it
     test::writeBytes(dir / "u8.raw", {50, 255});
-    const VoxelGrid u8 = loadRawVolume(dir / "u8.raw", {2, 1, 1}, VoxelType::Uint8, VoxelWindow{0, 100});
+    const VoxelGrid u8 =
+        loadRawVolume(dir / "u8.raw", {2, 1, 1}, VoxelType::Uint8, VoxelWindow{0, 100});
     CHECK(u8.at(0, 0, 0) == Approx(0.5));
     CHECK(u8.at(1, 0, 0) == 1.0f);
     CHECK_THROWS_WITH(loadRawVolume(dir / "u8.raw", {2, 1, 1}, VoxelType::Uint8, VoxelWindow{3, 3}),

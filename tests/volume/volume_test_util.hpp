@@ -18,15 +18,16 @@
 namespace weave::volume::test {
 
 inline std::filesystem::path tempDir(const std::string& name) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("weave-volume-" + name);
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("weave-volume-" + name);
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
 }
 
 inline void writeBytes(const std::filesystem::path& file, const std::vector<std::uint8_t>& bytes) {
-    std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                                std::streamsize(bytes.size()));
+    std::ofstream(file, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
 }
 
 inline void writeText(const std::filesystem::path& file, const std::string& text) {
@@ -86,7 +87,8 @@ inline io::Image boxBlur(const io::Image& image) {
 inline bool allFinite(const io::Image& image) {
     for (std::size_t i = 0; i < image.pixelCount(); ++i) {
         const io::Rgba p = image.data()[i];
-        if (!std::isfinite(p.r) || !std::isfinite(p.g) || !std::isfinite(p.b) || !std::isfinite(p.a))
+        if (!std::isfinite(p.r) || !std::isfinite(p.g) || !std::isfinite(p.b) ||
+            !std::isfinite(p.a))
             return false;
     }
     return true;

@@ -1,5 +1,13 @@
 #include "weave/compare/exact_reference.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <thread>
+#include <vector>
+
 #include "hash.hpp"
 #include "weave/compare/metrics.hpp"
 #include "weave/compare/sweep.hpp"
@@ -10,14 +18,6 @@
 #include "weave/scene/scene_loader.hpp"
 #include "weave/scene/wheel.hpp"
 #include "weave/volume/reference.hpp"
-
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <fstream>
-#include <iterator>
-#include <thread>
-#include <vector>
 
 namespace weave::compare {
 
@@ -96,8 +96,8 @@ Fnv1a keyBase(const std::string& method, const std::string& scene, int width, in
 
 // Loads the reference of `key` from the cache when valid (reporting an invalid file), else
 // makes it and stores it.
-Reference cached(const ReferenceOptions& options, const std::string& key, int width,
-                 int height, const ReferenceLog& log, const std::function<Reference()>& make) {
+Reference cached(const ReferenceOptions& options, const std::string& key, int width, int height,
+                 const ReferenceLog& log, const std::function<Reference()>& make) {
     const std::filesystem::path& cacheDir = options.cacheDir;
     std::filesystem::path file;
     if (!cacheDir.empty()) {
@@ -106,8 +106,9 @@ Reference cached(const ReferenceOptions& options, const std::string& key, int wi
         if (std::optional<Reference> hit = readReferenceCache(file, key, width, height, whyInvalid))
             return *hit;
         if (!options.renderMissing)
-            throw ReferenceNotCached("the reference cache " + file.string() + " is " +
-                                     (whyInvalid == "missing" ? "missing" : "invalid: " + whyInvalid));
+            throw ReferenceNotCached(
+                "the reference cache " + file.string() + " is " +
+                (whyInvalid == "missing" ? "missing" : "invalid: " + whyInvalid));
         if (whyInvalid != "missing" && log)
             log("reference cache " + file.string() + " is invalid: " + whyInvalid +
                 "; computing it again");

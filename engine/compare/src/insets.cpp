@@ -32,11 +32,13 @@ InsetPlan planInsets(const std::vector<const io::Image*>& images, const io::Imag
 
     // Summed-area table: the error of any square in O(1).
     std::vector<double> sat(std::size_t(w + 1) * std::size_t(h + 1), 0.0);
-    const auto s = [&](int x, int y) -> double& { return sat[std::size_t(y) * std::size_t(w + 1) + std::size_t(x)]; };
+    const auto s = [&](int x, int y) -> double& {
+        return sat[std::size_t(y) * std::size_t(w + 1) + std::size_t(x)];
+    };
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            s(x + 1, y + 1) = total[std::size_t(y) * std::size_t(w) + std::size_t(x)] + s(x, y + 1) +
-                              s(x + 1, y) - s(x, y);
+            s(x + 1, y + 1) = total[std::size_t(y) * std::size_t(w) + std::size_t(x)] +
+                              s(x, y + 1) + s(x + 1, y) - s(x, y);
     const int stride = std::max(1, plan.size / 2);
     struct Candidate {
         double error;
@@ -53,9 +55,11 @@ InsetPlan planInsets(const std::vector<const io::Image*>& images, const io::Imag
                      [](const Candidate& a, const Candidate& b) { return a.error > b.error; });
     for (const Candidate& c : candidates) {
         if (int(plan.regions.size()) == kInsetCount) break;
-        const bool overlaps = std::any_of(plan.regions.begin(), plan.regions.end(), [&](const InsetRegion& r) {
-            return std::abs(r.x - c.region.x) < plan.size && std::abs(r.y - c.region.y) < plan.size;
-        });
+        const bool overlaps =
+            std::any_of(plan.regions.begin(), plan.regions.end(), [&](const InsetRegion& r) {
+                return std::abs(r.x - c.region.x) < plan.size &&
+                       std::abs(r.y - c.region.y) < plan.size;
+            });
         if (!overlaps) plan.regions.push_back(c.region);
     }
     return plan;

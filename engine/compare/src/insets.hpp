@@ -15,9 +15,9 @@ struct InsetRegion {
 };
 
 struct InsetPlan {
-    int size = 0;  // side of every region, pixels: min(W, H) / 8 clamped to [8, 64], <= W, H
-    int zoom = 1;  // nearest-neighbour magnification: about 128 px per inset
-    double errorScale = 1; // error maps are |error| / errorScale (white at 1)
+    int size = 0; // side of every region, pixels: min(W, H) / 8 clamped to [8, 64], <= W, H
+    int zoom = 1; // nearest-neighbour magnification: about 128 px per inset
+    double errorScale = 1;            // error maps are |error| / errorScale (white at 1)
     std::vector<InsetRegion> regions; // at most kInsetCount, not overlapping, worst first
 };
 

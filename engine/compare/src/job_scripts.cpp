@@ -1,8 +1,9 @@
 // The scripts of jobs.hpp: the job lists and the Slurm submission.
-#include "weave/compare/jobs.hpp"
+#include <unistd.h>
 
 #include <fstream>
-#include <unistd.h>
+
+#include "weave/compare/jobs.hpp"
 
 namespace weave::compare {
 
@@ -31,7 +32,8 @@ std::string slurmScript(const std::filesystem::path& dir, const std::string& pro
 # tasks (default 1000, below Slurm's default MaxArraySize of 1001); a longer list is several
 # arrays, and the renders wait for all of the references' arrays. Each task runs one line of
 # its list; a job whose result is present and valid returns at once, so submitting again
-# resumes. When they are done: )SH" + collect + R"SH(
+# resumes. When they are done: )SH" +
+           collect + R"SH(
 #SBATCH --job-name=weave
 #SBATCH --cpus-per-task=2
 #SBATCH --output=)SH" +
@@ -63,7 +65,9 @@ submit() {
 references=$(submit "$dir/references.txt")
 renders=""
 if [[ -s "$dir/renders.txt" ]]; then renders=$(submit "$dir/renders.txt" "afterok:$references"); fi
-echo ")SH" + program + R"SH(: submitted the references as job $references and the renders as job $renders (after the references)"
+echo ")SH" +
+           program +
+           R"SH(: submitted the references as job $references and the renders as job $renders (after the references)"
 )SH";
 }
 
@@ -73,7 +77,8 @@ void writeJobScripts(const std::filesystem::path& dir, const std::vector<Job>& j
                      const std::function<std::string(const Job&)>& command) {
     std::vector<std::string> references, renders;
     for (const Job& job : jobs)
-        (job.unit.kind == SweepUnit::Kind::Reference ? references : renders).push_back(command(job));
+        (job.unit.kind == SweepUnit::Kind::Reference ? references : renders)
+            .push_back(command(job));
     writeJobScripts(dir, references, renders, "weave compare", "weave compare --collect DIR.");
 }
 

@@ -1,5 +1,7 @@
 #include "weave/compare/metrics.hpp"
 
+#include <fftw3.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,8 +9,6 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
-
-#include <fftw3.h>
 
 namespace weave::compare {
 
@@ -53,8 +53,8 @@ std::vector<double> convolveAxis(const std::vector<double>& in, int width, int h
     return out;
 }
 
-std::vector<double> blurPlane(const std::vector<double>& plane, int width, int height,
-                              double sigma, int radius) {
+std::vector<double> blurPlane(const std::vector<double>& plane, int width, int height, double sigma,
+                              int radius) {
     const std::vector<double> kernel = gaussianKernel(sigma, radius);
     return convolveAxis(convolveAxis(plane, width, height, kernel, true), width, height, kernel,
                         false);
@@ -62,7 +62,8 @@ std::vector<double> blurPlane(const std::vector<double>& plane, int width, int h
 
 std::vector<double> luminancePlane(const io::Image& image) {
     std::vector<double> plane(image.pixelCount());
-    for (std::size_t i = 0; i < plane.size(); ++i) plane[i] = double(io::luminance(image.data()[i]));
+    for (std::size_t i = 0; i < plane.size(); ++i)
+        plane[i] = double(io::luminance(image.data()[i]));
     return plane;
 }
 

@@ -1,17 +1,17 @@
 #include "weave/compare/moving_camera.hpp"
 
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "weave/compare/metrics.hpp"
 #include "weave/compare/sweep.hpp"
 #include "weave/render/depth_pass.hpp"
 #include "weave/render/session.hpp"
 #include "weave/render/table_request.hpp"
 #include "weave/scene/scene_loader.hpp"
-
-#include <cmath>
-#include <memory>
-#include <sstream>
-
-#include <glm/gtc/matrix_transform.hpp>
 
 namespace weave::compare {
 
@@ -38,8 +38,8 @@ void validate(const MovingCameraRequest& r) {
              " must be a positive multiple of 128 (an even number of 64-spp passes)");
 }
 
-render::RenderRequest requestFor(const MovingCameraRequest& r, render::TableRequest table,
-                                 int spp, std::uint32_t seed) {
+render::RenderRequest requestFor(const MovingCameraRequest& r, render::TableRequest table, int spp,
+                                 std::uint32_t seed) {
     render::RenderRequest request;
     request.scene = r.scene;
     request.settings.width = r.width;
@@ -120,8 +120,7 @@ scene::Camera CameraPath::at(const scene::Camera& base, double steps) const {
     const glm::dvec3 up = glm::normalize(base.up);
     const glm::dvec3 view = base.target - base.eye;
     if (kind == Kind::Yaw) {
-        const glm::dmat4 turn =
-            glm::rotate(glm::dmat4(1.0), glm::radians(perFrame * steps), up);
+        const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), glm::radians(perFrame * steps), up);
         camera.target = base.eye + glm::dvec3(turn * glm::dvec4(view, 0.0));
     } else {
         const glm::dvec3 right = glm::normalize(glm::cross(view, up));
@@ -144,9 +143,10 @@ std::vector<MovingCameraRow> runMovingCamera(const vulkan::Context& ctx,
                            "' has a pixel camera; a camera path needs a perspective one");
     render::TableRequest table = render::requestTable(r.table);
     const sp::InterleavedTable base = *table.table;
-    if (const std::string problem = temporal::variationProblem(r.variation, &base); !problem.empty())
-        throw CompareError("moving camera: variation " + temporal::toString(r.variation) +
-                           " on " + r.table + ": " + problem);
+    if (const std::string problem = temporal::variationProblem(r.variation, &base);
+        !problem.empty())
+        throw CompareError("moving camera: variation " + temporal::toString(r.variation) + " on " +
+                           r.table + ": " + problem);
     const int spp = int(std::lround(base.samplesPerPixel()));
     render::RenderSession session(ctx, requestFor(r, std::move(table), spp, 1), scene);
     render::DepthPass depth(ctx, session);

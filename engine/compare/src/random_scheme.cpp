@@ -1,9 +1,9 @@
 #include "random_scheme.hpp"
 
+#include <unistd.h>
+
 #include "weave/samplepatterns/generator.hpp"
 #include "weave/samplepatterns/table_io.hpp"
-
-#include <unistd.h>
 
 namespace weave::compare {
 

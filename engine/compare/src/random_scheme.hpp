@@ -2,11 +2,11 @@
 // on volume, lens and lit scenes, and the fresh jittered xyt tables it renders on moving ones.
 #pragma once
 
-#include "weave/compare/sweep.hpp"
-#include "weave/samplepatterns/table.hpp"
-
 #include <filesystem>
 #include <string>
+
+#include "weave/compare/sweep.hpp"
+#include "weave/samplepatterns/table.hpp"
 
 namespace weave::compare {
 

@@ -86,7 +86,8 @@ std::string passReferenceKey(const std::string& method, const std::string& scene
         hash.addString("builtin:" + scene);
     } else {
         std::ifstream in(scene, std::ios::binary);
-        if (!in) throw std::invalid_argument("reference: cannot read the scene file '" + scene + "'");
+        if (!in)
+            throw std::invalid_argument("reference: cannot read the scene file '" + scene + "'");
         const std::string bytes{std::istreambuf_iterator<char>(in), {}};
         hash.addString("file:" + bytes);
     }
@@ -132,8 +133,9 @@ Reference passReference(Reference reference, int width, int height, const Refere
                 readReferenceCache(file, reference.key, width, height, whyInvalid))
             return *cached;
         if (!options.renderMissing)
-            throw ReferenceNotCached("the reference cache " + file.string() + " is " +
-                                     (whyInvalid == "missing" ? "missing" : "invalid: " + whyInvalid));
+            throw ReferenceNotCached(
+                "the reference cache " + file.string() + " is " +
+                (whyInvalid == "missing" ? "missing" : "invalid: " + whyInvalid));
         if (whyInvalid != "missing" && log)
             log("reference cache " + file.string() + " is invalid: " + whyInvalid +
                 "; rendering it again");
@@ -199,7 +201,8 @@ void writeReferenceCache(const Reference& reference, const std::filesystem::path
         out << header.dump() << "\n";
         out.write(reinterpret_cast<const char*>(reference.image.data()),
                   std::streamsize(reference.image.pixelCount() * sizeof(io::Rgba)));
-        if (!out) throw std::runtime_error("cannot write the reference cache " + temporary.string());
+        if (!out)
+            throw std::runtime_error("cannot write the reference cache " + temporary.string());
     }
     std::filesystem::rename(temporary, file);
 }
@@ -302,7 +305,8 @@ Reference makeTableReference(const std::string& sceneName, int width, int height
     const scene::Scene scene = scene::loadScene(sceneName, width, height);
     const scene::SceneFeatures features = scene.features();
     if (features.hasAperture == features.hasAreaLight)
-        throw CompareError("scene '" + sceneName + "': a jittered-table reference needs a lens "
+        throw CompareError("scene '" + sceneName +
+                           "': a jittered-table reference needs a lens "
                            "aperture or an area light (" +
                            (features.hasAperture ? "it has both" : "it has neither") + ")");
     Reference reference =

@@ -1,19 +1,20 @@
 #include "render_cache.hpp"
 
-#include "hash.hpp"
-#include "weave/io/image_io.hpp"
-#include "weave/scene/builtin_scenes.hpp"
-#include "weave/shaders/registry.hpp"
-
 #include <unistd.h>
 
 #include <climits>
 #include <cmath>
 #include <cstdlib>
-#include <limits>
 #include <fstream>
 #include <iterator>
+#include <limits>
+
 #include <nlohmann/json.hpp>
+
+#include "hash.hpp"
+#include "weave/io/image_io.hpp"
+#include "weave/scene/builtin_scenes.hpp"
+#include "weave/shaders/registry.hpp"
 
 namespace weave::compare {
 
@@ -215,8 +216,11 @@ void writeExrAtomically(const io::Image& image, const std::filesystem::path& fil
 
 void writeRenderResult(const std::filesystem::path& outDir, const std::string& key,
                        const StoredRender& stored) {
-    nlohmann::json j = {{"format", kFormat}, {"version", kVersion}, {"key", key},
-                        {"device", stored.device}, {"runner", runnerInfo()}};
+    nlohmann::json j = {{"format", kFormat},
+                        {"version", kVersion},
+                        {"key", key},
+                        {"device", stored.device},
+                        {"runner", runnerInfo()}};
     if (stored.row) {
         const std::filesystem::path image = outDir / stored.row->image;
         writeExrAtomically(stored.row->rendered, image);

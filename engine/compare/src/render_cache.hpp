@@ -11,12 +11,13 @@
 // unset), which nothing reads back.
 #pragma once
 
-#include "weave/compare/sweep.hpp"
-
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "weave/compare/sweep.hpp"
 
 namespace weave::compare {
 

@@ -1,14 +1,15 @@
 #include "weave/compare/report.hpp"
 
-#include "report_format.hpp"
-#include "report_html.hpp"
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
+
+#include "report_format.hpp"
+#include "report_html.hpp"
 
 namespace weave::compare {
 
@@ -25,8 +26,9 @@ std::pair<int, std::string> runCommand(const std::string& command) {
 
 namespace {
 
-const char* kResultFiles[] = {"results.csv",       "summary.csv",       "results.json",     "index.html",
-                              "error_vs_time.png", "error_vs_cost.png", "error_vs_frames.png"};
+const char* kResultFiles[] = {"results.csv",        "summary.csv",       "results.json",
+                              "index.html",         "error_vs_time.png", "error_vs_cost.png",
+                              "error_vs_frames.png"};
 
 void writeText(const std::string& text, const std::filesystem::path& file) {
     std::ofstream out(file);
@@ -116,7 +118,8 @@ void writeScenes(const std::vector<Scene>& scenes, const std::filesystem::path& 
              << "</h1>\n<p>Device: " << htmlEscape(scenes.front().result->device) << ".</p>\n";
     if (!summary.empty()) html << summaryHtml(summary, costPlot);
     if (framesPlot)
-        html << "<h2>Error over frames</h2>\n<p>Each sequence's error after each frame count, against "
+        html << "<h2>Error over frames</h2>\n<p>Each sequence's error after each frame count, "
+                "against "
                 "the frames and against the coverage tests per pixel summed over them.</p>\n"
                 "<img src=\"error_vs_frames.png\">\n";
     if (study && options.plot)
@@ -156,10 +159,12 @@ std::string plotInterpreter() {
 }
 
 void checkPlotting() {
-    for (const std::filesystem::path& script : {plotScript(), summaryPlotScript(), temporalPlotScript()})
+    for (const std::filesystem::path& script :
+         {plotScript(), summaryPlotScript(), temporalPlotScript()})
         if (!std::filesystem::is_regular_file(script))
             throw CompareError("the plot script " + script.string() +
-                               " is missing (set WEAVE_PLOT_COMPARE, WEAVE_PLOT_SUMMARY and WEAVE_PLOT_TEMPORAL, or "
+                               " is missing (set WEAVE_PLOT_COMPARE, WEAVE_PLOT_SUMMARY and "
+                               "WEAVE_PLOT_TEMPORAL, or "
                                "pass --no-plot)");
     const auto [status, output] =
         runCommand(shellQuote(plotInterpreter()) + " -c 'import matplotlib'");

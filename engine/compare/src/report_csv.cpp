@@ -36,13 +36,12 @@ void writeRows(const SweepResult& result, std::ostream& out) {
             << (r.tileWidth > 0 ? std::to_string(r.tileWidth) + "x" + std::to_string(r.tileHeight)
                                 : "")
             << "," << (r.subPixelBits > 0 ? std::to_string(r.subPixelBits) : "") << ","
-            << r.nanSamples << "," << csvField(r.image) << "," << r.planes << ","
-            << r.framebuffer << "," << r.frames << "," << r.temporal << "," << r.temporalParameter
-            << "," << r.variation << ","
-            << (r.overFrames ? r.accumulatedCoverageTests : hw.coverageTests) << ","
-            << (r.overFrames ? r.accumulatedBytes : hw.resolveBytes()) << ","
-            << (r.overFrames ? r.accumulatedTableBits : hw.tableBits) << "," << r.temporalRejectedPixels
-            << "\n";
+            << r.nanSamples << "," << csvField(r.image) << "," << r.planes << "," << r.framebuffer
+            << "," << r.frames << "," << r.temporal << "," << r.temporalParameter << ","
+            << r.variation << "," << (r.overFrames ? r.accumulatedCoverageTests : hw.coverageTests)
+            << "," << (r.overFrames ? r.accumulatedBytes : hw.resolveBytes()) << ","
+            << (r.overFrames ? r.accumulatedTableBits : hw.tableBits) << ","
+            << r.temporalRejectedPixels << "\n";
     }
 }
 

@@ -1,14 +1,14 @@
 #include "report_html.hpp"
 
-#include "insets.hpp"
-#include "report_format.hpp"
-#include "weave/compare/report.hpp"
-#include "weave/io/image_io.hpp"
-
 #include <algorithm>
 #include <map>
 #include <sstream>
 #include <tuple>
+
+#include "insets.hpp"
+#include "report_format.hpp"
+#include "weave/compare/report.hpp"
+#include "weave/io/image_io.hpp"
 
 namespace weave::compare {
 
@@ -102,14 +102,16 @@ std::string sceneSectionHtml(const SweepResult& result, const SweepRequest& requ
                    referenceImageName(request.scene, r->filter, r->pattern), nullptr);
         for (const SweepRow* row : rows) {
             const std::string exrName = row->image.substr(std::string("images/").size());
-            const std::string overFrames =
-                row->overFrames ? ", " + row->variation + ", " + row->temporal + row->temporalParameter +
-                                      ", " + std::to_string(row->frames) + " frames"
-                                : "";
+            const std::string overFrames = row->overFrames
+                                               ? ", " + row->variation + ", " + row->temporal +
+                                                     row->temporalParameter + ", " +
+                                                     std::to_string(row->frames) + " frames"
+                                               : "";
             addRow(htmlEscape(row->scheme + " / " + row->backend) + "<br><small>" +
-                       htmlEscape(row->pattern + overFrames) + ", RMSE " + number(row->metrics.rmse) +
-                       ", low-pass " + number(row->metrics.lowpassRmse) + ", " +
-                       timing(row->totalMs) + " ms</small>",
+                       htmlEscape(row->pattern + overFrames) + ", RMSE " +
+                       number(row->metrics.rmse) + ", low-pass " +
+                       number(row->metrics.lowpassRmse) + ", " + timing(row->totalMs) +
+                       " ms</small>",
                    row->rendered, exrName, &referenceOf(*row));
         }
         sections << "</table>\n";

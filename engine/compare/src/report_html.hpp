@@ -1,12 +1,12 @@
 // index.html's parts (report.hpp): the summary across scenes and one section per scene.
 #pragma once
 
-#include "weave/compare/summary.hpp"
-#include "weave/compare/sweep.hpp"
-
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "weave/compare/summary.hpp"
+#include "weave/compare/sweep.hpp"
 
 namespace weave::compare {
 

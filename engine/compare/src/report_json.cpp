@@ -43,8 +43,10 @@ nlohmann::json resultsJson(const SweepResult& result, const SweepRequest& given)
     }
     if (!request.frames.empty()) { // the sweep over frames (temporal_sweep.hpp)
         nlohmann::json modes = nlohmann::json::array(), variations = nlohmann::json::array();
-        for (const temporal::TemporalOptions& m : temporalModes(request)) modes.push_back(m.label());
-        for (temporal::Variation v : request.variations) variations.push_back(temporal::toString(v));
+        for (const temporal::TemporalOptions& m : temporalModes(request))
+            modes.push_back(m.label());
+        for (temporal::Variation v : request.variations)
+            variations.push_back(temporal::toString(v));
         j["options"]["frames"] = request.frames;
         j["options"]["temporal"] = modes;
         j["options"]["variations"] = variations;

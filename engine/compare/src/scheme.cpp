@@ -19,7 +19,6 @@ bool isShipped(const std::string& name) {
     return std::find(shipped.begin(), shipped.end(), name) != shipped.end();
 }
 
-
 // Characters outside [A-Za-z0-9._-] become '-', so that any scene file name makes a plain
 // file name.
 std::string fileSafe(std::string name) {
@@ -33,9 +32,12 @@ std::string fileSafe(std::string name) {
 
 std::string toString(Scheme scheme) {
     switch (scheme) {
-    case Scheme::Accum: return "accum";
-    case Scheme::Interleaved: return "interleaved";
-    case Scheme::Random: return "random";
+    case Scheme::Accum:
+        return "accum";
+    case Scheme::Interleaved:
+        return "interleaved";
+    case Scheme::Random:
+        return "random";
     }
     return "?";
 }
@@ -49,11 +51,16 @@ Scheme parseScheme(const std::string& name) {
 
 std::string toString(SceneKind kind) {
     switch (kind) {
-    case SceneKind::Flat: return "flat";
-    case SceneKind::Moving: return "moving";
-    case SceneKind::Volume: return "volume";
-    case SceneKind::Lens: return "lens";
-    case SceneKind::Lit: return "lit";
+    case SceneKind::Flat:
+        return "flat";
+    case SceneKind::Moving:
+        return "moving";
+    case SceneKind::Volume:
+        return "volume";
+    case SceneKind::Lens:
+        return "lens";
+    case SceneKind::Lit:
+        return "lit";
     }
     return "?";
 }
@@ -74,22 +81,29 @@ std::string tableForScheme(Scheme scheme, int spp, SceneKind kind) {
     const std::string s = std::to_string(spp);
     const std::string name = toString(scheme);
     if (kind == SceneKind::Volume && spp != 1)
-        throw CompareError("--spp: " + s + " for a volume scene; volumes are sliced at 1 sample "
+        throw CompareError("--spp: " + s +
+                           " for a volume scene; volumes are sliced at 1 sample "
                            "per pixel (xys tables), so --spp must be 1");
     if (scheme == Scheme::Random) return "random";
     if (kind == SceneKind::Volume) {
         return scheme == Scheme::Accum ? "accum-1x1-1-xys" : "il-4x4-1-xys";
     }
     if (kind == SceneKind::Moving || kind == SceneKind::Lens || kind == SceneKind::Lit) {
-        const char* dims = kind == SceneKind::Moving ? "xyt" : kind == SceneKind::Lens ? "xy-lens" : "xyl";
+        const char* dims = kind == SceneKind::Moving ? "xyt"
+                           : kind == SceneKind::Lens ? "xy-lens"
+                                                     : "xyl";
         const char* what = kind == SceneKind::Moving ? "a time dimension on this moving scene"
-                           : kind == SceneKind::Lens ? "a lens dimension on this scene with an aperture"
-                                                     : "a light dimension on this scene with an area light";
+                           : kind == SceneKind::Lens
+                               ? "a lens dimension on this scene with an aperture"
+                               : "a light dimension on this scene with an area light";
         const std::string suffix = s + "-" + dims;
         std::vector<std::string> candidates;
-        if (scheme == Scheme::Accum) candidates = {"accum-1x1-" + suffix};
-        else if (kind == SceneKind::Moving && spp == 16) candidates = {"il-2x2-16-xyt"};
-        else candidates = {"il-4x4-" + suffix, "il-2x2-" + suffix};
+        if (scheme == Scheme::Accum)
+            candidates = {"accum-1x1-" + suffix};
+        else if (kind == SceneKind::Moving && spp == 16)
+            candidates = {"il-2x2-16-xyt"};
+        else
+            candidates = {"il-4x4-" + suffix, "il-2x2-" + suffix};
         for (const std::string& table : candidates)
             if (isShipped(table)) return table;
         const std::string family = scheme == Scheme::Accum ? "accum-" : "il-";
@@ -98,15 +112,15 @@ std::string tableForScheme(Scheme scheme, int spp, SceneKind kind) {
             if (table.starts_with(family) && table.ends_with(std::string("-") + dims))
                 shipped += (shipped.empty() ? "" : ", ") + table;
         throw CompareError("--spp: scheme " + name + " has no table with " + what + " for " + s +
-                           " spp (" + candidates.front() + " is not shipped; " + name +
-                           " has " + shipped + ")");
+                           " spp (" + candidates.front() + " is not shipped; " + name + " has " +
+                           shipped + ")");
     }
     if (scheme == Scheme::Interleaved) {
         try {
             return render::defaultTableFor(spp);
         } catch (const render::RenderError&) {
-            throw CompareError("scheme interleaved has no shipped table for " + s + " spp (il-4x4-" +
-                               s + " or il-2x2-" + s + ")");
+            throw CompareError("scheme interleaved has no shipped table for " + s +
+                               " spp (il-4x4-" + s + " or il-2x2-" + s + ")");
         }
     }
     const std::string table = "accum-1x1-" + s;
@@ -117,11 +131,15 @@ std::string tableForScheme(Scheme scheme, int spp, SceneKind kind) {
 
 std::vector<int> defaultSpp(SceneKind kind) {
     switch (kind) {
-    case SceneKind::Moving: return {16};
-    case SceneKind::Volume: return {1};
+    case SceneKind::Moving:
+        return {16};
+    case SceneKind::Volume:
+        return {1};
     case SceneKind::Lens:
-    case SceneKind::Lit: return {4, 16};
-    case SceneKind::Flat: break;
+    case SceneKind::Lit:
+        return {4, 16};
+    case SceneKind::Flat:
+        break;
     }
     return {1, 4, 16};
 }
@@ -130,14 +148,19 @@ std::vector<render::BackendKind> defaultBackends(SceneKind kind) {
     switch (kind) {
     case SceneKind::Moving:
     case SceneKind::Lens:
-    case SceneKind::Lit: return {BackendKind::Grids, BackendKind::Multipass};
-    case SceneKind::Volume: return {BackendKind::Grids};
-    case SceneKind::Flat: break;
+    case SceneKind::Lit:
+        return {BackendKind::Grids, BackendKind::Multipass};
+    case SceneKind::Volume:
+        return {BackendKind::Grids};
+    case SceneKind::Flat:
+        break;
     }
     return {BackendKind::Mask};
 }
 
-std::vector<int> defaultPlanes() { return {20, 40, 128}; }
+std::vector<int> defaultPlanes() {
+    return {20, 40, 128};
+}
 
 std::vector<render::FramebufferFormat> defaultFramebuffers() {
     return {render::FramebufferFormat::Rgba8, render::FramebufferFormat::Rgba16f};
@@ -159,7 +182,8 @@ std::string imageName(const std::string& scene, const std::string& pattern,
 
 std::string referenceImageName(const std::string& scene, const std::string& filter,
                                const std::string& pattern) {
-    return fileSafe(sceneLabel(scene) + "_reference_" + filter + (pattern.empty() ? "" : "_" + pattern)) +
+    return fileSafe(sceneLabel(scene) + "_reference_" + filter +
+                    (pattern.empty() ? "" : "_" + pattern)) +
            ".exr";
 }
 

@@ -6,7 +6,7 @@
 
 namespace weave::compare {
 
-double median(std::vector<double> values); // of a non-empty list
+double median(std::vector<double> values);      // of a non-empty list
 double mean(const std::vector<double>& values); // of a non-empty list
 // Sample standard deviation (n - 1): the spread of one seed's result around the mean; 0 for
 // fewer than 2 values.

@@ -39,7 +39,8 @@ std::vector<SweepResult> runStudy(const SweepRequest& base, const std::vector<st
                     progress((double(i) + (total > 0 ? double(done) / total : 1.0)) * share,
                              prefix + what);
             },
-            log, [&]() -> const vulkan::Context* {
+            log,
+            [&]() -> const vulkan::Context* {
                 if (!ctx) ctx.emplace(vulkan::withEnvironment(base.context));
                 return &*ctx;
             }()));
@@ -49,7 +50,8 @@ std::vector<SweepResult> runStudy(const SweepRequest& base, const std::vector<st
         std::size_t counted = 0;
         for (const SweepResult& r : results) counted += r.validationMessages;
         ctx.reset();
-        if (messages->count() > counted) results.back().validationMessages += messages->count() - counted;
+        if (messages->count() > counted)
+            results.back().validationMessages += messages->count() - counted;
     }
     return results;
 }

@@ -1,15 +1,15 @@
 #include "weave/compare/summary.hpp"
 
-#include "report_format.hpp"
-#include "weave/samplepatterns/generator.hpp"
-#include "weave/samplepatterns/table_io.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <set>
 #include <tuple>
+
+#include "report_format.hpp"
+#include "weave/samplepatterns/generator.hpp"
+#include "weave/samplepatterns/table_io.hpp"
 
 namespace weave::compare {
 
@@ -120,13 +120,17 @@ std::vector<SummaryRow> summarize(const std::vector<const SweepResult*>& scenes)
         a.row.peakRatio = geometricMean(a.peak);
         double rankSum = 0;
         for (double r : a.ranks) rankSum += r;
-        a.row.meanRank = a.ranks.empty() ? std::numeric_limits<double>::quiet_NaN() : rankSum / double(a.ranks.size());
-        if (a.row.worstScene.empty()) a.row.worstLowpassRatio = std::numeric_limits<double>::quiet_NaN();
+        a.row.meanRank = a.ranks.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                         : rankSum / double(a.ranks.size());
+        if (a.row.worstScene.empty())
+            a.row.worstLowpassRatio = std::numeric_limits<double>::quiet_NaN();
         out.push_back(a.row);
     }
     std::sort(out.begin(), out.end(), [](const SummaryRow& a, const SummaryRow& b) {
         const auto order = [](const SummaryRow& r) {
-            const double lowpass = std::isnan(r.lowpassRatio) ? std::numeric_limits<double>::infinity() : r.lowpassRatio;
+            const double lowpass = std::isnan(r.lowpassRatio)
+                                       ? std::numeric_limits<double>::infinity()
+                                       : r.lowpassRatio;
             return std::tuple(r.filter, r.spp, r.backend, lowpass, r.pattern);
         };
         return order(a) < order(b);

@@ -40,7 +40,8 @@ void validate(const SweepRequest& given) {
     if (given.filters.empty()) throw CompareError("--filters: at least one filter is required");
     for (const render::TableRequest& table : given.tables) {
         if (!table.hasTable())
-            throw CompareError("tables: '" + table.source + "' is not a table (random and the "
+            throw CompareError("tables: '" + table.source +
+                               "' is not a table (random and the "
                                "default are schemes)");
         const double spp = table.table->samplesPerPixel();
         if (spp != std::round(spp))
@@ -51,11 +52,13 @@ void validate(const SweepRequest& given) {
             std::find(given.spp.begin(), given.spp.end(), int(spp)) == given.spp.end()) {
             std::string list;
             for (int s : given.spp) list += (list.empty() ? "" : ",") + std::to_string(s);
-            throw CompareError("--tables: '" + table.source + "' has " +
-                               std::to_string(int(spp)) + " spp, but the schemes it is judged "
-                               "against are at --spp " + list + ": a table is compared with "
-                               "tables of its own spp (add " + std::to_string(int(spp)) +
-                               " to --spp or drop the table)");
+            throw CompareError("--tables: '" + table.source + "' has " + std::to_string(int(spp)) +
+                               " spp, but the schemes it is judged "
+                               "against are at --spp " +
+                               list +
+                               ": a table is compared with "
+                               "tables of its own spp (add " +
+                               std::to_string(int(spp)) + " to --spp or drop the table)");
         }
     }
     if (given.width < 1 || given.height < 1)
@@ -77,8 +80,10 @@ void validate(const SweepRequest& given) {
         int(features.hasMotion) + int(features.hasAperture) + int(features.hasAreaLight) > 1) {
         std::string needs;
         if (features.hasMotion) needs += "motion (t)";
-        if (features.hasAperture) needs += std::string(needs.empty() ? "" : " and ") + "a lens aperture (lens)";
-        if (features.hasAreaLight) needs += std::string(needs.empty() ? "" : " and ") + "an area light (light)";
+        if (features.hasAperture)
+            needs += std::string(needs.empty() ? "" : " and ") + "a lens aperture (lens)";
+        if (features.hasAreaLight)
+            needs += std::string(needs.empty() ? "" : " and ") + "an area light (light)";
         throw CompareError("--scene: '" + given.scene + "' has " + needs +
                            "; compare ships tables with one dimension beyond xy (xyt, xy-lens or "
                            "xyl), so it compares one of them at a time");
@@ -104,8 +109,10 @@ void validate(const SweepRequest& given) {
                                std::to_string(render::kMaxVolumePlanes));
     if (kind == SceneKind::Moving)
         if (const std::string problem = exactWheelProblem(scene); !problem.empty())
-            throw CompareError("--scene: '" + request.scene + "' moves but has no exact "
-                               "motion-blur reference: " + problem);
+            throw CompareError("--scene: '" + request.scene +
+                               "' moves but has no exact "
+                               "motion-blur reference: " +
+                               problem);
     // The frame plan of one configuration (for flat scenes the reference's own): a size the
     // mask lattice or the grids cannot take fails here.
     render::RenderRequest probe;

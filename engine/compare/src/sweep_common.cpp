@@ -9,8 +9,8 @@ bool takesTable(BackendKind kind) {
            kind == BackendKind::Multipass;
 }
 
-render::RenderRequest sweepRenderRequest(const SweepRequest& request, BackendKind backend,
-                                         int spp, const resolve::Filter& filter) {
+render::RenderRequest sweepRenderRequest(const SweepRequest& request, BackendKind backend, int spp,
+                                         const resolve::Filter& filter) {
     render::RenderRequest r;
     r.scene = request.scene;
     r.settings.width = request.width;

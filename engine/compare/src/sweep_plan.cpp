@@ -20,18 +20,30 @@ std::vector<Configuration> configurations(const SweepRequest& request, SceneKind
         for (const render::TableRequest& table : request.tables)
             for (BackendKind backend : request.backends)
                 if (takesTable(backend))
-                    out.push_back({"table", backend,
-                                   int(std::lround(table.table->samplesPerPixel())), filter,
-                                   table, 1, planes, format, {}});
+                    out.push_back({"table",
+                                   backend,
+                                   int(std::lround(table.table->samplesPerPixel())),
+                                   filter,
+                                   table,
+                                   1,
+                                   planes,
+                                   format,
+                                   {}});
     };
     const auto addFor = [&](int spp, int planes, std::optional<render::FramebufferFormat> format) {
         for (Scheme scheme : request.schemes)
             for (BackendKind backend : request.backends) {
                 if (!takesTable(backend)) continue;
                 const bool random = scheme == Scheme::Random;
-                Configuration c{toString(scheme), backend, spp, filter,
+                Configuration c{toString(scheme),
+                                backend,
+                                spp,
+                                filter,
                                 render::requestTable(tableForScheme(scheme, spp, kind)),
-                                random ? request.seeds : 1, planes, format, {}};
+                                random ? request.seeds : 1,
+                                planes,
+                                format,
+                                {}};
                 if (random) c.skipReason = randomSkipReason(kind);
                 out.push_back(std::move(c));
             }

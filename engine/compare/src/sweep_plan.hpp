@@ -21,8 +21,8 @@ struct Configuration {
     resolve::Filter filter;
     // None (ssaa, msaa), a table (resolved once, render::requestTable), or random.
     render::TableRequest table;
-    int seeds;             // renders: 1, or SweepRequest::seeds for random
-    int planes = 0;        // volumes only
+    int seeds;      // renders: 1, or SweepRequest::seeds for random
+    int planes = 0; // volumes only
     std::optional<render::FramebufferFormat> framebuffer;
     std::string skipReason; // not rendered at all: why (random on moving and volume scenes)
 

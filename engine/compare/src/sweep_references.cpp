@@ -12,22 +12,22 @@ namespace weave::compare {
 namespace {
 
 // `options`: request.reference, or the same without rendering (SweepScope); `ctx` null then.
-Reference referenceFor(const SweepRequest& request, const ReferenceOptions& options,
-                       SceneKind kind, const resolve::Filter& filter,
-                       const render::TableRequest& pattern, const ReferenceLog& log,
-                       const vulkan::Context* ctx) {
+Reference referenceFor(const SweepRequest& request, const ReferenceOptions& options, SceneKind kind,
+                       const resolve::Filter& filter, const render::TableRequest& pattern,
+                       const ReferenceLog& log, const vulkan::Context* ctx) {
     switch (kind) {
     case SceneKind::Moving:
-        return makeWheelReference(request.scene, request.width, request.height, filter,
-                                  options, log);
+        return makeWheelReference(request.scene, request.width, request.height, filter, options,
+                                  log);
     case SceneKind::Volume:
         return makeVolumeReference(request.scene, request.width, request.height, filter,
                                    *pattern.table, options, log);
     case SceneKind::Lens:
     case SceneKind::Lit:
-        return makeTableReference(request.scene, request.width, request.height, filter,
-                                  options, request.context, log, ctx);
-    case SceneKind::Flat: break;
+        return makeTableReference(request.scene, request.width, request.height, filter, options,
+                                  request.context, log, ctx);
+    case SceneKind::Flat:
+        break;
     }
     return makeReference(request.scene, request.width, request.height, filter, options,
                          request.context, log, ctx);
@@ -92,7 +92,8 @@ void SweepRun::checkReferences(const resolve::Filter& filter, std::size_t firstR
             if (row.filter != check.filter) continue;
             if (!check.pattern.empty() && row.pattern != check.pattern) continue;
             check.smallestRmse = std::min(check.smallestRmse, row.metrics.rmse);
-            check.smallestLowpassRmse = std::min(check.smallestLowpassRmse, row.metrics.lowpassRmse);
+            check.smallestLowpassRmse =
+                std::min(check.smallestLowpassRmse, row.metrics.lowpassRmse);
         }
         check.converged = check.estimate < 0.1 * check.smallestRmse &&
                           check.lowpassEstimate < 0.1 * check.smallestLowpassRmse;

@@ -43,8 +43,8 @@ RenderKeyInputs keyInputs(const SweepRequest& request, const Configuration& c,
 }
 
 SkippedCombination skippedOf(const Configuration& c, const std::string& reason) {
-    return {c.scheme,  render::toString(c.backend), c.filter.name(), c.spp,
-            c.planes,  c.framebufferName(),         reason};
+    return {c.scheme, render::toString(c.backend), c.filter.name(), c.spp,
+            c.planes, c.framebufferName(),         reason};
 }
 
 } // namespace
@@ -67,9 +67,9 @@ void SweepRun::runSequences(const FilterWork& w, const FilterReferences& referen
                                  std::to_string(s.spp) + " spp " + s.filter.name() + " on " +
                                  sceneLabel(request_.scene);
         try {
-            runTemporalSequence(request_, s, result_.references[references.first + w.patternFor("")],
-                                device(), outDir_, result_,
-                                [&](const std::string& frame) { step(1, what + ", " + frame); });
+            runTemporalSequence(
+                request_, s, result_.references[references.first + w.patternFor("")], device(),
+                outDir_, result_, [&](const std::string& frame) { step(1, what + ", " + frame); });
         } catch (const render::RenderError& e) {
             skipped(e.what());
         } catch (const resolve::ResolveError& e) {
@@ -141,8 +141,8 @@ void SweepRun::renderRow(const Configuration& c, const Reference& reference, Swe
             render::RenderRequest r = renderRequest(request_, c);
             std::string randomTable;
             if (c.table.isRandom() && result_.kind == SceneKind::Moving)
-                r.table = render::TableRequest::of(
-                    randomMotionTable(c.spp, seed, outDir_, randomTable));
+                r.table =
+                    render::TableRequest::of(randomMotionTable(c.spp, seed, outDir_, randomTable));
             else if (c.table.isRandom())
                 r.seed = std::uint32_t(seed);
             const render::RenderReport report = render::renderScene(r, device());
@@ -187,8 +187,8 @@ void SweepRun::renderRow(const Configuration& c, const Reference& reference, Swe
     row.metrics.spectrumPeakRatio = mean(peaks);
     row.rmseStd = standardDeviation(rmses);
     row.lowpassRmseStd = standardDeviation(lowpass);
-    row.image = "images/" + imageName(request_.scene, row.pattern, row.backend, row.filter,
-                                      row.spp, row.planes, row.framebuffer);
+    row.image = "images/" + imageName(request_.scene, row.pattern, row.backend, row.filter, row.spp,
+                                      row.planes, row.framebuffer);
     writeRenderResult(outDir_, key, {row, {}, result_.device});
     result_.rows.push_back(std::move(row));
     step(c.seeds, what);

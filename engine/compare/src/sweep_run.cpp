@@ -7,9 +7,9 @@ namespace weave::compare {
 SweepRun::SweepRun(SweepResult& result, const SweepPlan& plan, const std::filesystem::path& outDir,
                    const SweepProgress& progress, const ReferenceLog& log,
                    const vulkan::Context* context, SweepScope* scope)
-    : result_(result), request_(result.request), plan_(plan), outDir_(outDir),
-      progress_(progress), log_(log), context_(context), scope_(scope),
-      part_(scope ? scope->part : Part::Everything), referenceOptions_(result.request.reference) {
+    : result_(result), request_(result.request), plan_(plan), outDir_(outDir), progress_(progress),
+      log_(log), context_(context), scope_(scope), part_(scope ? scope->part : Part::Everything),
+      referenceOptions_(result.request.reference) {
     // Only the in-process sweep and a reference's job render a reference (sweep_scope.hpp).
     referenceOptions_.renderMissing = part_ == Part::Everything || part_ == Part::OneReference;
 }

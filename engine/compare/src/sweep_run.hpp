@@ -24,8 +24,8 @@ public:
     // `result.request` and `result.kind` are set and the request validated; `context`, when
     // given, is the caller's (else one is made when something renders); `scope` null: all.
     SweepRun(SweepResult& result, const SweepPlan& plan, const std::filesystem::path& outDir,
-             const SweepProgress& progress, const ReferenceLog& log,
-             const vulkan::Context* context, SweepScope* scope);
+             const SweepProgress& progress, const ReferenceLog& log, const vulkan::Context* context,
+             SweepScope* scope);
 
     // Every unit of `w`, in sweep order: references, sequences over frames, configurations,
     // then the references' checks.
@@ -69,8 +69,8 @@ private:
 
     // The context every render runs on, made at the first call when the caller gave none.
     const vulkan::Context& device();
-    void announce(const std::string& what) const;     // progress, nothing done yet
-    void step(int renders, const std::string& what);  // progress, `renders` steps done
+    void announce(const std::string& what) const;    // progress, nothing done yet
+    void step(int renders, const std::string& what); // progress, `renders` steps done
     // What a render reports beside its image to the log: each loader warning once, and
     // every validation summary (the library prints nothing itself).
     void tell(const render::RenderReport& report);

@@ -1,17 +1,17 @@
 #include "weave/compare/temporal_sweep.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <set>
+#include <sstream>
+
 #include "render_cache.hpp"
 #include "statistics.hpp"
 #include "sweep_common.hpp"
 #include "weave/render/gpu_temporal.hpp"
 #include "weave/render/session.hpp"
 #include "weave/resolve/error.hpp"
-
-#include <algorithm>
-#include <chrono>
-#include <memory>
-#include <set>
-#include <sstream>
 
 namespace weave::compare {
 

@@ -10,7 +10,8 @@ namespace weave::io {
 Image::Image(int width, int height, Rgba fill) : width_(width), height_(height) {
     if (width < 1 || height < 1 || width > 65536 || height > 65536)
         throw std::invalid_argument("image size " + std::to_string(width) + "x" +
-                                    std::to_string(height) + " must be between 1x1 and 65536x65536");
+                                    std::to_string(height) +
+                                    " must be between 1x1 and 65536x65536");
     pixels_.assign(std::size_t(width) * std::size_t(height), fill);
 }
 

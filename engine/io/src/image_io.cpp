@@ -109,7 +109,8 @@ void writePng(const Image& image, const std::string& path) {
         const float alpha = std::isfinite(p.a) ? std::clamp(p.a, 0.0f, 1.0f) : 0.0f;
         const float channels[4] = {linearToSrgb(p.r), linearToSrgb(p.g), linearToSrgb(p.b), alpha};
         for (int c = 0; c < 4; ++c)
-            bytes[i * 4 + std::size_t(c)] = static_cast<std::uint8_t>(std::lround(channels[c] * 255.0f));
+            bytes[i * 4 + std::size_t(c)] =
+                static_cast<std::uint8_t>(std::lround(channels[c] * 255.0f));
     }
     writePng8(bytes, image.width(), image.height(), 4, path);
 }

@@ -50,10 +50,11 @@ void addOnce(std::vector<std::string>& list, const std::string& item) {
 double measureCopyBandwidth(const vulkan::Context& ctx, std::uint64_t bytes, int repeat) {
     const vk::DeviceSize size = std::max<vk::DeviceSize>(bytes, vk::DeviceSize{1} << 20);
     using Usage = vk::BufferUsageFlagBits;
-    const vulkan::Buffer src = vulkan::createBuffer(ctx, size, Usage::eTransferSrc | Usage::eTransferDst,
-                                                    vulkan::MemoryUse::DeviceLocal, "bench copy source");
-    const vulkan::Buffer dst = vulkan::createBuffer(ctx, size, Usage::eTransferDst,
-                                                    vulkan::MemoryUse::DeviceLocal, "bench copy target");
+    const vulkan::Buffer src =
+        vulkan::createBuffer(ctx, size, Usage::eTransferSrc | Usage::eTransferDst,
+                             vulkan::MemoryUse::DeviceLocal, "bench copy source");
+    const vulkan::Buffer dst = vulkan::createBuffer(
+        ctx, size, Usage::eTransferDst, vulkan::MemoryUse::DeviceLocal, "bench copy target");
     // Written once so that the copies read real pages (llvmpipe backs memory lazily).
     vulkan::submitAndWait(ctx, "bench copy fill", [&](const vk::raii::CommandBuffer& cmd) {
         cmd.fillBuffer(*src.buffer, 0, VK_WHOLE_SIZE, 0x3f000000u);
@@ -64,10 +65,11 @@ double measureCopyBandwidth(const vulkan::Context& ctx, std::uint64_t bytes, int
         vulkan::TimestampQueries timer(ctx, 2, "bench copy timer");
         vulkan::submitAndWait(ctx, "bench copy", [&](const vk::raii::CommandBuffer& cmd) {
             timer.reset(cmd);
-            vulkan::memoryBarrier(cmd, {.srcStage = Stage::eAllTransfer,
-                                        .srcAccess = Access::eTransferWrite,
-                                        .dstStage = Stage::eAllTransfer,
-                                        .dstAccess = Access::eTransferRead | Access::eTransferWrite});
+            vulkan::memoryBarrier(cmd,
+                                  {.srcStage = Stage::eAllTransfer,
+                                   .srcAccess = Access::eTransferWrite,
+                                   .dstStage = Stage::eAllTransfer,
+                                   .dstAccess = Access::eTransferRead | Access::eTransferWrite});
             timer.write(cmd, Stage::eTopOfPipe);
             cmd.copyBuffer(*src.buffer, *dst.buffer, vk::BufferCopy(0, 0, size));
             timer.write(cmd, Stage::eAllCommands);
@@ -142,7 +144,12 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
         r.warmup = request.warmup;
         r.context = request.context;
         const render::RenderReport report = render::renderScene(r);
-        const Key key{scene, width, height, run.spp, int(cost), int(backend),
+        const Key key{scene,
+                      width,
+                      height,
+                      run.spp,
+                      int(cost),
+                      int(backend),
                       backend == render::BackendKind::Mask ? int(run.maskResolve) : 0,
                       run.table.source};
         auto [it, fresh] = samples.try_emplace(key);
@@ -159,8 +166,7 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
         s.resolveBytes = c.resolveBytesRead + c.resolveBytesWritten;
         if (resolveIsGatherOnly(backend)) {
             const vulkan::Context copyContext(vulkan::withEnvironment(request.context));
-            s.copyGBps.push_back(
-                measureCopyBandwidth(copyContext, s.resolveBytes, request.repeat));
+            s.copyGBps.push_back(measureCopyBandwidth(copyContext, s.resolveBytes, request.repeat));
         }
         s.row = BenchRow{};
         s.row.scene = scene;
@@ -169,13 +175,15 @@ std::vector<BenchRow> runBench(const BenchRequest& request,
         s.row.spp = run.spp;
         s.row.shadingCost = costName(cost);
         if (backend == render::BackendKind::Mask)
-            s.row.maskResolve = report.plan.mask.value().resolveInShade ? "in-shade" : "sample-buffer";
+            s.row.maskResolve =
+                report.plan.mask.value().resolveInShade ? "in-shade" : "sample-buffer";
         s.row.width = width;
         s.row.height = height;
         s.row.samplesShaded = c.samplesShaded;
         s.row.primitives = c.primitives;
         s.row.device = report.device;
-        for (const std::string& warning : report.warnings) addOnce(s.diagnostics, "warning: " + warning);
+        for (const std::string& warning : report.warnings)
+            addOnce(s.diagnostics, "warning: " + warning);
         if (report.validationMessages > 0)
             addOnce(s.diagnostics, std::to_string(report.validationMessages) +
                                        " validation message(s):\n" + report.validationSummary);
@@ -232,8 +240,8 @@ void writeBenchCsv(const std::vector<BenchRow>& rows, std::ostream& out) {
                       r.ratioToSsaa, r.resolveShare, r.resolveGBps, r.copyGBps);
         out << r.scene << "," << r.backend << "," << r.pattern << "," << r.spp << ","
             << r.shadingCost << "," << r.width << "," << r.height << "," << numbers << ","
-            << r.samplesShaded << "," << r.primitives << "," << r.maskResolve << ",\""
-            << r.device << "\"\n";
+            << r.samplesShaded << "," << r.primitives << "," << r.maskResolve << ",\"" << r.device
+            << "\"\n";
     }
 }
 
@@ -249,7 +257,8 @@ void writeBenchTable(const std::vector<BenchRow>& rows, std::ostream& out) {
         std::snprintf(range, sizeof range, "%.1f-%.1f", r.totalMinMs, r.totalMaxMs);
         std::snprintf(share, sizeof share, "%.0f%%", 100.0 * r.resolveShare);
         if (r.copyGBps > 0)
-            std::snprintf(bandwidth, sizeof bandwidth, "%.0f%%", 100.0 * r.resolveGBps / r.copyGBps);
+            std::snprintf(bandwidth, sizeof bandwidth, "%.0f%%",
+                          100.0 * r.resolveGBps / r.copyGBps);
         else
             std::snprintf(bandwidth, sizeof bandwidth, "-");
         std::snprintf(line, sizeof line,

@@ -1,12 +1,12 @@
 #include "weave/measure/temporal_bench.hpp"
 
-#include "weave/render/gpu_temporal.hpp"
-#include "weave/render/session.hpp"
-#include "weave/vk/timestamps.hpp"
-
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+
+#include "weave/render/gpu_temporal.hpp"
+#include "weave/render/session.hpp"
+#include "weave/vk/timestamps.hpp"
 
 namespace weave::measure {
 

@@ -34,7 +34,8 @@ const compare::SweepRow& rowOf(const compare::SweepResult& result, const std::st
     for (const compare::SweepRow& row : result.rows)
         if (row.pattern == pattern) return row;
     throw OptimizeError("held-out scene '" + result.request.scene + "': no row of table " +
-                        pattern + (result.skipped.empty() ? "" : ": " + result.skipped.front().reason));
+                        pattern +
+                        (result.skipped.empty() ? "" : ": " + result.skipped.front().reason));
 }
 
 } // namespace

@@ -19,7 +19,9 @@ std::uint32_t Rng::below(std::uint32_t n) {
     return static_cast<std::uint32_t>(((next() >> 32) * n) >> 32);
 }
 
-double Rng::uniform() { return double(next() >> 11) * 0x1.0p-53; }
+double Rng::uniform() {
+    return double(next() >> 11) * 0x1.0p-53;
+}
 
 Strata strataFor(int spp) {
     if (spp < 1) throw OptimizeError("strata: spp " + std::to_string(spp) + " must be at least 1");
@@ -51,8 +53,8 @@ std::string stratificationProblem(const sp::InterleavedTable& table, Strata stra
     std::vector<int> count(std::size_t(table.cellCount()) * std::size_t(perPixel), 0);
     for (const std::array<int, 2>& p : latticePoints(table)) {
         const int cell = (p[1] / k) * table.tileWidth + p[0] / k;
-        const int stratum = ((p[1] % k) / (k / strata.rows)) * strata.columns +
-                            (p[0] % k) / (k / strata.columns);
+        const int stratum =
+            ((p[1] % k) / (k / strata.rows)) * strata.columns + (p[0] % k) / (k / strata.columns);
         ++count[std::size_t(cell) * std::size_t(perPixel) + std::size_t(stratum)];
     }
     for (int cell = 0; cell < table.cellCount(); ++cell)
@@ -82,8 +84,9 @@ MoveGenerator::MoveGenerator(const sp::InterleavedTable& table, bool stratified)
                                 std::to_string(spp) + " samples per pixel, not a whole number");
         const Strata strata = strataFor(int(spp));
         if (const std::string problem = stratificationProblem(table, strata); !problem.empty())
-            throw OptimizeError("--stratified: table " + table.name + " is not stratified: " +
-                                problem + " (start from a stratified table: --init "
+            throw OptimizeError("--stratified: table " + table.name +
+                                " is not stratified: " + problem +
+                                " (start from a stratified table: --init "
                                 "jitter:WxH:SPP, or leave out --stratified)");
         regionWidth_ = lattice_ / strata.columns;
         regionHeight_ = lattice_ / strata.rows;
@@ -97,20 +100,23 @@ MoveGenerator::MoveGenerator(const sp::InterleavedTable& table, bool stratified)
         if (used < r.width * r.height) movable_.push_back(i);
     }
     if (movable_.empty())
-        throw OptimizeError("table " + table.name + ": no sample can move: every lattice point "
+        throw OptimizeError("table " + table.name +
+                            ": no sample can move: every lattice point "
                             "of every pixel (or stratum) is taken");
 }
 
 MoveGenerator::Region MoveGenerator::regionOf(std::array<int, 2> p) const {
-    return {p[0] / regionWidth_ * regionWidth_, p[1] / regionHeight_ * regionHeight_,
-            regionWidth_, regionHeight_};
+    return {p[0] / regionWidth_ * regionWidth_, p[1] / regionHeight_ * regionHeight_, regionWidth_,
+            regionHeight_};
 }
 
 std::size_t MoveGenerator::cellIndex(std::array<int, 2> p) const {
     return std::size_t(p[1]) * std::size_t(latticeWidth_) + std::size_t(p[0]);
 }
 
-bool MoveGenerator::occupied(std::array<int, 2> p) const { return occupied_[cellIndex(p)] != 0; }
+bool MoveGenerator::occupied(std::array<int, 2> p) const {
+    return occupied_[cellIndex(p)] != 0;
+}
 
 Move MoveGenerator::propose(Rng& rng) const {
     // Moves stay inside their region, so every region keeps its count and a movable sample

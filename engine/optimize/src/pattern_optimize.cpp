@@ -34,7 +34,8 @@ void validate(const OptimizeOptions& o) {
     std::set<std::string> held;
     for (const std::string& scene : o.holdout) {
         if (seen.count(scene))
-            throw OptimizeError("--holdout: scene '" + scene + "' is also a training scene: a "
+            throw OptimizeError("--holdout: scene '" + scene +
+                                "' is also a training scene: a "
                                 "table is judged on scenes it was not tuned to");
         if (!held.insert(scene).second)
             throw OptimizeError("--holdout: scene '" + scene + "' is given twice");
@@ -122,8 +123,8 @@ void checkStart(const sp::InterleavedTable& start, const OptimizeOptions& option
     validate(options);
     render::checkRenderable(start, "--init " + start.name);
     if (!start.dims.onlyXY())
-        throw OptimizeError("--init: table " + start.name + " has dims " +
-                            start.dims.shortName() + "; optimize takes xy tables");
+        throw OptimizeError("--init: table " + start.name + " has dims " + start.dims.shortName() +
+                            "; optimize takes xy tables");
     MoveGenerator(start, options.stratified);
 }
 
@@ -162,12 +163,11 @@ OptimizeResult optimizeTable(const vulkan::Context& ctx, const sp::InterleavedTa
         sp::InterleavedTable candidate = current;
         candidate.samples[move.sample].pos = moves.position(move.to);
         Evaluation e = evaluate(training.score(candidate), baseline, options);
-        const double temperature =
-            options.temperature * (1.0 - double(i) / double(options.budget));
+        const double temperature = options.temperature * (1.0 - double(i) / double(options.budget));
         const double worse = e.objective - p.current.objective;
         const bool accept =
-            e.feasible && (worse <= 0 || (temperature > 0 &&
-                                          rng.uniform() < std::exp(-worse / temperature)));
+            e.feasible &&
+            (worse <= 0 || (temperature > 0 && rng.uniform() < std::exp(-worse / temperature)));
         if (accept) {
             moves.apply(current, move);
             ++p.accepted;

@@ -22,11 +22,16 @@ std::unique_ptr<Backend> makeBackend(const vulkan::Context& ctx, const FramePlan
         throw RenderError("makeBackend: a volume plan is rendered by makeVolumeBackend "
                           "(backends/volume_pass.hpp), which takes the scene's volume");
     switch (plan.backend) {
-    case BackendKind::Ssaa: return makeSsaaBackend(ctx, plan, scene, settings);
-    case BackendKind::Grids: return makeGridsBackend(ctx, plan, scene, settings, false);
-    case BackendKind::Multipass: return makeGridsBackend(ctx, plan, scene, settings, true);
-    case BackendKind::Msaa: return makeMsaaBackend(ctx, plan, scene, settings);
-    case BackendKind::Mask: return makeMaskBackend(ctx, plan, scene, settings);
+    case BackendKind::Ssaa:
+        return makeSsaaBackend(ctx, plan, scene, settings);
+    case BackendKind::Grids:
+        return makeGridsBackend(ctx, plan, scene, settings, false);
+    case BackendKind::Multipass:
+        return makeGridsBackend(ctx, plan, scene, settings, true);
+    case BackendKind::Msaa:
+        return makeMsaaBackend(ctx, plan, scene, settings);
+    case BackendKind::Mask:
+        return makeMaskBackend(ctx, plan, scene, settings);
     }
     throw RenderError("makeBackend: backend value " + std::to_string(int(plan.backend)) +
                       " is none of BackendKind's");

@@ -5,22 +5,23 @@
 namespace weave::render {
 
 DepthPass::DepthPass(const vulkan::Context& ctx, const RenderSession& session)
-    : session_(&session),
-      extent_{std::uint32_t(session.plan().width), std::uint32_t(session.plan().height)} {
+    : session_(&session), extent_{std::uint32_t(session.plan().width),
+                                  std::uint32_t(session.plan().height)} {
     using Usage = vk::ImageUsageFlagBits;
     color_ = vulkan::createImage(ctx,
                                  {.format = vk::Format::eR32G32B32A32Sfloat,
                                   .extent = extent_,
                                   .usage = Usage::eColorAttachment},
                                  "depth pass colour");
-    depth_ = vulkan::createImage(ctx,
-                                 {.format = kForwardDepthFormat,
-                                  .extent = extent_,
-                                  .usage = Usage::eDepthStencilAttachment | Usage::eSampled |
-                                           Usage::eTransferSrc},
-                                 "depth pass depth");
-    pipeline_.emplace(ctx, session.plan(), session.gpuScene(),
-                      ForwardPipelineDesc{.name = "depth pass", .depth = true, .layers = {layer()}});
+    depth_ = vulkan::createImage(
+        ctx,
+        {.format = kForwardDepthFormat,
+         .extent = extent_,
+         .usage = Usage::eDepthStencilAttachment | Usage::eSampled | Usage::eTransferSrc},
+        "depth pass depth");
+    pipeline_.emplace(
+        ctx, session.plan(), session.gpuScene(),
+        ForwardPipelineDesc{.name = "depth pass", .depth = true, .layers = {layer()}});
 }
 
 gpu::ForwardLayerGpu DepthPass::layer() const {

@@ -19,7 +19,9 @@ constexpr vk::Format kSampleFormat = vk::Format::eR32G32B32A32Sfloat;
 constexpr vk::Format kDepthFormat = vk::Format::eD32Sfloat;
 constexpr vk::Format kCoverageFormat = vk::Format::eR64Uint; // a buffer of uint64 slots
 
-[[noreturn]] void fail(const std::string& message) { throw RenderError(message); }
+[[noreturn]] void fail(const std::string& message) {
+    throw RenderError(message);
+}
 
 std::string sizeText(std::uint64_t w, std::uint64_t h) {
     return std::to_string(w) + "x" + std::to_string(h);
@@ -33,7 +35,8 @@ PlanMaterials materialsOf(const scene::SceneFeatures& f) {
 // The sample buffer of a table over the screen (frame.hpp's contract).
 void addSampleBuffer(FramePlan& plan, const sp::InterleavedTable& table) {
     plan.layers = static_cast<std::uint32_t>(table.sampleCount());
-    plan.gridWidth = static_cast<std::uint32_t>((plan.width + table.tileWidth - 1) / table.tileWidth);
+    plan.gridWidth =
+        static_cast<std::uint32_t>((plan.width + table.tileWidth - 1) / table.tileWidth);
     plan.gridHeight =
         static_cast<std::uint32_t>((plan.height + table.tileHeight - 1) / table.tileHeight);
     plan.attachments.push_back(
@@ -78,11 +81,13 @@ void addRandomSampleBuffer(FramePlan& plan, const PlanLimits& limits) {
     plan.layers = static_cast<std::uint32_t>(plan.random->spp);
     plan.gridWidth = static_cast<std::uint32_t>(plan.width);
     plan.gridHeight = static_cast<std::uint32_t>(plan.height);
-    const PlanAttachment samples{"samples", kSampleFormat, plan.gridWidth, plan.gridHeight,
-                                 plan.layers, 1};
+    const PlanAttachment samples{"samples",       kSampleFormat, plan.gridWidth,
+                                 plan.gridHeight, plan.layers,   1};
     if (plan.layers > limits.maxImageArrayLayers)
-        fail("pattern random: " + std::to_string(plan.layers) + " samples per pixel pass "
-             "maxImageArrayLayers " + std::to_string(limits.maxImageArrayLayers));
+        fail("pattern random: " + std::to_string(plan.layers) +
+             " samples per pixel pass "
+             "maxImageArrayLayers " +
+             std::to_string(limits.maxImageArrayLayers));
     if (samples.bytes() > limits.randomSampleBufferBudget)
         fail("pattern random: the sample buffer of " + sizeText(plan.width, plan.height) + " x " +
              std::to_string(plan.layers) + " samples takes " + std::to_string(samples.bytes()) +
@@ -130,8 +135,7 @@ void planMask(FramePlan& plan, const RenderSettings& s, std::size_t triangles,
         fail("backend mask serves xy tables only; table " + table.name + " has dims " +
              table.dims.shortName() + ": use --backend grids");
     planBands(plan, limits, table.lattice(), maskSlots(table));
-    const bool inShade =
-        s.maskResolve == MaskResolve::Auto && masksResolveInShade(table, s.filter);
+    const bool inShade = s.maskResolve == MaskResolve::Auto && masksResolveInShade(table, s.filter);
     plan.mask->resolveInShade = inShade;
     addSampleBuffer(plan, table);
     if (inShade) plan.attachments.pop_back(); // the grids' sizes, no buffer
@@ -162,8 +166,8 @@ void planGrids(FramePlan& plan, const RenderSettings& s, const PlanLimits& limit
         fail("the table's " + std::to_string(plan.layers) + " samples pass maxImageArrayLayers " +
              std::to_string(limits.maxImageArrayLayers) + " of the sample buffer");
     if (plan.needsDepth)
-        plan.attachments.push_back(
-            {"depth", kDepthFormat, plan.gridWidth, plan.gridHeight, multipass ? 1 : plan.layers, 1});
+        plan.attachments.push_back({"depth", kDepthFormat, plan.gridWidth, plan.gridHeight,
+                                    multipass ? 1 : plan.layers, 1});
     if (multipass) {
         for (std::uint32_t k = 0; k < plan.layers; ++k)
             plan.passes.push_back({"grid " + std::to_string(k), "graphics"});
@@ -193,8 +197,8 @@ void planSsaa(FramePlan& plan, const RenderSettings& s, const PlanLimits& limits
              std::to_string(s.spp));
     const std::uint64_t w = std::uint64_t(sx) * plan.width, h = std::uint64_t(sy) * plan.height;
     if (std::max(w, h) > limits.maxImageDimension2D)
-        fail("backend ssaa: the supersampled image " + sizeText(w, h) + " passes maxImageDimension2D " +
-             std::to_string(limits.maxImageDimension2D));
+        fail("backend ssaa: the supersampled image " + sizeText(w, h) +
+             " passes maxImageDimension2D " + std::to_string(limits.maxImageDimension2D));
     plan.ssaa = SsaaPlan{static_cast<std::uint32_t>(sx), static_cast<std::uint32_t>(sy)};
     const auto W = static_cast<std::uint32_t>(w), H = static_cast<std::uint32_t>(h);
     plan.attachments.push_back({"color", kSampleFormat, W, H, 1, 1});
@@ -207,7 +211,8 @@ void planMsaa(FramePlan& plan, const RenderSettings& s) {
     requireBox(s);
     if (s.spp != 4)
         fail("backend msaa is the driver's 4x MSAA: spp must be 4, not " + std::to_string(s.spp));
-    const auto W = static_cast<std::uint32_t>(plan.width), H = static_cast<std::uint32_t>(plan.height);
+    const auto W = static_cast<std::uint32_t>(plan.width),
+               H = static_cast<std::uint32_t>(plan.height);
     plan.attachments.push_back({"color", kSampleFormat, W, H, 1, 4});
     if (plan.needsDepth) plan.attachments.push_back({"depth", kDepthFormat, W, H, 1, 4});
     plan.passes = {{"raster", "graphics"}, {"resolve", "transfer"}};
@@ -276,8 +281,8 @@ std::vector<std::string> PlanMaterials::names() const {
 
 vk::Extent2D maskSetupExtent(std::size_t triangles, std::uint32_t maxDimension) {
     const std::uint64_t width = std::clamp<std::uint64_t>(triangles, 1, maxDimension);
-    const std::uint64_t height =
-        std::uint64_t{gpu::kMaskSetupTexels} * ((std::max<std::uint64_t>(triangles, 1) + width - 1) / width);
+    const std::uint64_t height = std::uint64_t{gpu::kMaskSetupTexels} *
+                                 ((std::max<std::uint64_t>(triangles, 1) + width - 1) / width);
     if (height > maxDimension)
         fail("backend mask: the triangle setup table of " + std::to_string(triangles) +
              " triangles needs " + std::to_string(width) + " x " + std::to_string(height) +
@@ -306,7 +311,8 @@ const PlanAttachment* FramePlan::attachment(const std::string& name) const {
 }
 
 bool FramePlan::hasPass(const std::string& name) const {
-    return std::any_of(passes.begin(), passes.end(), [&](const PlanPass& p) { return p.name == name; });
+    return std::any_of(passes.begin(), passes.end(),
+                       [&](const PlanPass& p) { return p.name == name; });
 }
 
 bool FramePlan::hasPipeline(const std::string& name) const {
@@ -317,8 +323,9 @@ FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettin
                         const PlanLimits& limits) {
     if (settings.width < 1 || settings.height < 1 ||
         std::uint64_t(std::max(settings.width, settings.height)) > limits.maxImageDimension2D)
-        fail("image size " + sizeText(std::uint64_t(std::max(settings.width, 0)),
-                                      std::uint64_t(std::max(settings.height, 0))) +
+        fail("image size " +
+             sizeText(std::uint64_t(std::max(settings.width, 0)),
+                      std::uint64_t(std::max(settings.height, 0))) +
              " must lie in [1, " + std::to_string(limits.maxImageDimension2D) + "] per side");
     if (settings.spp < 1) fail("spp must be at least 1, not " + std::to_string(settings.spp));
     FramePlan plan;
@@ -350,7 +357,9 @@ FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettin
     planSceneDims(plan, features, settings);
     planAreaLight(plan, features);
     switch (settings.backend) {
-    case BackendKind::Mask: planMask(plan, settings, features.triangleCount, limits); break;
+    case BackendKind::Mask:
+        planMask(plan, settings, features.triangleCount, limits);
+        break;
     case BackendKind::Grids:
     case BackendKind::Multipass:
         if (features.hasVolume)
@@ -358,8 +367,12 @@ FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettin
         else
             planGrids(plan, settings, limits, settings.backend == BackendKind::Multipass);
         break;
-    case BackendKind::Ssaa: planSsaa(plan, settings, limits); break;
-    case BackendKind::Msaa: planMsaa(plan, settings); break;
+    case BackendKind::Ssaa:
+        planSsaa(plan, settings, limits);
+        break;
+    case BackendKind::Msaa:
+        planMsaa(plan, settings);
+        break;
     }
     const bool tableBackend = settings.backend == BackendKind::Mask ||
                               settings.backend == BackendKind::Grids ||
@@ -450,7 +463,8 @@ nlohmann::json toJson(const FramePlan& plan) {
                        {"posed_objects", plan.posedObjects},
                        {"posed_vertices", plan.posedVertices}};
     if (plan.attachment("samples"))
-        j["sample_buffer"] = {{"layers", plan.layers}, {"width", plan.gridWidth}, {"height", plan.gridHeight}};
+        j["sample_buffer"] = {
+            {"layers", plan.layers}, {"width", plan.gridWidth}, {"height", plan.gridHeight}};
     if (plan.backend == BackendKind::Grids) j["cull_sample_misses"] = plan.cullSampleMisses;
     if (plan.mask) {
         j["lattice"] = {{"k", plan.mask->lattice}};
@@ -458,7 +472,8 @@ nlohmann::json toJson(const FramePlan& plan) {
         j["resolve"] = plan.mask->resolveInShade ? "in-shade" : "sample-buffer";
         j["bands"] = nlohmann::json::array();
         for (const auto& b : plan.mask->bands)
-            j["bands"].push_back({{"x", b.x}, {"y", b.y}, {"width", b.width}, {"height", b.height}});
+            j["bands"].push_back(
+                {{"x", b.x}, {"y", b.y}, {"width", b.width}, {"height", b.height}});
     }
     if (plan.ssaa) j["ssaa_scale"] = {plan.ssaa->scaleX, plan.ssaa->scaleY};
     j["hardware_cost"] = plan.hardwareCost.toJson();

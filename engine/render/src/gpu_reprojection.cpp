@@ -1,16 +1,16 @@
 #include "weave/render/gpu_reprojection.hpp"
 
-#include "temporal/reproject_interop.h"
-#include "weave/render/frame.hpp"
-#include "weave/render/gpu_scene.hpp"
-#include "weave/vk/barriers.hpp"
-#include "weave/vk/context.hpp"
-
 #include <cmath>
 #include <cstring>
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
+
+#include "temporal/reproject_interop.h"
+#include "weave/render/frame.hpp"
+#include "weave/render/gpu_scene.hpp"
+#include "weave/vk/barriers.hpp"
+#include "weave/vk/context.hpp"
 
 namespace weave::render {
 
@@ -46,12 +46,12 @@ const ReprojectionOptions& validated(const ReprojectionOptions& options) {
 }
 
 vulkan::Image historyImage(const vulkan::Context& ctx, vk::Extent2D extent, std::string_view name) {
-    return vulkan::createImage(ctx,
-                               {.format = vk::Format::eR32G32B32A32Sfloat,
-                                .extent = extent,
-                                .usage = vk::ImageUsageFlagBits::eStorage |
-                                         vk::ImageUsageFlagBits::eTransferSrc},
-                               name);
+    return vulkan::createImage(
+        ctx,
+        {.format = vk::Format::eR32G32B32A32Sfloat,
+         .extent = extent,
+         .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc},
+        name);
 }
 
 } // namespace
@@ -71,11 +71,11 @@ GpuReprojection::GpuReprojection(const vulkan::Context& ctx, const ReprojectionO
                                          vk::BufferUsageFlagBits::eTransferDst,
                                      vulkan::MemoryUse::Readback, "reproject counters")) {
     sampler_ = vk::raii::Sampler(
-        ctx.device(), vk::SamplerCreateInfo({}, vk::Filter::eNearest, vk::Filter::eNearest,
-                                            vk::SamplerMipmapMode::eNearest,
-                                            vk::SamplerAddressMode::eClampToEdge,
-                                            vk::SamplerAddressMode::eClampToEdge,
-                                            vk::SamplerAddressMode::eClampToEdge));
+        ctx.device(),
+        vk::SamplerCreateInfo({}, vk::Filter::eNearest, vk::Filter::eNearest,
+                              vk::SamplerMipmapMode::eNearest, vk::SamplerAddressMode::eClampToEdge,
+                              vk::SamplerAddressMode::eClampToEdge,
+                              vk::SamplerAddressMode::eClampToEdge));
     ctx.name(sampler_, "reproject depth sampler");
     std::memset(counters_.mapped, 0, sizeof(gpu::ReprojectCountersGpu));
 }
@@ -112,8 +112,8 @@ void GpuReprojection::record(const vk::raii::CommandBuffer& cmd, const vulkan::I
     gpu::ReprojectUniforms u{};
     const glm::dmat4 worldFromNdc = glm::inverse(camera.viewProj);
     const glm::dvec3 shift = camera.origin - (frames_ > 0 ? previous_.origin : camera.origin);
-    const glm::dmat4 previousClip =
-        (frames_ > 0 ? previous_.viewProj : camera.viewProj) * glm::translate(glm::dmat4(1.0), shift);
+    const glm::dmat4 previousClip = (frames_ > 0 ? previous_.viewProj : camera.viewProj) *
+                                    glm::translate(glm::dmat4(1.0), shift);
     u.worldFromNdc = glm::mat4(worldFromNdc);
     u.previousClipFromWorld = glm::mat4(previousClip);
     u.previousOriginShift = glm::vec4(glm::vec3(-shift), 0.0f);
@@ -129,8 +129,7 @@ void GpuReprojection::record(const vk::raii::CommandBuffer& cmd, const vulkan::I
 
     vulkan::DescriptorWriter(set_)
         .storageImage(gpu::kReprojectFrameBinding, frame)
-        .sampledImage(gpu::kReprojectDepthBinding, depth, *sampler_,
-                      Layout::eDepthReadOnlyOptimal)
+        .sampledImage(gpu::kReprojectDepthBinding, depth, *sampler_, Layout::eDepthReadOnlyOptimal)
         .storageImage(gpu::kReprojectHistoryBinding, *color_[read])
         .storageImage(gpu::kReprojectHistoryStateBinding, *state_[read])
         .storageImage(gpu::kReprojectOutputBinding, *color_[write])
@@ -147,25 +146,25 @@ void GpuReprojection::record(const vk::raii::CommandBuffer& cmd, const vulkan::I
                           .dstStage = Stage::eComputeShader,
                           .dstAccess = Access::eShaderStorageRead,
                           .newLayout = Layout::eGeneral});
-    vulkan::imageBarrier(cmd, depth,
-                         {.srcStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests |
-                                      Stage::eComputeShader,
-                          .srcAccess = Access::eDepthStencilAttachmentWrite,
-                          .oldLayout = depthLayout,
-                          .dstStage = Stage::eComputeShader,
-                          .dstAccess = Access::eShaderSampledRead,
-                          .newLayout = Layout::eDepthReadOnlyOptimal});
+    vulkan::imageBarrier(
+        cmd, depth,
+        {.srcStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests | Stage::eComputeShader,
+         .srcAccess = Access::eDepthStencilAttachmentWrite,
+         .oldLayout = depthLayout,
+         .dstStage = Stage::eComputeShader,
+         .dstAccess = Access::eShaderSampledRead,
+         .newLayout = Layout::eDepthReadOnlyOptimal});
     if (fresh_) { // the read pair is bound but not read on the reset frame
         for (int i = 0; i < 2; ++i)
             for (const vulkan::Image* image : {&*color_[i], &*state_[i]})
-                vulkan::imageBarrier(cmd, *image,
-                                     {.srcStage = Stage::eTopOfPipe,
-                                      .srcAccess = {},
-                                      .oldLayout = Layout::eUndefined,
-                                      .dstStage = Stage::eComputeShader,
-                                      .dstAccess = Access::eShaderStorageRead |
-                                                   Access::eShaderStorageWrite,
-                                      .newLayout = Layout::eGeneral});
+                vulkan::imageBarrier(
+                    cmd, *image,
+                    {.srcStage = Stage::eTopOfPipe,
+                     .srcAccess = {},
+                     .oldLayout = Layout::eUndefined,
+                     .dstStage = Stage::eComputeShader,
+                     .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite,
+                     .newLayout = Layout::eGeneral});
         fresh_ = false;
     }
     // The previous frame wrote the read pair (and copies may have read the write pair):
@@ -177,19 +176,19 @@ void GpuReprojection::record(const vk::raii::CommandBuffer& cmd, const vulkan::I
                            .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
     // This frame's counters start at 0.
     cmd.fillBuffer(*counters_.buffer, 0, sizeof(gpu::ReprojectCountersGpu), 0);
-    vulkan::bufferBarrier(cmd, counters_,
-                          {.srcStage = Stage::eAllTransfer, // fillBuffer: a copy-stage write to the layer
-                           .srcAccess = Access::eTransferWrite,
-                           .dstStage = Stage::eComputeShader,
-                           .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
+    vulkan::bufferBarrier(
+        cmd, counters_,
+        {.srcStage = Stage::eAllTransfer, // fillBuffer: a copy-stage write to the layer
+         .srcAccess = Access::eTransferWrite,
+         .dstStage = Stage::eComputeShader,
+         .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
     pipeline_.bind(cmd, set_);
     cmd.dispatch(vulkan::groupCount(extent_.width, gpu::kReprojectGroupSize),
                  vulkan::groupCount(extent_.height, gpu::kReprojectGroupSize), 1);
-    vulkan::memoryBarrier(cmd,
-                          {.srcStage = Stage::eComputeShader,
-                           .srcAccess = Access::eShaderStorageWrite,
-                           .dstStage = Stage::eCopy | Stage::eComputeShader,
-                           .dstAccess = Access::eTransferRead | Access::eShaderStorageRead});
+    vulkan::memoryBarrier(cmd, {.srcStage = Stage::eComputeShader,
+                                .srcAccess = Access::eShaderStorageWrite,
+                                .dstStage = Stage::eCopy | Stage::eComputeShader,
+                                .dstAccess = Access::eTransferRead | Access::eShaderStorageRead});
     vulkan::imageBarrier(cmd, frame,
                          {.srcStage = Stage::eComputeShader,
                           .srcAccess = {},

@@ -27,7 +27,9 @@ static_assert(sizeof(gpu::ResolvePush) == 32, "push constants: 8 x 4 bytes");
 static_assert(sizeof(gpu::ResolveCountersGpu) == 16, "std430: one uvec4");
 
 // The entries in a uniform buffer (gather_uniform.comp) or a storage buffer (gather.comp).
-Type entriesType(bool uniformEntries) { return uniformEntries ? Type::eUniformBuffer : Type::eStorageBuffer; }
+Type entriesType(bool uniformEntries) {
+    return uniformEntries ? Type::eUniformBuffer : Type::eStorageBuffer;
+}
 
 std::vector<vulkan::DescriptorBinding> resolveBindings(bool uniformEntries) {
     return {{gpu::kResolveSamplesBinding, Type::eStorageImage},
@@ -37,7 +39,8 @@ std::vector<vulkan::DescriptorBinding> resolveBindings(bool uniformEntries) {
             {gpu::kResolveCountersBinding, Type::eStorageBuffer}};
 }
 
-constexpr std::size_t kUniformEntriesBytes = gpu::kResolveUniformEntries * sizeof(resolve::GatherEntry);
+constexpr std::size_t kUniformEntriesBytes =
+    gpu::kResolveUniformEntries * sizeof(resolve::GatherEntry);
 
 // Whether the table's entries go to gather_uniform.comp's uniform buffer: they fit its
 // declared array, and the device binds a uniform buffer that large.
@@ -48,15 +51,19 @@ bool fitsUniformEntries(const vulkan::Context& ctx, const resolve::GatherTable& 
 
 // a then b, as one buffer of at least minBytes (the rest zero) with the given descriptor use.
 template <class T>
-vulkan::Buffer uploadVector(const vulkan::Context& ctx, const std::vector<T>& a, const std::vector<T>& b,
-                            Type use, const std::string& name, std::size_t minBytes = 0) {
+vulkan::Buffer uploadVector(const vulkan::Context& ctx, const std::vector<T>& a,
+                            const std::vector<T>& b, Type use, const std::string& name,
+                            std::size_t minBytes = 0) {
     std::vector<std::byte> bytes(std::max((a.size() + b.size()) * sizeof(T), minBytes));
     std::memcpy(bytes.data(), a.data(), a.size() * sizeof(T));
-    if (!b.empty()) std::memcpy(bytes.data() + a.size() * sizeof(T), b.data(), b.size() * sizeof(T));
-    const vk::BufferUsageFlags usage =
-        use == Type::eUniformBuffer ? vk::BufferUsageFlagBits::eUniformBuffer : vk::BufferUsageFlagBits::eStorageBuffer;
-    vulkan::Buffer buffer = vulkan::createBuffer(ctx, bytes.size(), usage | vk::BufferUsageFlagBits::eTransferDst,
-                                                 vulkan::MemoryUse::DeviceLocal, name);
+    if (!b.empty())
+        std::memcpy(bytes.data() + a.size() * sizeof(T), b.data(), b.size() * sizeof(T));
+    const vk::BufferUsageFlags usage = use == Type::eUniformBuffer
+                                           ? vk::BufferUsageFlagBits::eUniformBuffer
+                                           : vk::BufferUsageFlagBits::eStorageBuffer;
+    vulkan::Buffer buffer =
+        vulkan::createBuffer(ctx, bytes.size(), usage | vk::BufferUsageFlagBits::eTransferDst,
+                             vulkan::MemoryUse::DeviceLocal, name);
     vulkan::uploadBuffer(ctx, buffer, bytes);
     return buffer;
 }
@@ -74,7 +81,8 @@ std::uint32_t groupWidthFor(std::uint32_t texelsX) {
 
 vulkan::ComputePipeline makeGatherPipeline(const vulkan::Context& ctx, std::uint32_t groupWidth,
                                            bool ownPixel, bool hdrRobust, bool uniformEntries) {
-    const std::array<std::uint32_t, 4> values = {groupWidth, gpu::kResolveGroupInvocations / groupWidth,
+    const std::array<std::uint32_t, 4> values = {groupWidth,
+                                                 gpu::kResolveGroupInvocations / groupWidth,
                                                  ownPixel ? 1u : 0u, hdrRobust ? 1u : 0u};
     constexpr auto size = sizeof(std::uint32_t);
     const std::array<vk::SpecializationMapEntry, 4> entries = {
@@ -82,15 +90,15 @@ vulkan::ComputePipeline makeGatherPipeline(const vulkan::Context& ctx, std::uint
         vk::SpecializationMapEntry(gpu::kResolveGroupHeightSpecId, 1 * size, size),
         vk::SpecializationMapEntry(gpu::kResolveOwnPixelSpecId, 2 * size, size),
         vk::SpecializationMapEntry(gpu::kResolveHdrRobustSpecId, 3 * size, size)};
-    const vk::SpecializationInfo specialization(static_cast<std::uint32_t>(entries.size()), entries.data(),
-                                                sizeof values, values.data());
-    return vulkan::makeComputePipeline(ctx,
-                                       {.shader = uniformEntries ? "resolve/gather_uniform.comp"
-                                                                 : "resolve/gather.comp",
-                                        .bindings = resolveBindings(uniformEntries),
-                                        .pushConstantSize = sizeof(gpu::ResolvePush),
-                                        .specialization = &specialization},
-                                       ownPixel ? "resolve gather (own pixel)" : "resolve gather");
+    const vk::SpecializationInfo specialization(static_cast<std::uint32_t>(entries.size()),
+                                                entries.data(), sizeof values, values.data());
+    return vulkan::makeComputePipeline(
+        ctx,
+        {.shader = uniformEntries ? "resolve/gather_uniform.comp" : "resolve/gather.comp",
+         .bindings = resolveBindings(uniformEntries),
+         .pushConstantSize = sizeof(gpu::ResolvePush),
+         .specialization = &specialization},
+        ownPixel ? "resolve gather (own pixel)" : "resolve gather");
 }
 
 // Sample texels whose position lies on screen: what one frame reads at least once.
@@ -111,23 +119,22 @@ std::uint64_t onScreenSamples(const sp::InterleavedTable& table, int width, int 
 
 GpuResolve::GpuResolve(const vulkan::Context& ctx, const sp::InterleavedTable& table,
                        const resolve::Filter& filter, int width, int height)
-    : ctx_(&ctx),
-      width_(width),
-      height_(height),
+    : ctx_(&ctx), width_(width), height_(height),
       layers_(static_cast<std::uint32_t>(table.sampleCount())),
       gather_(resolve::buildGatherTable(table, filter)),
       uniformEntries_(fitsUniformEntries(ctx, gather_)),
       offsets_(uploadVector(ctx, gather_.offsets, gather_.cellFlags, Type::eStorageBuffer,
                             "resolve gather offsets")),
-      entries_(uploadVector(ctx, gather_.entries, {}, entriesType(uniformEntries_), "resolve gather entries",
-                            uniformEntries_ ? kUniformEntriesBytes : 0)),
+      entries_(uploadVector(ctx, gather_.entries, {}, entriesType(uniformEntries_),
+                            "resolve gather entries", uniformEntries_ ? kUniformEntriesBytes : 0)),
       counters_(vulkan::createBuffer(ctx, sizeof(gpu::ResolveCountersGpu),
                                      vk::BufferUsageFlagBits::eStorageBuffer |
                                          vk::BufferUsageFlagBits::eTransferDst,
                                      vulkan::MemoryUse::Readback, "resolve counters")),
       groupWidth_(groupWidthFor(texelsAcross(width, gather_.tileWidth))),
       ownPixel_(gather_.ownPixelOnly()),
-      pipeline_(makeGatherPipeline(ctx, groupWidth_, ownPixel_, gather_.filter.hdrRobust, uniformEntries_)),
+      pipeline_(makeGatherPipeline(ctx, groupWidth_, ownPixel_, gather_.filter.hdrRobust,
+                                   uniformEntries_)),
       pool_(ctx, resolveBindings(uniformEntries_), 1, "resolve descriptors"),
       set_(pool_.allocate(ctx, *pipeline_.setLayout, "resolve set")) {
     if (width < 1 || height < 1)
@@ -149,9 +156,11 @@ void GpuResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image&
     if (sampleBuffer.format != vk::Format::eR32G32B32A32Sfloat || sampleBuffer.layers != layers_ ||
         sampleBuffer.extent != vk::Extent2D(texelsX, texelsY))
         throw RenderError("GpuResolve: the sample buffer is not " + std::to_string(layers_) +
-                          " RGBA32F layers of " + std::to_string(texelsX) + "x" + std::to_string(texelsY));
+                          " RGBA32F layers of " + std::to_string(texelsX) + "x" +
+                          std::to_string(texelsY));
     if (output.format != vk::Format::eR32G32B32A32Sfloat ||
-        output.extent != vk::Extent2D(static_cast<std::uint32_t>(width_), static_cast<std::uint32_t>(height_)))
+        output.extent !=
+            vk::Extent2D(static_cast<std::uint32_t>(width_), static_cast<std::uint32_t>(height_)))
         throw RenderError("GpuResolve: the output is not RGBA32F " + std::to_string(width_) + "x" +
                           std::to_string(height_));
     vulkan::DescriptorWriter writer(set_);
@@ -170,7 +179,8 @@ void GpuResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image&
     pipeline_.push(cmd, gpu::ResolvePush{{width_, height_},
                                          {gather_.tileWidth, gather_.tileHeight},
                                          {static_cast<int>(texelsX), static_cast<int>(texelsY)},
-                                         0u, 0u});
+                                         0u,
+                                         0u});
     // One workgroup layer per tile cell (see gather_main.glsl): a row of texels of one cell each.
     cmd.dispatch(vulkan::groupCount(texelsX, groupWidth_),
                  vulkan::groupCount(texelsY, groupHeight()),
@@ -178,19 +188,24 @@ void GpuResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image&
     recordResolveEnd(cmd, counters_, output);
 }
 
-std::uint32_t GpuResolve::groupHeight() const { return gpu::kResolveGroupInvocations / groupWidth_; }
+std::uint32_t GpuResolve::groupHeight() const {
+    return gpu::kResolveGroupInvocations / groupWidth_;
+}
 
-ResolveCounters GpuResolve::readCounters() const { return readResolveCounters(counters_); }
+ResolveCounters GpuResolve::readCounters() const {
+    return readResolveCounters(counters_);
+}
 
 void recordResolveBegin(const vk::raii::CommandBuffer& cmd, const vulkan::Buffer& counters,
                         const vulkan::Image& output) {
     // The host read of the previous frame's counters happened before this submit.
     cmd.fillBuffer(*counters.buffer, 0, VK_WHOLE_SIZE, 0);
-    vulkan::bufferBarrier(cmd, counters,
-                          {.srcStage = Stage::eAllTransfer, // vkCmdFillBuffer: clear (the layer calls it copy)
-                           .srcAccess = Access::eTransferWrite,
-                           .dstStage = Stage::eComputeShader,
-                           .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
+    vulkan::bufferBarrier(
+        cmd, counters,
+        {.srcStage = Stage::eAllTransfer, // vkCmdFillBuffer: clear (the layer calls it copy)
+         .srcAccess = Access::eTransferWrite,
+         .dstStage = Stage::eComputeShader,
+         .dstAccess = Access::eShaderStorageRead | Access::eShaderStorageWrite});
     vulkan::imageBarrier(cmd, output,
                          {.srcStage = Stage::eCopy | Stage::eComputeShader | Stage::eFragmentShader,
                           .srcAccess = {},

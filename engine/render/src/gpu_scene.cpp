@@ -18,7 +18,9 @@ namespace {
 using Stage = vk::PipelineStageFlagBits2;
 using Access = vk::AccessFlagBits2;
 
-gpu::vec4 rgb(const glm::vec3& c) { return {c.r, c.g, c.b, 1.0f}; }
+gpu::vec4 rgb(const glm::vec3& c) {
+    return {c.r, c.g, c.b, 1.0f};
+}
 
 // A device-local buffer holding `bytes` (at least 16 bytes, so an empty scene still binds).
 template <class T>
@@ -35,9 +37,12 @@ vulkan::Buffer uploadArray(const vulkan::Context& ctx, const std::vector<T>& val
 
 vk::SamplerAddressMode addressMode(scene::WrapMode mode) {
     switch (mode) {
-    case scene::WrapMode::clampToEdge: return vk::SamplerAddressMode::eClampToEdge;
-    case scene::WrapMode::mirroredRepeat: return vk::SamplerAddressMode::eMirroredRepeat;
-    case scene::WrapMode::repeat: break;
+    case scene::WrapMode::clampToEdge:
+        return vk::SamplerAddressMode::eClampToEdge;
+    case scene::WrapMode::mirroredRepeat:
+        return vk::SamplerAddressMode::eMirroredRepeat;
+    case scene::WrapMode::repeat:
+        break;
     }
     return vk::SamplerAddressMode::eRepeat;
 }
@@ -52,7 +57,7 @@ vk::raii::Sampler makeSampler(const vulkan::Context& ctx, const scene::Sampler& 
     info.setMagFilter(filterOf(s.magFilter))
         .setMinFilter(filterOf(s.minFilter))
         .setMipmapMode(s.mipmapMode == scene::FilterMode::nearest ? vk::SamplerMipmapMode::eNearest
-                                                                 : vk::SamplerMipmapMode::eLinear)
+                                                                  : vk::SamplerMipmapMode::eLinear)
         .setAddressModeU(addressMode(s.wrapU))
         .setAddressModeV(addressMode(s.wrapV))
         .setAddressModeW(vk::SamplerAddressMode::eRepeat)
@@ -85,9 +90,10 @@ vulkan::Image uploadTexture(const vulkan::Context& ctx, const scene::Texture& te
     for (std::uint32_t i = 0; i < levels; ++i) {
         const auto& level = texture.levels[i];
         std::memcpy(staging.mapped + offset, level.rgba.data(), level.rgba.size());
-        regions.push_back(vk::BufferImageCopy(
-            offset, 0, 0, {vk::ImageAspectFlagBits::eColor, i, 0, 1}, {0, 0, 0},
-            {static_cast<std::uint32_t>(level.width), static_cast<std::uint32_t>(level.height), 1}));
+        regions.push_back(vk::BufferImageCopy(offset, 0, 0,
+                                              {vk::ImageAspectFlagBits::eColor, i, 0, 1}, {0, 0, 0},
+                                              {static_cast<std::uint32_t>(level.width),
+                                               static_cast<std::uint32_t>(level.height), 1}));
         offset += level.rgba.size();
     }
     vulkan::submitAndWait(ctx, "upload " + name, [&](const vk::raii::CommandBuffer& cmd) {
@@ -134,8 +140,12 @@ std::vector<gpu::MaterialGpu> materialRecords(const scene::Scene& scene,
         g.colorA = rgb(m.color);
         g.colorB = rgb(m.color);
         switch (m.kind) {
-        case scene::MaterialKind::flat: g.kind = gpu::kMaterialFlat; break;
-        case scene::MaterialKind::vertexColor: g.kind = gpu::kMaterialVertexColor; break;
+        case scene::MaterialKind::flat:
+            g.kind = gpu::kMaterialFlat;
+            break;
+        case scene::MaterialKind::vertexColor:
+            g.kind = gpu::kMaterialVertexColor;
+            break;
         case scene::MaterialKind::checker:
             g.kind = gpu::kMaterialChecker;
             g.colorA = rgb(m.checker.colors[0]);
@@ -155,8 +165,8 @@ std::vector<gpu::MaterialGpu> materialRecords(const scene::Scene& scene,
             g.colorA = m.texture.baseColorFactor;
             g.texture = i < textureSlots.size() ? textureSlots[i] : gpu::kNoTexture;
             if (m.texture.alphaMode != scene::AlphaMode::opaque) g.alphaMode = gpu::kAlphaMask;
-            g.alphaCutoff = m.texture.alphaMode == scene::AlphaMode::blend ? 0.5f
-                                                                          : m.texture.alphaCutoff;
+            g.alphaCutoff =
+                m.texture.alphaMode == scene::AlphaMode::blend ? 0.5f : m.texture.alphaCutoff;
             if (perspective) g.lighting = gpu::kLightingLambert;
             break;
         }
@@ -176,7 +186,8 @@ GpuScene uploadScene(const vulkan::Context& ctx, const scene::Scene& scene,
     out.indices = uploadArray(ctx, geometry.indices, Usage::eIndexBuffer | Usage::eStorageBuffer,
                               base + " indices");
     out.drawRecords = geometry.draws;
-    out.draws = uploadArray(ctx, drawRecords(geometry.draws), Usage::eStorageBuffer, base + " draws");
+    out.draws =
+        uploadArray(ctx, drawRecords(geometry.draws), Usage::eStorageBuffer, base + " draws");
 
     // Texture slots: one per material with a base colour image, only when the plan has them.
     std::vector<int> slotOfMaterial(scene.materials.size(), gpu::kNoTexture);
@@ -197,7 +208,8 @@ GpuScene uploadScene(const vulkan::Context& ctx, const scene::Scene& scene,
                     base + " texture " + std::to_string(t) + " " + scene.textures[t].name));
             }
             slotOfMaterial[i] = static_cast<int>(out.slots.size());
-            out.slots.push_back({imageOfTexture[t], static_cast<std::uint32_t>(out.samplers.size())});
+            out.slots.push_back(
+                {imageOfTexture[t], static_cast<std::uint32_t>(out.samplers.size())});
             out.samplers.push_back(
                 makeSampler(ctx, m.texture.sampler, base + " sampler of material " + m.name));
         }
@@ -209,7 +221,8 @@ GpuScene uploadScene(const vulkan::Context& ctx, const scene::Scene& scene,
         }
     }
     out.materialRecords = materialRecords(scene, slotOfMaterial);
-    out.materials = uploadArray(ctx, out.materialRecords, Usage::eStorageBuffer, base + " materials");
+    out.materials =
+        uploadArray(ctx, out.materialRecords, Usage::eStorageBuffer, base + " materials");
     out.matrices = geometry.matrices;
     out.camera = geometry.camera;
     out.shutter = scene.shutter;
@@ -255,7 +268,8 @@ std::vector<vulkan::DescriptorBinding> sceneBindings(vk::ShaderStageFlags stages
         {gpu::kSceneMaterialsBinding, Type::eStorageBuffer, stages},
         {gpu::kSceneDrawsBinding, Type::eStorageBuffer, stages}};
     if (textureCount > 0)
-        out.push_back({gpu::kSceneTexturesBinding, Type::eCombinedImageSampler, stages, textureCount});
+        out.push_back(
+            {gpu::kSceneTexturesBinding, Type::eCombinedImageSampler, stages, textureCount});
     return out;
 }
 
@@ -284,7 +298,8 @@ void writeSceneTextures(const vulkan::Context& ctx, vk::DescriptorSet set, const
 
 } // namespace
 
-void writeSceneDescriptors(const vulkan::Context& ctx, vk::DescriptorSet set, const GpuScene& scene) {
+void writeSceneDescriptors(const vulkan::Context& ctx, vk::DescriptorSet set,
+                           const GpuScene& scene) {
     vulkan::DescriptorWriter writer(set);
     writeSceneBuffers(writer, scene);
     writer.update(ctx);

@@ -1,5 +1,9 @@
 #include "weave/render/gpu_temporal.hpp"
 
+#include <cmath>
+#include <cstring>
+#include <string>
+
 #include "temporal/temporal_interop.h"
 #include "weave/render/frame.hpp"
 #include "weave/render/gpu_scene.hpp"
@@ -7,10 +11,6 @@
 #include "weave/vk/barriers.hpp"
 #include "weave/vk/context.hpp"
 #include "weave/vk/transfer.hpp"
-
-#include <cmath>
-#include <cstring>
-#include <string>
 
 namespace weave::render {
 

@@ -23,7 +23,8 @@ double median(std::vector<double> values) {
 }
 
 bool takesTable(BackendKind kind) {
-    return kind == BackendKind::Mask || kind == BackendKind::Grids || kind == BackendKind::Multipass;
+    return kind == BackendKind::Mask || kind == BackendKind::Grids ||
+           kind == BackendKind::Multipass;
 }
 
 nlohmann::json timingsJson(const PassTimings& t) {
@@ -79,8 +80,9 @@ RenderSettings resolveSettings(const RenderRequest& request, const scene::SceneF
     settings.random.reset();
     if (backend && !takesTable(*backend)) {
         if (!asked.isDefault())
-            throw RenderError("backend " + toString(*backend) + " uses its own pattern; --pattern " +
-                              asked.source + " applies to mask, grids and multipass only");
+            throw RenderError("backend " + toString(*backend) +
+                              " uses its own pattern; --pattern " + asked.source +
+                              " applies to mask, grids and multipass only");
         settings.backend = *backend;
         settings.table.reset();
         return settings;
@@ -92,11 +94,13 @@ RenderSettings resolveSettings(const RenderRequest& request, const scene::SceneF
         // A volume interleaves its slice offsets over 4x4 grids of one sample (paper Figure 3).
         const bool volume = features && features->hasVolume;
         const std::string name =
-            volume ? std::string(kDefaultVolumeTable)
-                   : defaultTableFor(settings.spp, features ? tableDimsFor(*features) : sp::DimSet{});
+            volume
+                ? std::string(kDefaultVolumeTable)
+                : defaultTableFor(settings.spp, features ? tableDimsFor(*features) : sp::DimSet{});
         table = *requestTable(name).table;
     }
-    settings.backend = backend ? *backend : (table.dims.onlyXY() ? BackendKind::Mask : BackendKind::Grids);
+    settings.backend =
+        backend ? *backend : (table.dims.onlyXY() ? BackendKind::Mask : BackendKind::Grids);
     settings.spp = static_cast<int>(std::lround(table.samplesPerPixel()));
     settings.table = std::move(table);
     return settings;

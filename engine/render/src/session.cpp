@@ -41,7 +41,8 @@ void RenderSession::setCamera(const scene::Camera& camera) {
 
 void RenderSession::setShutter(const scene::Shutter& shutter) {
     const bool open = shutter.close > shutter.open;
-    if (!std::isfinite(shutter.open) || !std::isfinite(shutter.close) || shutter.close < shutter.open)
+    if (!std::isfinite(shutter.open) || !std::isfinite(shutter.close) ||
+        shutter.close < shutter.open)
         throw RenderError(scene_.name + ": setShutter: the shutter must be finite, open <= close");
     if (open != (scene_.shutter.close > scene_.shutter.open))
         throw RenderError(scene_.name + ": setShutter cannot open or close the shutter (the plan's "
@@ -70,7 +71,7 @@ void RenderSession::build() {
     output_ = std::make_shared<OutputRoute>();
     const OutputRouteScope scope(output_);
     backend_ = plan_.volume ? makeVolumeBackend(ctx_, plan_, scene_, settings_)
-                               : makeBackend(ctx_, plan_, *gpuScene_, settings_);
+                            : makeBackend(ctx_, plan_, *gpuScene_, settings_);
     if (scope.bound() != 1)
         throw RenderError("backend " + toString(plan_.backend) + " made " +
                           std::to_string(scope.bound()) + " output read-backs, not 1");

@@ -35,8 +35,8 @@ void checkRenderable(const sp::InterleavedTable& table, const std::string& where
 TableRequest requestTable(const std::string& nameOrPath) {
     if (nameOrPath.empty()) return {};
     if (nameOrPath == "random") return TableRequest::random();
-    sp::InterleavedTable table = looksLikeTableSpec(nameOrPath) ? generateFromSpec(nameOrPath)
-                                                                : sp::loadTable(nameOrPath);
+    sp::InterleavedTable table =
+        looksLikeTableSpec(nameOrPath) ? generateFromSpec(nameOrPath) : sp::loadTable(nameOrPath);
     checkRenderable(table, nameOrPath);
     return TableRequest::of(std::move(table), nameOrPath);
 }

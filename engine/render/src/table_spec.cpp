@@ -1,11 +1,11 @@
 #include "weave/render/table_spec.hpp"
 
-#include "weave/render/table_request.hpp"
-#include "weave/samplepatterns/generator.hpp"
-
 #include <charconv>
 #include <set>
 #include <vector>
+
+#include "weave/render/table_request.hpp"
+#include "weave/samplepatterns/generator.hpp"
 
 namespace weave::render {
 

@@ -158,7 +158,8 @@ int GatherTable::positiveOnlyCells() const {
 
 bool GatherTable::ownPixelOnly() const {
     return std::all_of(entries.begin(), entries.end(), [](const GatherEntry& e) {
-        return e.texelDx == 0 && e.texelDy == 0 && e.pixelDx == 0 && e.pixelDy == 0 && e.weight > 0.0f;
+        return e.texelDx == 0 && e.texelDy == 0 && e.pixelDx == 0 && e.pixelDy == 0 &&
+               e.weight > 0.0f;
     });
 }
 

@@ -47,7 +47,8 @@ SampleBuffer randomSampleBuffer(const RandomPattern& pattern, int width, int hei
     if (width < 1 || height < 1)
         throw ResolveError("random sample buffer: size " + std::to_string(width) + "x" +
                            std::to_string(height) + " is below 1x1");
-    const std::size_t floats = std::size_t(width) * std::size_t(height) * std::size_t(pattern.spp) * 4;
+    const std::size_t floats =
+        std::size_t(width) * std::size_t(height) * std::size_t(pattern.spp) * 4;
     if (floats > (std::size_t{1} << 31))
         throw ResolveError("random sample buffer: " + std::to_string(floats) +
                            " floats pass the 2^31 limit");
@@ -104,7 +105,8 @@ ResolveResult resolveRandom(const RandomPattern& pattern, const Filter& filter,
                             if (own) ++out.stats.nonFiniteSamples;
                             continue;
                         }
-                        for (float& v : c) v = std::clamp(v, -kMaxSampleMagnitude, kMaxSampleMagnitude);
+                        for (float& v : c)
+                            v = std::clamp(v, -kMaxSampleMagnitude, kMaxSampleMagnitude);
                         const float w = filter.hdrRobust ? base * hdrWeightScale(c) : base;
                         signedSum += w;
                         for (int ch = 0; ch < 4; ++ch) signedColour[ch] += w * c[ch];

@@ -1,10 +1,10 @@
 #include "weave/resolve/sample_buffer.hpp"
 
-#include "weave/resolve/error.hpp"
-
 #include <cmath>
 #include <limits>
 #include <string>
+
+#include "weave/resolve/error.hpp"
 
 namespace weave::resolve {
 

@@ -1,11 +1,11 @@
 #include "weave/scene/animation.hpp"
 
-#include "weave/scene/motion.hpp"
-#include "weave/scene/scene.hpp"
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+
+#include "weave/scene/motion.hpp"
+#include "weave/scene/scene.hpp"
 
 namespace weave::scene {
 
@@ -20,7 +20,9 @@ glm::dvec4 key(const AnimationSampler& s, std::size_t index, std::size_t group) 
     return v;
 }
 
-glm::dquat quat(const glm::dvec4& v) { return glm::dquat(v.w, v.x, v.y, v.z); }
+glm::dquat quat(const glm::dvec4& v) {
+    return glm::dquat(v.w, v.x, v.y, v.z);
+}
 
 glm::dvec4 normalisedRotation(const glm::dvec4& v) {
     const double length = glm::length(v);
@@ -53,9 +55,12 @@ glm::dmat4 trs(const glm::dvec3& t, const glm::dquat& r, const glm::dvec3& s) {
 
 const char* toString(Interpolation interpolation) {
     switch (interpolation) {
-    case Interpolation::linear: return "LINEAR";
-    case Interpolation::step: return "STEP";
-    case Interpolation::cubicSpline: return "CUBICSPLINE";
+    case Interpolation::linear:
+        return "LINEAR";
+    case Interpolation::step:
+        return "STEP";
+    case Interpolation::cubicSpline:
+        return "CUBICSPLINE";
     }
     return "?";
 }
@@ -64,7 +69,8 @@ int findAnimation(const Rig& rig, const std::string& choice) {
     for (std::size_t a = 0; a < rig.animations.size(); ++a)
         if (rig.animations[a].name == choice) return int(a);
     if (!choice.empty() && choice.size() < 9 &&
-        std::all_of(choice.begin(), choice.end(), [](unsigned char c) { return std::isdigit(c); })) {
+        std::all_of(choice.begin(), choice.end(),
+                    [](unsigned char c) { return std::isdigit(c); })) {
         const std::size_t index = std::stoul(choice);
         if (index < rig.animations.size()) return int(index);
     }
@@ -90,7 +96,8 @@ glm::dvec4 sampleAnimation(const AnimationSampler& s, AnimatedPath path, double 
     const double t0 = s.times[i], dt = s.times[i + 1] - t0, u = (time - t0) / dt;
     const bool rotation = path == AnimatedPath::rotation;
     switch (s.interpolation) {
-    case Interpolation::step: return key(s, i, 0);
+    case Interpolation::step:
+        return key(s, i, 0);
     case Interpolation::linear: {
         const glm::dvec4 a = key(s, i, 0), b = key(s, i + 1, 0);
         return rotation ? slerp(a, b, u) : a + u * (b - a);
@@ -130,9 +137,12 @@ std::vector<glm::dmat4> nodeWorldTransforms(const Rig& rig, double time) {
             const glm::dvec4 v = sampleAnimation(animation.samplers[std::size_t(channel.sampler)],
                                                  channel.path, local);
             const auto n = std::size_t(channel.node);
-            if (channel.path == AnimatedPath::translation) t[n] = glm::dvec3(v);
-            else if (channel.path == AnimatedPath::scale) s[n] = glm::dvec3(v);
-            else r[n] = quat(normalisedRotation(v));
+            if (channel.path == AnimatedPath::translation)
+                t[n] = glm::dvec3(v);
+            else if (channel.path == AnimatedPath::scale)
+                s[n] = glm::dvec3(v);
+            else
+                r[n] = quat(normalisedRotation(v));
         }
     }
     // Parents come before children in no particular order: resolve each node's chain once.
@@ -140,7 +150,8 @@ std::vector<glm::dmat4> nodeWorldTransforms(const Rig& rig, double time) {
     std::vector<bool> done(rig.nodes.size(), false);
     for (std::size_t start = 0; start < rig.nodes.size(); ++start) {
         std::vector<std::size_t> chain;
-        for (int n = int(start); n >= 0 && !done[std::size_t(n)]; n = rig.nodes[std::size_t(n)].parent)
+        for (int n = int(start); n >= 0 && !done[std::size_t(n)];
+             n = rig.nodes[std::size_t(n)].parent)
             chain.push_back(std::size_t(n));
         for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
             const RigNode& node = rig.nodes[*it];
@@ -176,20 +187,21 @@ bool objectMoves(const Scene& scene, const Object& object) {
 
 bool rigAnimationPlays(const Scene& scene) {
     if (!(scene.shutter.close > scene.shutter.open)) return false;
-    return std::any_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) {
-        return o.rig >= 0 && objectMoves(scene, o);
-    });
+    return std::any_of(scene.objects.begin(), scene.objects.end(),
+                       [&](const Object& o) { return o.rig >= 0 && objectMoves(scene, o); });
 }
 
 glm::dmat4 objectMotionBetween(const Scene& scene, const Object& object, double from, double to) {
     if (object.motion.moves()) return motionBetween(object.motion, from, to);
-    return objectTransformAt(scene, object, to) * glm::inverse(objectTransformAt(scene, object, from));
+    return objectTransformAt(scene, object, to) *
+           glm::inverse(objectTransformAt(scene, object, from));
 }
 
 glm::dmat4 objectTransformAt(const Scene& scene, const Object& object, double time) {
     if (object.skin >= 0) return glm::dmat4(1.0);
     if (object.rig >= 0 && nodeAnimated(scene.rigs[std::size_t(object.rig)], object.node))
-        return nodeWorldTransforms(scene.rigs[std::size_t(object.rig)], time)[std::size_t(object.node)];
+        return nodeWorldTransforms(scene.rigs[std::size_t(object.rig)],
+                                   time)[std::size_t(object.node)];
     if (object.motion.moves()) return motionBetween(object.motion, 0.0, time) * object.transform;
     return object.transform;
 }

@@ -1,14 +1,14 @@
 #include "weave/scene/builtin_scenes.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include "weave/scene/camera.hpp"
 #include "weave/scene/light.hpp"
 #include "weave/scene/shapes.hpp"
 #include "weave/scene/volume_scenes.hpp"
 #include "weave/scene/wheel.hpp"
-
-#include <algorithm>
-#include <cmath>
-#include <numbers>
 
 namespace weave::scene {
 
@@ -205,8 +205,8 @@ Scene grass(int width, int height) {
         state ^= state >> 27;
         return double((state * 0x2545f4914f6cdd1dull) >> 11) * 0x1.0p-53;
     };
-    const glm::vec3 greens[] = {{0.12f, 0.45f, 0.08f}, {0.25f, 0.6f, 0.12f}, {0.4f, 0.7f, 0.2f},
-                                {0.08f, 0.32f, 0.1f}};
+    const glm::vec3 greens[] = {
+        {0.12f, 0.45f, 0.08f}, {0.25f, 0.6f, 0.12f}, {0.4f, 0.7f, 0.2f}, {0.08f, 0.32f, 0.1f}};
     Mesh blades[4];
     constexpr int kBlades = 100;
     for (int k = 0; k < kBlades; ++k) {
@@ -215,7 +215,8 @@ Scene grass(int width, int height) {
         const double bend = lean + radians(30.0 * uniform() - 15.0);
         const double z = 1.0 + double(k) / kBlades;
         const glm::dvec3 root(x, 0.86 * h + 0.1 * h * uniform(), z);
-        const glm::dvec3 up0(std::sin(lean), -std::cos(lean), 0), up1(std::sin(bend), -std::cos(bend), 0);
+        const glm::dvec3 up0(std::sin(lean), -std::cos(lean), 0),
+            up1(std::sin(bend), -std::cos(bend), 0);
         const glm::dvec3 mid = root + up0 * (0.55 * tall), tip = mid + up1 * (0.45 * tall);
         const glm::dvec3 across0(-up0.y, up0.x, 0), across1(-up1.y, up1.x, 0);
         const glm::dvec3 a = root - across0 * (base / 2), b = root + across0 * (base / 2);
@@ -239,8 +240,8 @@ Scene grass(int width, int height) {
 } // namespace
 
 std::vector<std::string> builtinSceneNames() {
-    return {"checker-horizon", "depth-of-field", "fence", "grass", "marschner-lobb",
-            "soft-shadows", "triangles", "walnut", "wheel", "zoneplate"};
+    return {"checker-horizon", "depth-of-field", "fence",  "grass", "marschner-lobb",
+            "soft-shadows",    "triangles",      "walnut", "wheel", "zoneplate"};
 }
 
 bool isBuiltinScene(const std::string& name) {

@@ -1,9 +1,9 @@
 #include "gltf_accessor.hpp"
 
-#include "weave/scene/scene.hpp"
-
 #include <algorithm>
 #include <cstring>
+
+#include "weave/scene/scene.hpp"
 
 namespace weave::scene::detail {
 

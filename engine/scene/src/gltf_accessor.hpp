@@ -2,10 +2,11 @@
 // (private to weave_scene).
 #pragma once
 
+#include <tiny_gltf.h>
+
 #include <cstdint>
 #include <initializer_list>
 #include <string>
-#include <tiny_gltf.h>
 #include <vector>
 
 namespace weave::scene::detail {

@@ -1,11 +1,11 @@
 #include "gltf_animation.hpp"
 
-#include "gltf_accessor.hpp"
-#include "weave/scene/scene.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <map>
+
+#include "gltf_accessor.hpp"
+#include "weave/scene/scene.hpp"
 
 namespace weave::scene::detail {
 
@@ -46,16 +46,19 @@ private:
             node.name = source.name;
             if (source.matrix.size() == 16) {
                 node.hasMatrix = true;
-                for (int i = 0; i < 16; ++i) node.matrix[i / 4][i % 4] = source.matrix[std::size_t(i)];
+                for (int i = 0; i < 16; ++i)
+                    node.matrix[i / 4][i % 4] = source.matrix[std::size_t(i)];
             }
             if (source.translation.size() == 3)
-                node.translation = {source.translation[0], source.translation[1], source.translation[2]};
+                node.translation = {source.translation[0], source.translation[1],
+                                    source.translation[2]};
             if (source.rotation.size() == 4) {
                 const glm::dquat q(source.rotation[3], source.rotation[0], source.rotation[1],
                                    source.rotation[2]);
                 if (glm::length(q) > 0.0) node.rotation = glm::normalize(q);
             }
-            if (source.scale.size() == 3) node.scale = {source.scale[0], source.scale[1], source.scale[2]};
+            if (source.scale.size() == 3)
+                node.scale = {source.scale[0], source.scale[1], source.scale[2]};
             for (int child : source.children) {
                 const std::string where = "nodes[" + std::to_string(n) + "].children";
                 if (child < 0 || std::size_t(child) >= model_.nodes.size())
@@ -70,7 +73,8 @@ private:
             std::size_t steps = 0;
             for (int p = rig.nodes[n].parent; p >= 0; p = rig.nodes[std::size_t(p)].parent)
                 if (++steps > rig.nodes.size())
-                    throw SceneError(file_ + ": node " + std::to_string(n) + " is its own ancestor");
+                    throw SceneError(file_ + ": node " + std::to_string(n) +
+                                     " is its own ancestor");
         }
     }
 
@@ -87,12 +91,13 @@ private:
         }
         skin.inverseBind.assign(skin.joints.size(), glm::dmat4(1.0));
         if (source.inverseBindMatrices >= 0) {
-            const AccessorData m = readAccessor(model_, source.inverseBindMatrices,
-                                                {TINYGLTF_TYPE_MAT4}, file_,
-                                                where + " inverseBindMatrices");
+            const AccessorData m =
+                readAccessor(model_, source.inverseBindMatrices, {TINYGLTF_TYPE_MAT4}, file_,
+                             where + " inverseBindMatrices");
             if (m.count < skin.joints.size())
                 fail(where + ".inverseBindMatrices", std::to_string(m.count) + " matrices for " +
-                                                         std::to_string(skin.joints.size()) + " joints");
+                                                         std::to_string(skin.joints.size()) +
+                                                         " joints");
             for (std::size_t j = 0; j < skin.joints.size(); ++j)
                 for (int i = 0; i < 16; ++i) {
                     const double v = m.at(j, i);
@@ -123,9 +128,12 @@ private:
                 fail(at + ".target.node", std::to_string(channel.target_node) + " does not exist");
             AnimationChannel out;
             out.node = channel.target_node;
-            if (channel.target_path == "translation") out.path = AnimatedPath::translation;
-            else if (channel.target_path == "rotation") out.path = AnimatedPath::rotation;
-            else if (channel.target_path == "scale") out.path = AnimatedPath::scale;
+            if (channel.target_path == "translation")
+                out.path = AnimatedPath::translation;
+            else if (channel.target_path == "rotation")
+                out.path = AnimatedPath::rotation;
+            else if (channel.target_path == "scale")
+                out.path = AnimatedPath::scale;
             else if (channel.target_path == "weights") {
                 warnOnce("morph target weight animation ignored");
                 continue;
@@ -137,9 +145,9 @@ private:
             const int components = out.path == AnimatedPath::rotation ? 4 : 3;
             const auto known = samplerOf.find(channel.sampler);
             if (known == samplerOf.end()) {
-                animation.samplers.push_back(readSampler(source, channel.sampler, components,
-                                                         where + ".samplers[" +
-                                                             std::to_string(channel.sampler) + "]"));
+                animation.samplers.push_back(
+                    readSampler(source, channel.sampler, components,
+                                where + ".samplers[" + std::to_string(channel.sampler) + "]"));
                 samplerOf[channel.sampler] = int(animation.samplers.size()) - 1;
             } else if (animation.samplers[std::size_t(known->second)].components != components) {
                 fail(at, "shares a sampler with a channel of another type");
@@ -161,17 +169,20 @@ private:
         s.components = components;
         if (source.interpolation == "LINEAR" || source.interpolation.empty())
             s.interpolation = Interpolation::linear;
-        else if (source.interpolation == "STEP") s.interpolation = Interpolation::step;
-        else if (source.interpolation == "CUBICSPLINE") s.interpolation = Interpolation::cubicSpline;
+        else if (source.interpolation == "STEP")
+            s.interpolation = Interpolation::step;
+        else if (source.interpolation == "CUBICSPLINE")
+            s.interpolation = Interpolation::cubicSpline;
         else
-            fail(where + ".interpolation", "unknown \"" + source.interpolation +
-                                               "\" (expected LINEAR, STEP or CUBICSPLINE)");
+            fail(where + ".interpolation",
+                 "unknown \"" + source.interpolation + "\" (expected LINEAR, STEP or CUBICSPLINE)");
         const AccessorData input =
             readAccessor(model_, source.input, {TINYGLTF_TYPE_SCALAR}, file_, where + " input");
         if (input.count == 0) fail(where + ".input", "no keys");
         for (std::size_t i = 0; i < input.count; ++i) {
             const double t = input.at(i, 0);
-            if (!std::isfinite(t) || t < 0.0) fail(where + ".input", "key times must be finite and >= 0");
+            if (!std::isfinite(t) || t < 0.0)
+                fail(where + ".input", "key times must be finite and >= 0");
             if (i > 0 && !(t > s.times.back()))
                 fail(where + ".input", "key times must increase (key " + std::to_string(i) + ")");
             s.times.push_back(t);

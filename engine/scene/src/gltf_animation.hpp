@@ -4,11 +4,12 @@
 // paths of extensions) is one warning each.
 #pragma once
 
-#include "weave/scene/animation.hpp"
+#include <tiny_gltf.h>
 
 #include <string>
-#include <tiny_gltf.h>
 #include <vector>
+
+#include "weave/scene/animation.hpp"
 
 namespace weave::scene::detail {
 

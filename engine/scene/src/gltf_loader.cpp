@@ -1,17 +1,19 @@
 #include "weave/scene/gltf_loader.hpp"
 
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <utility>
+
+#include <glm/gtc/quaternion.hpp>
+
 #include "gltf_accessor.hpp"
 #include "gltf_animation.hpp"
 #include "gltf_material.hpp"
 #include "weave/scene/camera.hpp"
-
-#include <algorithm>
-#include <cmath>
-#include <glm/gtc/quaternion.hpp>
-#include <map>
-#include <sstream>
-#include <tiny_gltf.h>
-#include <utility>
 
 namespace weave::scene {
 
@@ -169,9 +171,9 @@ private:
         for (const glm::uvec4& j : m.joints)
             for (int i = 0; i < 4; ++i)
                 if (j[i] >= joints)
-                    throw SceneError(file_ + ": " + where + ": mesh " + m.name + " JOINTS_0 names joint " +
-                                     std::to_string(j[i]) + " of a skin with " +
-                                     std::to_string(joints) + " joints");
+                    throw SceneError(file_ + ": " + where + ": mesh " + m.name +
+                                     " JOINTS_0 names joint " + std::to_string(j[i]) +
+                                     " of a skin with " + std::to_string(joints) + " joints");
         return node.skin;
     }
 

@@ -1,12 +1,13 @@
 // glTF materials, textures and samplers -> weave materials (private to weave_scene).
 #pragma once
 
-#include "weave/scene/scene.hpp"
+#include <tiny_gltf.h>
 
 #include <map>
 #include <string>
-#include <tiny_gltf.h>
 #include <vector>
+
+#include "weave/scene/scene.hpp"
 
 namespace weave::scene::detail {
 

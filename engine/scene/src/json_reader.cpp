@@ -1,12 +1,12 @@
 #include "json_reader.hpp"
 
-#include "weave/scene/scene.hpp"
-
 #include <cmath>
 #include <iomanip>
 #include <limits>
 #include <set>
 #include <sstream>
+
+#include "weave/scene/scene.hpp"
 
 namespace weave::scene::detail {
 

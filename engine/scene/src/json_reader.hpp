@@ -4,12 +4,13 @@
 #pragma once
 
 #include <cstdint>
-#include <glm/glm.hpp>
 #include <initializer_list>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
 
 namespace weave::scene::detail {
 

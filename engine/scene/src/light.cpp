@@ -1,10 +1,10 @@
 #include "weave/scene/light.hpp"
 
-#include "weave/scene/scene.hpp"
-#include "weave/scene/shapes.hpp"
-
 #include <array>
 #include <cmath>
+
+#include "weave/scene/scene.hpp"
+#include "weave/scene/shapes.hpp"
 
 namespace weave::scene {
 

@@ -1,10 +1,10 @@
 #include "weave/scene/render_geometry.hpp"
 
-#include "weave/scene/animation.hpp"
-
 #include <cmath>
 #include <limits>
 #include <string>
+
+#include "weave/scene/animation.hpp"
 
 namespace weave::scene {
 
@@ -44,11 +44,13 @@ void appendObjectVertices(const Scene& scene, std::size_t o, double time, const 
     // Skinned objects are posed per vertex (world space); the others by one transform.
     SkinnedVertices skinned;
     if (object.skin >= 0) skinned = skinObject(scene, object, time);
-    const std::vector<glm::dvec3>& positions = object.skin >= 0 ? skinned.positions : mesh.positions;
+    const std::vector<glm::dvec3>& positions =
+        object.skin >= 0 ? skinned.positions : mesh.positions;
     const glm::dmat4 transform = objectTransformAt(scene, object, time);
     const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(transform)));
     std::vector<glm::dvec3> generated;
-    if (mesh.normals.empty() && object.skin < 0) generated = generatedNormals(mesh);
+    if (mesh.normals.empty() && object.skin < 0)
+        generated = generatedNormals(mesh);
     else if (mesh.normals.empty()) { // from the posed positions
         Mesh posed;
         posed.positions = positions;
@@ -61,9 +63,10 @@ void appendObjectVertices(const Scene& scene, std::size_t o, double time, const 
         if (!fitsFloat(relative))
             throw SceneError(scene.name + ": objects[" + std::to_string(o) +
                              "]: camera-relative position does not fit a float");
-        const glm::dvec3 n = !mesh.normals.empty()
-                                 ? (object.skin >= 0 ? skinned.normals[v] : glm::dvec3(mesh.normals[v]))
-                                 : generated[v];
+        const glm::dvec3 n =
+            !mesh.normals.empty()
+                ? (object.skin >= 0 ? skinned.normals[v] : glm::dvec3(mesh.normals[v]))
+                : generated[v];
         RenderVertex vertex;
         vertex.position = glm::vec3(relative);
         vertex.normal = unitOrDefault(normalMatrix * n);
@@ -108,7 +111,8 @@ RenderGeometry buildRenderGeometry(const Scene& scene, int width, int height) {
         // A mirroring transform turns the mesh's counter-clockwise fronts clockwise (glTF:
         // the determinant of the global transform defines the winding): swap two corners.
         const bool mirrored =
-            glm::determinant(glm::dmat3(objectTransformAt(scene, object, scene.shutter.open))) < 0.0;
+            glm::determinant(glm::dmat3(objectTransformAt(scene, object, scene.shutter.open))) <
+            0.0;
         for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
             geometry.indices.push_back(base + mesh.indices[t]);
             geometry.indices.push_back(base + mesh.indices[t + (mirrored ? 2 : 1)]);

@@ -1,13 +1,13 @@
 #include "weave/scene/scene.hpp"
 
-#include "weave/scene/motion.hpp"
-#include "weave/scene/wheel.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <utility>
+
+#include "weave/scene/motion.hpp"
+#include "weave/scene/wheel.hpp"
 
 namespace weave::scene {
 
@@ -270,7 +270,8 @@ void validateScene(const Scene& scene) {
     if (scene.objects.empty() && !scene.volume) fail(scene, "objects", "the scene has no objects");
     if (scene.volume) {
         if (!scene.objects.empty())
-            fail(scene, "volume", "a scene with a volume holds no other objects (not supported yet)");
+            fail(scene, "volume",
+                 "a scene with a volume holds no other objects (not supported yet)");
         try {
             volume::validateVolume(*scene.volume, "volume");
         } catch (const volume::VolumeError& e) {
@@ -279,7 +280,8 @@ void validateScene(const Scene& scene) {
     }
     validateCamera(scene, scene.camera);
     if (scene.areaLight) {
-        if (scene.volume) fail(scene, "area_light", "volumes are not lit (a volume scene holds no light)");
+        if (scene.volume)
+            fail(scene, "area_light", "volumes are not lit (a volume scene holds no light)");
         if (const std::string problem = areaLightProblem(*scene.areaLight); !problem.empty())
             fail(scene, "area_light." + problem.substr(0, problem.find(':')),
                  problem.substr(problem.find(':') + 2));
@@ -310,8 +312,9 @@ void validateScene(const Scene& scene) {
     if (!std::isfinite(scene.shutter.open) || !std::isfinite(scene.shutter.close))
         fail(scene, "shutter", "not finite");
     if (scene.shutter.close < scene.shutter.open)
-        fail(scene, "shutter", "closes (" + numberText(scene.shutter.close) + ") before it opens (" +
-                                   numberText(scene.shutter.open) + ")");
+        fail(scene, "shutter",
+             "closes (" + numberText(scene.shutter.close) + ") before it opens (" +
+                 numberText(scene.shutter.open) + ")");
     for (std::size_t i = 0; i < scene.wheels.size(); ++i)
         if (const std::string problem = wheelProblem(scene.wheels[i]); !problem.empty())
             fail(scene, "wheels[" + std::to_string(i) + "]." + problem.substr(0, problem.find(':')),

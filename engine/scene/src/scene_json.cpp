@@ -1,5 +1,9 @@
 #include "weave/scene/scene_json.hpp"
 
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
 #include "json_reader.hpp"
 #include "light_json.hpp"
 #include "scene_json_parts.hpp"
@@ -8,10 +12,6 @@
 #include "weave/scene/gltf_loader.hpp"
 #include "weave/scene/shapes.hpp"
 #include "weave/scene/wheel.hpp"
-
-#include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace weave::scene {
 
@@ -42,8 +42,9 @@ public:
         for (std::size_t i = 0; i < objects.arraySize(); ++i) parseObject(objects[i]);
         const Bounds framing = scene_.framingBounds();
         if ((fit || !camera) && framing.empty())
-            (camera ? *camera : root).fail(
-                "nothing to frame (the scene has no geometry): give a camera with near and far");
+            (camera ? *camera : root)
+                .fail("nothing to frame (the scene has no geometry): give a camera with near and "
+                      "far");
         if (!camera) scene_.camera = fitCamera(framing, width_, height_);
         if (fit) detail::fitNearFar(scene_.camera, framing);
         validateScene(scene_);
@@ -55,7 +56,8 @@ private:
         field.requireObject();
         const std::string type = field.at("type").string();
         if (const auto motion = field.find("motion"); motion && (type == "gltf" || type == "wheel"))
-            motion->fail("not for " + type + " objects (a wheel turns by turns_per_shutter; glTF "
+            motion->fail("not for " + type +
+                         " objects (a wheel turns by turns_per_shutter; glTF "
                          "objects move by their \"animation\")");
         const std::size_t firstObject = scene_.objects.size();
         if (type == "mesh") {
@@ -70,9 +72,8 @@ private:
             const auto z = field.find("z");
             addShape(field, makeQuad(lo, hi, z ? coordinate(*z) : 0.0));
         } else if (type == "plane") {
-            field.allowOnly(
-                {"type", "name", "center", "size", "divisions", "material", "transform", "matrix",
-                 "motion"});
+            field.allowOnly({"type", "name", "center", "size", "divisions", "material", "transform",
+                             "matrix", "motion"});
             const auto center = field.find("center");
             const JsonField size = field.at("size");
             const glm::dvec2 extent = coordinates(size);

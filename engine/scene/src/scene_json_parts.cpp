@@ -1,10 +1,10 @@
 // Materials and transforms of the scene JSON format (see scene_json.hpp).
 #include "scene_json_parts.hpp"
 
-#include "weave/scene/shapes.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "weave/scene/shapes.hpp"
 
 namespace weave::scene::detail {
 

@@ -1,11 +1,11 @@
 #include "weave/scene/scene_loader.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 #include "weave/scene/builtin_scenes.hpp"
 #include "weave/scene/gltf_loader.hpp"
 #include "weave/scene/scene_json.hpp"
-
-#include <algorithm>
-#include <cctype>
 
 namespace weave::scene {
 

@@ -26,11 +26,11 @@ Mesh makeWheelMesh(const WheelShape& wheel, double maxSagitta) {
     mesh.name = "wheel";
     const double spokeAngle = wheel.duty * kTwoPi / wheel.spokes;
     // Segment angle a with r (1 - cos(a / 2)) = maxSagitta at the outer radius.
-    const double maxSegment =
-        2.0 * std::acos(std::max(-1.0, 1.0 - maxSagitta / wheel.radiusOut));
+    const double maxSegment = 2.0 * std::acos(std::max(-1.0, 1.0 - maxSagitta / wheel.radiusOut));
     // Capped so that absurd radii cannot exhaust memory: at most kMaxSegments in all.
     const double wanted = std::ceil(spokeAngle / maxSegment);
-    const int segments = int(std::clamp(wanted, 1.0, double(std::max(1, kMaxSegments / wheel.spokes))));
+    const int segments =
+        int(std::clamp(wanted, 1.0, double(std::max(1, kMaxSegments / wheel.spokes))));
     const glm::dvec3 c(wheel.center, 0.0);
     for (int j = 0; j < wheel.spokes; ++j) {
         const double start = kTwoPi * j / wheel.spokes;
@@ -73,8 +73,8 @@ double wheelCoverage(const WheelShape& wheel, glm::dvec2 point, double t0, doubl
     return std::abs(coveredPart(u0, wheel.duty) - coveredPart(u1, wheel.duty)) / std::abs(u0 - u1);
 }
 
-glm::dvec3 wheelPixel(const WheelShape& wheel, glm::vec3 background, const Shutter& shutter,
-                      int x, int y, int n) {
+glm::dvec3 wheelPixel(const WheelShape& wheel, glm::vec3 background, const Shutter& shutter, int x,
+                      int y, int n) {
     double coverage = 0.0;
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i)

@@ -1,11 +1,11 @@
 #include "weave/temporal/history.hpp"
 
-#include "temporal/temporal_interop.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+
+#include "temporal/temporal_interop.h"
 
 namespace weave::temporal {
 

@@ -1,11 +1,11 @@
 #include "weave/temporal/variation.hpp"
 
-#include "weave/samplepatterns/generator.hpp"
-#include "weave/temporal/temporal.hpp"
-
 #include <algorithm>
 #include <bit>
 #include <cmath>
+
+#include "weave/samplepatterns/generator.hpp"
+#include "weave/temporal/temporal.hpp"
 
 namespace weave::temporal {
 

@@ -1,8 +1,8 @@
 #include "weave/vk/device_capabilities.hpp"
 
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "weave/vk/device_selection.hpp"
 

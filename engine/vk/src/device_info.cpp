@@ -1,9 +1,9 @@
 #include "weave/vk/device_info.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <optional>
-
-#include <fmt/format.h>
 
 #include "device_probe.hpp"
 
@@ -185,8 +185,9 @@ DeviceProbe probeDevice(const vk::raii::Instance& instance,
     features.hostQueryReset = f12.hostQueryReset;
     features.timestamps = info.timestampValidBits > 0;
     const auto& subgroup = properties.get<vk::PhysicalDeviceSubgroupProperties>();
-    const bool arithmetic = (subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eBasic) &&
-                            (subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eArithmetic);
+    const bool arithmetic =
+        (subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eBasic) &&
+        (subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eArithmetic);
     features.computeSubgroupArithmetic =
         arithmetic && (subgroup.supportedStages & vk::ShaderStageFlagBits::eCompute);
     features.fragmentSubgroupArithmetic =

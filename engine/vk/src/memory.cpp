@@ -1,9 +1,10 @@
 #include "weave/vk/memory.hpp"
 
+#include <fmt/format.h>
+
 #include <optional>
 #include <string>
 
-#include <fmt/format.h>
 #include <vulkan/vulkan_format_traits.hpp>
 
 #include "weave/vk/context.hpp"

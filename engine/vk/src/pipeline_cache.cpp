@@ -1,14 +1,15 @@
 #include "weave/vk/pipeline_cache.hpp"
 
-#include "weave/shaders/registry.hpp"
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
-#include <unistd.h>
 #include <vector>
+
+#include "weave/shaders/registry.hpp"
 
 namespace weave::vulkan {
 

@@ -20,8 +20,8 @@ struct VoxelTypeInfo {
 };
 
 constexpr VoxelTypeInfo kVoxelTypes[] = {
-    {VoxelType::Uint8, "uint8", 1},   {VoxelType::Int8, "int8", 1},
-    {VoxelType::Uint16, "uint16", 2}, {VoxelType::Int16, "int16", 2},
+    {VoxelType::Uint8, "uint8", 1},     {VoxelType::Int8, "int8", 1},
+    {VoxelType::Uint16, "uint16", 2},   {VoxelType::Int16, "int16", 2},
     {VoxelType::Float32, "float32", 4},
 };
 
@@ -34,8 +34,10 @@ const VoxelTypeInfo& infoOf(VoxelType type) {
 // Voxel i of the file as a number, little endian whatever the host is.
 double voxelValue(const std::vector<unsigned char>& bytes, std::size_t i, VoxelType type) {
     switch (type) {
-    case VoxelType::Uint8: return bytes[i];
-    case VoxelType::Int8: return static_cast<std::int8_t>(bytes[i]);
+    case VoxelType::Uint8:
+        return bytes[i];
+    case VoxelType::Int8:
+        return static_cast<std::int8_t>(bytes[i]);
     case VoxelType::Uint16:
     case VoxelType::Int16: {
         const auto u = static_cast<std::uint16_t>(bytes[2 * i] | (bytes[2 * i + 1] << 8));
@@ -54,7 +56,8 @@ std::string voxelName(const VoxelGrid& grid, std::size_t i) {
     const std::size_t x = i % std::size_t(grid.dims.x);
     const std::size_t y = i / std::size_t(grid.dims.x) % std::size_t(grid.dims.y);
     const std::size_t z = i / (std::size_t(grid.dims.x) * std::size_t(grid.dims.y));
-    return "voxel (" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(z) + ")";
+    return "voxel (" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(z) +
+           ")";
 }
 
 std::string number(double v) {
@@ -65,7 +68,9 @@ std::string number(double v) {
 
 } // namespace
 
-std::string toString(VoxelType type) { return infoOf(type).name; }
+std::string toString(VoxelType type) {
+    return infoOf(type).name;
+}
 
 VoxelType parseVoxelType(const std::string& name) {
     for (const VoxelTypeInfo& info : kVoxelTypes)
@@ -74,7 +79,9 @@ VoxelType parseVoxelType(const std::string& name) {
                       "\" (known: uint8, int8, uint16, int16, float32)");
 }
 
-int bytesPerVoxel(VoxelType type) { return infoOf(type).bytes; }
+int bytesPerVoxel(VoxelType type) {
+    return infoOf(type).bytes;
+}
 
 const std::vector<VoxelType>& allVoxelTypes() {
     static const std::vector<VoxelType> types = [] {
@@ -91,16 +98,18 @@ VoxelGrid loadRawVolume(const std::filesystem::path& file, glm::ivec3 dims, Voxe
     VoxelGrid grid;
     grid.dims = dims;
     checkGridDims(dims, name);
-    if (window && !(std::isfinite(window->lo) && std::isfinite(window->hi) && window->lo < window->hi))
+    if (window &&
+        !(std::isfinite(window->lo) && std::isfinite(window->hi) && window->lo < window->hi))
         throw VolumeError(name + ": window [" + number(window->lo) + ", " + number(window->hi) +
                           "] must be two finite numbers, the first below the second");
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) throw VolumeError(name + ": no such file");
     const std::uintmax_t size = std::filesystem::file_size(file, ec);
-    const std::uintmax_t expected = std::uintmax_t(grid.voxelCount()) * std::uintmax_t(bytesPerVoxel(type));
+    const std::uintmax_t expected =
+        std::uintmax_t(grid.voxelCount()) * std::uintmax_t(bytesPerVoxel(type));
     if (ec || size != expected)
-        throw VolumeError(name + ": dims " + std::to_string(dims.x) + "x" + std::to_string(dims.y) + "x" +
-                          std::to_string(dims.z) + " of " + toString(type) + " need " +
+        throw VolumeError(name + ": dims " + std::to_string(dims.x) + "x" + std::to_string(dims.y) +
+                          "x" + std::to_string(dims.z) + " of " + toString(type) + " need " +
                           std::to_string(expected) + " bytes, the file has " +
                           (ec ? std::string("an unknown size") : std::to_string(size)));
     std::vector<unsigned char> bytes(static_cast<std::size_t>(expected));
@@ -137,9 +146,10 @@ VoxelGrid loadRawVolume(const std::filesystem::path& file, glm::ivec3 dims, Voxe
     // (v - lo) / (hi - lo) overflows for float32 extremes; halve both first.
     const double range = hi / 2 - lo / 2;
     for (std::size_t i = 0; i < count; ++i)
-        grid.values[i] = range > 0 ? float(std::clamp(
-                                         (voxelValue(bytes, i, type) / 2 - lo / 2) / range, 0.0, 1.0))
-                                   : 0.0f;
+        grid.values[i] =
+            range > 0
+                ? float(std::clamp((voxelValue(bytes, i, type) / 2 - lo / 2) / range, 0.0, 1.0))
+                : 0.0f;
     return grid;
 }
 

@@ -24,7 +24,8 @@ VolumeView::Ray VolumeView::ray(glm::dvec2 screen) const {
 }
 
 DepthRange sliceDepthRange(const Volume& volume, const VolumeView& view) {
-    DepthRange range{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    DepthRange range{std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity()};
     for (int c = 0; c < 8; ++c) {
         const glm::dvec3 corner((c & 1) ? volume.boxMax.x : volume.boxMin.x,
                                 (c & 2) ? volume.boxMax.y : volume.boxMin.y,
@@ -71,7 +72,8 @@ glm::dvec3 integrateRay(const Volume& volume, const VolumeView::Ray& ray,
 }
 
 io::Image referenceImage(const Volume& volume, const VolumeView& view, const glm::dvec3& background,
-                         double stepsPerVoxel, const std::function<glm::dvec2(int x, int y)>& positionOf) {
+                         double stepsPerVoxel,
+                         const std::function<glm::dvec2(int x, int y)>& positionOf) {
     const glm::dvec3 voxel = volume.boxSize() / glm::dvec3(volume.grid.dims);
     const double step = std::min({voxel.x, voxel.y, voxel.z}) / stepsPerVoxel;
     io::Image image(view.width, view.height);

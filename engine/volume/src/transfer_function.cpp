@@ -10,8 +10,9 @@ namespace weave::volume {
 TransferFunction::Sample TransferFunction::evaluate(double value) const {
     if (value <= points.front().value) return {points.front().color, points.front().opacity};
     if (value >= points.back().value) return {points.back().color, points.back().opacity};
-    const auto upper = std::upper_bound(points.begin(), points.end(), value,
-                                        [](double v, const TransferPoint& p) { return v < p.value; });
+    const auto upper =
+        std::upper_bound(points.begin(), points.end(), value,
+                         [](double v, const TransferPoint& p) { return v < p.value; });
     const TransferPoint& b = *upper;
     const TransferPoint& a = *(upper - 1);
     const double t = (value - a.value) / (b.value - a.value);
@@ -32,7 +33,8 @@ void validateTransferFunction(const TransferFunction& tf, const std::string& wha
     for (std::size_t i = 0; i < tf.points.size(); ++i) {
         const TransferPoint& p = tf.points[i];
         const std::string at = what + ".points[" + std::to_string(i) + "]";
-        if (!(p.value >= 0.0 && p.value <= 1.0)) throw VolumeError(at + ".value: must lie in [0, 1]");
+        if (!(p.value >= 0.0 && p.value <= 1.0))
+            throw VolumeError(at + ".value: must lie in [0, 1]");
         if (i > 0 && !(p.value > tf.points[i - 1].value))
             throw VolumeError(at + ".value: values must increase strictly");
         for (int c = 0; c < 3; ++c)

@@ -20,9 +20,9 @@ using Stage = vk::PipelineStageFlagBits2;
 using Access = vk::AccessFlagBits2;
 
 vk::ShaderStageFlags drawStages(bool layered) {
-    vk::ShaderStageFlags stages = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
-    if (layered)
-        stages |= vk::ShaderStageFlagBits::eGeometry;
+    vk::ShaderStageFlags stages =
+        vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
+    if (layered) stages |= vk::ShaderStageFlagBits::eGeometry;
     return stages;
 }
 
@@ -63,7 +63,8 @@ gpu::ForwardLayerGpu forwardLayer(const scene::CameraMatrices& matrices, int wid
 }
 
 std::uint32_t guardBand(std::uint32_t texels, std::uint32_t maxViewportDimension) {
-    return texels >= maxViewportDimension ? 0u : std::min(texels, (maxViewportDimension - texels) / 2);
+    return texels >= maxViewportDimension ? 0u
+                                          : std::min(texels, (maxViewportDimension - texels) / 2);
 }
 
 vk::Viewport forwardViewport(glm::uvec2 texels, glm::uvec2 guard) {
@@ -91,12 +92,13 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
     const bool textured = scene.textureCount() > 0;
 
     // Set 0: the scene; set 1: the layer table.
-    const std::vector<vulkan::DescriptorBinding> sceneBinds = sceneBindings(stages, scene.textureCount());
+    const std::vector<vulkan::DescriptorBinding> sceneBinds =
+        sceneBindings(stages, scene.textureCount());
     const vulkan::DescriptorBinding layerBind{gpu::kForwardLayersBinding,
                                               vk::DescriptorType::eStorageBuffer, stages};
     sceneSetLayout_ = vulkan::makeDescriptorSetLayout(ctx, sceneBinds, name + " scene set layout");
-    layerSetLayout_ = vulkan::makeDescriptorSetLayout(ctx, std::span(&layerBind, 1),
-                                                      name + " layer set layout");
+    layerSetLayout_ =
+        vulkan::makeDescriptorSetLayout(ctx, std::span(&layerBind, 1), name + " layer set layout");
     pools_.emplace_back(ctx, sceneBinds, 1, name + " scene sets");
     pools_.emplace_back(ctx, std::span(&layerBind, 1), 1, name + " layer sets");
     sceneSet_ = pools_[0].allocate(ctx, *sceneSetLayout_, name + " scene set");
@@ -115,15 +117,17 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
     if (!desc_.posedVertices.empty()) {
         if (desc_.posedFirst.size() != scene.drawRecords.size())
             throw RenderError(name + ": posed vertices do not match the draws");
-        posedBuffer_.emplace(vulkan::createBuffer(
-            ctx, desc_.posedVertices.size() * sizeof(scene::RenderVertex),
-            vk::BufferUsageFlagBits::eVertexBuffer, vulkan::MemoryUse::Upload,
-            name + " posed vertices"));
+        posedBuffer_.emplace(
+            vulkan::createBuffer(ctx, desc_.posedVertices.size() * sizeof(scene::RenderVertex),
+                                 vk::BufferUsageFlagBits::eVertexBuffer, vulkan::MemoryUse::Upload,
+                                 name + " posed vertices"));
     }
     writeLayerTables();
 
     writeSceneDescriptors(ctx, sceneSet_, scene);
-    vulkan::DescriptorWriter(layerSet_).storageBuffer(gpu::kForwardLayersBinding, layerBuffer_).update(ctx);
+    vulkan::DescriptorWriter(layerSet_)
+        .storageBuffer(gpu::kForwardLayersBinding, layerBuffer_)
+        .update(ctx);
 
     std::vector<vk::DescriptorSetLayout> setLayouts = {*sceneSetLayout_, *layerSetLayout_};
     if (desc_.shadows) setLayouts.push_back(desc_.shadows->forwardSetLayout()); // kShadowSet
@@ -132,14 +136,14 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
 
     // Shaders and their specialization.
     const vk::raii::ShaderModule vert = vulkan::makeShaderModule(ctx, "forward/forward.vert");
-    const vk::raii::ShaderModule frag =
-        vulkan::makeShaderModule(ctx, desc_.shadows ? shadowedShaderName(textured)
-                                                    : fragmentShaderName(desc_.perSampleShading, textured));
+    const vk::raii::ShaderModule frag = vulkan::makeShaderModule(
+        ctx, desc_.shadows ? shadowedShaderName(textured)
+                           : fragmentShaderName(desc_.perSampleShading, textured));
     std::optional<vk::raii::ShaderModule> geom;
-    if (desc_.layered)
-        geom.emplace(vulkan::makeShaderModule(ctx, "forward/forward.geom"));
+    if (desc_.layered) geom.emplace(vulkan::makeShaderModule(ctx, "forward/forward.geom"));
     const vk::Bool32 layered = desc_.layered ? VK_TRUE : VK_FALSE;
-    const vk::SpecializationMapEntry layeredEntry(gpu::kForwardLayeredSpecId, 0, sizeof(vk::Bool32));
+    const vk::SpecializationMapEntry layeredEntry(gpu::kForwardLayeredSpecId, 0,
+                                                  sizeof(vk::Bool32));
     const vk::SpecializationInfo vertSpec(1, &layeredEntry, sizeof(layered), &layered);
     std::vector<vk::SpecializationMapEntry> sceneEntries;
     std::uint32_t sceneStorage = 0;
@@ -148,8 +152,7 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
     std::vector<vk::PipelineShaderStageCreateInfo> shaderStages = {
         {{}, vk::ShaderStageFlagBits::eVertex, *vert, "main", &vertSpec},
         {{}, vk::ShaderStageFlagBits::eFragment, *frag, "main", &fragSpec}};
-    if (geom)
-        shaderStages.push_back({{}, vk::ShaderStageFlagBits::eGeometry, **geom, "main"});
+    if (geom) shaderStages.push_back({{}, vk::ShaderStageFlagBits::eGeometry, **geom, "main"});
 
     const vk::VertexInputBindingDescription vertexBinding(0, sizeof(scene::RenderVertex),
                                                           vk::VertexInputRate::eVertex);
@@ -159,7 +162,8 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
         {2, 0, vk::Format::eR32G32Sfloat, offsetof(scene::RenderVertex, uv)},
         {3, 0, vk::Format::eR32G32B32A32Sfloat, offsetof(scene::RenderVertex, color)}};
     const vk::PipelineVertexInputStateCreateInfo vertexInput({}, vertexBinding, attributes);
-    const vk::PipelineInputAssemblyStateCreateInfo inputAssembly({}, vk::PrimitiveTopology::eTriangleList);
+    const vk::PipelineInputAssemblyStateCreateInfo inputAssembly(
+        {}, vk::PrimitiveTopology::eTriangleList);
     const vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
     vk::PipelineRasterizationStateCreateInfo rasterization;
     // The cull mode is set per draw (single-sided materials cull back faces); counter-
@@ -170,9 +174,8 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
         multisample.setSampleShadingEnable(VK_TRUE).setMinSampleShading(1.0f);
     vk::PipelineDepthStencilStateCreateInfo depthStencil;
     if (desc_.depth)
-        depthStencil.setDepthTestEnable(VK_TRUE)
-            .setDepthWriteEnable(VK_TRUE)
-            .setDepthCompareOp(vk::CompareOp::eLessOrEqual);
+        depthStencil.setDepthTestEnable(VK_TRUE).setDepthWriteEnable(VK_TRUE).setDepthCompareOp(
+            vk::CompareOp::eLessOrEqual);
     vk::PipelineColorBlendAttachmentState blendAttachment;
     blendAttachment.setColorWriteMask(vk::FlagTraits<vk::ColorComponentFlagBits>::allFlags);
     const vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, blendAttachment);
@@ -182,10 +185,9 @@ ForwardPipeline::ForwardPipeline(const vulkan::Context& ctx, const FramePlan& pl
     const vk::PipelineRenderingCreateInfo rendering(
         0, desc_.colorFormat, desc_.depth ? kForwardDepthFormat : vk::Format::eUndefined);
 
-    vk::GraphicsPipelineCreateInfo info({}, shaderStages, &vertexInput, &inputAssembly, nullptr,
-                                        &viewport, &rasterization, &multisample,
-                                        desc_.depth ? &depthStencil : nullptr, &blend,
-                                        &dynamicState, *layout_);
+    vk::GraphicsPipelineCreateInfo info(
+        {}, shaderStages, &vertexInput, &inputAssembly, nullptr, &viewport, &rasterization,
+        &multisample, desc_.depth ? &depthStencil : nullptr, &blend, &dynamicState, *layout_);
     info.setPNext(&rendering);
     pipeline_ = vk::raii::Pipeline(ctx.device(), ctx.pipelineCache(), info);
     ctx.name(pipeline_, name + " pipeline");
@@ -232,7 +234,8 @@ void ForwardPipeline::recordDraws(const vk::raii::CommandBuffer& cmd, std::uint3
     if (layerBase + layerCount > desc_.layers.size())
         throw RenderError(desc_.name + ": layers beyond the layer table");
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
-    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, {sceneSet_, layerSet_}, {});
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, {sceneSet_, layerSet_},
+                           {});
     if (desc_.shadows)
         cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, gpu::kShadowSet,
                                {desc_.shadows->forwardSet()}, {});
@@ -245,12 +248,12 @@ void ForwardPipeline::recordDraws(const vk::raii::CommandBuffer& cmd, std::uint3
         push.layerCount = std::min(gpu::kForwardMaxLayersPerDraw, layerCount - chunk);
         for (std::uint32_t d = 0; d < scene_->drawRecords.size(); ++d) {
             const scene::DrawRecord& draw = scene_->drawRecords[d];
-            if (draw.indexCount == 0)
-                continue;
+            if (draw.indexCount == 0) continue;
             push.draw = d;
             cmd.setCullMode(cullModeOf(draw));
-            push.layerTable =
-                desc_.drawTable.empty() ? 0u : desc_.drawTable[d] * std::uint32_t(desc_.layers.size());
+            push.layerTable = desc_.drawTable.empty()
+                                  ? 0u
+                                  : desc_.drawTable[d] * std::uint32_t(desc_.layers.size());
             if (posedBuffer_ && desc_.posedFirst[d] != ForwardPipelineDesc::kNotPosed) {
                 recordPosedDraw(cmd, stages, push, draw, desc_.posedFirst[d]);
                 continue;
@@ -321,14 +324,14 @@ void beginAttachmentWrites(const vk::raii::CommandBuffer& cmd, const vulkan::Ima
 }
 
 void beginDepthWrites(const vk::raii::CommandBuffer& cmd, const vulkan::Image& depth) {
-    vulkan::imageBarrier(cmd, depth,
-                         {.srcStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
-                          .srcAccess = Access::eDepthStencilAttachmentWrite,
-                          .oldLayout = vk::ImageLayout::eUndefined,
-                          .dstStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
-                          .dstAccess = Access::eDepthStencilAttachmentRead |
-                                       Access::eDepthStencilAttachmentWrite,
-                          .newLayout = vk::ImageLayout::eDepthAttachmentOptimal});
+    vulkan::imageBarrier(
+        cmd, depth,
+        {.srcStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+         .srcAccess = Access::eDepthStencilAttachmentWrite,
+         .oldLayout = vk::ImageLayout::eUndefined,
+         .dstStage = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
+         .dstAccess = Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite,
+         .newLayout = vk::ImageLayout::eDepthAttachmentOptimal});
 }
 
 } // namespace weave::render

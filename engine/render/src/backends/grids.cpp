@@ -36,9 +36,10 @@ scene::CameraMatrices sampleCamera(const GpuScene& scene, const FramePlan& plan,
 // Layer k of grid k; with `motion` (world-space motion from shutter open to a scene time),
 // the draw's vertices (uploaded at the shutter-open pose) are first carried to their pose at
 // sample k's moment, in camera-relative coordinates.
-std::vector<gpu::ForwardLayerGpu> gridLayers(
-    const sp::InterleavedTable& table, const GpuScene& scene, const FramePlan& plan,
-    glm::uvec2 guard, const std::function<glm::dmat4(double)>& motion = {}) {
+std::vector<gpu::ForwardLayerGpu> gridLayers(const sp::InterleavedTable& table,
+                                             const GpuScene& scene, const FramePlan& plan,
+                                             glm::uvec2 guard,
+                                             const std::function<glm::dmat4(double)>& motion = {}) {
     const glm::dvec3 origin = scene.matrices.origin;
     std::vector<gpu::ForwardLayerGpu> layers;
     layers.reserve(table.sampleCount());
@@ -85,8 +86,8 @@ void addPosedCopies(ForwardPipelineDesc& desc, const sp::InterleavedTable& table
 // rasteriser sees the same triangles as with the geometry shader's replication, and posing
 // a glTF character is cheap next to the frame (the Fox, 1728 vertices and 24 joints, for 64
 // layers: ~2.3 ms of CPU once per backend, measured here).
-void addMotion(ForwardPipelineDesc& desc, const sp::InterleavedTable& table,
-               const GpuScene& scene, const FramePlan& plan, glm::uvec2 guard) {
+void addMotion(ForwardPipelineDesc& desc, const sp::InterleavedTable& table, const GpuScene& scene,
+               const FramePlan& plan, glm::uvec2 guard) {
     if (!planHas(plan, "t")) return;
     desc.drawTable.assign(scene.drawRecords.size(), 0u);
     std::uint32_t moving = 0;
@@ -94,7 +95,9 @@ void addMotion(ForwardPipelineDesc& desc, const sp::InterleavedTable& table,
     for (std::size_t d = 0; d < scene.drawRecords.size(); ++d) {
         std::function<glm::dmat4(double)> motion;
         if (scene.drawMotion[d].moves()) {
-            motion = [&, d](double time) { return scene::motionBetween(scene.drawMotion[d], open, time); };
+            motion = [&, d](double time) {
+                return scene::motionBetween(scene.drawMotion[d], open, time);
+            };
         } else if (scene.animation) {
             const scene::Object& object = scene.animation->objects[scene.drawRecords[d].object];
             if (!scene::objectMoves(*scene.animation, object)) continue;
@@ -128,8 +131,8 @@ const sp::InterleavedTable& requireTable(const RenderSettings& settings, bool mu
 
 } // namespace
 
-GridsBackend::GridsBackend(const vulkan::Context& ctx, const FramePlan& plan,
-                           const GpuScene& scene, const RenderSettings& settings, bool multipass)
+GridsBackend::GridsBackend(const vulkan::Context& ctx, const FramePlan& plan, const GpuScene& scene,
+                           const RenderSettings& settings, bool multipass)
     : ctx_(ctx), plan_(plan), scene_(scene), table_(requireTable(settings, multipass)),
       multipass_(multipass) {
     const std::string name = multipass ? "multipass" : "grids";
@@ -155,21 +158,20 @@ GridsBackend::GridsBackend(const vulkan::Context& ctx, const FramePlan& plan,
                                     .arrayView = true},
                                    name + " sample buffer");
     if (plan.needsDepth)
-        depth_.emplace(vulkan::createImage(
-            ctx,
-            {.format = kForwardDepthFormat,
-             .extent = {gridWidth_, gridHeight_},
-             .layers = multipass ? 1u : layers_,
-             .usage = vk::ImageUsageFlagBits::eDepthStencilAttachment,
-             .arrayView = !multipass},
-            name + " depth"));
+        depth_.emplace(
+            vulkan::createImage(ctx,
+                                {.format = kForwardDepthFormat,
+                                 .extent = {gridWidth_, gridHeight_},
+                                 .layers = multipass ? 1u : layers_,
+                                 .usage = vk::ImageUsageFlagBits::eDepthStencilAttachment,
+                                 .arrayView = !multipass},
+                                name + " depth"));
     if (multipass) {
         for (std::uint32_t k = 0; k < layers_; ++k) {
             layerViews_.emplace_back(
-                ctx.device(),
-                vk::ImageViewCreateInfo({}, *samples_.image, vk::ImageViewType::e2D,
-                                        samples_.format, {},
-                                        {vk::ImageAspectFlagBits::eColor, 0, 1, k, 1}));
+                ctx.device(), vk::ImageViewCreateInfo(
+                                  {}, *samples_.image, vk::ImageViewType::e2D, samples_.format, {},
+                                  {vk::ImageAspectFlagBits::eColor, 0, 1, k, 1}));
             ctx.name(layerViews_.back(), name + " layer " + std::to_string(k));
         }
     }
@@ -186,15 +188,14 @@ GridsBackend::GridsBackend(const vulkan::Context& ctx, const FramePlan& plan,
     }
     pipeline_.emplace(ctx, plan, scene, std::move(desc));
     resolve_.emplace(ctx, table, plan.filter, plan.width, plan.height);
-    output_ = vulkan::createImage(ctx,
-                                  {.format = vk::Format::eR32G32B32A32Sfloat,
-                                   .extent = {std::uint32_t(plan.width), std::uint32_t(plan.height)},
-                                   .usage = vk::ImageUsageFlagBits::eStorage |
-                                            vk::ImageUsageFlagBits::eTransferSrc},
-                                  name + " output");
+    output_ = vulkan::createImage(
+        ctx,
+        {.format = vk::Format::eR32G32B32A32Sfloat,
+         .extent = {std::uint32_t(plan.width), std::uint32_t(plan.height)},
+         .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc},
+        name + " output");
     readback_.emplace(ctx, output_, name + " output");
-    if (ctx.has(vulkan::Feature::Timestamps))
-        timer_.emplace(ctx, 3, name + " timestamps");
+    if (ctx.has(vulkan::Feature::Timestamps)) timer_.emplace(ctx, 3, name + " timestamps");
 }
 
 ForwardPipelineDesc GridsBackend::pipelineDesc() const {
@@ -228,14 +229,13 @@ void GridsBackend::record(const vk::raii::CommandBuffer& cmd) {
     beginAttachmentWrites(cmd, samples_, depth_ ? &*depth_ : nullptr);
     const vk::Rect2D area({0, 0}, {gridWidth_, gridHeight_});
     const vk::RenderingAttachmentInfo depthClear(
-        depth_ ? *depth_->view : vk::ImageView{}, vk::ImageLayout::eDepthAttachmentOptimal, {},
-        {}, {}, vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eDontCare,
+        depth_ ? *depth_->view : vk::ImageView{}, vk::ImageLayout::eDepthAttachmentOptimal, {}, {},
+        {}, vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eDontCare,
         vk::ClearDepthStencilValue(1.0f, 0));
     const auto pass = [&](vk::ImageView colorView, std::uint32_t layerCount) {
-        const vk::RenderingAttachmentInfo color(colorView, vk::ImageLayout::eColorAttachmentOptimal,
-                                                {}, {}, {}, vk::AttachmentLoadOp::eClear,
-                                                vk::AttachmentStoreOp::eStore,
-                                                backgroundClear(scene_));
+        const vk::RenderingAttachmentInfo color(
+            colorView, vk::ImageLayout::eColorAttachmentOptimal, {}, {}, {},
+            vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore, backgroundClear(scene_));
         vk::RenderingInfo info({}, area, layerCount, 0, color, depth_ ? &depthClear : nullptr);
         cmd.beginRendering(info);
         cmd.setViewport(0, forwardViewport({gridWidth_, gridHeight_}, guard_));
@@ -254,12 +254,10 @@ void GridsBackend::record(const vk::raii::CommandBuffer& cmd) {
             cmd.endRendering();
         }
     }
-    if (timer_)
-        timer_->write(cmd, Stage::eAllCommands);
+    if (timer_) timer_->write(cmd, Stage::eAllCommands);
     recordSamplesRendered(cmd, samples_);
     resolve_->record(cmd, samples_, output_);
-    if (timer_)
-        timer_->write(cmd, Stage::eAllCommands);
+    if (timer_) timer_->write(cmd, Stage::eAllCommands);
     readback_->record(cmd, vk::ImageLayout::eGeneral);
 }
 
@@ -268,7 +266,8 @@ FrameResult GridsBackend::renderFrame() {
                           [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
     FrameResult result = resolvedFrameResult(*readback_, timer_ ? &*timer_ : nullptr, *resolve_);
     const std::uint64_t texels = std::uint64_t{gridWidth_} * gridHeight_ * layers_;
-    result.cost.primitives = pipeline_->primitives(layers_) + (shadows_ ? shadows_->primitives() : 0);
+    result.cost.primitives =
+        pipeline_->primitives(layers_) + (shadows_ ? shadows_->primitives() : 0);
     result.cost.candidatesTested = texels; // every grid texel is one coverage test
     // Estimated as one shading per grid texel (ignores overdraw and empty texels): lavapipe's
     // pipeline-statistics query counts fragment invocations in whole blocks (144 for 55
@@ -278,7 +277,8 @@ FrameResult GridsBackend::renderFrame() {
 }
 
 std::vector<float> GridsBackend::downloadSampleBuffer() const {
-    return vulkan::fromBytes<float>(vulkan::downloadImage(ctx_, samples_, vk::ImageLayout::eGeneral));
+    return vulkan::fromBytes<float>(
+        vulkan::downloadImage(ctx_, samples_, vk::ImageLayout::eGeneral));
 }
 
 std::unique_ptr<Backend> makeGridsBackend(const vulkan::Context& ctx, const FramePlan& plan,

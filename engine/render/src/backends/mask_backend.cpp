@@ -34,15 +34,16 @@ namespace {
 std::optional<sp::InterleavedTable> requireTable(const vulkan::Context& ctx,
                                                  const RenderSettings& settings) {
     for (const vulkan::Feature needed :
-         {vulkan::Feature::ShaderInt64,
-          vulkan::Feature::BufferInt64Atomics, vulkan::Feature::FragmentStoresAndAtomics,
-          vulkan::Feature::ComputeSubgroupArithmetic, vulkan::Feature::FragmentSubgroupArithmetic})
+         {vulkan::Feature::ShaderInt64, vulkan::Feature::BufferInt64Atomics,
+          vulkan::Feature::FragmentStoresAndAtomics, vulkan::Feature::ComputeSubgroupArithmetic,
+          vulkan::Feature::FragmentSubgroupArithmetic})
         if (!ctx.has(needed))
             throw RenderError("backend mask needs " + std::string(vulkan::featureName(needed)) +
                               ", which " + ctx.info().name + " lacks: use --backend grids");
     if (settings.random) return std::nullopt;
     if (!settings.table)
-        throw RenderError("backend mask needs an interleaved table (--pattern) or the random pattern");
+        throw RenderError(
+            "backend mask needs an interleaved table (--pattern) or the random pattern");
     if (!settings.table->dims.onlyXY())
         throw RenderError("backend mask serves xy tables only; table " + settings.table->name +
                           " has dims " + settings.table->dims.shortName() +
@@ -86,7 +87,8 @@ MaskTables buildMaskTables(const sp::InterleavedTable& table,
         if (e.layer != masks.indices[i] || e.pixelDx != 0 || e.pixelDy != 0 || e.texelDx != 0 ||
             e.texelDy != 0)
             throw RenderError("backend mask: the gather list of " + table.name + " with filter " +
-                              resolveWith->name() + " reaches beyond its pixel; cannot resolve "
+                              resolveWith->name() +
+                              " reaches beyond its pixel; cannot resolve "
                               "in shade");
         tables.samples[i].weight = e.weight;
     }
@@ -109,8 +111,8 @@ std::vector<MaskBand> chooseBands(const vulkan::Context& ctx, const FramePlan& p
 // The whole of `buffer` as a texel buffer of `format` (the shaders' usamplerBuffer).
 vk::raii::BufferView texelView(const vulkan::Context& ctx, const vulkan::Buffer& buffer,
                                vk::Format format, std::string_view name) {
-    vk::raii::BufferView view(ctx.device(),
-                              vk::BufferViewCreateInfo({}, *buffer.buffer, format, 0, VK_WHOLE_SIZE));
+    vk::raii::BufferView view(
+        ctx.device(), vk::BufferViewCreateInfo({}, *buffer.buffer, format, 0, VK_WHOLE_SIZE));
     ctx.name(view, name);
     return view;
 }
@@ -140,23 +142,23 @@ struct MaskBackend::Impl {
     const GpuScene& scene;
     RenderSettings settings;
     std::optional<sp::InterleavedTable> table; // or settings.random
-    bool resolveInShade; // the plan's: no sample buffer, no gather resolve
-    bool needsDepth;     // the plan's: else the last drawn triangle wins
+    bool resolveInShade;                       // the plan's: no sample buffer, no gather resolve
+    bool needsDepth;                           // the plan's: else the last drawn triangle wins
     int lattice;
-    std::uint32_t slots; // coverage slots per pixel: the largest mask
-    std::uint32_t tileWidth;  // 1x1 for random: sample s of pixel p in layer s, texel p
+    std::uint32_t slots;     // coverage slots per pixel: the largest mask
+    std::uint32_t tileWidth; // 1x1 for random: sample s of pixel p in layer s, texel p
     std::uint32_t tileHeight;
     std::vector<MaskBand> bands;
     std::vector<std::uint32_t> rowStrides; // each band's shadeRowStride (shade pass order)
-    float snap;              // 2^subPixelPrecisionBits
+    float snap;                            // 2^subPixelPrecisionBits
 
-    vulkan::Image setupTable; // setup.comp's planes (maskSetupExtent)
-    std::uint32_t setupWidth; // triangles per row
-    vulkan::Buffer coverage;  // the largest band's slots (mask_interop.h)
+    vulkan::Image setupTable;                    // setup.comp's planes (maskSetupExtent)
+    std::uint32_t setupWidth;                    // triangles per row
+    vulkan::Buffer coverage;                     // the largest band's slots (mask_interop.h)
     vk::raii::BufferView coverageView = nullptr; // the shade pass's R32G32_UINT view of it
-    vulkan::Buffer coverageSetup; // setup.comp's coverage set-up (mask_interop.h)
+    vulkan::Buffer coverageSetup;                // setup.comp's coverage set-up (mask_interop.h)
     vk::raii::BufferView coverageSetupView = nullptr; // R32G32B32A32_UINT
-    std::optional<vulkan::Image> sampleBuffer; // unless resolveInShade
+    std::optional<vulkan::Image> sampleBuffer;        // unless resolveInShade
     vulkan::Image output;
     std::optional<OutputReadback> readback;
     vulkan::Buffer cells;
@@ -198,20 +200,18 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
       slots(table ? maskSlots(*table) : static_cast<std::uint32_t>(rs.random->spp)),
       tileWidth(table ? static_cast<std::uint32_t>(table->tileWidth) : 1u),
       tileHeight(table ? static_cast<std::uint32_t>(table->tileHeight) : 1u),
-      bands(chooseBands(c, plan, rs, slots, options)),
-      rowStrides(shadeRowStrides(bands)),
-      snap(std::ldexp(1.0f, static_cast<int>(
-                                c.physicalDevice().getProperties().limits.subPixelPrecisionBits))),
+      bands(chooseBands(c, plan, rs, slots, options)), rowStrides(shadeRowStrides(bands)),
+      snap(std::ldexp(
+          1.0f, static_cast<int>(c.physicalDevice().getProperties().limits.subPixelPrecisionBits))),
       setupWidth(maskSetupExtent(s.triangleCount, c.info().limits.maxImageDimension2D).width),
       coveragePipeline(mask::makeCoveragePipeline(c, s, plan.materials.alphaMask,
                                                   rs.random ? &*rs.random : nullptr)),
       setupPipeline(mask::makeSetupPipeline(c, s, resolveInShade)),
-      shadePipeline(mask::makeShadePipeline(
-          c, s,
-          {.perPixel = rs.shading == ShadingRate::PerPixel,
-           .random = rs.random ? &*rs.random : nullptr,
-           .resolve = resolveInShade,
-           .hdrRobust = rs.filter.hdrRobust})),
+      shadePipeline(mask::makeShadePipeline(c, s,
+                                            {.perPixel = rs.shading == ShadingRate::PerPixel,
+                                             .random = rs.random ? &*rs.random : nullptr,
+                                             .resolve = resolveInShade,
+                                             .hdrRobust = rs.filter.hdrRobust})),
       pool(c, poolBindings(coveragePipeline, s, resolveInShade), 2, "mask sets") {
     if (!table)
         randomResolve.emplace(c, *rs.random, rs.filter, rs.width, rs.height);
@@ -236,34 +236,39 @@ MaskBackend::Impl::Impl(const vulkan::Context& c, const FramePlan& plan, const G
             4 * sizeof(std::uint32_t),
         vk::BufferUsageFlagBits::eStorageTexelBuffer | vk::BufferUsageFlagBits::eUniformTexelBuffer,
         vulkan::MemoryUse::DeviceLocal, "mask.coverage setup");
-    coverageSetupView = texelView(ctx, coverageSetup, vk::Format::eR32G32B32A32Uint,
-                                  "mask.coverage setup view");
+    coverageSetupView =
+        texelView(ctx, coverageSetup, vk::Format::eR32G32B32A32Uint, "mask.coverage setup view");
     using Usage = vk::ImageUsageFlagBits;
     setupTable = vulkan::createImage(
-        ctx, {.format = vk::Format::eR32G32B32A32Sfloat,
-              .extent = maskSetupExtent(s.triangleCount, ctx.info().limits.maxImageDimension2D),
-              .usage = Usage::eStorage | Usage::eSampled},
+        ctx,
+        {.format = vk::Format::eR32G32B32A32Sfloat,
+         .extent = maskSetupExtent(s.triangleCount, ctx.info().limits.maxImageDimension2D),
+         .usage = Usage::eStorage | Usage::eSampled},
         "mask.setup table");
     const auto gridW = (static_cast<std::uint32_t>(rs.width) + tileWidth - 1) / tileWidth;
     const auto gridH = (static_cast<std::uint32_t>(rs.height) + tileHeight - 1) / tileHeight;
     if (!resolveInShade)
         sampleBuffer = vulkan::createImage(
-            ctx, {.format = vk::Format::eR32G32B32A32Sfloat, .extent = {gridW, gridH},
-                  .layers = static_cast<std::uint32_t>(table ? table->sampleCount() : rs.random->spp),
-                  .usage = Usage::eStorage | Usage::eTransferSrc, .arrayView = true},
+            ctx,
+            {.format = vk::Format::eR32G32B32A32Sfloat,
+             .extent = {gridW, gridH},
+             .layers = static_cast<std::uint32_t>(table ? table->sampleCount() : rs.random->spp),
+             .usage = Usage::eStorage | Usage::eTransferSrc,
+             .arrayView = true},
             "mask.samples");
     output = vulkan::createImage(
-        ctx, {.format = vk::Format::eR32G32B32A32Sfloat,
-              .extent = {static_cast<std::uint32_t>(rs.width), static_cast<std::uint32_t>(rs.height)},
-              .usage = Usage::eStorage | Usage::eTransferSrc},
+        ctx,
+        {.format = vk::Format::eR32G32B32A32Sfloat,
+         .extent = {static_cast<std::uint32_t>(rs.width), static_cast<std::uint32_t>(rs.height)},
+         .usage = Usage::eStorage | Usage::eTransferSrc},
         "mask.output");
     readback.emplace(ctx, output, "mask.output");
     setupSampler = vk::raii::Sampler(
-        ctx.device(), vk::SamplerCreateInfo({}, vk::Filter::eNearest, vk::Filter::eNearest,
-                                            vk::SamplerMipmapMode::eNearest,
-                                            vk::SamplerAddressMode::eClampToEdge,
-                                            vk::SamplerAddressMode::eClampToEdge,
-                                            vk::SamplerAddressMode::eClampToEdge));
+        ctx.device(),
+        vk::SamplerCreateInfo({}, vk::Filter::eNearest, vk::Filter::eNearest,
+                              vk::SamplerMipmapMode::eNearest, vk::SamplerAddressMode::eClampToEdge,
+                              vk::SamplerAddressMode::eClampToEdge,
+                              vk::SamplerAddressMode::eClampToEdge));
     ctx.name(setupSampler, "mask.setup sampler");
     upload(table ? buildMaskTables(*table, resolveInShade ? std::optional(rs.filter) : std::nullopt)
                  : randomMaskTables(*rs.random));
@@ -330,15 +335,16 @@ void MaskBackend::Impl::recordSetup(const vk::raii::CommandBuffer& cmd) {
                            .dstStage = Stage::eComputeShader,
                            .dstAccess = Access::eShaderStorageWrite});
     vulkan::imageBarrier(cmd, setupTable,
-                         {.srcStage = Stage::eComputeShader, .srcAccess = {},
+                         {.srcStage = Stage::eComputeShader,
+                          .srcAccess = {},
                           .oldLayout = Layout::eUndefined,
                           .dstStage = Stage::eComputeShader,
                           .dstAccess = Access::eShaderStorageWrite,
                           .newLayout = Layout::eGeneral});
     if (scene.triangleCount > 0) {
         setupPipeline.bind(cmd, shadeSet);
-        setupPipeline.push(cmd, gpu::MaskSetupPush{
-                                    scene.matrices.viewProjF(),
+        setupPipeline.push(
+            cmd, gpu::MaskSetupPush{scene.matrices.viewProjF(),
                                     {scene.triangleCount,
                                      static_cast<std::uint32_t>(scene.drawRecords.size()),
                                      setupWidth, 0u},
@@ -379,8 +385,8 @@ void MaskBackend::Impl::recordBand(const vk::raii::CommandBuffer& cmd, const Mas
     // No attachments: the fragments only test samples and write the coverage slots. The
     // viewport is the screen for every band (the band is the render area and scissor), so
     // every band sees the same snapped triangles.
-    const vk::Rect2D area({band.x, band.y},
-                          {static_cast<std::uint32_t>(band.width), static_cast<std::uint32_t>(band.height)});
+    const vk::Rect2D area({band.x, band.y}, {static_cast<std::uint32_t>(band.width),
+                                             static_cast<std::uint32_t>(band.height)});
     cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, {}, nullptr));
     cmd.setViewport(0, vk::Viewport(0, 0, float(settings.width), float(settings.height), 0, 1));
     cmd.setScissor(0, area);
@@ -425,11 +431,13 @@ void MaskBackend::Impl::recordBand(const vk::raii::CommandBuffer& cmd, const Mas
     shade.slots = {slots, 0u, 0u, 0u};
     shade.order = {rowStride, 0u, 0u, 0u};
     shade.background = glm::vec4(scene.background, 1.0f);
-    shade.screen = {float(settings.width), float(settings.height), float(lattice), float(1.0 / lattice)};
+    shade.screen = {float(settings.width), float(settings.height), float(lattice),
+                    float(1.0 / lattice)};
     shade.band = {static_cast<std::uint32_t>(band.x), static_cast<std::uint32_t>(band.y),
                   static_cast<std::uint32_t>(band.width), static_cast<std::uint32_t>(band.height)};
     shade.tile = {tileWidth, tileHeight, setupWidth,
-                  settings.shadingCost == ShadingCost::Expensive ? kExpensiveShadingIterations : 0u};
+                  settings.shadingCost == ShadingCost::Expensive ? kExpensiveShadingIterations
+                                                                 : 0u};
     shadePipeline.push(cmd, shade);
     cmd.dispatch(groupsX, groupsY, 1);
 }
@@ -448,7 +456,8 @@ void MaskBackend::Impl::recordFrame(const vk::raii::CommandBuffer& cmd) {
     // The last frame's resolve read the sample buffer (or its readback the output, which the
     // shade passes write when they resolve): wait for it, then discard it.
     vulkan::imageBarrier(cmd, sampleBuffer ? *sampleBuffer : output,
-                         {.srcStage = Stage::eComputeShader | Stage::eCopy, .srcAccess = {},
+                         {.srcStage = Stage::eComputeShader | Stage::eCopy,
+                          .srcAccess = {},
                           .oldLayout = Layout::eUndefined,
                           .dstStage = Stage::eComputeShader,
                           .dstAccess = Access::eShaderStorageWrite,
@@ -456,12 +465,11 @@ void MaskBackend::Impl::recordFrame(const vk::raii::CommandBuffer& cmd) {
     recordSetup(cmd);
     for (std::size_t i = 0; i < bands.size(); ++i) {
         if (i > 0) // bands write disjoint texels of the sample buffer; order them anyway
-            vulkan::memoryBarrier(cmd, {.srcStage = Stage::eComputeShader,
-                                        .srcAccess = Access::eShaderStorageWrite |
-                                                     Access::eShaderStorageRead,
-                                        .dstStage = Stage::eComputeShader,
-                                        .dstAccess = Access::eShaderStorageWrite |
-                                                     Access::eShaderStorageRead});
+            vulkan::memoryBarrier(
+                cmd, {.srcStage = Stage::eComputeShader,
+                      .srcAccess = Access::eShaderStorageWrite | Access::eShaderStorageRead,
+                      .dstStage = Stage::eComputeShader,
+                      .dstAccess = Access::eShaderStorageWrite | Access::eShaderStorageRead});
         recordBand(cmd, bands[i], rowStrides[i]);
     }
     if (sampleBuffer)
@@ -509,16 +517,18 @@ FrameResult MaskBackend::renderFrame() {
         result.timings.resolveMs = result.timings.totalMs - result.timings.rasterMs;
     }
     result.cost.primitives = m.scene.triangleCount;
-    const std::vector<std::uint32_t> maskCounters = vulkan::fromBytes<std::uint32_t>(m.counters.bytes());
+    const std::vector<std::uint32_t> maskCounters =
+        vulkan::fromBytes<std::uint32_t>(m.counters.bytes());
     // Every coverage fragment tests its pixel's whole mask (words 4 and 5: one uint64).
-    result.cost.candidatesTested = std::uint64_t(maskCounters[4]) | (std::uint64_t(maskCounters[5]) << 32);
+    result.cost.candidatesTested =
+        std::uint64_t(maskCounters[4]) | (std::uint64_t(maskCounters[5]) << 32);
     result.cost.samplesShaded = maskCounters[0];
     if (m.resolveInShade) {
         // The samples stay in the shade pass; it reads the masks with their weights and
         // writes the image.
         result.cost.resolveBytesRead = m.cells.size + m.samples.size;
-        result.cost.resolveBytesWritten = std::uint64_t(m.settings.width) *
-                                          std::uint64_t(m.settings.height) * 4 * sizeof(float);
+        result.cost.resolveBytesWritten =
+            std::uint64_t(m.settings.width) * std::uint64_t(m.settings.height) * 4 * sizeof(float);
         result.nanSamples = maskCounters[1];
         result.emptyPixels = maskCounters[2];
         return result;
@@ -540,10 +550,11 @@ resolve::SampleBuffer MaskBackend::downloadSampleBuffer() const {
         throw RenderError("backend mask: this frame resolved in the shade pass and kept no "
                           "sample buffer (MaskResolve::SampleBuffer keeps one)");
     resolve::SampleBuffer buffer =
-        m.table ? resolve::SampleBuffer::zeros(*m.table, m.settings.width, m.settings.height)
-                : resolve::randomSampleBuffer(*m.settings.random, m.settings.width, m.settings.height);
-    buffer.rgba = vulkan::fromBytes<float>(
-        vulkan::downloadImage(m.ctx, *m.sampleBuffer, Layout::eGeneral));
+        m.table
+            ? resolve::SampleBuffer::zeros(*m.table, m.settings.width, m.settings.height)
+            : resolve::randomSampleBuffer(*m.settings.random, m.settings.width, m.settings.height);
+    buffer.rgba =
+        vulkan::fromBytes<float>(vulkan::downloadImage(m.ctx, *m.sampleBuffer, Layout::eGeneral));
     return buffer;
 }
 
@@ -562,8 +573,8 @@ void MaskBackend::setTable(const sp::InterleavedTable& next) {
     if (next.subPixelBits != current.subPixelBits) refuse("its sub-pixel bits differ");
     if (!(next.dims == current.dims)) refuse("its dims differ");
     sp::validate(next, next.name);
-    const MaskTables tables = buildMaskTables(
-        next, m.resolveInShade ? std::optional(m.settings.filter) : std::nullopt);
+    const MaskTables tables =
+        buildMaskTables(next, m.resolveInShade ? std::optional(m.settings.filter) : std::nullopt);
     if (tables.offsets != sp::buildCellMasks(current).offsets)
         refuse("its cells' sample counts differ");
     if (!m.resolveInShade) // the gather lists' weights follow the positions
@@ -574,7 +585,9 @@ void MaskBackend::setTable(const sp::InterleavedTable& next) {
     m.settings.table = next;
 }
 
-const std::vector<MaskBand>& MaskBackend::bands() const { return impl_->bands; }
+const std::vector<MaskBand>& MaskBackend::bands() const {
+    return impl_->bands;
+}
 
 std::unique_ptr<Backend> makeMaskBackend(const vulkan::Context& ctx, const FramePlan& plan,
                                          const GpuScene& scene, const RenderSettings& settings) {

@@ -40,7 +40,9 @@ std::vector<std::pair<int, int>> split(int total, int count) {
     return pieces;
 }
 
-int ceilDiv(std::uint64_t a, std::uint64_t b) { return static_cast<int>((a + b - 1) / b); }
+int ceilDiv(std::uint64_t a, std::uint64_t b) {
+    return static_cast<int>((a + b - 1) / b);
+}
 
 } // namespace
 
@@ -65,8 +67,7 @@ std::vector<MaskBand> planMaskBands(int width, int height, std::uint32_t maxDime
 
     std::vector<MaskBand> bands;
     for (const auto& [y, h] : split(height, rows))
-        for (const auto& [x, w] : split(width, columns))
-            bands.push_back({x, y, w, h});
+        for (const auto& [x, w] : split(width, columns)) bands.push_back({x, y, w, h});
     return bands;
 }
 

@@ -12,8 +12,8 @@ namespace weave::render::mask {
 
 namespace {
 
-// Specialization constants: the scene's real texture slots (slotCount), one pass-own bool, and for the
-// shade pass of the random scheme its pattern (mask_interop.h's ids), and whatever add()
+// Specialization constants: the scene's real texture slots (slotCount), one pass-own bool, and for
+// the shade pass of the random scheme its pattern (mask_interop.h's ids), and whatever add()
 // appends. 32-bit values each.
 struct Specialization {
     std::vector<vk::SpecializationMapEntry> entries;
@@ -47,9 +47,10 @@ struct Specialization {
 // materials, common/materials.glsl) or the normal (Lambert lighting): the shade pass fetches
 // those planes only then (mask_interop.h).
 bool readsVertexColour(const GpuScene& scene) {
-    return std::any_of(scene.materialRecords.begin(), scene.materialRecords.end(), [](const gpu::MaterialGpu& m) {
-        return m.kind == gpu::kMaterialVertexColor || m.kind == gpu::kMaterialTexture;
-    });
+    return std::any_of(
+        scene.materialRecords.begin(), scene.materialRecords.end(), [](const gpu::MaterialGpu& m) {
+            return m.kind == gpu::kMaterialVertexColor || m.kind == gpu::kMaterialTexture;
+        });
 }
 
 // The material kinds the scene has, bit k for kind k (kSceneMaterialKindsSpecId).
@@ -60,8 +61,9 @@ std::uint32_t materialKinds(const GpuScene& scene) {
 }
 
 bool readsNormal(const GpuScene& scene) {
-    return std::any_of(scene.materialRecords.begin(), scene.materialRecords.end(),
-                       [](const gpu::MaterialGpu& m) { return m.lighting == gpu::kLightingLambert; });
+    return std::any_of(
+        scene.materialRecords.begin(), scene.materialRecords.end(),
+        [](const gpu::MaterialGpu& m) { return m.lighting == gpu::kLightingLambert; });
 }
 
 // One coverage pipeline: with `alphaTest` its fragment stage evaluates alpha masks.
@@ -70,7 +72,7 @@ vk::raii::Pipeline makeCoverageVariant(const vulkan::Context& ctx, const GpuScen
                                        const resolve::RandomPattern* random) {
     using Stage = vk::ShaderStageFlagBits;
     const vk::raii::ShaderModule vert = vulkan::makeShaderModule(ctx, "mask/coverage.vert");
-    const char* fragName = !alphaTest                  ? "mask/coverage.frag"
+    const char* fragName = !alphaTest                 ? "mask/coverage.frag"
                            : scene.textureCount() > 0 ? "mask/coverage_alpha_textured.frag"
                                                       : "mask/coverage_alpha.frag";
     const vk::raii::ShaderModule frag = vulkan::makeShaderModule(ctx, fragName);
@@ -111,8 +113,10 @@ CoveragePipeline makeCoveragePipeline(const vulkan::Context& ctx, const GpuScene
     CoveragePipeline result;
     result.bindings = sceneBindings(Stage::eVertex | Stage::eFragment, scene.textureCount());
     result.bindings.push_back({gpu::kMaskCoverageBinding, Type::eStorageBuffer, Stage::eFragment});
-    result.bindings.push_back({gpu::kMaskCellsBinding, Type::eUniformTexelBuffer, Stage::eFragment});
-    result.bindings.push_back({gpu::kMaskSamplesBinding, Type::eUniformTexelBuffer, Stage::eFragment});
+    result.bindings.push_back(
+        {gpu::kMaskCellsBinding, Type::eUniformTexelBuffer, Stage::eFragment});
+    result.bindings.push_back(
+        {gpu::kMaskSamplesBinding, Type::eUniformTexelBuffer, Stage::eFragment});
     result.bindings.push_back({gpu::kMaskCountersBinding, Type::eStorageBuffer, Stage::eFragment});
     result.bindings.push_back({gpu::kMaskCoverageSetupBinding, Type::eUniformTexelBuffer,
                                Stage::eVertex | Stage::eFragment});
@@ -153,10 +157,10 @@ vulkan::ComputePipeline makeShadePipeline(const vulkan::Context& ctx, const GpuS
     specialization.add(gpu::kMaskNormalSpecId, readsNormal(scene) ? 1u : 0u);
     specialization.add(gpu::kSceneMaterialKindsSpecId, materialKinds(scene));
     const bool textured = scene.textureCount() > 0;
-    const char* shader = variant.resolve ? (textured ? "mask/shade_resolve_textured.comp"
-                                                     : "mask/shade_resolve.comp")
-                                         : (textured ? "mask/shade_textured.comp"
-                                                     : "mask/shade.comp");
+    const char* shader =
+        variant.resolve
+            ? (textured ? "mask/shade_resolve_textured.comp" : "mask/shade_resolve.comp")
+            : (textured ? "mask/shade_textured.comp" : "mask/shade.comp");
     return vulkan::makeComputePipeline(
         ctx,
         {.shader = shader,

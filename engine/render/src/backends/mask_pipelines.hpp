@@ -39,7 +39,7 @@ CoveragePipeline makeCoveragePipeline(const vulkan::Context& ctx, const GpuScene
 std::vector<vulkan::DescriptorBinding> shadeBindings(const GpuScene& scene, bool resolve);
 
 struct ShadeVariant {
-    bool perPixel = false;                         // ShadingRate::PerPixel
+    bool perPixel = false;                          // ShadingRate::PerPixel
     const resolve::RandomPattern* random = nullptr; // the random scheme (samples from the hash)
     bool resolve = false;   // the plan's resolveInShade: shade_resolve*.comp
     bool hdrRobust = false; // with resolve: the filter's HDR-robust weights

@@ -54,14 +54,17 @@ RandomResolve::RandomResolve(const vulkan::Context& ctx, const resolve::RandomPa
 
 void RandomResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Image& sampleBuffer,
                            const vulkan::Image& output) {
-    const vk::Extent2D extent(static_cast<std::uint32_t>(width_), static_cast<std::uint32_t>(height_));
+    const vk::Extent2D extent(static_cast<std::uint32_t>(width_),
+                              static_cast<std::uint32_t>(height_));
     if (sampleBuffer.format != vk::Format::eR32G32B32A32Sfloat ||
-        sampleBuffer.layers != static_cast<std::uint32_t>(pattern_.spp) || sampleBuffer.extent != extent)
-        throw RenderError("RandomResolve: the sample buffer is not " + std::to_string(pattern_.spp) +
-                          " RGBA32F layers of " + std::to_string(width_) + "x" + std::to_string(height_));
+        sampleBuffer.layers != static_cast<std::uint32_t>(pattern_.spp) ||
+        sampleBuffer.extent != extent)
+        throw RenderError("RandomResolve: the sample buffer is not " +
+                          std::to_string(pattern_.spp) + " RGBA32F layers of " +
+                          std::to_string(width_) + "x" + std::to_string(height_));
     if (output.format != vk::Format::eR32G32B32A32Sfloat || output.extent != extent)
-        throw RenderError("RandomResolve: the output is not RGBA32F " + std::to_string(width_) + "x" +
-                          std::to_string(height_));
+        throw RenderError("RandomResolve: the output is not RGBA32F " + std::to_string(width_) +
+                          "x" + std::to_string(height_));
     vulkan::DescriptorWriter(set_)
         .storageImage(gpu::kRandomSamplesBinding, sampleBuffer)
         .storageImage(gpu::kRandomOutputBinding, output)
@@ -74,7 +77,8 @@ void RandomResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Ima
     push.size = {width_, height_};
     push.reach = static_cast<std::uint32_t>(resolve::randomResolveReach(filter_));
     push.filterKind = static_cast<std::uint32_t>(filter_.kind);
-    push.pattern = {static_cast<std::uint32_t>(pattern_.spp), static_cast<std::uint32_t>(pattern_.strataX),
+    push.pattern = {static_cast<std::uint32_t>(pattern_.spp),
+                    static_cast<std::uint32_t>(pattern_.strataX),
                     static_cast<std::uint32_t>(pattern_.strataY),
                     static_cast<std::uint32_t>(pattern_.lattice())};
     push.seed = pattern_.seed;
@@ -85,10 +89,13 @@ void RandomResolve::record(const vk::raii::CommandBuffer& cmd, const vulkan::Ima
     recordResolveEnd(cmd, counters_, output);
 }
 
-ResolveCounters RandomResolve::readCounters() const { return readResolveCounters(counters_); }
+ResolveCounters RandomResolve::readCounters() const {
+    return readResolveCounters(counters_);
+}
 
 std::uint64_t RandomResolve::bytesRead() const {
-    return std::uint64_t(width_) * std::uint64_t(height_) * std::uint64_t(pattern_.spp) * kTexelBytes;
+    return std::uint64_t(width_) * std::uint64_t(height_) * std::uint64_t(pattern_.spp) *
+           kTexelBytes;
 }
 
 std::uint64_t RandomResolve::bytesWritten() const {

@@ -44,19 +44,22 @@ public:
         const vk::ImageUsageFlags colorUsage =
             vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eTransferSrc;
         requireFourSamples(ctx, kColorFormat, colorUsage, "colour format");
-        color_ = vulkan::createImage(
-            ctx, {.format = kColorFormat, .extent = {size_.x, size_.y}, .samples = kSamples, .usage = colorUsage},
-            "msaa colour");
+        color_ = vulkan::createImage(ctx,
+                                     {.format = kColorFormat,
+                                      .extent = {size_.x, size_.y},
+                                      .samples = kSamples,
+                                      .usage = colorUsage},
+                                     "msaa colour");
         if (plan.needsDepth) {
-            requireFourSamples(ctx, kForwardDepthFormat, vk::ImageUsageFlagBits::eDepthStencilAttachment,
-                               "depth format");
-            depth_.emplace(vulkan::createImage(
-                ctx,
-                {.format = kForwardDepthFormat,
-                 .extent = {size_.x, size_.y},
-                 .samples = kSamples,
-                 .usage = vk::ImageUsageFlagBits::eDepthStencilAttachment},
-                "msaa depth"));
+            requireFourSamples(ctx, kForwardDepthFormat,
+                               vk::ImageUsageFlagBits::eDepthStencilAttachment, "depth format");
+            depth_.emplace(
+                vulkan::createImage(ctx,
+                                    {.format = kForwardDepthFormat,
+                                     .extent = {size_.x, size_.y},
+                                     .samples = kSamples,
+                                     .usage = vk::ImageUsageFlagBits::eDepthStencilAttachment},
+                                    "msaa depth"));
         }
         resolved_ = vulkan::createImage(
             ctx,
@@ -71,14 +74,14 @@ public:
                                               .depth = plan.needsDepth,
                                               .perSampleShading = true,
                                               .layers = {layer()}});
-        if (ctx.has(vulkan::Feature::Timestamps))
-            timer_.emplace(ctx, 3, "msaa timestamps");
+        if (ctx.has(vulkan::Feature::Timestamps)) timer_.emplace(ctx, 3, "msaa timestamps");
     }
 
     BackendKind kind() const override { return BackendKind::Msaa; }
 
     FrameResult renderFrame() override {
-        vulkan::submitAndWait(ctx_, "msaa frame", [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
+        vulkan::submitAndWait(ctx_, "msaa frame",
+                              [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
         FrameResult result;
         result.image = readback_->read();
         if (timer_) result.timings = threeStampTimings(timer_->readMilliseconds());
@@ -111,8 +114,7 @@ private:
             timer_->write(cmd, Stage::eTopOfPipe);
         }
         pipeline_->recordClearedPass(cmd, color_, depth_ ? &*depth_ : nullptr, {size_.x, size_.y});
-        if (timer_)
-            timer_->write(cmd, Stage::eAllCommands);
+        if (timer_) timer_->write(cmd, Stage::eAllCommands);
 
         vulkan::imageBarrier(cmd, color_,
                              {.srcStage = Stage::eColorAttachmentOutput,
@@ -129,9 +131,10 @@ private:
                               .dstAccess = Access::eTransferWrite,
                               .newLayout = vk::ImageLayout::eTransferDstOptimal});
         const vk::ImageSubresourceLayers layer(vk::ImageAspectFlagBits::eColor, 0, 0, 1);
-        cmd.resolveImage(*color_.image, vk::ImageLayout::eTransferSrcOptimal, *resolved_.image,
-                         vk::ImageLayout::eTransferDstOptimal,
-                         vk::ImageResolve(layer, {0, 0, 0}, layer, {0, 0, 0}, {size_.x, size_.y, 1}));
+        cmd.resolveImage(
+            *color_.image, vk::ImageLayout::eTransferSrcOptimal, *resolved_.image,
+            vk::ImageLayout::eTransferDstOptimal,
+            vk::ImageResolve(layer, {0, 0, 0}, layer, {0, 0, 0}, {size_.x, size_.y, 1}));
         vulkan::imageBarrier(cmd, resolved_,
                              {.srcStage = Stage::eResolve,
                               .srcAccess = Access::eTransferWrite,
@@ -139,8 +142,7 @@ private:
                               .dstStage = Stage::eCopy,
                               .dstAccess = Access::eTransferRead,
                               .newLayout = vk::ImageLayout::eTransferDstOptimal});
-        if (timer_)
-            timer_->write(cmd, Stage::eAllCommands);
+        if (timer_) timer_->write(cmd, Stage::eAllCommands);
         readback_->record(cmd, vk::ImageLayout::eTransferDstOptimal);
     }
 

@@ -1,10 +1,5 @@
 #include "weave/render/backends/shadow_pass.hpp"
 
-#include "weave/vk/barriers.hpp"
-#include "weave/vk/context.hpp"
-#include "weave/vk/pipelines.hpp"
-#include "weave/vk/transfer.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,6 +7,11 @@
 #include <optional>
 #include <span>
 #include <string>
+
+#include "weave/vk/barriers.hpp"
+#include "weave/vk/context.hpp"
+#include "weave/vk/pipelines.hpp"
+#include "weave/vk/transfer.hpp"
 
 namespace weave::render {
 
@@ -122,7 +122,8 @@ ShadowPass::ShadowPass(const vulkan::Context& ctx, const FramePlan& plan, const 
                        const sp::InterleavedTable& table,
                        const std::vector<gpu::ForwardLayerGpu>& forwardLayers, glm::uvec2 grid,
                        glm::uvec2 guard, bool layered)
-    : scene_(&scene), layered_(layered), size_(plan.shadows ? plan.shadows->mapSize : 0), grid_(grid), guard_(guard) {
+    : scene_(&scene), layered_(layered), size_(plan.shadows ? plan.shadows->mapSize : 0),
+      grid_(grid), guard_(guard) {
     const std::string name = layered ? "grids shadow" : "multipass shadow";
     if (layered && !ctx.has(vulkan::Feature::GeometryShader))
         throw RenderError(name + ": the device has no geometry shaders (layered shadow maps); use "
@@ -242,7 +243,8 @@ void ShadowPass::updateView(const sp::InterleavedTable& table,
         shadowLayers(*scene_, table, forwardLayers, grid_, guard_, size_);
     if (layerTable.size() != layers_)
         throw RenderError("shadow maps: a new view cannot change the number of maps");
-    std::memcpy(layerBuffer_.mapped, layerTable.data(), layerTable.size() * sizeof(gpu::ShadowLayerGpu));
+    std::memcpy(layerBuffer_.mapped, layerTable.data(),
+                layerTable.size() * sizeof(gpu::ShadowLayerGpu));
 }
 
 void ShadowPass::record(const vk::raii::CommandBuffer& cmd) const {

@@ -1,7 +1,7 @@
 // The frame plan's shadow maps (shadow_pass.hpp): only for scenes with an area light.
-#include "weave/render/backends/shadow_pass.hpp"
-
 #include <string>
+
+#include "weave/render/backends/shadow_pass.hpp"
 
 namespace weave::render {
 
@@ -27,14 +27,13 @@ void addShadowMaps(FramePlan& plan, const PlanLimits& limits, bool multipass) {
     const std::uint32_t size = plan.shadows->mapSize;
     const PlanAttachment maps{"shadow maps", kShadowFormat, size, size, plan.layers, 1};
     if (size > limits.maxImageDimension2D)
-        throw RenderError("shadow_map " + std::to_string(size) +
-                          " passes maxImageDimension2D " +
+        throw RenderError("shadow_map " + std::to_string(size) + " passes maxImageDimension2D " +
                           std::to_string(limits.maxImageDimension2D));
     if (maps.bytes() > kShadowMapBudget)
         throw RenderError(
-            "the " + std::to_string(plan.layers) + " shadow maps of " +
-            std::to_string(size) + "^2 take " + std::to_string(maps.bytes()) +
-            " bytes, more than the budget of " + std::to_string(kShadowMapBudget) +
+            "the " + std::to_string(plan.layers) + " shadow maps of " + std::to_string(size) +
+            "^2 take " + std::to_string(maps.bytes()) + " bytes, more than the budget of " +
+            std::to_string(kShadowMapBudget) +
             ": use a smaller shadow_map in the area light or a table with fewer samples");
     plan.attachments.push_back(maps);
     // The maps come first: every grid's fragments read its own.

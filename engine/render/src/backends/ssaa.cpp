@@ -38,12 +38,12 @@ public:
              .usage = vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eStorage},
             "ssaa image");
         if (plan.needsDepth)
-            depth_.emplace(vulkan::createImage(
-                ctx,
-                {.format = kForwardDepthFormat,
-                 .extent = {extent_.x, extent_.y},
-                 .usage = vk::ImageUsageFlagBits::eDepthStencilAttachment},
-                "ssaa depth"));
+            depth_.emplace(
+                vulkan::createImage(ctx,
+                                    {.format = kForwardDepthFormat,
+                                     .extent = {extent_.x, extent_.y},
+                                     .usage = vk::ImageUsageFlagBits::eDepthStencilAttachment},
+                                    "ssaa depth"));
         output_ = vulkan::createImage(
             ctx,
             {.format = vk::Format::eR32G32B32A32Sfloat,
@@ -59,26 +59,25 @@ public:
         const vulkan::DescriptorBinding bindings[] = {
             {gpu::kDownsampleSourceBinding, vk::DescriptorType::eStorageImage},
             {gpu::kDownsampleTargetBinding, vk::DescriptorType::eStorageImage}};
-        downsample_ = vulkan::makeComputePipeline(
-            ctx,
-            {.shader = "forward/downsample.comp",
-             .bindings = {bindings[0], bindings[1]},
-             .pushConstantSize = sizeof(gpu::DownsamplePush)},
-            "ssaa downsample");
+        downsample_ = vulkan::makeComputePipeline(ctx,
+                                                  {.shader = "forward/downsample.comp",
+                                                   .bindings = {bindings[0], bindings[1]},
+                                                   .pushConstantSize = sizeof(gpu::DownsamplePush)},
+                                                  "ssaa downsample");
         pool_.emplace(ctx, bindings, 1, "ssaa downsample sets");
         set_ = pool_->allocate(ctx, *downsample_.setLayout, "ssaa downsample set");
         vulkan::DescriptorWriter(set_)
             .storageImage(gpu::kDownsampleSourceBinding, color_)
             .storageImage(gpu::kDownsampleTargetBinding, output_)
             .update(ctx);
-        if (ctx.has(vulkan::Feature::Timestamps))
-            timer_.emplace(ctx, 3, "ssaa timestamps");
+        if (ctx.has(vulkan::Feature::Timestamps)) timer_.emplace(ctx, 3, "ssaa timestamps");
     }
 
     BackendKind kind() const override { return BackendKind::Ssaa; }
 
     FrameResult renderFrame() override {
-        vulkan::submitAndWait(ctx_, "ssaa frame", [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
+        vulkan::submitAndWait(ctx_, "ssaa frame",
+                              [&](const vk::raii::CommandBuffer& cmd) { record(cmd); });
         FrameResult result;
         result.image = readback_->read();
         if (timer_) result.timings = threeStampTimings(timer_->readMilliseconds());
@@ -111,9 +110,9 @@ private:
             timer_->reset(cmd);
             timer_->write(cmd, Stage::eTopOfPipe);
         }
-        pipeline_->recordClearedPass(cmd, color_, depth_ ? &*depth_ : nullptr, {extent_.x, extent_.y});
-        if (timer_)
-            timer_->write(cmd, Stage::eAllCommands);
+        pipeline_->recordClearedPass(cmd, color_, depth_ ? &*depth_ : nullptr,
+                                     {extent_.x, extent_.y});
+        if (timer_) timer_->write(cmd, Stage::eAllCommands);
 
         vulkan::imageBarrier(cmd, color_,
                              {.srcStage = Stage::eColorAttachmentOutput,
@@ -140,8 +139,7 @@ private:
                               .dstStage = Stage::eCopy,
                               .dstAccess = Access::eTransferRead,
                               .newLayout = vk::ImageLayout::eGeneral});
-        if (timer_)
-            timer_->write(cmd, Stage::eAllCommands);
+        if (timer_) timer_->write(cmd, Stage::eAllCommands);
         readback_->record(cmd, vk::ImageLayout::eGeneral);
     }
 

@@ -2,11 +2,11 @@
 // on the tile torus and tiled over a screen region (the paper's Figure 1 periodograms).
 #pragma once
 
-#include "weave/samplepatterns/table.hpp"
-
 #include <array>
 #include <cstdint>
 #include <vector>
+
+#include "weave/samplepatterns/table.hpp"
 
 namespace weave::sp {
 

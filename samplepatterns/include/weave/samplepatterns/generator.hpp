@@ -2,11 +2,11 @@
 // 1/K sub-pixel lattice, with optional extra dimensions (DESIGN.md section 1).
 #pragma once
 
-#include "weave/samplepatterns/table.hpp"
-
 #include <cstdint>
 #include <optional>
 #include <string>
+
+#include "weave/samplepatterns/table.hpp"
 
 namespace weave::sp {
 

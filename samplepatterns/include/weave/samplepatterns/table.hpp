@@ -100,7 +100,8 @@ void validate(const InterleavedTable& table, const std::string& where = "table")
 struct CellMasks {
     int tileWidth = 0;
     int tileHeight = 0;
-    std::vector<std::uint32_t> offsets; // cellCount()+1 entries; cell c owns [offsets[c], offsets[c+1])
+    std::vector<std::uint32_t>
+        offsets; // cellCount()+1 entries; cell c owns [offsets[c], offsets[c+1])
     std::vector<std::uint32_t> indices; // sample indices, contiguous per cell
 
     int cellCount() const { return tileWidth * tileHeight; }
@@ -115,10 +116,10 @@ CellMasks buildCellMasks(const InterleavedTable& table);
 // in the grid image (it is ceil(W/Tw) x ceil(H/Th) for every k) but carry no pixel.
 struct RegularGrid {
     std::size_t sample = 0;
-    int texelsX = 0; // ceil(W / Tw)
-    int texelsY = 0; // ceil(H / Th)
-    double spacingX = 0; // Tw pixels
-    double spacingY = 0; // Th pixels
+    int texelsX = 0;                // ceil(W / Tw)
+    int texelsY = 0;                // ceil(H / Th)
+    double spacingX = 0;            // Tw pixels
+    double spacingY = 0;            // Th pixels
     std::array<double, 2> origin{}; // screen position of texel (0, 0) = pos_k
 
     std::array<double, 2> screenPosition(int a, int b) const {

@@ -26,16 +26,17 @@
 // error estimate is Richardson's, (I(s/2) - I(s)) / 3 for a second-order rule, as RMSE.
 #pragma once
 
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include <glm/glm.hpp>
+
 #include "weave/compare/reference.hpp"
 #include "weave/io/image.hpp"
 #include "weave/resolve/filter.hpp"
 #include "weave/samplepatterns/table.hpp"
 #include "weave/scene/scene.hpp"
-
-#include <cstdint>
-#include <functional>
-#include <glm/glm.hpp>
-#include <string>
 
 namespace weave::compare {
 

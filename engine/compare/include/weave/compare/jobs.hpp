@@ -7,12 +7,12 @@
 // the in-process run's report by construction (apart from the timing columns).
 #pragma once
 
-#include "weave/compare/sweep.hpp"
-
 #include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "weave/compare/sweep.hpp"
 
 namespace weave::compare {
 

@@ -59,7 +59,9 @@ struct ErrorSpectrum {
     int width = 0;  // frequencies u in [0, width), v in [0, height), DFT order: bin 0 is DC,
     int height = 0; // bins above width/2 are negative frequencies
     std::vector<double> power; // row-major, power[v * width + u]
-    double at(int u, int v) const { return power[std::size_t(v) * std::size_t(width) + std::size_t(u)]; }
+    double at(int u, int v) const {
+        return power[std::size_t(v) * std::size_t(width) + std::size_t(u)];
+    }
 };
 
 ErrorSpectrum errorSpectrum(const io::Image& test, const io::Image& reference);

@@ -46,8 +46,8 @@ struct MovingCameraRequest {
     std::string table = "il-4x4-4"; // shipped name or file, xy, through mask (box filter)
     temporal::Variation variation = temporal::Variation::Static;
     CameraPath path;
-    int frames = 16;  // [1, 1024]
-    int cutAt = -1;   // a camera cut before this frame (-1: none)
+    int frames = 16; // [1, 1024]
+    int cutAt = -1;  // a camera cut before this frame (-1: none)
     float alpha = 0.1f;
     int referenceSpp = 256; // multiple of 128 (an even number of 64-spp passes)
 };

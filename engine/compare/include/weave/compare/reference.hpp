@@ -16,9 +16,9 @@
 // every input that changes its pixels: the scene (a built-in name, or the bytes of the scene
 // file), width, height, filter, spp, passes, the seeds, the weave version and the embedded
 // SPIR-V of every shader. The file holds a text header (format, key, size, filter, spp,
-// passes, seeds, method, pattern, the error estimates, an FNV-1a checksum of the pixel bytes) and the RGBA32F
-// pixels. It is read only when the header's key, size and checksum all match; otherwise the
-// reason is reported and the reference rendered again. It is written to a temporary name and
+// passes, seeds, method, pattern, the error estimates, an FNV-1a checksum of the pixel bytes) and
+// the RGBA32F pixels. It is read only when the header's key, size and checksum all match; otherwise
+// the reason is reported and the reference rendered again. It is written to a temporary name and
 // renamed, so an interrupted run leaves no half file under the real name.
 #pragma once
 
@@ -72,12 +72,12 @@ struct Reference {
     int passes = 0;
     int passSpp = 0;
     std::vector<std::uint32_t> seeds;
-    double rmseEstimate = 0;        // rmse(A, B) / 2, see above
-    double lowpassRmseEstimate = 0; // lowpassRmse(A, B) / 2
-    std::string key;                // 16 hex digits
+    double rmseEstimate = 0;         // rmse(A, B) / 2, see above
+    double lowpassRmseEstimate = 0;  // lowpassRmse(A, B) / 2
+    std::string key;                 // 16 hex digits
     std::filesystem::path cacheFile; // empty without a cache
     bool fromCache = false;
-    double renderMs = 0; // wall time spent rendering it (0 from the cache)
+    double renderMs = 0;                // wall time spent rendering it (0 from the cache)
     std::size_t validationMessages = 0; // over its renders, with validation on
 };
 

@@ -30,9 +30,10 @@
 // image, planes, framebuffer (volume scenes; 0 and empty otherwise); after hw_table_bits,
 // tile ("WxH") and subpixel_bits of the row's table (empty without one); then frames,
 // temporal, temporal_parameter, variation and hw_accumulated_coverage_tests,
-// hw_accumulated_bytes, hw_accumulated_table_bits, temporal_rejected_pixels (temporal_sweep.hpp; a one-frame row: 1,
-// none, "", static and its own frame's costs). Numbers other than the timings are printed with 6 significant digits, so the same
-// inputs give the same file apart from the timing columns.
+// hw_accumulated_bytes, hw_accumulated_table_bits, temporal_rejected_pixels (temporal_sweep.hpp; a
+// one-frame row: 1, none, "", static and its own frame's costs). Numbers other than the timings are
+// printed with 6 significant digits, so the same inputs give the same file apart from the timing
+// columns.
 #pragma once
 
 #include <filesystem>

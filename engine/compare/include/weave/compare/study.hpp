@@ -4,12 +4,12 @@
 // (render_cache), so a killed study rerun with the same command renders only what is missing.
 #pragma once
 
-#include "weave/compare/sweep.hpp"
-
 #include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "weave/compare/sweep.hpp"
 
 namespace weave::compare {
 

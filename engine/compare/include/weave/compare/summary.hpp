@@ -14,12 +14,12 @@
 // only where they have one).
 #pragma once
 
-#include "weave/compare/sweep.hpp"
-
 #include <cstdint>
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include "weave/compare/sweep.hpp"
 
 namespace weave::compare {
 

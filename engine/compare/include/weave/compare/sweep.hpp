@@ -101,8 +101,8 @@ std::string tableForScheme(Scheme scheme, int spp, SceneKind kind = SceneKind::F
 std::vector<int> defaultSpp(SceneKind kind);
 // flat mask | moving, lens, lit grids,multipass | volume grids
 std::vector<render::BackendKind> defaultBackends(SceneKind kind);
-std::vector<int> defaultPlanes();                                  // 20, 40, 128 (volumes)
-std::vector<render::FramebufferFormat> defaultFramebuffers();      // rgba8, rgba16f (volumes)
+std::vector<int> defaultPlanes();                             // 20, 40, 128 (volumes)
+std::vector<render::FramebufferFormat> defaultFramebuffers(); // rgba8, rgba16f (volumes)
 
 struct SweepRequest {
     std::string scene = "fence"; // built-in name or scene file
@@ -122,19 +122,19 @@ struct SweepRequest {
     std::vector<render::TableRequest> tables;
     int width = 256;
     int height = 256;
-    int seeds = 4;   // renders per stochastic configuration, seeds 1..seeds
-    int repeat = 3;  // timed frames per render (median)
+    int seeds = 4;  // renders per stochastic configuration, seeds 1..seeds
+    int repeat = 3; // timed frames per render (median)
     int warmup = 1;
     ReferenceOptions reference; // spp, passes, cache folder
     vulkan::ContextOptions context;
     // Over frames (temporal_sweep.hpp; flat scenes): with `frames` given, each scheme and table
     // renders a sequence of max(frames) frames per variation of its samples, accumulated by
     // each temporal mode, and the rows are taken at every frame count instead of one frame.
-    std::vector<int> frames;                       // empty: one frame per configuration
-    std::vector<temporal::TemporalMode> temporal;  // with frames; empty: mean, ema
-    std::vector<temporal::Variation> variations;   // empty: every variation a scheme takes
-    int temporalWindow = 0;                        // mean's N; 0: the largest of frames
-    float emaAlpha = 0.1f;                         // ema's alpha
+    std::vector<int> frames;                      // empty: one frame per configuration
+    std::vector<temporal::TemporalMode> temporal; // with frames; empty: mean, ema
+    std::vector<temporal::Variation> variations;  // empty: every variation a scheme takes
+    int temporalWindow = 0;                       // mean's N; 0: the largest of frames
+    float emaAlpha = 0.1f;                        // ema's alpha
 };
 
 // The request with its empty fields filled from the scene's kind (loads the scene).
@@ -180,10 +180,10 @@ struct SweepRow {
     int subPixelBits = 0;
     // Over frames (temporal_sweep.hpp); a one-frame row has frames 1, temporal "none",
     // variation "static" and the accumulated costs of its one frame.
-    bool overFrames = false;         // a row of the temporal sweep (left out of the summary)
-    int frames = 1;                  // frames accumulated
-    std::string temporal = "none";   // none, mean, ema
-    std::string temporalParameter;   // mean: the window N; ema: alpha; none: empty
+    bool overFrames = false;       // a row of the temporal sweep (left out of the summary)
+    int frames = 1;                // frames accumulated
+    std::string temporal = "none"; // none, mean, ema
+    std::string temporalParameter; // mean: the window N; ema: alpha; none: empty
     std::string variation = "static";
     // The proposed hardware's cost summed over the frames: coverage tests, and bytes (the
     // resolve's plus the history's, temporal_sweep.hpp), and the table storage every frame's
@@ -191,7 +191,8 @@ struct SweepRow {
     std::uint64_t accumulatedCoverageTests = 0;
     std::uint64_t accumulatedBytes = 0;
     std::uint64_t accumulatedTableBits = 0;
-    std::uint64_t temporalRejectedPixels = 0; // pixels the history kept out (non-finite), all frames
+    std::uint64_t temporalRejectedPixels =
+        0; // pixels the history kept out (non-finite), all frames
     // Not in the CSV: the image itself (seed 1 for random), kept for the report.
     io::Image rendered;
 };
@@ -224,11 +225,11 @@ struct SweepResult {
     struct ReferenceCheck {
         std::string filter;
         std::string pattern;
-        double estimate = 0;          // Reference::rmseEstimate
-        double smallestRmse = 0;      // over the rows with this filter
-        double lowpassEstimate = 0;   // Reference::lowpassRmseEstimate
+        double estimate = 0;        // Reference::rmseEstimate
+        double smallestRmse = 0;    // over the rows with this filter
+        double lowpassEstimate = 0; // Reference::lowpassRmseEstimate
         double smallestLowpassRmse = 0;
-        bool converged = false;       // both estimates below a tenth of their smallest error
+        bool converged = false; // both estimates below a tenth of their smallest error
     };
     std::vector<ReferenceCheck> referenceChecks;
 };
@@ -238,11 +239,11 @@ using SweepProgress = std::function<void(int, int, const std::string&)>;
 
 // Renders the references (or loads them from the cache) and then every combination.
 // Images are written to `outDir`/images as they are made, and every combination's result
-// to `outDir`/renders (render_cache.hpp): a rerun loads the valid ones instead of rendering. `log` gets the messages a user
-// must see (a cache file that is invalid and rendered again). Throws CompareError for a bad
-// request, and what renderScene throws for a failure that is not a skippable combination.
-// Every render (and every pass of a flat, lens or lit reference) runs on one Vulkan context:
-// `context` when given (a study's, kept across scenes), else one made from request.context
+// to `outDir`/renders (render_cache.hpp): a rerun loads the valid ones instead of rendering. `log`
+// gets the messages a user must see (a cache file that is invalid and rendered again). Throws
+// CompareError for a bad request, and what renderScene throws for a failure that is not a skippable
+// combination. Every render (and every pass of a flat, lens or lit reference) runs on one Vulkan
+// context: `context` when given (a study's, kept across scenes), else one made from request.context
 // for this call when something renders, whose destruction messages are counted too.
 // `scope`: only a part of the sweep (sweep_scope.hpp; null: all of it). A reference that a
 // scope of one render needs and the cache lacks is a CompareError naming it.

@@ -19,12 +19,12 @@
 // not resumable: a rerun renders the sequences again (the references are still cached).
 #pragma once
 
-#include "weave/compare/sweep.hpp"
-
 #include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "weave/compare/sweep.hpp"
 
 namespace weave::compare {
 

@@ -23,7 +23,9 @@ public:
     std::size_t pixelCount() const { return pixels_.size(); }
     bool empty() const { return pixels_.empty(); }
 
-    Rgba& at(int x, int y) { return pixels_[std::size_t(y) * std::size_t(width_) + std::size_t(x)]; }
+    Rgba& at(int x, int y) {
+        return pixels_[std::size_t(y) * std::size_t(width_) + std::size_t(x)];
+    }
     const Rgba& at(int x, int y) const {
         return pixels_[std::size_t(y) * std::size_t(width_) + std::size_t(x)];
     }
@@ -37,7 +39,9 @@ private:
 };
 
 // Rec. 709 luminance of linear RGB.
-inline float luminance(const Rgba& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+inline float luminance(const Rgba& c) {
+    return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
+}
 
 // The sRGB transfer function of a linear value, clamped to [0,1] first.
 float linearToSrgb(float linear);

@@ -6,13 +6,13 @@
 // and each pass's, medians over the repeat frames, and their ratio, all from one run.
 #pragma once
 
-#include "weave/measure/bench.hpp"
-#include "weave/temporal/temporal.hpp"
-
 #include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include "weave/measure/bench.hpp"
+#include "weave/temporal/temporal.hpp"
 
 namespace weave::measure {
 

@@ -38,12 +38,12 @@ struct OptimizeOptions {
     std::vector<std::string> holdout; // disjoint from train; judged after, never during
     int width = 256;                  // training renders
     int height = 256;
-    int budget = 2000;                // candidate evaluations, >= 1
+    int budget = 2000; // candidate evaluations, >= 1
     std::uint64_t seed = 1;
-    bool stratified = false;          // keep every sample in its stratum (moves.hpp)
-    double temperature = 0.002;       // T at the first evaluation, >= 0
-    double rmseBound = 0.01;          // training geomean RMSE ratio <= 1 + rmseBound
-    double peakWeight = 0.0;          // >= 0
+    bool stratified = false;             // keep every sample in its stratum (moves.hpp)
+    double temperature = 0.002;          // T at the first evaluation, >= 0
+    double rmseBound = 0.01;             // training geomean RMSE ratio <= 1 + rmseBound
+    double peakWeight = 0.0;             // >= 0
     compare::ReferenceOptions reference; // spp, passes and the cache folder
     vulkan::ContextOptions context;
 };
@@ -92,9 +92,9 @@ struct OptimizeResult {
     Evaluation bestScores;
     int evaluations = 0;
     int accepted = 0;
-    double seconds = 0;           // the search alone (references and set-up excluded)
-    double setupSeconds = 0;      // context, references, sessions
-    std::vector<double> history;  // as Progress::history, ending with the result's
+    double seconds = 0;          // the search alone (references and set-up excluded)
+    double setupSeconds = 0;     // context, references, sessions
+    std::vector<double> history; // as Progress::history, ending with the result's
 };
 
 // Makes (or finds in options.reference.cacheDir) the reference of every scene in

@@ -89,10 +89,11 @@ struct RenderSettings {
 // section 2): `modelled_cost`. The proposed hardware's own cost is HardwareCost
 // (hardware_cost.hpp).
 struct ModelledCost {
-    std::uint64_t primitives = 0;        // triangles processed (x passes/layers replicated to)
-    std::uint64_t candidatesTested = 0;  // coverage tests: mask's sample tests per fragment, grid texels
-    std::uint64_t samplesShaded = 0;     // material evaluations
-    std::uint64_t resolveBytesRead = 0;  // sample buffer + gather table bytes the resolve reads
+    std::uint64_t primitives = 0; // triangles processed (x passes/layers replicated to)
+    std::uint64_t candidatesTested =
+        0; // coverage tests: mask's sample tests per fragment, grid texels
+    std::uint64_t samplesShaded = 0;    // material evaluations
+    std::uint64_t resolveBytesRead = 0; // sample buffer + gather table bytes the resolve reads
     std::uint64_t resolveBytesWritten = 0;
 
     nlohmann::json toJson() const;

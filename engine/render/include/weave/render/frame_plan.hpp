@@ -91,8 +91,8 @@ std::uint32_t maskSlots(const sp::InterleavedTable& table);
 std::uint64_t maskCoverageBytesPerPixel(std::uint32_t slots);
 
 // The mask backend's triangle setup table (RGBA32F, mask_interop.h's layout) for `triangles`:
-// min(triangles, maxDimension) (at least 1) triangles per row, kMaskSetupTexels (9) each, rows stacked.
-// Throws RenderError when its height passes maxDimension (about 13.4 million triangles at
+// min(triangles, maxDimension) (at least 1) triangles per row, kMaskSetupTexels (9) each, rows
+// stacked. Throws RenderError when its height passes maxDimension (about 13.4 million triangles at
 // 16384).
 vk::Extent2D maskSetupExtent(std::size_t triangles, std::uint32_t maxDimension);
 
@@ -195,7 +195,7 @@ struct FramePlan {
     // planes), the masks' coverage tests, the resolve's bytes, the table's bits.
     HardwareCost hardwareCost;
 
-    bool usesGatherResolve() const; // mask, grids, multipass
+    bool usesGatherResolve() const;                                  // mask, grids, multipass
     const PlanAttachment* attachment(const std::string& name) const; // or null
     bool hasPass(const std::string& name) const;
     bool hasPipeline(const std::string& name) const;
@@ -205,9 +205,9 @@ struct FramePlan {
 // "default" here; the renderer picks mask for xy tables and grids otherwise). Throws
 // RenderError for what cannot be done, saying what to do instead: mask with a table whose
 // dims are not xy, mask/grids/multipass without a table, msaa with spp != 4, ssaa with an
-// spp that is neither n^2 nor 2 n^2, ssaa / msaa with a filter other than box, grids with more layers than maxFramebufferLayers, a size below 1x1 or
-// beyond the image limit, a lattice row wider than maxImageDimension2D or a band budget
-// below K rows.
+// spp that is neither n^2 nor 2 n^2, ssaa / msaa with a filter other than box, grids with more
+// layers than maxFramebufferLayers, a size below 1x1 or beyond the image limit, a lattice row wider
+// than maxImageDimension2D or a band budget below K rows.
 FramePlan makeFramePlan(const scene::SceneFeatures& features, const RenderSettings& settings,
                         const PlanLimits& limits = {});
 

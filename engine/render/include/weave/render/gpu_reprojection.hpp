@@ -23,15 +23,15 @@
 // GpuTemporal: record() must not be called while an earlier recording is in flight.
 #pragma once
 
+#include <array>
+#include <cstdint>
+#include <optional>
+
 #include "weave/io/image.hpp"
 #include "weave/scene/camera.hpp"
 #include "weave/vk/descriptors.hpp"
 #include "weave/vk/memory.hpp"
 #include "weave/vk/pipelines.hpp"
-
-#include <array>
-#include <cstdint>
-#include <optional>
 
 namespace weave::vulkan {
 class Context;

@@ -120,7 +120,8 @@ std::vector<vulkan::DescriptorBinding> sceneBindings(vk::ShaderStageFlags stages
 // scene.textureCount() > 0, every element of the texture array (binding 4). The caller
 // writes its own bindings of the same set with a DescriptorWriter afterwards. One call, so
 // that no backend can forget the textures.
-void writeSceneDescriptors(const vulkan::Context& ctx, vk::DescriptorSet set, const GpuScene& scene);
+void writeSceneDescriptors(const vulkan::Context& ctx, vk::DescriptorSet set,
+                           const GpuScene& scene);
 
 // The specialization info that sets kSceneTextureCountSpecId to max(1, scene.slotCount());
 // `storage` keeps the value alive as long as the returned info is used.

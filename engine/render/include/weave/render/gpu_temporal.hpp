@@ -15,14 +15,14 @@
 // recorded by an earlier call is still in flight (every weave frame waits for its fence).
 #pragma once
 
+#include <cstdint>
+#include <optional>
+
 #include "weave/io/image.hpp"
 #include "weave/temporal/temporal.hpp"
 #include "weave/vk/descriptors.hpp"
 #include "weave/vk/memory.hpp"
 #include "weave/vk/pipelines.hpp"
-
-#include <cstdint>
-#include <optional>
 
 namespace weave::vulkan {
 class Context;

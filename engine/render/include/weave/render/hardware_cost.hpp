@@ -22,10 +22,10 @@
 //                  hold different counts, a count per cell of ceil(log2(max count + 1)) bits,
 //                  plus per coordinate of the extra dimensions the frame reads (the plan's
 //                  dims: t 1, lens 2, light 2, slice 1; a table's light points are not
-//                  stored for a scene without an area light) b bits per sample, b the fewest bits (<= 24) that hold every value of that
-//                  coordinate exactly as a multiple of 2^-b, 24 (a float's mantissa) when
-//                  none does; 0 without a table (random hashes, ssaa's and msaa's fixed
-//                  positions).
+//                  stored for a scene without an area light) b bits per sample, b the fewest bits
+//                  (<= 24) that hold every value of that coordinate exactly as a multiple of 2^-b,
+//                  24 (a float's mantissa) when none does; 0 without a table (random hashes, ssaa's
+//                  and msaa's fixed positions).
 #pragma once
 
 #include <cstdint>

@@ -25,9 +25,9 @@ struct RenderRequest {
     // scheme (mask only, settings.spp samples); Table: that table, used as it is. Made by
     // requestTable (table_request.hpp) from a user's words, or TableRequest::of.
     TableRequest table;
-    std::uint32_t seed = 1;  // the random scheme's seed (same seed -> same image)
-    int repeat = 1;          // timed frames (>= 1)
-    int warmup = 1;          // untimed frames before them (>= 0)
+    std::uint32_t seed = 1; // the random scheme's seed (same seed -> same image)
+    int repeat = 1;         // timed frames (>= 1)
+    int warmup = 1;         // untimed frames before them (>= 0)
     vulkan::ContextOptions context;
 };
 

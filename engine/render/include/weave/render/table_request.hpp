@@ -43,12 +43,12 @@ struct TableRequest {
 
 // "" -> Default; "random" -> Random; a generator spec (METHOD:WxH:SPP[:OPT=VALUE...],
 // table_spec.hpp: text with a ':' and no '/', not ending in ".json") -> the table it generates;
-// anything else a shipped table name or a table file, as sp::loadTable reads them: text with a '/' or ending in ".json" is a path and is read
-// from that file whatever name the table inside carries (a file named like a shipped table
-// is still the file's table); a bare word is a shipped name first, else a file by that name.
-// Throws sp::TableError with one line naming the file (or name, or spec) and the culprit: a file
-// that is not a table, a field out of range, a position off the lattice, and a subPixelBits
-// outside [kMinRenderSubPixelBits, kMaxRenderSubPixelBits].
+// anything else a shipped table name or a table file, as sp::loadTable reads them: text with a '/'
+// or ending in ".json" is a path and is read from that file whatever name the table inside carries
+// (a file named like a shipped table is still the file's table); a bare word is a shipped name
+// first, else a file by that name. Throws sp::TableError with one line naming the file (or name, or
+// spec) and the culprit: a file that is not a table, a field out of range, a position off the
+// lattice, and a subPixelBits outside [kMinRenderSubPixelBits, kMaxRenderSubPixelBits].
 TableRequest requestTable(const std::string& nameOrPath);
 
 // The same check on a table in hand (requestTable applies it); `where` starts the message.

@@ -15,9 +15,9 @@
 // `-<dims>` with extra dims), so rows, images and result keys name the spec.
 #pragma once
 
-#include "weave/samplepatterns/table.hpp"
-
 #include <string>
+
+#include "weave/samplepatterns/table.hpp"
 
 namespace weave::render {
 

@@ -28,11 +28,11 @@
 // Pixels of fallback cells are counted in stats.fallbackPixels.
 #pragma once
 
+#include <cstdint>
+
 #include "weave/resolve/filter.hpp"
 #include "weave/resolve/gather_table.hpp"
 #include "weave/resolve/sample_buffer.hpp"
-
-#include <cstdint>
 
 namespace weave::resolve {
 

@@ -26,11 +26,11 @@
 // channels (alpha included) use the same weights, so a constant image stays constant.
 #pragma once
 
-#include "weave/resolve/error.hpp"
-
 #include <array>
 #include <string>
 #include <vector>
+
+#include "weave/resolve/error.hpp"
 
 namespace weave::resolve {
 

@@ -43,13 +43,13 @@
 // test: the sample is on screen iff (x + pixelDx, y + pixelDy) lies in [0,W) x [0,H).
 #pragma once
 
-#include "weave/resolve/filter.hpp"
-#include "weave/samplepatterns/table.hpp"
-
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
+
+#include "weave/resolve/filter.hpp"
+#include "weave/samplepatterns/table.hpp"
 
 namespace weave::resolve {
 

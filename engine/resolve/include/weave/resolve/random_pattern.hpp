@@ -8,8 +8,8 @@
 // divisor of spp that is <= sqrt(spp) (so 4 = 2x2, 8 = 4x2, 16 = 4x4, 32 = 8x4, 64 = 8x8, a
 // prime p = p x 1). Lattice K = 2^subPixelBits: the hardware's 1/16 px (K = 16, as every
 // table and the rasteriser's sample positions), or where that leaves a stratum fewer than 2 x 2
-// lattice points (strataX > 8: above 64 spp) the smallest power of two >= 2 strataX. Sample s of pixel
-// (x, y) lies in stratum (s mod strataX, s div strataX) at the lattice point that
+// lattice points (strataX > 8: above 64 spp) the smallest power of two >= 2 strataX. Sample s of
+// pixel (x, y) lies in stratum (s mod strataX, s div strataX) at the lattice point that
 // random_interop.h's hash of (x, y, s, seed) picks; same seed -> same pattern everywhere,
 // neighbouring pixels (and seeds) -> unrelated patterns.
 //

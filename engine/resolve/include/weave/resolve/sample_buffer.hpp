@@ -4,13 +4,13 @@
 // pos_k + (a Tw, b Th). Also the RGBA32F image that the resolve writes.
 #pragma once
 
-#include "weave/samplepatterns/table.hpp"
-
 #include <array>
 #include <cstddef>
 #include <functional>
 #include <optional>
 #include <vector>
+
+#include "weave/samplepatterns/table.hpp"
 
 namespace weave::resolve {
 

@@ -16,10 +16,11 @@
 // and after the last the end values hold.
 #pragma once
 
-#include <glm/glm.hpp>
-#include <glm/gtc/quaternion.hpp>
 #include <string>
 #include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 namespace weave::scene {
 
@@ -41,7 +42,7 @@ struct AnimationSampler {
 };
 
 struct AnimationChannel {
-    int node = 0;    // index into Rig::nodes
+    int node = 0; // index into Rig::nodes
     AnimatedPath path = AnimatedPath::translation;
     int sampler = 0; // index into Animation::samplers
 };
@@ -67,17 +68,17 @@ struct RigNode {
 
 struct Skin {
     std::string name;
-    std::vector<int> joints;               // indices into Rig::nodes
-    std::vector<glm::dmat4> inverseBind;   // one per joint (identity when the file has none)
+    std::vector<int> joints;             // indices into Rig::nodes
+    std::vector<glm::dmat4> inverseBind; // one per joint (identity when the file has none)
 };
 
 struct Rig {
-    std::string name;          // the file, for messages
-    glm::dmat4 root{1.0};      // where the file is placed in the scene (appendGltf's transform)
+    std::string name;     // the file, for messages
+    glm::dmat4 root{1.0}; // where the file is placed in the scene (appendGltf's transform)
     std::vector<RigNode> nodes;
     std::vector<Skin> skins;
     std::vector<Animation> animations;
-    int active = -1;           // the animation that plays, -1: the rest pose at every time
+    int active = -1; // the animation that plays, -1: the rest pose at every time
 };
 
 // The index of the rig's animation named `choice`, or with the decimal index `choice`; -1

@@ -30,10 +30,10 @@
 //  walnut           rendered by texture-based slicing (--planes, --framebuffer).
 #pragma once
 
-#include "weave/scene/scene.hpp"
-
 #include <string>
 #include <vector>
+
+#include "weave/scene/scene.hpp"
 
 namespace weave::scene {
 

@@ -11,9 +11,9 @@
 //   looks down its -z, world `up` appears up on screen); proj has proj[1][1] < 0 for y down.
 #pragma once
 
-#include "weave/scene/scene.hpp"
-
 #include <glm/glm.hpp>
+
+#include "weave/scene/scene.hpp"
 
 namespace weave::scene {
 

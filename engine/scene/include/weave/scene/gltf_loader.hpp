@@ -24,11 +24,12 @@
 // SceneError naming the file.
 #pragma once
 
-#include "weave/scene/scene.hpp"
-
 #include <filesystem>
-#include <glm/glm.hpp>
 #include <string>
+
+#include <glm/glm.hpp>
+
+#include "weave/scene/scene.hpp"
 
 namespace weave::scene {
 

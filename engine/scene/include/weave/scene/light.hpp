@@ -26,8 +26,9 @@
 #pragma once
 
 #include <cstdint>
-#include <glm/glm.hpp>
 #include <string>
+
+#include <glm/glm.hpp>
 
 namespace weave::scene {
 

@@ -3,10 +3,11 @@
 // positions. See ObjectMotion and Shutter in scene.hpp for the parameters.
 #pragma once
 
-#include "weave/scene/scene.hpp"
+#include <string>
 
 #include <glm/glm.hpp>
-#include <string>
+
+#include "weave/scene/scene.hpp"
 
 namespace weave::scene {
 

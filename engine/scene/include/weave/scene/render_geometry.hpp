@@ -17,12 +17,13 @@
 //  - matrices: see camera.hpp (clip = viewProjF() * vec4(position, 1), Vulkan conventions).
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
 #include "weave/scene/camera.hpp"
 #include "weave/scene/scene.hpp"
-
-#include <cstdint>
-#include <glm/glm.hpp>
-#include <vector>
 
 namespace weave::scene {
 
@@ -36,10 +37,10 @@ static_assert(sizeof(RenderVertex) == 48, "RenderVertex is uploaded as is");
 
 struct DrawRecord {
     std::uint32_t firstIndex = 0;
-    std::uint32_t indexCount = 0; // 3 * triangles
-    std::uint32_t material = 0;   // index into Scene::materials
-    std::uint32_t object = 0;     // index into Scene::objects (the "instance id")
-    std::uint32_t mesh = 0;       // index into Scene::meshes
+    std::uint32_t indexCount = 0;  // 3 * triangles
+    std::uint32_t material = 0;    // index into Scene::materials
+    std::uint32_t object = 0;      // index into Scene::objects (the "instance id")
+    std::uint32_t mesh = 0;        // index into Scene::meshes
     std::uint32_t firstVertex = 0; // the object's vertices: [firstVertex, + vertexCount)
     std::uint32_t vertexCount = 0;
     // The material is single-sided (glTF doubleSided false): back faces are culled. The

@@ -11,18 +11,19 @@
 //    glTF; back faces are culled where the material is single-sided (Material::doubleSided).
 #pragma once
 
-#include "weave/scene/animation.hpp"
-#include "weave/scene/light.hpp"
-#include "weave/scene/texture.hpp"
-#include "weave/volume/volume.hpp"
-
 #include <cstddef>
 #include <cstdint>
-#include <glm/glm.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <glm/glm.hpp>
+
+#include "weave/scene/animation.hpp"
+#include "weave/scene/light.hpp"
+#include "weave/scene/texture.hpp"
+#include "weave/volume/volume.hpp"
 
 namespace weave::scene {
 
@@ -208,15 +209,15 @@ struct SceneFeatures {
     bool usesTexture = false;   // texture material (glTF), with or without an image
     bool usesAlphaMask = false; // mask or blend (rendered as mask)
     bool hasVertexColours = false;
-    bool hasMotion = false;      // an object moves and the shutter is open (close > open)
+    bool hasMotion = false;        // an object moves and the shutter is open (close > open)
     std::size_t movingObjects = 0; // objects that move, counted only with hasMotion
     // Of those, the skinned glTF objects whose joints move: posed per vertex (one copy of
     // their vertices per grid), not by a per-layer transform; and their vertex count.
     std::size_t posedObjects = 0;
     std::size_t posedVertices = 0;
-    bool hasAperture = false; // perspective camera with aperture > 0
-    bool hasVolume = false;   // Scene::volume is set: the volume pass (and only then)
-    glm::ivec3 volumeDims{0}; // its grid, with hasVolume
+    bool hasAperture = false;        // perspective camera with aperture > 0
+    bool hasVolume = false;          // Scene::volume is set: the volume pass (and only then)
+    glm::ivec3 volumeDims{0};        // its grid, with hasVolume
     bool hasAreaLight = false;       // Scene::areaLight is set: shadow maps (and only then)
     std::uint32_t shadowMapSize = 0; // its shadow map side, with hasAreaLight
     std::size_t objectCount = 0;

@@ -9,8 +9,9 @@
 //                                  volume's box included, as for a glTF file (fitCamera)
 //           | {"type": "perspective", "eye": [x,y,z], "target": [x,y,z],
 //              "up": [0,1,0], "fov": 45 (vertical degrees, in (0,180)),
-//              "near": n, "far": f            (default: fitted to the scene's bounds, volume included),
-//              "aperture": 0 (lens diameter, world units), "focus_distance": |target - eye|},
+//              "near": n, "far": f            (default: fitted to the scene's bounds, volume
+//              included), "aperture": 0 (lens diameter, world units), "focus_distance": |target -
+//              eye|},
 //   "background": [r, g, b],                                            linear, default black
 //   "objects": [ at least one of
 //     {"type": "mesh", "positions": [[x,y,z], ...], "indices": [[i,j,k], ...] (default:
@@ -36,10 +37,10 @@
 //             "colors": [dark, bright] (default black, white)}
 #pragma once
 
-#include "weave/scene/scene.hpp"
-
 #include <filesystem>
 #include <string>
+
+#include "weave/scene/scene.hpp"
 
 namespace weave::scene {
 

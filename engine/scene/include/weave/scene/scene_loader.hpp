@@ -1,10 +1,10 @@
 // One entry point for `--scene NAME|FILE`.
 #pragma once
 
-#include "weave/scene/scene.hpp"
-
 #include <filesystem>
 #include <string>
+
+#include "weave/scene/scene.hpp"
 
 namespace weave::scene {
 

@@ -3,9 +3,9 @@
 // normal; material index 0 (set Mesh::material afterwards).
 #pragma once
 
-#include "weave/scene/scene.hpp"
-
 #include <glm/glm.hpp>
+
+#include "weave/scene/scene.hpp"
 
 namespace weave::scene {
 

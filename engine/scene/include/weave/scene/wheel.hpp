@@ -4,10 +4,11 @@
 // motion-blurred references need no sampling in time.
 #pragma once
 
-#include "weave/scene/scene.hpp"
+#include <string>
 
 #include <glm/glm.hpp>
-#include <string>
+
+#include "weave/scene/scene.hpp"
 
 namespace weave::scene {
 
@@ -37,8 +38,8 @@ double wheelCoverage(const WheelShape& wheel, glm::dvec2 point, double t0, doubl
 // integrated over the shutter: the mean of background + coverage (color - background) over an
 // n x n grid of points at the centres of the pixel's n x n sub-squares (n >= 1; the error of
 // the spatial quadrature is at most the edge length crossing the pixel / n).
-glm::dvec3 wheelPixel(const WheelShape& wheel, glm::vec3 background, const Shutter& shutter,
-                      int x, int y, int n);
+glm::dvec3 wheelPixel(const WheelShape& wheel, glm::vec3 background, const Shutter& shutter, int x,
+                      int y, int n);
 
 // Appends the wheel to the scene: a flat material of its colour, the mesh, an object that
 // turns with wheelMotion, and the shape in Scene::wheels. Returns the object index.

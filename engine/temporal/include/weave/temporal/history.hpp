@@ -4,11 +4,11 @@
 // and the tests compare the two.
 #pragma once
 
-#include "weave/io/image.hpp"
-#include "weave/temporal/temporal.hpp"
-
 #include <cstdint>
 #include <vector>
+
+#include "weave/io/image.hpp"
+#include "weave/temporal/temporal.hpp"
 
 namespace weave::temporal {
 

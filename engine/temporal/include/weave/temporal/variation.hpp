@@ -13,11 +13,11 @@
 //   reseed    the random scheme with a new seed per frame (seed + f)
 #pragma once
 
-#include "weave/samplepatterns/table.hpp"
-
 #include <array>
 #include <cstdint>
 #include <string>
+
+#include "weave/samplepatterns/table.hpp"
 
 namespace weave::temporal {
 

@@ -22,10 +22,10 @@ struct SampleLocationsSupport {
     // Per entry of sampleCounts: maxSampleLocationGridSize of that count
     // (vkGetPhysicalDeviceMultisamplePropertiesEXT); a 0x0 grid means no custom locations.
     std::vector<vk::Extent2D> gridSizes;
-    vk::Extent2D maxGridSize;                    // the properties' own maximum
-    std::array<float, 2> coordinateRange{0, 0};  // sampleLocationCoordinateRange, in pixels
-    uint32_t subPixelBits = 0;                   // sampleLocationSubPixelBits
-    bool variableLocations = false;              // variableSampleLocations
+    vk::Extent2D maxGridSize;                   // the properties' own maximum
+    std::array<float, 2> coordinateRange{0, 0}; // sampleLocationCoordinateRange, in pixels
+    uint32_t subPixelBits = 0;                  // sampleLocationSubPixelBits
+    bool variableLocations = false;             // variableSampleLocations
 };
 
 struct DeviceCapabilities {
@@ -33,9 +33,9 @@ struct DeviceCapabilities {
     vk::PhysicalDeviceType type = vk::PhysicalDeviceType::eOther;
     uint32_t vendorId = 0, deviceId = 0;
     uint32_t apiVersion = 0;
-    std::string driverName; // VkPhysicalDeviceDriverProperties, e.g. "llvmpipe"
-    std::string driverInfo; // e.g. "Mesa 22.3.6 (LLVM 15.0.6)"
-    uint32_t driverVersion = 0; // raw; driverVersionString() decodes it per vendor
+    std::string driverName;               // VkPhysicalDeviceDriverProperties, e.g. "llvmpipe"
+    std::string driverInfo;               // e.g. "Mesa 22.3.6 (LLVM 15.0.6)"
+    uint32_t driverVersion = 0;           // raw; driverVersionString() decodes it per vendor
     std::vector<int> colorSampleCounts;   // framebufferColorSampleCounts
     std::vector<int> depthSampleCounts;   // framebufferDepthSampleCounts
     std::vector<int> stencilSampleCounts; // framebufferStencilSampleCounts

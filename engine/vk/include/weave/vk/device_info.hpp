@@ -54,7 +54,7 @@ struct DeviceLimits {
     uint32_t maxStorageBufferRange = 0; // bytes
     uint32_t maxUniformBufferRange = 0; // bytes
     uint32_t maxTexelBufferElements = 0;
-    uint32_t maxPushConstantsSize = 0;  // bytes
+    uint32_t maxPushConstantsSize = 0; // bytes
     uint32_t maxGeometryOutputVertices = 0;
     vk::SampleCountFlags framebufferColorSampleCounts;
 };

@@ -8,10 +8,10 @@
 // file or the new one, never half of one.
 #pragma once
 
-#include "weave/vk/vulkan.hpp"
-
 #include <filesystem>
 #include <string>
+
+#include "weave/vk/vulkan.hpp"
 
 namespace weave::vulkan {
 

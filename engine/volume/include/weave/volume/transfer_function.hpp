@@ -21,9 +21,9 @@
 namespace weave::volume {
 
 struct TransferPoint {
-    double value = 0.0;     // in [0, 1]
-    glm::dvec3 color{1.0};  // linear RGB, >= 0
-    double opacity = 0.0;   // in [0, 1], per unitLength
+    double value = 0.0;    // in [0, 1]
+    glm::dvec3 color{1.0}; // linear RGB, >= 0
+    double opacity = 0.0;  // in [0, 1], per unitLength
 };
 
 // The most control points the GPU pass takes (one uniform-sized table).

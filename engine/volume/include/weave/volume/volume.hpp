@@ -19,7 +19,9 @@ struct Volume {
 
     glm::dvec3 boxSize() const { return boxMax - boxMin; }
     // World point -> texture coordinates ([0, 1]^3 inside the box).
-    glm::dvec3 textureCoordinates(const glm::dvec3& world) const { return (world - boxMin) / boxSize(); }
+    glm::dvec3 textureCoordinates(const glm::dvec3& world) const {
+        return (world - boxMin) / boxSize();
+    }
 };
 
 // Grid, transfer function, and a finite box of positive size; VolumeError "what: ..." else.

@@ -38,7 +38,8 @@ struct VoxelGrid {
         return std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z);
     }
     float at(int i, int j, int k) const {
-        return values[(std::size_t(k) * std::size_t(dims.y) + std::size_t(j)) * std::size_t(dims.x) +
+        return values[(std::size_t(k) * std::size_t(dims.y) + std::size_t(j)) *
+                          std::size_t(dims.x) +
                       std::size_t(i)];
     }
 };

@@ -34,7 +34,9 @@ public:
     GridsBackend(const vulkan::Context& ctx, const FramePlan& plan, const GpuScene& scene,
                  const RenderSettings& settings, bool multipass);
 
-    BackendKind kind() const override { return multipass_ ? BackendKind::Multipass : BackendKind::Grids; }
+    BackendKind kind() const override {
+        return multipass_ ? BackendKind::Multipass : BackendKind::Grids;
+    }
     FrameResult renderFrame() override;
     // New layer transforms, moving layers, posed vertices and shadow frusta, made as the
     // constructor makes them; everything else stays.
@@ -66,7 +68,8 @@ private:
     vulkan::Image samples_;
     std::optional<vulkan::Image> depth_;
     std::vector<vk::raii::ImageView> layerViews_; // multipass: one 2D view per layer
-    std::optional<ShadowPass> shadows_; // scenes with an area light; before pipeline_ (it refers to it)
+    std::optional<ShadowPass>
+        shadows_; // scenes with an area light; before pipeline_ (it refers to it)
     std::optional<ForwardPipeline> pipeline_;
     std::optional<GpuResolve> resolve_;
     vulkan::Image output_;

@@ -51,12 +51,12 @@ vk::Viewport forwardViewport(glm::uvec2 texels, glm::uvec2 guard);
 class ShadowPass;
 
 struct ForwardPipelineDesc {
-    std::string name;                     // debug name prefix, e.g. "grids"
+    std::string name; // debug name prefix, e.g. "grids"
     vk::Format colorFormat = vk::Format::eR32G32B32A32Sfloat;
     vk::SampleCountFlagBits samples = vk::SampleCountFlagBits::e1;
-    bool depth = false;                   // D32_SFLOAT attachment, LESS_OR_EQUAL
-    bool layered = false;                 // geometry shader replicates to the layers
-    bool perSampleShading = false;        // msaa: sampleShadingEnable, minSampleShading 1
+    bool depth = false;                       // D32_SFLOAT attachment, LESS_OR_EQUAL
+    bool layered = false;                     // geometry shader replicates to the layers
+    bool perSampleShading = false;            // msaa: sampleShadingEnable, minSampleShading 1
     std::vector<gpu::ForwardLayerGpu> layers; // the layer table (at least one)
     // Motion blur: the moving draws' own layer tables, layers.size() entries each, at each
     // layer's moment; drawTable[d] = m >= 1 makes draw d use the m-th of them, 0 (or an empty
@@ -70,7 +70,7 @@ struct ForwardPipelineDesc {
     std::vector<scene::RenderVertex> posedVertices{};
     std::vector<std::uint32_t> posedFirst{};
     static constexpr std::uint32_t kNotPosed = ~0u;
-    glm::vec2 pixelScale{1.0f};           // screen pixels per target texel (DrawPush)
+    glm::vec2 pixelScale{1.0f}; // screen pixels per target texel (DrawPush)
     // Layered: the target the layer transforms map onto (forwardLayer's texels and guard; the
     // caller renders with forwardViewport(targetTexels, guard)), and whether the geometry
     // shader drops a triangle from a layer where it can cover none of the layer's texel

@@ -17,6 +17,13 @@
 // Not supported (the plan says so): an area light together with motion.
 #pragma once
 
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
 #include "forward/forward_interop.h"
 #include "forward/shadow_interop.h"
 #include "weave/render/frame_plan.hpp"
@@ -24,12 +31,6 @@
 #include "weave/samplepatterns/table.hpp"
 #include "weave/vk/descriptors.hpp"
 #include "weave/vk/memory.hpp"
-
-#include <cstdint>
-#include <glm/glm.hpp>
-#include <nlohmann/json.hpp>
-#include <optional>
-#include <vector>
 
 namespace weave::vulkan {
 class Context;

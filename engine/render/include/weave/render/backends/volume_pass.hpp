@@ -42,8 +42,8 @@ namespace weave::render {
 // "resolve"; pipelines "volume.slices" and "resolve.gather". RenderError for planes outside
 // [1, kMaxVolumePlanes], more grids than maxImageArrayLayers or a volume side beyond the
 // image limit.
-void planVolume(FramePlan& plan, const scene::SceneFeatures& features, const RenderSettings& settings,
-                const PlanLimits& limits);
+void planVolume(FramePlan& plan, const scene::SceneFeatures& features,
+                const RenderSettings& settings, const PlanLimits& limits);
 nlohmann::json volumePlanJson(const FramePlan& plan); // planes, framebuffer, grids
 vk::Format framebufferVkFormat(FramebufferFormat format);
 
@@ -55,6 +55,7 @@ volume::VolumeView volumeView(const scene::Camera& camera, int width, int height
 // is its own pass). `scene` must hold the volume and outlive the backend. Throws RenderError
 // when the device cannot filter R32_SFLOAT linearly or blit the framebuffer format.
 std::unique_ptr<Backend> makeVolumeBackend(const vulkan::Context& ctx, const FramePlan& plan,
-                                           const scene::Scene& scene, const RenderSettings& settings);
+                                           const scene::Scene& scene,
+                                           const RenderSettings& settings);
 
 } // namespace weave::render

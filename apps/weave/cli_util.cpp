@@ -1,5 +1,6 @@
 #include "cli_util.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <deque>
 #include <filesystem>
@@ -51,6 +52,17 @@ std::string lastLines(const std::filesystem::path& file, std::size_t count) {
     std::string out;
     for (const std::string& line : lines) out += "    | " + line + "\n";
     return out;
+}
+
+// The reference must be about ten times more accurate than the best image it judges. Its
+// error falls at least as 1 / sqrt(spp) (stratified samples converge faster at edges), so
+// 128 x the largest spp of the sweep, at least 256 spp, in an even number of passes.
+int autoReferenceSpp(const std::vector<int>& spp, int passSpp) {
+    const int largest = spp.empty() ? 1 : *std::max_element(spp.begin(), spp.end());
+    const long need = std::max(256L, 128L * largest);
+    long passes = (need + passSpp - 1) / passSpp;
+    passes += passes % 2;
+    return static_cast<int>(passes * passSpp);
 }
 
 } // namespace weave::cli

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace weave::cli {
 
@@ -25,6 +26,10 @@ Size2 parseSize(const std::string& flag, const std::string& text, int maxValue);
 // Creates the parent folder of `path` if needed; throws UsageError naming `flag` when the
 // file cannot be created there.
 void prepareOutputFile(const std::string& flag, const std::string& path);
+
+// compare's automatic --reference-spp for images of up to max(spp) samples per pixel, in
+// passes of passSpp (pattern optimize uses it too, so that both share cached references).
+int autoReferenceSpp(const std::vector<int>& spp, int passSpp);
 
 // The last `count` lines of a text file (a job's log), each indented as "    | line\n".
 std::string lastLines(const std::filesystem::path& file, std::size_t count);

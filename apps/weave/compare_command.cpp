@@ -82,17 +82,6 @@ void applyQuick(CompareFlags& f, const CLI::App& cmd) {
     if (cmd.count("--repeat") == 0) f.repeat = 1;
 }
 
-// The reference must be about ten times more accurate than the best image it judges. Its
-// error falls at least as 1 / sqrt(spp) (stratified samples converge faster at edges), so
-// 128 x the largest spp of the sweep, at least 256 spp, in an even number of passes.
-int autoReferenceSpp(const std::vector<int>& spp, int passSpp) {
-    const int largest = spp.empty() ? 1 : *std::max_element(spp.begin(), spp.end());
-    const long need = std::max(256L, 128L * largest);
-    long passes = (need + passSpp - 1) / passSpp;
-    passes += passes % 2;
-    return static_cast<int>(passes * passSpp);
-}
-
 // --tables: each entry resolved once (render::requestTable: a shipped name, a file or a
 // generator spec); two entries of the same table name are an error (their rows and images
 // would collide).

@@ -37,9 +37,8 @@ optimize::OptimizeOptions toOptions(const OptimizeFlags& f) {
     o.rmseBound = f.rmseBound;
     o.peakWeight = f.peakWeight;
     // As compare chooses it, so that compare's runs share these references.
-    const int passes = (std::max(256, 128 * f.spp) + o.reference.passSpp - 1) / o.reference.passSpp;
     o.reference.spp =
-        f.referenceSpp > 0 ? f.referenceSpp : (passes + passes % 2) * o.reference.passSpp;
+        f.referenceSpp > 0 ? f.referenceSpp : autoReferenceSpp({f.spp}, o.reference.passSpp);
     std::filesystem::path stem(f.output);
     stem.replace_extension();
     o.reference.cacheDir = f.cache.empty() ? std::filesystem::path(stem.string() + ".cache")
